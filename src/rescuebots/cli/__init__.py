@@ -1,0 +1,1 @@
+"""The ``rescuebots`` command line (Typer). Entry point: :func:`rescuebots.cli.main.main`."""

@@ -1,0 +1,144 @@
+"""``rescuebots scenarios ...``: list, export, validate, generate, show and schema."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from rescuebots.cli.common import console, err_console, fail, print_json
+from rescuebots.errors import RescueError
+
+app = typer.Typer(help="Scenario files: the shipped suites, validation, generation and the format's schema.", no_args_is_help=True)
+
+
+@app.command("list")
+def list_() -> None:
+    """List the shipped suites and their scenarios."""
+    from rescuebots.scenarios.library import load_suite, shipped_suites
+
+    for name in shipped_suites():
+        suite = load_suite(name)
+        console.print(f"[bold]{name}[/bold]: {len(suite)} scenario{'s' if len(suite) != 1 else ''}")
+        console.print("  " + " ".join(suite.names))
+
+
+@app.command("export")
+def export(
+    suite: str = typer.Argument(..., help="A shipped suite (paper50, smoke, cart), a folder or a file."),
+    out: Path = typer.Option(..., "--out", help="Folder to write the scenario files into (created if missing)."),
+    fmt: str = typer.Option("yaml", "--format", help="yaml or json."),
+) -> None:
+    """Write a suite's scenarios as files, one per scenario."""
+    from rescuebots.model.io import save_scenario
+    from rescuebots.scenarios.library import load_suite
+
+    if fmt not in ("yaml", "json"):
+        raise fail("must be yaml or json", field="--format")
+    s = load_suite(suite)
+    for sc in s.scenarios:
+        save_scenario(sc, out / f"{sc.name}.{fmt}")
+    console.print(f"wrote {len(s)} scenario files to {out}")
+
+
+@app.command("validate")
+def validate(paths: List[Path] = typer.Argument(..., help="Scenario files or folders of them.")) -> None:
+    """Check scenario files; print one line per file. Exit code 2 if any is invalid."""
+    from rescuebots.model.io import load_scenario
+    from rescuebots.scenarios.library import SCENARIO_SUFFIXES
+
+    files: list[Path] = []
+    for p in paths:
+        if p.is_dir():
+            found = sorted(f for f in p.iterdir() if f.suffix.lower() in SCENARIO_SUFFIXES and f.stem != "suite")
+            if not found:
+                raise fail("folder holds no .yaml, .yml or .json scenario files", source=str(p))
+            files += found
+        else:
+            files.append(p)
+    bad = 0
+    for f in files:
+        try:
+            s = load_scenario(f)
+            console.print(f"ok: {f} ({s.name}: {len(s.robots)} robots, {len(s.parts)} parts)")
+        except RescueError as e:
+            bad += 1
+            err_console.print(f"invalid: {e}", markup=False)
+    if bad:
+        raise typer.Exit(2)
+
+
+@app.command("generate")
+def generate(
+    count: int = typer.Option(..., "--count", min=1, max=10000, help="How many scenarios."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The generator's seed."),
+    out: Path = typer.Option(..., "--out", help="Folder to write them into."),
+    small: bool = typer.Option(False, "--small", help="Small scenarios, like the smoke suite."),
+) -> None:
+    """Generate varied, solvable scenarios from a seed, and write them with a manifest."""
+    import yaml
+
+    from rescuebots.model.io import save_scenario
+    from rescuebots.scenarios.generator import generate_suite
+    from rescuebots.scenarios.library import SUITES
+
+    cfg = SUITES["smoke"][2] if small else SUITES["paper50"][2]
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "suite.yaml").write_text(yaml.safe_dump({"name": out.name, "seed": seed, "count": count, "generator": cfg.to_dict()}, sort_keys=False))
+    except OSError as e:
+        raise fail(f"cannot be written ({e.strerror})", source=str(out)) from None
+    for s in generate_suite(seed, count, cfg, prefix=f"gen-{seed}"):
+        save_scenario(s, out / f"{s.name}.yaml")
+    console.print(f"wrote {count} scenarios (seed {seed}) to {out}")
+
+
+@app.command("show")
+def show(
+    scenario: str = typer.Argument(..., help="A scenario file, 'cart', or a shipped scenario's name."),
+    as_json: bool = typer.Option(False, "--json", help="Print the scenario as JSON instead."),
+) -> None:
+    """A readable summary of one scenario."""
+    from rescuebots.model.io import to_data
+    from rescuebots.scenarios.library import load_named_scenario
+
+    s = load_named_scenario(scenario)
+    if as_json:
+        print_json(to_data(s) | {"name": s.name})
+        return
+    console.print(f"[bold]{s.name}[/bold]  {s.description}")
+    console.print(f"world {s.world.width:g} x {s.world.height:g}; goal at ({s.goal.position[0]:g}, {s.goal.position[1]:g}) radius {s.goal.radius:g}")
+    console.print(f"debris: {len(s.obstacles)} static, {len(s.dynamic_obstacles)} moving; messages lost with p={s.communication.loss:g}"
+                  + (f", range {s.communication.range:g}" if s.communication.range else ", global"))
+    console.print(f"limits: {s.limits.step_limit} steps, penalty {s.limits.penalty}; initial priority {s.priority:g}")
+    console.print(f"robots ({len(s.robots)}):")
+    for r in s.robots:
+        console.print(f"  {r.id:<14} {'+'.join(r.capabilities):<16} capacity {r.capacity:<5g} speed {r.speed:<5g} "
+                      f"range {r.detection_range:<5g} cost {r.cost:g}  at ({r.position[0]:g}, {r.position[1]:g}) heading {math.degrees(r.heading):.0f} deg")
+    console.print(f"parts ({len(s.parts)}):")
+    nb: dict[str, list[str]] = {p.id: [] for p in s.parts}
+    for a, b in s.edges:
+        nb[a].append(b)
+        nb[b].append(a)
+    for p in s.parts:
+        console.print(f"  {p.id:<14} needs {p.capability:<6} weight {p.weight:<5g} effort {p.effort:<5g} at ({p.position[0]:g}, {p.position[1]:g})"
+                      + (f"  connects to {', '.join(nb[p.id])}" if nb[p.id] else ""))
+
+
+@app.command("schema")
+def schema(out: Optional[Path] = typer.Option(None, "--out", help="Write to this file instead of standard output.")) -> None:
+    """Print the JSON Schema of the scenario format (for editors)."""
+    from rescuebots.model.io import scenario_schema
+
+    text = json.dumps(scenario_schema(), indent=2) + "\n"
+    if out is None:
+        typer.echo(text, nl=False)
+        return
+    try:
+        out.write_text(text)
+    except OSError as e:
+        raise fail(f"cannot be written ({e.strerror})", source=str(out)) from None
+    console.print(f"wrote {out}")

@@ -1,0 +1,7 @@
+"""The mission engine: compiled (numba) over struct-of-arrays state, batches on all cores."""
+
+from rescuebots.engine.api import Evaluation, MissionResult, Trace, evaluate, evaluate_packed, run_mission
+from rescuebots.engine.kernel import COUNTER_NAMES, EVENT_NAMES, STATE_NAMES
+from rescuebots.engine.pack import PackedSuite, pack
+
+__all__ = ["COUNTER_NAMES", "EVENT_NAMES", "STATE_NAMES", "Evaluation", "MissionResult", "PackedSuite", "Trace", "evaluate", "evaluate_packed", "pack", "run_mission"]

@@ -1,0 +1,262 @@
+"""The engine's Python API: :func:`run_mission` (one mission, optionally traced) and
+:func:`evaluate` (a suite under one or more weight sets, many trials, in parallel).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+
+from rescuebots.engine import kernel as K
+from rescuebots.engine.pack import I_NP, I_NR, PackedSuite, pack
+from rescuebots.model.scenario import Scenario
+from rescuebots.model.weights import as_mapping
+
+WeightsLike = np.ndarray | Sequence[float] | Sequence[Sequence[float]]
+
+
+def _weights(w: WeightsLike) -> np.ndarray:
+    arr = np.asarray(w, dtype=np.float64)
+    if arr.ndim == 1:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != 7:
+        raise ValueError(f"weights must have shape (7,) or (n, 7), got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError("weights must be finite")
+    return np.ascontiguousarray(arr)
+
+
+def _seed(seed: int) -> np.uint64:
+    if not 0 <= int(seed) < 2**64:
+        raise ValueError("seed must be in [0, 2**64)")
+    return np.uint64(int(seed))
+
+
+@dataclass
+class Trace:
+    """Every step and every event of one mission.
+
+    Attributes:
+        robots: float64 (steps + 1, n_robots, 5): x, y, heading (rad), state, target part (-1 none).
+        parts: float64 (steps + 1, n_parts, 4): x, y, status (0 lying, 1 moving, 2 delivered), priority.
+        dynamic: float64 (steps + 1, n_dynamic, 2): x, y of the moving obstacles.
+        events: float64 (n_events, 6): step, kind, robot, part, value, value2 (see
+            :data:`~rescuebots.engine.kernel.EVENT_NAMES`).
+    """
+
+    robots: np.ndarray
+    parts: np.ndarray
+    dynamic: np.ndarray
+    events: np.ndarray
+
+    def event_records(self, scenario: Scenario) -> list[dict[str, object]]:
+        """The events as readable records."""
+        out: list[dict[str, object]] = []
+        for step, kind, r, j, v1, v2 in self.events:
+            k = int(kind)
+            rec: dict[str, object] = {"step": int(step), "event": K.EVENT_NAMES[k]}
+            if r >= 0:
+                rec["robot"] = scenario.robots[int(r)].id
+            if j >= 0:
+                rec["part"] = scenario.parts[int(j)].id
+            if k == K.EV_CALL:
+                rec["call"] = K.CALL_NAMES[int(v1)]
+                rec["needed_capacity"] = round(float(v2), 6)
+            elif k in (K.EV_BID, K.EV_CLAIM, K.EV_SUPPRESS, K.EV_FOUND):
+                rec["cost"] = round(float(v1), 6)
+            elif k == K.EV_PRIORITY:
+                rec["priority"] = round(float(v1), 6)
+                rec["delivered"] = scenario.parts[int(v2)].id
+            elif k == K.EV_CONFLICT:
+                rec["decision"] = K.CONFLICT_NAMES[int(v1)]
+                rec["dropped"] = scenario.parts[int(v2)].id
+            elif k in (K.EV_JOIN, K.EV_PUSH, K.EV_DELIVER):
+                rec["capacity"] = round(float(v1), 6)
+            elif k == K.EV_LEAVE:
+                rec["reason"] = "gave up" if v1 > 0 else "not needed"
+            out.append(rec)
+        return out
+
+
+@dataclass
+class MissionResult:
+    """The outcome of one mission.
+
+    Attributes:
+        scenario: The scenario's name.
+        steps: Steps simulated.
+        score: ``steps`` if completed, else the penalty.
+        completed: Whether every part reached the goal within the step limit.
+        delivered: Each part's delivery step (None: not delivered), by part id.
+        state_steps: Steps each robot spent in each state, by robot id then state name.
+        counters: Message and decision counters (see :data:`~rescuebots.engine.kernel.COUNTER_NAMES`).
+        seed, trial, conflicts, weights: The inputs.
+        trace: With ``trace=True``, the :class:`Trace`.
+    """
+
+    scenario: str
+    steps: int
+    score: int
+    completed: bool
+    delivered: dict[str, int | None]
+    state_steps: dict[str, dict[str, int]]
+    counters: dict[str, int]
+    seed: int
+    trial: int
+    conflicts: bool
+    weights: dict[str, float]
+    trace: Trace | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        """Plain data (without the trace)."""
+        return {
+            "scenario": self.scenario, "steps": self.steps, "score": self.score, "completed": self.completed,
+            "delivered": self.delivered, "state_steps": self.state_steps, "counters": self.counters,
+            "seed": self.seed, "trial": self.trial, "conflicts": self.conflicts, "weights": self.weights,
+        }
+
+
+def run_mission(
+    scenario: Scenario, weights: WeightsLike, *, conflicts: bool = True, seed: int = 0, trial: int = 0, trace: bool = False
+) -> MissionResult:
+    """Run one mission.
+
+    Args:
+        scenario: The scenario.
+        weights: The seven weights, shape (7,).
+        conflicts: Whether busy robots make the conflict decisions (MODEL.md section 9).
+        seed: The experiment's seed; with ``trial`` and the scenario, it fixes every random draw.
+        trial: The trial number (a mission of :func:`evaluate` uses trials 0 .. trials - 1).
+        trace: Record every step and event (returned as ``result.trace``).
+    """
+    w = _weights(weights)[0]
+    p = pack([scenario])
+    R, P = len(scenario.robots), len(scenario.parts)
+    deliv = np.zeros(P, dtype=np.int32)
+    states = np.zeros((R, K.NSTATE), dtype=np.int32)
+    counts = np.zeros(K.NCOUNT, dtype=np.int64)
+    steps, score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
+        0, w, _seed(seed), int(trial), bool(conflicts), bool(trace), *p.arrays(), deliv, states, counts
+    )
+    tr = None
+    if trace:
+        tr = Trace(tr_r[: steps + 1].copy(), tr_p[: steps + 1].copy(), tr_d[: steps + 1].copy(), ev[:nev].copy())
+    return MissionResult(
+        scenario=scenario.name, steps=int(steps), score=int(score), completed=bool(done),
+        delivered={pt.id: (int(d) if d >= 0 else None) for pt, d in zip(scenario.parts, deliv)},
+        state_steps={rb.id: {n: int(v) for n, v in zip(K.STATE_NAMES, row)} for rb, row in zip(scenario.robots, states)},
+        counters={n: int(v) for n, v in zip(K.COUNTER_NAMES, counts)},
+        seed=int(seed), trial=int(trial), conflicts=bool(conflicts), weights=as_mapping(w), trace=tr,
+    )
+
+
+@dataclass
+class Evaluation:
+    """Scores of a suite under one or more weight sets.
+
+    Attributes:
+        scenarios: The scenarios' names, in order.
+        scores: int64 (n_sets, trials, n_scenarios): each mission's score.
+        steps: int64 (n_sets, trials, n_scenarios): steps simulated per mission.
+        completed: bool (n_sets, trials, n_scenarios).
+        robot_steps: Robots x steps summed over all missions (the benchmark's unit of work).
+        seed, conflicts: The inputs.
+    """
+
+    scenarios: list[str]
+    scores: np.ndarray
+    steps: np.ndarray
+    completed: np.ndarray
+    robot_steps: int
+    seed: int
+    conflicts: bool
+    counters: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+    @property
+    def suite_scores(self) -> np.ndarray:
+        """The suite score ``S`` (sum over scenarios): int64 (n_sets, trials)."""
+        return self.scores.sum(axis=-1)
+
+
+def evaluate_packed(
+    packed: PackedSuite,
+    weights: WeightsLike,
+    *,
+    conflicts: bool = True,
+    trials: int = 1,
+    seed: int = 0,
+    trial_offset: int = 0,
+    chunk: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> Evaluation:
+    """:func:`evaluate` on an already packed suite (see there)."""
+    W = _weights(weights)
+    if trials < 1:
+        raise ValueError("trials must be at least 1")
+    nS, nW = packed.n, W.shape[0]
+    # mission order: weight set, trial, scenario (row-major in the result)
+    wi, ti, si_ = np.meshgrid(np.arange(nW), np.arange(trials), np.arange(nS), indexing="ij")
+    m_w = wi.ravel().astype(np.int64)
+    m_t = (ti.ravel() + trial_offset).astype(np.int64)
+    m_s = si_.ravel().astype(np.int64)
+    M = m_s.shape[0]
+    nP = packed.si[m_s, I_NP]
+    nR = packed.si[m_s, I_NR]
+    off_p = np.concatenate([[0], np.cumsum(nP)]).astype(np.int64)
+    off_r = np.concatenate([[0], np.cumsum(nR)]).astype(np.int64)
+    steps = np.zeros(M, dtype=np.int64)
+    score = np.zeros(M, dtype=np.int64)
+    done = np.zeros(M, dtype=np.bool_)
+    deliv = np.zeros(int(off_p[-1]), dtype=np.int32)
+    states = np.zeros((int(off_r[-1]), K.NSTATE), dtype=np.int32)
+    counts = np.zeros((M, K.NCOUNT), dtype=np.int64)
+    conf = np.full(M, bool(conflicts))
+    sd = _seed(seed)
+    step = M if chunk is None else max(1, int(chunk))
+    for a in range(0, M, step):
+        b = min(M, a + step)
+        K.run_batch(
+            m_s[a:b], m_w[a:b], m_t[a:b], conf[a:b], W, sd, *packed.arrays(),
+            steps[a:b], score[a:b], done[a:b], deliv, off_p[a:b] , states, off_r[a:b], counts[a:b],
+        )
+        if progress is not None:
+            progress(b, M)
+    shape = (nW, trials, nS)
+    return Evaluation(
+        scenarios=list(packed.names), scores=score.reshape(shape), steps=steps.reshape(shape), completed=done.reshape(shape),
+        robot_steps=int((steps * nR).sum()), seed=int(seed), conflicts=bool(conflicts), counters=counts.reshape(*shape, K.NCOUNT),
+    )
+
+
+def evaluate(
+    suite: Sequence[Scenario] | PackedSuite | object,
+    weights: WeightsLike,
+    *,
+    conflicts: bool = True,
+    trials: int = 1,
+    seed: int = 0,
+    progress: Callable[[int, int], None] | None = None,
+    chunk: int | None = None,
+) -> Evaluation:
+    """Score a suite: every scenario under every weight set for ``trials`` trials, in parallel.
+
+    Trial ``t`` of scenario ``s`` under seed ``seed`` is the same mission whatever else is in the
+    call: the weights do not enter its random streams (common random numbers).
+
+    Args:
+        suite: A :class:`~rescuebots.scenarios.library.Suite`, a list of scenarios, or a packed suite.
+        weights: Shape (7,) or (n_sets, 7).
+        conflicts: The conflict-resolution switch.
+        trials: Trials per scenario (numbered 0 .. trials - 1).
+        seed: The experiment's seed.
+        progress: Called as ``progress(done, total)`` after each chunk of missions.
+        chunk: Missions per compiled call (default: all at once); smaller chunks report progress.
+
+    Returns:
+        An :class:`Evaluation`; ``scores`` has shape (n_sets, trials, n_scenarios) and
+        ``suite_scores`` (n_sets, trials). With a (7,) weight vector, index ``[0]``.
+    """
+    packed = suite if isinstance(suite, PackedSuite) else pack(list(getattr(suite, "scenarios", suite)))
+    return evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, progress=progress, chunk=chunk)

@@ -1,0 +1,1075 @@
+"""The compiled mission engine: one mission (:func:`simulate`) and a parallel batch (:func:`run_batch`).
+
+Everything here is numba nopython code over struct-of-arrays state (see :mod:`.pack`). One call
+of :func:`run_batch` runs many missions (weight sets x scenarios x trials) in parallel over
+missions with ``prange``; each mission draws only from its own streams (:mod:`.rng`), so its
+result never depends on the batch, the thread count or the process.
+
+The model (MODEL.md sections 2 to 10). Where the paper is silent the choice is ours and named:
+
+Robot states (:data:`STATE_NAMES`): ``search``; ``approach`` (on its way to a part it found);
+``help`` (on its way to a part after winning a bid for a call, a dropped part or an aid call);
+``wait`` (at a part too heavy for the robots there, waiting for helpers); ``push``; ``failed``.
+
+One step, in order:
+
+0. Faults: a robot fails or recovers at its seeded step (ours, optional).
+1. Messages sent in the previous step are delivered. A *call* (a part that its finder cannot move,
+   a robot waiting for helpers, a dropped part, an aid call, an in-bound competition) is answered
+   by each capable, free robot with a *bid*: its equation-3 cost. With conflicts on, a busy robot
+   bids too when the called part costs it less than its own by equation 2 (in-process and aiding
+   decisions). Bids are resolved two steps after the call: a bidder wins when the capacity of the
+   bids better than its own (lower cost, ties to the lower id) is below what the part needs, so
+   the cheapest robots that together suffice win; the others are suppressed. A winner broadcasts
+   a claim and goes (``help``); a busy winner first drops its part where it lies and announces it.
+2. Robots act in id order: sense debris within range (the team pools its debris map, ours) and
+   parts within range; a searching robot goes for the part it finds that costs it least
+   (equation 3), or broadcasts a part it is not capable of (once per ``recall_interval``); with
+   conflicts on, a busy robot that senses a part cheaper by equation 2 than its own calls for it
+   and bids (in-bound decision). Robots on their way arrive, attach (first capable arrivals win;
+   a robot not needed goes back to searching) or move. The lowest-id robot waiting at a part
+   repeats its call every ``recall_interval`` steps.
+3. Parts with enough capacity move toward the goal at the slowest pusher's speed times
+   ``min(1, capacity / (weight * effort))``; below the difficulty threshold (that ratio below
+   ``difficulty_threshold``) and with conflicts on, the lowest-id pusher calls for aid at most
+   every ``aid_interval`` steps. A part whose centre enters the goal is delivered and the task
+   graph's priorities flow (equation 1).
+4. Dynamic obstacles move (bounce or random walk), reflected by walls, debris, robots and parts.
+
+Search (ours): each robot keeps its own coverage map of ``explore_cell`` cells; it heads for a
+random point in the least visited of eight randomly drawn cells, and picks anew on arrival or
+timeout. A robot that heard of a free part it can move, and is free, searches there first.
+
+Navigation (ours): straight at the target while the line is clear of known debris (inflated by the
+body's clearance); otherwise down a breadth-first distance field over the known debris on a grid
+of ``nav_cell`` cells (inflated by the largest body radius plus half a cell), looking up to five
+cells ahead. Fields are cached per target and rebuilt when the map or the target's cell changes.
+Moves never enter debris (a blocked move slides up to 70 degrees either way, else waits) and
+bumping into debris reveals it, so a U-shaped wall is learnt and then walked around. Robots do
+not collide with one another; a pusher rides at its part's centre and the cluster's clearance is
+the larger of the part's and the pushers' radii.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from rescuebots.engine.pack import (
+    D_H, D_RAD, D_SD, D_SPEED, D_WALK, D_X, D_Y, F_EXPCELL, F_FPROB, F_GR, F_GX, F_GY, F_H, F_INFLATE, F_LOSS,
+    F_NAVCELL, F_NORM, F_P0, F_RANGE, F_THR, F_W, I_AID, I_AOFF, I_DOFF, I_FDUR, I_FW0, I_FW1, I_ND, I_NO, I_NP,
+    I_NR, I_OOFF, I_PENALTY, I_POFF, I_RECALL, I_RELAY, I_ROFF, I_STEPS, P_EFF, P_RAD, P_W, P_X, P_Y, R_CAP,
+    R_COST, R_H, R_RAD, R_RANGE, R_SPEED, R_TURN, R_X, R_Y,
+)
+from rescuebots.engine.rng import mission_key, next_u64, normal, uniform
+from rescuebots.model.cost import cost
+from rescuebots.model.geometry import point_obstacle_distance, segment_obstacle_distance
+from rescuebots.model.grid import bfs_field, cell_of, mark_obstacle
+from rescuebots.model.taskgraph import deliver
+
+# Robot states.
+SEARCH, APPROACH, HELP, WAIT, PUSH, FAILED = 0, 1, 2, 3, 4, 5
+NSTATE = 6
+STATE_NAMES = ("search", "approach", "help", "wait", "push", "failed")
+# Part status.
+LYING, MOVING, DELIVERED = 0, 1, 2
+# Message kinds and call subtypes.
+MSG_CALL, MSG_BID, MSG_CLAIM = 0, 1, 2
+CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
+CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
+# Event kinds (trace): columns step, kind, robot, part, value, value2.
+EV_FOUND, EV_CALL, EV_BID, EV_CLAIM, EV_DROP, EV_JOIN, EV_PUSH, EV_DELIVER, EV_PRIORITY, EV_CONFLICT, EV_FAIL, EV_RECOVER, EV_SUPPRESS, EV_LEAVE = range(14)
+EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver", "priority", "conflict", "fail", "recover", "suppress", "leave")
+# Conflict kinds (value of EV_CONFLICT).
+CONF_INPROCESS, CONF_INBOUND, CONF_AID = 0, 1, 2
+CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
+# Counters.
+(C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
+ C_OVERFLOW, C_FIELDS) = range(13)
+NCOUNT = 13
+COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
+                 "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built")
+
+# Message record columns.
+M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND = 0, 1, 2, 3, 4, 5, 6
+NMF = 7
+
+#: Contact distance beyond the two radii at which a robot has reached a part (units).
+CONTACT = 0.5
+#: A robot on its way that has not got closer for this many steps gives the part up.
+GIVE_UP = 300
+#: Lookahead of field descent (cells).
+LOOKAHEAD = 5
+
+
+@njit(cache=True, inline="always")
+def _wrap(a: float) -> float:
+    while a > math.pi:
+        a -= 2.0 * math.pi
+    while a < -math.pi:
+        a += 2.0 * math.pi
+    return a
+
+
+@njit(cache=True)
+def _ev(ev: np.ndarray, n: int, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> np.ndarray:
+    if n >= ev.shape[0]:
+        bigger = np.empty((ev.shape[0] * 2, 6))
+        bigger[: ev.shape[0]] = ev
+        ev = bigger
+    ev[n, 0] = step
+    ev[n, 1] = kind
+    ev[n, 2] = a
+    ev[n, 3] = b
+    ev[n, 4] = v1
+    ev[n, 5] = v2
+    return ev
+
+
+@njit(cache=True)
+def _los(x0: float, y0: float, x1: float, y1: float, clear: float, obs: np.ndarray, known: np.ndarray) -> bool:
+    for k in range(obs.shape[0]):
+        if known[k] and segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear:
+            return False
+    return True
+
+
+@njit(cache=True)
+def _blocked_at(x: float, y: float, rad: float, W: float, H: float, obs: np.ndarray, dx: np.ndarray, dy: np.ndarray,
+                dr: np.ndarray) -> int:
+    """-1 if a disc at (x, y) is free; k >= 0 the static obstacle hit; -2 a wall or a moving obstacle."""
+    if x < rad or x > W - rad or y < rad or y > H - rad:
+        return -2
+    for k in range(obs.shape[0]):
+        if point_obstacle_distance(x, y, obs[k]) < rad:
+            return k
+    for k in range(dx.shape[0]):
+        if math.hypot(x - dx[k], y - dy[k]) < rad + dr[k]:
+            return -2
+    return -1
+
+
+@njit(cache=True)
+def simulate(
+    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: bool, trace: bool,
+    sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
+    obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
+    out_deliv: np.ndarray, out_state: np.ndarray, out_count: np.ndarray,
+):
+    """Run one mission of scenario ``s`` of a packed suite.
+
+    Args:
+        s: Scenario index in the packed arrays.
+        w: The seven weights, shape (7,).
+        seed: The experiment's seed (uint64).
+        trial: The trial number.
+        conflicts: Whether busy robots make the three conflict decisions (MODEL.md section 9).
+        trace: Whether to record every step and every event.
+        sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx: The packed suite (:mod:`.pack`).
+        out_deliv: int32 (n_parts,), filled with each part's delivery step (-1: not delivered).
+        out_state: int32 (n_robots, NSTATE), filled with steps spent in each state.
+        out_count: int64 (NCOUNT,), filled with the counters of :data:`COUNTER_NAMES`.
+
+    Returns:
+        ``(steps, score, completed, tr_robots, tr_parts, tr_dyn, events, n_events)``: the trace
+        arrays have shapes (steps + 1, n_robots, 5) [x, y, heading, state, target],
+        (steps + 1, n_parts, 4) [x, y, status, priority], (steps + 1, n_dyn, 2) and (n, 6)
+        [step, kind, robot, part, value, value2]; without ``trace`` they are not filled.
+    """
+    # ---- scenario constants -------------------------------------------------------------------
+    W = sf[s, F_W]
+    H = sf[s, F_H]
+    gx = sf[s, F_GX]
+    gy = sf[s, F_GY]
+    gr = sf[s, F_GR]
+    loss = sf[s, F_LOSS]
+    crange = sf[s, F_RANGE]
+    thr = sf[s, F_THR]
+    ncell = sf[s, F_NAVCELL]
+    ecell = sf[s, F_EXPCELL]
+    P0 = sf[s, F_P0]
+    fprob = sf[s, F_FPROB]
+    inflate = sf[s, F_INFLATE]
+    norm = sf[s, F_NORM:F_NORM + 7].copy()
+    limit = si[s, I_STEPS]
+    penalty = si[s, I_PENALTY]
+    recall = si[s, I_RECALL]
+    aid_every = si[s, I_AID]
+    relay = si[s, I_RELAY] != 0
+    R = si[s, I_NR]
+    P = si[s, I_NP]
+    ro = si[s, I_ROFF]
+    po = si[s, I_POFF]
+    obs = obs_all[si[s, I_OOFF]: si[s, I_OOFF] + si[s, I_NO]]
+    NO = obs.shape[0]
+    D = si[s, I_ND]
+    do = si[s, I_DOFF]
+    ptr = aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1]
+
+    # ---- random streams -------------------------------------------------------------------------
+    root = mission_key(seed, skey[s], np.uint64(trial))
+    env = np.empty(1, dtype=np.uint64)
+    env[0] = root ^ np.uint64(0x5DEECE66D)
+    team = np.empty(1, dtype=np.uint64)
+    team[0] = next_u64(env) ^ root
+
+    # ---- robots ---------------------------------------------------------------------------------
+    x = rf[ro:ro + R, R_X].copy()
+    y = rf[ro:ro + R, R_Y].copy()
+    h = rf[ro:ro + R, R_H].copy()
+    spd = rf[ro:ro + R, R_SPEED]
+    turn = rf[ro:ro + R, R_TURN]
+    rrad = rf[ro:ro + R, R_RAD]
+    rcapy = rf[ro:ro + R, R_CAP]
+    rcost = rf[ro:ro + R, R_COST]
+    rng_ = rf[ro:ro + R, R_RANGE]
+    caps = rcap[ro:ro + R]
+    state = np.zeros(R, dtype=np.int64)
+    target = -np.ones(R, dtype=np.int64)
+    wx = x.copy()
+    wy = y.copy()
+    wp_until = np.zeros(R, dtype=np.int64)  # 0: pick a new waypoint
+    best_d = np.full(R, np.inf)
+    best_t = np.zeros(R, dtype=np.int64)
+    bid_part = -np.ones(R, dtype=np.int64)
+    bid_cost = np.zeros(R)
+    bid_round = np.zeros(R, dtype=np.int64)
+    bid_need = np.zeros(R)
+    bid_better = np.zeros(R)
+    bid_origin = np.zeros(R, dtype=np.int64)
+    fail_at = -np.ones(R, dtype=np.int64)
+    recover_at = -np.ones(R, dtype=np.int64)
+    if fprob > 0.0:
+        for r in range(R):
+            if uniform(env) < fprob:
+                a = si[s, I_FW0]
+                b = si[s, I_FW1]
+                fail_at[r] = max(1, a + int(uniform(env) * (b - a + 1)))
+                if si[s, I_FDUR] > 0:
+                    recover_at[r] = fail_at[r] + si[s, I_FDUR]
+    # Exploration (each robot's own coverage map).
+    enx = max(1, int(math.ceil(W / ecell)))
+    eny = max(1, int(math.ceil(H / ecell)))
+    visits = np.zeros((R, enx * eny), dtype=np.int32)
+    ecur = -np.ones(R, dtype=np.int64)
+    # What each robot heard of parts.
+    heard_free = np.zeros((R, P), dtype=np.bool_)
+    taken_until = np.zeros((R, P), dtype=np.int64)
+    announced_at = np.full((R, P), -(1 << 40), dtype=np.int64)
+
+    # ---- parts ----------------------------------------------------------------------------------
+    px = pf[po:po + P, P_X].copy()
+    py = pf[po:po + P, P_Y].copy()
+    prad = pf[po:po + P, P_RAD]
+    pw = pf[po:po + P, P_W]
+    peff = pf[po:po + P, P_EFF]
+    pbit = pcap[po:po + P]
+    status = np.zeros(P, dtype=np.int64)
+    att_cap = np.zeros(P)
+    att_n = np.zeros(P, dtype=np.int64)
+    aid_open = np.zeros(P, dtype=np.bool_)
+    last_call = np.full(P, -(1 << 40), dtype=np.int64)
+    last_aid = np.full(P, -(1 << 40), dtype=np.int64)
+    prio = np.full(P, P0)
+    remaining = np.ones(P, dtype=np.bool_)
+    for j in range(P):
+        out_deliv[j] = -1
+    n_done = 0
+
+    # ---- dynamic obstacles ----------------------------------------------------------------------
+    dx = df[do:do + D, D_X].copy()
+    dy = df[do:do + D, D_Y].copy()
+    dr = df[do:do + D, D_RAD]
+    dh = df[do:do + D, D_H].copy()
+
+    # ---- navigation -----------------------------------------------------------------------------
+    gny = max(1, int(math.ceil(H / ncell)))
+    gnx = max(1, int(math.ceil(W / ncell)))
+    blocked = np.zeros((gny, gnx), dtype=np.bool_)
+    known = np.zeros(NO, dtype=np.bool_)
+    map_ver = 0
+    fields = np.empty((P + 1, gny * gnx), dtype=np.int32)  # row P: the goal
+    field_ver = -np.ones(P + 1, dtype=np.int64)
+    field_tc = -np.ones(P + 1, dtype=np.int64)
+    queue = np.empty(gny * gnx, dtype=np.int64)
+
+    # ---- messages: two buffers, sent this step / delivered this step ----------------------------
+    MCAP = 4 * R + 2 * P + 16
+    msg = np.zeros((2, MCAP, NMF))
+    mmask = np.zeros((2, MCAP), dtype=np.int64)
+    nmsg = np.zeros(2, dtype=np.int64)
+    cur = 0  # buffer being delivered; 1 - cur is being filled
+
+    for c in range(out_count.shape[0]):
+        out_count[c] = 0
+    for r in range(R):
+        for k in range(NSTATE):
+            out_state[r, k] = 0
+
+    # ---- trace ----------------------------------------------------------------------------------
+    TN = limit + 1 if trace else 1
+    tr_r = np.zeros((TN, R, 5))
+    tr_p = np.zeros((TN, P, 4))
+    tr_d = np.zeros((TN, D, 2))
+    ev = np.zeros((256 if trace else 1, 6))
+    nev = 0
+    if trace:
+        for r in range(R):
+            tr_r[0, r, 0] = x[r]
+            tr_r[0, r, 1] = y[r]
+            tr_r[0, r, 2] = h[r]
+            tr_r[0, r, 4] = -1
+        for j in range(P):
+            tr_p[0, j, 0] = px[j]
+            tr_p[0, j, 1] = py[j]
+            tr_p[0, j, 3] = prio[j]
+        for k in range(D):
+            tr_d[0, k, 0] = dx[k]
+            tr_d[0, k, 1] = dy[k]
+
+    t = 0
+    while t < limit and n_done < P:
+        t += 1
+        nb = 1 - cur  # buffer filled this step
+        nmsg[nb] = 0
+
+        # ================= 0. faults =================
+        if fprob > 0.0:
+            for r in range(R):
+                if fail_at[r] == t and state[r] != FAILED:
+                    if state[r] == WAIT or state[r] == PUSH:
+                        j = target[r]
+                        att_cap[j] -= rcapy[r]
+                        att_n[j] -= 1
+                        if att_n[j] == 0:
+                            att_cap[j] = 0.0
+                    state[r] = FAILED
+                    target[r] = -1
+                    bid_part[r] = -1
+                    if trace:
+                        ev = _ev(ev, nev, t, EV_FAIL, r, -1, 0.0, 0.0)
+                        nev += 1
+                elif recover_at[r] == t and state[r] == FAILED:
+                    state[r] = SEARCH
+                    wp_until[r] = 0
+                    if trace:
+                        ev = _ev(ev, nev, t, EV_RECOVER, r, -1, 0.0, 0.0)
+                        nev += 1
+
+        # ================= 1. deliver messages =================
+        for m in range(nmsg[cur]):
+            kind = int(msg[cur, m, M_KIND])
+            sender = int(msg[cur, m, M_FROM])
+            j = int(msg[cur, m, M_PART])
+            mask = mmask[cur, m]
+            for r in range(R):
+                if ((mask >> r) & 1) == 0 or state[r] == FAILED:
+                    continue
+                if kind == MSG_CALL:
+                    if ((caps[r] >> pbit[j]) & 1) == 0 or target[r] == j or bid_part[r] >= 0 or status[j] == DELIVERED:
+                        continue
+                    sub = int(msg[cur, m, M_SUB])
+                    ddx = px[j] - x[r]
+                    ddy = py[j] - y[r]
+                    dist = math.hypot(ddx, ddy)
+                    theta = abs(_wrap(math.atan2(ddy, ddx) - h[r]))
+                    go = False
+                    origin = CONF_INPROCESS
+                    if state[r] == SEARCH:
+                        go = True
+                    elif conflicts and state[r] != FAILED:
+                        o1 = target[r]
+                        # equation 2 for the called part and for the current one
+                        b2 = 0.0
+                        b1 = 0.0
+                        o1x = px[o1] - x[r]
+                        o1y = py[o1] - y[r]
+                        for k in range(NO):
+                            if point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r]:
+                                if segment_obstacle_distance(x[r], y[r], px[j], py[j], obs[k]) < rrad[r]:
+                                    b2 += 1.0
+                                if segment_obstacle_distance(x[r], y[r], px[o1], py[o1], obs[k]) < rrad[r]:
+                                    b1 += 1.0
+                        c2 = cost(w, norm, dist, spd[r], theta, peff[j], prio[j], rcost[r], b2, True)
+                        c1 = cost(w, norm, math.hypot(o1x, o1y), spd[r], abs(_wrap(math.atan2(o1y, o1x) - h[r])),
+                                  peff[o1], prio[o1], rcost[r], b1, True)
+                        if c2 < c1:
+                            go = True
+                            origin = CONF_AID if sub == CALL_AID else CONF_INPROCESS
+                    if not go:
+                        heard_free[r, j] = True
+                        continue
+                    c3 = cost(w, norm, dist, spd[r], theta, peff[j], 0.0, rcost[r], 0.0, False)
+                    bid_part[r] = j
+                    bid_cost[r] = c3
+                    bid_round[r] = int(msg[cur, m, M_ROUND])
+                    bid_need[r] = msg[cur, m, M_CAP]
+                    bid_better[r] = 0.0
+                    bid_origin[r] = origin
+                    heard_free[r, j] = True
+                    # broadcast the bid (into the buffer being filled)
+                    if nmsg[nb] < MCAP:
+                        q = nmsg[nb]
+                        msg[nb, q, M_KIND] = MSG_BID
+                        msg[nb, q, M_SUB] = 0
+                        msg[nb, q, M_FROM] = r
+                        msg[nb, q, M_PART] = j
+                        msg[nb, q, M_COST] = c3
+                        msg[nb, q, M_CAP] = rcapy[r]
+                        msg[nb, q, M_ROUND] = bid_round[r]
+                        nmsg[nb] += 1
+                        out_count[C_BIDS] += 1
+                        if trace:
+                            ev = _ev(ev, nev, t, EV_BID, r, j, c3, msg[cur, m, M_ROUND])
+                            nev += 1
+                    else:
+                        out_count[C_OVERFLOW] += 1
+                elif kind == MSG_BID:
+                    if bid_part[r] == j and bid_round[r] == int(msg[cur, m, M_ROUND]) and sender != r:
+                        c = msg[cur, m, M_COST]
+                        if c < bid_cost[r] or (c == bid_cost[r] and sender < r):
+                            bid_better[r] += msg[cur, m, M_CAP]
+                else:  # MSG_CLAIM
+                    taken_until[r, j] = t + recall
+                    heard_free[r, j] = False
+
+        # ================= 1b. resolve bids due now =================
+        for r in range(R):
+            j = bid_part[r]
+            if j < 0 or bid_round[r] + 2 > t:
+                continue
+            bid_part[r] = -1
+            if state[r] == FAILED:
+                continue
+            won = bid_better[r] < bid_need[r] and status[j] != DELIVERED
+            if not won:
+                if trace:
+                    ev = _ev(ev, nev, t, EV_SUPPRESS, r, j, bid_cost[r], 0.0)
+                    nev += 1
+                continue
+            if state[r] != SEARCH:
+                if not conflicts or target[r] == j:
+                    continue
+                # drop the current part where it lies and announce it
+                o1 = target[r]
+                if state[r] == WAIT or state[r] == PUSH:
+                    att_cap[o1] -= rcapy[r]
+                    att_n[o1] -= 1
+                    if att_n[o1] == 0:
+                        att_cap[o1] = 0.0
+                out_count[C_DROPS] += 1
+                out_count[C_INPROCESS + bid_origin[r]] += 1
+                if trace:
+                    ev = _ev(ev, nev, t, EV_CONFLICT, r, j, float(bid_origin[r]), float(o1))
+                    nev += 1
+                    ev = _ev(ev, nev, t, EV_DROP, r, o1, 0.0, 0.0)
+                    nev += 1
+                if att_n[o1] == 0 and status[o1] != DELIVERED:
+                    if status[o1] == MOVING:
+                        status[o1] = LYING
+                    # announce the dropped part as free (a call)
+                    if nmsg[nb] < MCAP:
+                        q = nmsg[nb]
+                        msg[nb, q, M_KIND] = MSG_CALL
+                        msg[nb, q, M_SUB] = CALL_DROP
+                        msg[nb, q, M_FROM] = r
+                        msg[nb, q, M_PART] = o1
+                        msg[nb, q, M_COST] = 0.0
+                        msg[nb, q, M_CAP] = pw[o1]
+                        msg[nb, q, M_ROUND] = t
+                        nmsg[nb] += 1
+                        out_count[C_CALLS] += 1
+                        if trace:
+                            ev = _ev(ev, nev, t, EV_CALL, r, o1, float(CALL_DROP), pw[o1])
+                            nev += 1
+                    else:
+                        out_count[C_OVERFLOW] += 1
+            state[r] = HELP
+            target[r] = j
+            best_d[r] = np.inf
+            best_t[r] = t
+            heard_free[r, j] = False
+            if nmsg[nb] < MCAP:
+                q = nmsg[nb]
+                msg[nb, q, M_KIND] = MSG_CLAIM
+                msg[nb, q, M_SUB] = 0
+                msg[nb, q, M_FROM] = r
+                msg[nb, q, M_PART] = j
+                msg[nb, q, M_COST] = bid_cost[r]
+                msg[nb, q, M_CAP] = rcapy[r]
+                msg[nb, q, M_ROUND] = bid_round[r]
+                nmsg[nb] += 1
+                out_count[C_CLAIMS] += 1
+                if trace:
+                    ev = _ev(ev, nev, t, EV_CLAIM, r, j, bid_cost[r], 0.0)
+                    nev += 1
+            else:
+                out_count[C_OVERFLOW] += 1
+
+        # ================= 2. robots act =================
+        for r in range(R):
+            st = state[r]
+            if st == FAILED:
+                continue
+            # sense debris (team map) within range
+            for k in range(NO):
+                if not known[k] and point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r]:
+                    known[k] = True
+                    mark_obstacle(blocked, obs[k], ncell, inflate)
+                    map_ver += 1
+            # sense parts within range
+            best = -1
+            best_c = np.inf
+            for j in range(P):
+                if status[j] != LYING or j == target[r]:
+                    continue
+                ddx = px[j] - x[r]
+                ddy = py[j] - y[r]
+                dist = math.hypot(ddx, ddy)
+                if dist - prad[j] > rng_[r]:
+                    continue
+                if ((caps[r] >> pbit[j]) & 1) == 0:
+                    # a part it cannot move: broadcast it (rule 2)
+                    if t - announced_at[r, j] >= recall and att_n[j] == 0:
+                        announced_at[r, j] = t
+                        if nmsg[nb] < MCAP:
+                            q = nmsg[nb]
+                            msg[nb, q, M_KIND] = MSG_CALL
+                            msg[nb, q, M_SUB] = CALL_FOUND
+                            msg[nb, q, M_FROM] = r
+                            msg[nb, q, M_PART] = j
+                            msg[nb, q, M_COST] = 0.0
+                            msg[nb, q, M_CAP] = pw[j]
+                            msg[nb, q, M_ROUND] = t
+                            nmsg[nb] += 1
+                            out_count[C_CALLS] += 1
+                            if trace:
+                                ev = _ev(ev, nev, t, EV_FOUND, r, j, 0.0, 0.0)
+                                nev += 1
+                                ev = _ev(ev, nev, t, EV_CALL, r, j, float(CALL_FOUND), pw[j])
+                                nev += 1
+                        else:
+                            out_count[C_OVERFLOW] += 1
+                    continue
+                if taken_until[r, j] > t:
+                    continue
+                theta = abs(_wrap(math.atan2(ddy, ddx) - h[r]))
+                if st == SEARCH:
+                    c = cost(w, norm, dist, spd[r], theta, peff[j], 0.0, rcost[r], 0.0, False)
+                else:
+                    if not conflicts or bid_part[r] >= 0 or st == WAIT or t - announced_at[r, j] < recall:
+                        continue
+                    b = 0.0
+                    for k in range(NO):
+                        if point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r] and segment_obstacle_distance(x[r], y[r], px[j], py[j], obs[k]) < rrad[r]:
+                            b += 1.0
+                    c = cost(w, norm, dist, spd[r], theta, peff[j], prio[j], rcost[r], b, True)
+                if c < best_c:
+                    best_c = c
+                    best = j
+            if best >= 0 and st == SEARCH:
+                state[r] = APPROACH
+                target[r] = best
+                best_d[r] = np.inf
+                best_t[r] = t
+                heard_free[r, best] = False
+                st = APPROACH
+                if trace:
+                    ev = _ev(ev, nev, t, EV_FOUND, r, best, best_c, 0.0)
+                    nev += 1
+            elif best >= 0:
+                # in-bound decision: is the sensed part cheaper (equation 2) than the current one?
+                o1 = target[r]
+                b1 = 0.0
+                for k in range(NO):
+                    if point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r] and segment_obstacle_distance(x[r], y[r], px[o1], py[o1], obs[k]) < rrad[r]:
+                        b1 += 1.0
+                o1x = px[o1] - x[r]
+                o1y = py[o1] - y[r]
+                c1 = cost(w, norm, math.hypot(o1x, o1y), spd[r], abs(_wrap(math.atan2(o1y, o1x) - h[r])), peff[o1], prio[o1], rcost[r], b1, True)
+                announced_at[r, best] = t
+                if best_c < c1 and nmsg[nb] + 1 < MCAP:
+                    # compete for it: call for it and bid at once
+                    j = best
+                    ddx = px[j] - x[r]
+                    ddy = py[j] - y[r]
+                    c3 = cost(w, norm, math.hypot(ddx, ddy), spd[r], abs(_wrap(math.atan2(ddy, ddx) - h[r])), peff[j], 0.0, rcost[r], 0.0, False)
+                    q = nmsg[nb]
+                    msg[nb, q, M_KIND] = MSG_CALL
+                    msg[nb, q, M_SUB] = CALL_INBOUND
+                    msg[nb, q, M_FROM] = r
+                    msg[nb, q, M_PART] = j
+                    msg[nb, q, M_COST] = 0.0
+                    msg[nb, q, M_CAP] = pw[j] - att_cap[j]
+                    msg[nb, q, M_ROUND] = t
+                    q += 1
+                    msg[nb, q, M_KIND] = MSG_BID
+                    msg[nb, q, M_SUB] = 0
+                    msg[nb, q, M_FROM] = r
+                    msg[nb, q, M_PART] = j
+                    msg[nb, q, M_COST] = c3
+                    msg[nb, q, M_CAP] = rcapy[r]
+                    msg[nb, q, M_ROUND] = t
+                    nmsg[nb] += 2
+                    out_count[C_CALLS] += 1
+                    out_count[C_BIDS] += 1
+                    bid_part[r] = j
+                    bid_cost[r] = c3
+                    bid_round[r] = t
+                    bid_need[r] = pw[j] - att_cap[j]
+                    bid_better[r] = 0.0
+                    bid_origin[r] = CONF_INBOUND
+                    if trace:
+                        ev = _ev(ev, nev, t, EV_CALL, r, j, float(CALL_INBOUND), pw[j] - att_cap[j])
+                        nev += 1
+                        ev = _ev(ev, nev, t, EV_BID, r, j, c3, float(t))
+                        nev += 1
+
+            # ---- movement and arrival ----
+            tx = 0.0
+            ty = 0.0
+            fi = -1
+            clear = rrad[r]
+            if st == SEARCH:
+                # a part heard of and not taken: search there first
+                mem = -1
+                md = np.inf
+                for j in range(P):
+                    if heard_free[r, j]:
+                        if status[j] != LYING or taken_until[r, j] > t:
+                            heard_free[r, j] = False
+                            continue
+                        dd = math.hypot(px[j] - x[r], py[j] - y[r])
+                        if dd < md:
+                            md = dd
+                            mem = j
+                if mem >= 0:
+                    tx = px[mem]
+                    ty = py[mem]
+                    fi = mem
+                    if md - prad[mem] <= rng_[r]:
+                        heard_free[r, mem] = False  # it was sensed above and not taken: forget it
+                else:
+                    ec = cell_of(x[r], y[r], ecell, eny, enx)
+                    if ec != ecur[r]:
+                        ecur[r] = ec
+                        visits[r, ec] += 1
+                    if wp_until[r] <= t or math.hypot(wx[r] - x[r], wy[r] - y[r]) < max(1.5, spd[r]):
+                        bestc = -1
+                        bestv = 1 << 30
+                        bestdd = np.inf
+                        for attempt in range(8):
+                            c = int(uniform(team) * enx * eny)
+                            ci = c // enx
+                            cj = c - ci * enx
+                            ccx = (cj + 0.5) * ecell
+                            ccy = (ci + 0.5) * ecell
+                            dd = math.hypot(ccx - x[r], ccy - y[r])
+                            v = visits[r, c]
+                            if not _los(x[r], y[r], min(ccx, W - 1.0), min(ccy, H - 1.0), clear, obs, known):
+                                v += 1000
+                            if v < bestv or (v == bestv and dd < bestdd):
+                                bestv = v
+                                bestdd = dd
+                                bestc = c
+                        ci = bestc // enx
+                        cj = bestc - ci * enx
+                        wx[r] = min(max((cj + uniform(team)) * ecell, 1.0), W - 1.0)
+                        wy[r] = min(max((ci + uniform(team)) * ecell, 1.0), H - 1.0)
+                        wp_until[r] = t + int(2.0 * math.hypot(wx[r] - x[r], wy[r] - y[r]) / spd[r]) + 20
+                    tx = wx[r]
+                    ty = wy[r]
+            elif st == APPROACH or st == HELP:
+                j = target[r]
+                if status[j] == DELIVERED:
+                    state[r] = SEARCH
+                    target[r] = -1
+                    wp_until[r] = 0
+                    continue
+                dist = math.hypot(px[j] - x[r], py[j] - y[r])
+                if dist <= rrad[r] + prad[j] + CONTACT:
+                    need = pw[j] * peff[j] if aid_open[j] else pw[j]
+                    if att_cap[j] >= need or (status[j] == MOVING and not aid_open[j]):
+                        # not needed: the first capable arrivals have it
+                        state[r] = SEARCH
+                        target[r] = -1
+                        wp_until[r] = 0
+                        taken_until[r, j] = t + recall
+                        if trace:
+                            ev = _ev(ev, nev, t, EV_LEAVE, r, j, 0.0, 0.0)
+                            nev += 1
+                        continue
+                    att_cap[j] += rcapy[r]
+                    att_n[j] += 1
+                    if trace:
+                        ev = _ev(ev, nev, t, EV_JOIN, r, j, att_cap[j], 0.0)
+                        nev += 1
+                    if status[j] == MOVING:
+                        state[r] = PUSH
+                    elif att_cap[j] >= pw[j]:
+                        status[j] = MOVING
+                        for q in range(R):
+                            if target[q] == j and (state[q] == WAIT or q == r):
+                                state[q] = PUSH
+                        if trace:
+                            ev = _ev(ev, nev, t, EV_PUSH, r, j, att_cap[j], 0.0)
+                            nev += 1
+                    else:
+                        state[r] = WAIT
+                        if att_n[j] == 1:
+                            last_call[j] = -(1 << 40)  # the first to wait calls at once
+                    continue
+                if dist < best_d[r] - 0.05:
+                    best_d[r] = dist
+                    best_t[r] = t
+                elif t - best_t[r] > GIVE_UP:
+                    state[r] = SEARCH
+                    target[r] = -1
+                    wp_until[r] = 0
+                    taken_until[r, j] = t + recall
+                    if trace:
+                        ev = _ev(ev, nev, t, EV_LEAVE, r, j, 1.0, 0.0)
+                        nev += 1
+                    continue
+                tx = px[j]
+                ty = py[j]
+                fi = j
+            elif st == WAIT:
+                j = target[r]
+                # the lowest-id robot waiting calls for helpers, again every recall steps
+                lead = True
+                for q in range(r):
+                    if target[q] == j and state[q] == WAIT:
+                        lead = False
+                        break
+                if lead and t - last_call[j] >= recall:
+                    last_call[j] = t
+                    if nmsg[nb] < MCAP:
+                        q = nmsg[nb]
+                        msg[nb, q, M_KIND] = MSG_CALL
+                        msg[nb, q, M_SUB] = CALL_WAIT
+                        msg[nb, q, M_FROM] = r
+                        msg[nb, q, M_PART] = j
+                        msg[nb, q, M_COST] = 0.0
+                        msg[nb, q, M_CAP] = pw[j] - att_cap[j]
+                        msg[nb, q, M_ROUND] = t
+                        nmsg[nb] += 1
+                        out_count[C_CALLS] += 1
+                        if trace:
+                            ev = _ev(ev, nev, t, EV_CALL, r, j, float(CALL_WAIT), pw[j] - att_cap[j])
+                            nev += 1
+                    else:
+                        out_count[C_OVERFLOW] += 1
+                continue
+            else:  # PUSH: the part moves them
+                continue
+
+            # steer: straight while the line is clear of known debris, else down the field
+            want = math.atan2(ty - y[r], tx - x[r])
+            if fi >= 0 and NO > 0 and not _los(x[r], y[r], tx, ty, clear, obs, known):
+                tc = cell_of(tx, ty, ncell, gny, gnx)
+                if field_ver[fi] != map_ver or field_tc[fi] != tc:
+                    bfs_field(blocked, tc, fields[fi], queue)
+                    field_ver[fi] = map_ver
+                    field_tc[fi] = tc
+                    out_count[C_FIELDS] += 1
+                want = _descend(x[r], y[r], tx, ty, clear, fields[fi], gny, gnx, ncell, obs, known, want)
+            # turn (limited) and move
+            err = _wrap(want - h[r])
+            dturn = min(max(err, -turn[r]), turn[r])
+            h[r] = _wrap(h[r] + dturn)
+            err -= dturn
+            v = spd[r] * math.cos(err) if abs(err) < 0.5 * math.pi else 0.0
+            if v > 0.0:
+                dist = math.hypot(tx - x[r], ty - y[r])
+                if st != SEARCH:
+                    v = min(v, max(dist - rrad[r] - (prad[target[r]] if target[r] >= 0 else 0.0), 0.05))
+                for a in range(5):
+                    ang = h[r] + (0.0, 0.6, -0.6, 1.2, -1.2)[a]
+                    nx_ = x[r] + v * math.cos(ang)
+                    ny_ = y[r] + v * math.sin(ang)
+                    hit = _blocked_at(nx_, ny_, rrad[r], W, H, obs, dx, dy, dr)
+                    if hit == -1:
+                        x[r] = nx_
+                        y[r] = ny_
+                        break
+                    if hit >= 0 and not known[hit]:
+                        known[hit] = True  # bumped into it
+                        mark_obstacle(blocked, obs[hit], ncell, inflate)
+                        map_ver += 1
+
+        # ================= 3. parts move =================
+        for j in range(P):
+            if status[j] != MOVING:
+                continue
+            capsum = 0.0
+            vmin = np.inf
+            clear = prad[j]
+            lead = -1
+            for r in range(R):
+                if target[r] == j and state[r] == PUSH:
+                    capsum += rcapy[r]
+                    vmin = min(vmin, spd[r])
+                    clear = max(clear, rrad[r])
+                    if lead < 0:
+                        lead = r
+            if lead < 0 or capsum < pw[j]:
+                status[j] = LYING
+                for r in range(R):
+                    if target[r] == j and state[r] == PUSH:
+                        state[r] = WAIT
+                continue
+            ratio = capsum / (pw[j] * peff[j])
+            v = vmin * min(1.0, ratio)
+            if ratio >= 1.0:
+                aid_open[j] = False
+            elif ratio < thr and conflicts and t - last_aid[j] >= aid_every:
+                last_aid[j] = t
+                aid_open[j] = True
+                if nmsg[nb] < MCAP:
+                    q = nmsg[nb]
+                    msg[nb, q, M_KIND] = MSG_CALL
+                    msg[nb, q, M_SUB] = CALL_AID
+                    msg[nb, q, M_FROM] = lead
+                    msg[nb, q, M_PART] = j
+                    msg[nb, q, M_COST] = 0.0
+                    msg[nb, q, M_CAP] = pw[j] * peff[j] - capsum
+                    msg[nb, q, M_ROUND] = t
+                    nmsg[nb] += 1
+                    out_count[C_CALLS] += 1
+                    out_count[C_AIDS] += 1
+                    if trace:
+                        ev = _ev(ev, nev, t, EV_CALL, lead, j, float(CALL_AID), pw[j] * peff[j] - capsum)
+                        nev += 1
+                else:
+                    out_count[C_OVERFLOW] += 1
+            want = math.atan2(gy - py[j], gx - px[j])
+            if NO > 0 and not _los(px[j], py[j], gx, gy, clear, obs, known):
+                tc = cell_of(gx, gy, ncell, gny, gnx)
+                if field_ver[P] != map_ver or field_tc[P] != tc:
+                    bfs_field(blocked, tc, fields[P], queue)
+                    field_ver[P] = map_ver
+                    field_tc[P] = tc
+                    out_count[C_FIELDS] += 1
+                want = _descend(px[j], py[j], gx, gy, clear, fields[P], gny, gnx, ncell, obs, known, want)
+            moved = False
+            for a in range(5):
+                ang = want + (0.0, 0.6, -0.6, 1.2, -1.2)[a]
+                nx_ = px[j] + v * math.cos(ang)
+                ny_ = py[j] + v * math.sin(ang)
+                hit = _blocked_at(nx_, ny_, clear, W, H, obs, dx, dy, dr)
+                if hit == -1:
+                    px[j] = nx_
+                    py[j] = ny_
+                    moved = True
+                    want = ang
+                    break
+                if hit >= 0 and not known[hit]:
+                    known[hit] = True
+                    mark_obstacle(blocked, obs[hit], ncell, inflate)
+                    map_ver += 1
+            for r in range(R):
+                if target[r] == j and state[r] == PUSH:
+                    x[r] = px[j]
+                    y[r] = py[j]
+                    if moved:
+                        h[r] = want
+            if math.hypot(px[j] - gx, py[j] - gy) < gr:
+                status[j] = DELIVERED
+                out_deliv[j] = t
+                n_done += 1
+                out_count[C_DELIVERIES] += 1
+                deliver(prio, remaining, ptr, aidx, j)
+                if trace:
+                    ev = _ev(ev, nev, t, EV_DELIVER, lead, j, capsum, 0.0)
+                    nev += 1
+                    for e in range(ptr[j], ptr[j + 1]):
+                        q = aidx[e]
+                        if remaining[q]:
+                            ev = _ev(ev, nev, t, EV_PRIORITY, -1, q, prio[q], float(j))
+                            nev += 1
+                att_cap[j] = 0.0
+                att_n[j] = 0
+                for r in range(R):
+                    if target[r] == j and state[r] == PUSH:
+                        state[r] = SEARCH
+                        target[r] = -1
+                        wp_until[r] = 0
+
+        # ================= 4. dynamic obstacles =================
+        for k in range(D):
+            if df[do + k, D_WALK] > 0.0:
+                dh[k] = _wrap(dh[k] + df[do + k, D_SD] * normal(env))
+            sp = df[do + k, D_SPEED]
+            nx_ = dx[k] + sp * math.cos(dh[k])
+            ny_ = dy[k] + sp * math.sin(dh[k])
+            ok = nx_ >= dr[k] and nx_ <= W - dr[k] and ny_ >= dr[k] and ny_ <= H - dr[k]
+            if not ok:
+                if nx_ < dr[k] or nx_ > W - dr[k]:
+                    dh[k] = _wrap(math.pi - dh[k])
+                if ny_ < dr[k] or ny_ > H - dr[k]:
+                    dh[k] = _wrap(-dh[k])
+                continue
+            for q in range(NO):
+                if point_obstacle_distance(nx_, ny_, obs[q]) < dr[k]:
+                    ok = False
+                    break
+            if ok:
+                for r in range(R):
+                    if math.hypot(nx_ - x[r], ny_ - y[r]) < dr[k] + rrad[r]:
+                        ok = False
+                        break
+            if ok:
+                for j in range(P):
+                    if status[j] != DELIVERED and math.hypot(nx_ - px[j], ny_ - py[j]) < dr[k] + prad[j]:
+                        ok = False
+                        break
+            if ok:
+                dx[k] = nx_
+                dy[k] = ny_
+            else:
+                dh[k] = _wrap(dh[k] + math.pi)
+
+        # ================= 5. book-keeping =================
+        for r in range(R):
+            out_state[r, state[r]] += 1
+        # send: decide each message's recipients (loss, range, relay)
+        for m in range(nmsg[nb]):
+            sender = int(msg[nb, m, M_FROM])
+            mask = np.int64(0)
+            if crange == np.inf or not relay:
+                for r in range(R):
+                    if r == sender or state[r] == FAILED:
+                        continue
+                    if crange != np.inf and math.hypot(x[r] - x[sender], y[r] - y[sender]) > crange:
+                        continue
+                    mask |= np.int64(1) << r
+            else:
+                # relay: everyone connected to the sender through robots within range
+                reach = np.int64(1) << sender
+                grew = True
+                while grew:
+                    grew = False
+                    for r in range(R):
+                        if ((reach >> r) & 1) != 0 or state[r] == FAILED:
+                            continue
+                        for q in range(R):
+                            if ((reach >> q) & 1) != 0 and math.hypot(x[r] - x[q], y[r] - y[q]) <= crange:
+                                reach |= np.int64(1) << r
+                                grew = True
+                                break
+                mask = reach & ~(np.int64(1) << sender)
+            if loss > 0.0:
+                for r in range(R):
+                    if ((mask >> r) & 1) != 0:
+                        out_count[C_SENT] += 1
+                        if loss >= 1.0 or uniform(team) < loss:
+                            mask &= ~(np.int64(1) << r)
+                            out_count[C_LOST] += 1
+            else:
+                for r in range(R):
+                    if ((mask >> r) & 1) != 0:
+                        out_count[C_SENT] += 1
+            mmask[nb, m] = mask
+        cur = nb
+        if trace:
+            for r in range(R):
+                tr_r[t, r, 0] = x[r]
+                tr_r[t, r, 1] = y[r]
+                tr_r[t, r, 2] = h[r]
+                tr_r[t, r, 3] = state[r]
+                tr_r[t, r, 4] = target[r]
+            for j in range(P):
+                tr_p[t, j, 0] = px[j]
+                tr_p[t, j, 1] = py[j]
+                tr_p[t, j, 2] = status[j]
+                tr_p[t, j, 3] = prio[j]
+            for k in range(D):
+                tr_d[t, k, 0] = dx[k]
+                tr_d[t, k, 1] = dy[k]
+
+    done = n_done == P
+    score = t if done else penalty
+    return t, score, done, tr_r, tr_p, tr_d, ev, nev
+
+
+@njit(cache=True)
+def _descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndarray, ny: int, nx: int, cell: float,
+             obs: np.ndarray, known: np.ndarray, fallback: float) -> float:
+    """Heading down the distance field ``fv`` from (x, y), looking up to LOOKAHEAD cells ahead."""
+    c = cell_of(x, y, cell, ny, nx)
+    best = -1
+    for step in range(LOOKAHEAD):
+        ci = c // nx
+        cj = c - ci * nx
+        here = fv[c]
+        nxt = -1
+        nval = 1 << 30
+        ndist = np.inf
+        for di in range(-1, 2):
+            i = ci + di
+            if i < 0 or i >= ny:
+                continue
+            for dj in range(-1, 2):
+                j = cj + dj
+                if j < 0 or j >= nx or (di == 0 and dj == 0):
+                    continue
+                n = i * nx + j
+                v = fv[n]
+                if v < 0:
+                    continue
+                dd = math.hypot((j + 0.5) * cell - tx, (i + 0.5) * cell - ty)
+                if v < nval or (v == nval and dd < ndist):
+                    nval = v
+                    ndist = dd
+                    nxt = n
+        if nxt < 0 or (here >= 0 and nval >= here):
+            break
+        c = nxt
+        ci = c // nx
+        cj = c - ci * nx
+        if step == 0 or _los(x, y, (cj + 0.5) * cell, (ci + 0.5) * cell, clear, obs, known):
+            best = c
+        else:
+            break
+    if best < 0:
+        return fallback
+    bi = best // nx
+    bj = best - bi * nx
+    return math.atan2((bi + 0.5) * cell - y, (bj + 0.5) * cell - x)
+
+
+@njit(cache=True, parallel=True)
+def run_batch(
+    m_scen: np.ndarray, m_weight: np.ndarray, m_trial: np.ndarray, m_conf: np.ndarray, weights: np.ndarray, seed: np.uint64,
+    sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
+    obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
+    out_steps: np.ndarray, out_score: np.ndarray, out_done: np.ndarray, out_deliv: np.ndarray, off_p: np.ndarray,
+    out_state: np.ndarray, off_r: np.ndarray, out_count: np.ndarray,
+) -> None:
+    """Run missions in parallel (one per index of ``m_scen``), writing into the ``out_*`` arrays.
+
+    Args:
+        m_scen, m_weight, m_trial: int64 (M,): each mission's scenario, weight-set row and trial.
+        m_conf: bool (M,): each mission's conflict switch.
+        weights: float64 (n_sets, 7).
+        seed: The experiment's seed.
+        out_steps, out_score: int64 (M,). out_done: bool (M,).
+        out_deliv: int32 (sum of parts,), mission ``i``'s parts at ``off_p[i]``.
+        out_state: int32 (sum of robots, NSTATE), mission ``i``'s robots at ``off_r[i]``.
+        out_count: int64 (M, NCOUNT).
+    """
+    for i in prange(m_scen.shape[0]):
+        s = m_scen[i]
+        nP = si[s, I_NP]
+        nR = si[s, I_NR]
+        res = simulate(
+            s, weights[m_weight[i]], seed, m_trial[i], m_conf[i], False,
+            sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx,
+            out_deliv[off_p[i]: off_p[i] + nP], out_state[off_r[i]: off_r[i] + nR], out_count[i],
+        )
+        out_steps[i] = res[0]
+        out_score[i] = res[1]
+        out_done[i] = res[2]

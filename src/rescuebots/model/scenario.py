@@ -1,0 +1,245 @@
+"""The scenario format: world, goal, obstacles, robots, parts, task graph, communication, limits.
+
+A scenario is everything one mission needs (MODEL.md sections 2 to 6 and 11). It is a strict,
+validated pydantic model: unknown keys, NaN or infinite numbers, wrong types, duplicate ids, edges
+to unknown parts, robots or parts outside the world or inside a static obstacle, a part whose
+capability no robot has and a part heavier than all capable robots together are all refused with
+a :class:`~rescuebots.errors.RescueError` naming the field path.
+
+Units: lengths in world units, time in steps, angles in radians (heading 0 points along +x,
+counter-clockwise positive), speeds in units per step, turn rates in radians per step.
+
+Defaults that are ours (the paper is silent), each documented on its field:
+
+* world 100 x 100, goal radius 6;
+* robot speed 1.0, turn rate 0.5 rad/step, radius 0.5, detection range 10, operating cost equal to
+  the number of capabilities (the paper: more capabilities cost more to operate);
+* part radius 1.0, weight 1.0, effort 1.0;
+* communication loss 0.01 (the paper's 1%), no range limit, no relay;
+* step limit 5000 and penalty 50000 (the paper's), difficulty threshold 0.5;
+* protocol constants (``protocol``): re-call interval, aid interval, grid cell of the navigation
+  map, cell of the exploration map.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
+Ident = Annotated[str, Field(pattern=r"^[A-Za-z0-9_.:-]{1,64}$")]
+Capability = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_-]{0,31}$")]
+
+#: Robots per mission at most (the engine keeps message recipients in a 64-bit mask).
+MAX_ROBOTS = 63
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, validate_default=True)
+
+
+class World(_Strict):
+    """The site: an axis-aligned rectangle ``[0, width] x [0, height]``."""
+
+    width: float = Field(100.0, gt=0, le=10000, description="Width of the site (units).")
+    height: float = Field(100.0, gt=0, le=10000, description="Height of the site (units).")
+
+
+class Goal(_Strict):
+    """The assembly area: a circle. A part is delivered when its centre is inside it."""
+
+    position: Vec2 = Field(description="Centre [x, y] (units).")
+    radius: float = Field(6.0, gt=0, description="Radius (units).")
+
+
+class CircleObstacle(_Strict):
+    """A static circular piece of debris."""
+
+    id: Ident
+    shape: Literal["circle"]
+    position: Vec2 = Field(description="Centre [x, y] (units).")
+    radius: float = Field(gt=0, description="Radius (units).")
+
+
+class RectObstacle(_Strict):
+    """A static axis-aligned rectangular piece of debris, from corner ``min`` to corner ``max``."""
+
+    id: Ident
+    shape: Literal["rect"]
+    min: Vec2 = Field(description="Lower-left corner [x, y] (units).")
+    max: Vec2 = Field(description="Upper-right corner [x, y] (units).")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "RectObstacle":
+        if not (self.min[0] < self.max[0] and self.min[1] < self.max[1]):
+            raise ValueError("min must be below and left of max (min[0] < max[0] and min[1] < max[1])")
+        return self
+
+
+Obstacle = Annotated[Union[CircleObstacle, RectObstacle], Field(discriminator="shape")]
+
+
+class DynamicObstacle(_Strict):
+    """A moving circular obstacle (the paper: the environment has dynamic obstacles).
+
+    ``motion`` is ``bounce`` (a straight line, reflected by the walls, debris, robots and parts) or
+    ``random_walk`` (each step the heading changes by a normal draw of deviation ``turn_sd``, then
+    the same reflections). Its random draws come from the mission's environment stream.
+    """
+
+    id: Ident
+    position: Vec2 = Field(description="Centre [x, y] at step 0 (units).")
+    radius: float = Field(gt=0, description="Radius (units).")
+    speed: float = Field(0.5, ge=0, description="Speed (units per step).")
+    heading: float = Field(0.0, ge=-10, le=10, description="Heading at step 0 (radians).")
+    motion: Literal["bounce", "random_walk"] = "bounce"
+    turn_sd: float = Field(0.3, ge=0, le=math.pi, description="Random walk: heading noise per step (radians).")
+
+
+class Robot(_Strict):
+    """One robot (the paper, section 4.1: position, angle, velocity, capacity, capability, cost)."""
+
+    id: Ident
+    position: Vec2 = Field(description="Start position [x, y] (units).")
+    heading: float = Field(0.0, ge=-10, le=10, description="Start heading (radians).")
+    speed: float = Field(1.0, gt=0, le=100, description="Maximum speed (units per step).")
+    turn_rate: float = Field(0.5, gt=0, le=math.pi, description="Maximum turn per step (radians).")
+    radius: float = Field(0.5, gt=0, description="Body radius (units).")
+    capabilities: list[Capability] = Field(min_length=1, description="Transport types, e.g. push, grip, lift.")
+    capacity: float = Field(gt=0, description="Weight it moves alone at full speed.")
+    operating_cost: float | None = Field(
+        None, ge=0, description="Operating cost; default: the number of capabilities (more capabilities cost more)."
+    )
+    detection_range: float = Field(10.0, ge=0, description="Range within which it senses parts and obstacles (units).")
+
+    @property
+    def cost(self) -> float:
+        """The operating cost, with its default applied."""
+        return float(len(self.capabilities)) if self.operating_cost is None else self.operating_cost
+
+
+class Part(_Strict):
+    """A part lying in the debris, to be brought to the goal."""
+
+    id: Ident
+    position: Vec2 = Field(description="Position [x, y] at step 0 (units).")
+    radius: float = Field(1.0, gt=0, description="Radius (units).")
+    weight: float = Field(1.0, gt=0, description="Weight; pushers' capacities must add up to it for it to move.")
+    effort: float = Field(1.0, gt=0, description="Effort factor (shape, softness): speed scales with capacity / (weight * effort).")
+    capability: Capability = Field(description="The transport type a robot needs to move it.")
+
+
+class Communication(_Strict):
+    """Broadcast messaging (the paper: global, each message lost with probability 1%)."""
+
+    loss: float = Field(0.01, ge=0, le=1, description="Probability that a message misses a given recipient.")
+    range: float | None = Field(None, gt=0, description="Ours: a message reaches only robots within this range (None: global).")
+    relay: bool = Field(False, description="Ours: with a range, robots in range pass messages on (multi-hop, same step).")
+
+
+class Limits(_Strict):
+    """Mission limits and the push-with-difficulty threshold (MODEL.md sections 4 and 10)."""
+
+    step_limit: int = Field(5000, ge=1, le=1_000_000, description="A mission not done by this step scores the penalty.")
+    penalty: int = Field(50000, ge=1, description="Score of a mission that did not end in time (the paper's 50000).")
+    difficulty_threshold: float = Field(
+        0.5, gt=0, le=1, description="A push slower than this fraction of the pusher's own speed is a push with difficulty."
+    )
+
+
+class Protocol(_Strict):
+    """Constants of the cooperation protocol and navigation (ours; the paper is silent)."""
+
+    recall_interval: int = Field(100, ge=1, description="A robot waiting for helpers repeats its call this often (steps).")
+    aid_interval: int = Field(50, ge=1, description="A pusher with difficulty calls for aid at most this often (steps).")
+    nav_cell: float = Field(2.0, gt=0, description="Cell size of the navigation grid over sensed debris (units).")
+    explore_cell: float = Field(10.0, gt=0, description="Cell size of the team's exploration map (units).")
+
+
+class Faults(_Strict):
+    """Ours, optional: robot failures at seeded times (the immune lineage is about fault tolerance).
+
+    Each robot fails with probability ``probability`` at a step drawn uniformly in ``window``; it
+    stops (dropping what it pushes) for ``duration`` steps, or for good when ``duration`` is None.
+    """
+
+    probability: float = Field(0.0, ge=0, le=1)
+    window: Annotated[list[int], Field(min_length=2, max_length=2)] = Field(default_factory=lambda: [0, 5000])
+    duration: int | None = Field(None, ge=1)
+
+    @model_validator(mode="after")
+    def _window(self) -> "Faults":
+        if not (0 <= self.window[0] <= self.window[1]):
+            raise ValueError("window must be [first, last] with 0 <= first <= last")
+        return self
+
+
+class Scenario(_Strict):
+    """One mission's setting. See the module docstring for units and defaults."""
+
+    name: Ident
+    description: str = ""
+    world: World = Field(default_factory=World)
+    goal: Goal
+    obstacles: list[Obstacle] = Field(default_factory=list)
+    dynamic_obstacles: list[DynamicObstacle] = Field(default_factory=list)
+    robots: list[Robot] = Field(min_length=1, max_length=MAX_ROBOTS)
+    parts: list[Part] = Field(min_length=1)
+    edges: list[Annotated[list[Ident], Field(min_length=2, max_length=2)]] = Field(
+        default_factory=list, description="Task graph: pairs of part ids that connect."
+    )
+    priority: float = Field(1.0, gt=0, description="Initial priority P of every node of the task graph.")
+    communication: Communication = Field(default_factory=Communication)
+    limits: Limits = Field(default_factory=Limits)
+    protocol: Protocol = Field(default_factory=Protocol)
+    faults: Faults = Field(default_factory=Faults)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "Scenario":
+        from rescuebots.model.geometry import check_scenario_geometry
+
+        for group in ("obstacles", "dynamic_obstacles", "robots", "parts"):
+            seen: dict[str, int] = {}
+            for i, item in enumerate(getattr(self, group)):
+                if item.id in seen:
+                    raise _at((group, i, "id"), f"duplicate id {item.id!r} (also {group}[{seen[item.id]}]); ids must be unique")
+                seen[item.id] = i
+        part_ids = {p.id: i for i, p in enumerate(self.parts)}
+        pairs: set[frozenset[str]] = set()
+        for i, (a, b) in enumerate(self.edges):
+            for k, pid in enumerate((a, b)):
+                if pid not in part_ids:
+                    raise _at(("edges", i, k), f"unknown part {pid!r}; an edge must join two ids listed under parts")
+            if a == b:
+                raise _at(("edges", i), f"edge joins part {a!r} to itself")
+            key = frozenset((a, b))
+            if key in pairs:
+                raise _at(("edges", i), f"duplicate edge {a!r}-{b!r}")
+            pairs.add(key)
+        for j, part in enumerate(self.parts):
+            capable = [r for r in self.robots if part.capability in r.capabilities]
+            if not capable:
+                raise _at(("parts", j, "capability"), f"no robot has capability {part.capability!r}; add it to a robot or change the part")
+            total = sum(r.capacity for r in capable)
+            if part.weight > total:
+                raise _at(
+                    ("parts", j, "weight"),
+                    f"weight {part.weight:g} exceeds the capacity of all robots with {part.capability!r} together ({total:g})",
+                )
+        check_scenario_geometry(self, _at)
+        return self
+
+
+class _LocatedError(ValueError):
+    """A validation error that carries its own field path (see :mod:`rescuebots.model.io`)."""
+
+    def __init__(self, loc: tuple[object, ...], message: str) -> None:
+        super().__init__(message)
+        self.loc = loc
+        self.message = message
+
+
+def _at(loc: tuple[object, ...], message: str) -> _LocatedError:
+    return _LocatedError(loc, message)
