@@ -137,8 +137,9 @@ def run_mission(
     deliv = np.zeros(P, dtype=np.int32)
     states = np.zeros((R, K.NSTATE), dtype=np.int32)
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
+    work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
     steps, score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
-        0, w, _seed(seed), int(trial), bool(conflicts), bool(trace), *p.arrays(), deliv, states, counts
+        0, w, _seed(seed), int(trial), bool(conflicts), bool(trace), *p.arrays(), deliv, states, counts, work
     )
     tr = None
     if trace:

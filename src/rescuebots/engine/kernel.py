@@ -54,6 +54,7 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -65,8 +66,8 @@ from rescuebots.engine.pack import (
 )
 from rescuebots.engine.rng import mission_key, next_u64, normal, uniform
 from rescuebots.model.cost import cost
-from rescuebots.model.geometry import point_obstacle_distance, segment_obstacle_distance
-from rescuebots.model.grid import bfs_field, cell_of, mark_obstacle
+from rescuebots.model.geometry import point_obstacle_distance, point_segment_distance, segment_obstacle_distance
+from rescuebots.model.grid import EXACT, bfs_field, cell_of, mark_obstacle
 from rescuebots.model.taskgraph import deliver
 
 # Robot states.
@@ -113,6 +114,27 @@ def _wrap(a: float) -> float:
     return a
 
 
+#: Slide directions tried when a move is blocked: 0, +-0.6 and +-1.2 rad off the heading.
+SLIDE_C = np.cos(np.array([0.0, 0.6, -0.6, 1.2, -1.2]))
+SLIDE_S = np.sin(np.array([0.0, 0.6, -0.6, 1.2, -1.2]))
+
+
+@njit(cache=True, inline="always")
+def _hyp(a: float, b: float) -> float:
+    """sqrt(a^2 + b^2) without hypot's overflow care (values here are world-sized): faster."""
+    return math.sqrt(a * a + b * b)
+
+
+@njit(cache=True, inline="always")
+def _angle(hx: float, hy: float, dx: float, dy: float) -> float:
+    """Angle in [0, pi] between the unit heading (hx, hy) and the direction (dx, dy)."""
+    L = math.sqrt(dx * dx + dy * dy)
+    if L <= 0.0:
+        return 0.0
+    c = (hx * dx + hy * dy) / L
+    return math.acos(min(1.0, max(-1.0, c)))
+
+
 @njit(cache=True)
 def _ev(ev: np.ndarray, n: int, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> np.ndarray:
     if n >= ev.shape[0]:
@@ -128,35 +150,86 @@ def _ev(ev: np.ndarray, n: int, step: int, kind: int, a: int, b: int, v1: float,
     return ev
 
 
-@njit(cache=True)
-def _los(x0: float, y0: float, x1: float, y1: float, clear: float, obs: np.ndarray, known: np.ndarray) -> bool:
+@njit(cache=True, error_model="numpy")
+def _bboxes(obs: np.ndarray) -> np.ndarray:
+    """Bounding boxes (n, 4) [x0, y0, x1, y1] of packed obstacles, for quick rejection."""
+    bb = np.empty((obs.shape[0], 4))
     for k in range(obs.shape[0]):
-        if known[k] and segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear:
+        if obs[k, 0] == 0:
+            bb[k, 0] = obs[k, 1] - obs[k, 3]
+            bb[k, 1] = obs[k, 2] - obs[k, 3]
+            bb[k, 2] = obs[k, 1] + obs[k, 3]
+            bb[k, 3] = obs[k, 2] + obs[k, 3]
+        else:
+            bb[k, 0] = obs[k, 1]
+            bb[k, 1] = obs[k, 2]
+            bb[k, 2] = obs[k, 3]
+            bb[k, 3] = obs[k, 4]
+    return bb
+
+
+@njit(cache=True, inline="always")
+def _far(x: float, y: float, margin: float, bb: np.ndarray, k: int) -> bool:
+    """True when (x, y) is farther than ``margin`` from obstacle k's bounding box (so from it)."""
+    return x < bb[k, 0] - margin or x > bb[k, 2] + margin or y < bb[k, 1] - margin or y > bb[k, 3] + margin
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _los(x0: float, y0: float, x1: float, y1: float, clear: float, obs: np.ndarray, known: np.ndarray, bb: np.ndarray) -> bool:
+    """Whether the segment keeps ``clear`` away from every known obstacle."""
+    lx = min(x0, x1) - clear
+    hx = max(x0, x1) + clear
+    ly = min(y0, y1) - clear
+    hy = max(y0, y1) + clear
+    for k in range(obs.shape[0]):
+        if not known[k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
+            continue
+        if segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear:
             return False
     return True
 
 
-@njit(cache=True)
-def _blocked_at(x: float, y: float, rad: float, W: float, H: float, obs: np.ndarray, dx: np.ndarray, dy: np.ndarray,
-                dr: np.ndarray) -> int:
+@njit(cache=True, error_model="numpy")
+def _crossing(x0: float, y0: float, x1: float, y1: float, rad: float, rng: float, obs: np.ndarray, bb: np.ndarray,
+              dx: np.ndarray, dy: np.ndarray, dr: np.ndarray) -> float:
+    """The cost function's ``b``: obstacles (static and moving) within range ``rng`` of (x0, y0)
+    that a body of radius ``rad`` would hit on the straight line to (x1, y1)."""
+    b = 0.0
+    for k in range(obs.shape[0]):
+        if _far(x0, y0, rng, bb, k) or point_obstacle_distance(x0, y0, obs[k]) > rng:
+            continue
+        if segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < rad:
+            b += 1.0
+    for k in range(dx.shape[0]):
+        if _hyp(dx[k] - x0, dy[k] - y0) - dr[k] <= rng and point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
+            b += 1.0
+    return b
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _blocked_at(x: float, y: float, rad: float, W: float, H: float, obs: np.ndarray, bb: np.ndarray, dx: np.ndarray,
+                dy: np.ndarray, dr: np.ndarray) -> int:
     """-1 if a disc at (x, y) is free; k >= 0 the static obstacle hit; -2 a wall or a moving obstacle."""
     if x < rad or x > W - rad or y < rad or y > H - rad:
         return -2
     for k in range(obs.shape[0]):
-        if point_obstacle_distance(x, y, obs[k]) < rad:
+        if not _far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad:
             return k
     for k in range(dx.shape[0]):
-        if math.hypot(x - dx[k], y - dy[k]) < rad + dr[k]:
+        ex = x - dx[k]
+        ey = y - dy[k]
+        rr = rad + dr[k]
+        if ex * ex + ey * ey < rr * rr:
             return -2
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def simulate(
     s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: bool, trace: bool,
     sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
     obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
-    out_deliv: np.ndarray, out_state: np.ndarray, out_count: np.ndarray,
+    out_deliv: np.ndarray, out_state: np.ndarray, out_count: np.ndarray, work: np.ndarray,
 ):
     """Run one mission of scenario ``s`` of a packed suite.
 
@@ -171,6 +244,8 @@ def simulate(
         out_deliv: int32 (n_parts,), filled with each part's delivery step (-1: not delivered).
         out_state: int32 (n_robots, NSTATE), filled with steps spent in each state.
         out_count: int64 (NCOUNT,), filled with the counters of :data:`COUNTER_NAMES`.
+        work: int32 scratch of at least :func:`work_size` elements for the distance fields, reused
+            across missions (a fresh large allocation per mission costs more than the mission).
 
     Returns:
         ``(steps, score, completed, tr_robots, tr_parts, tr_dyn, events, n_events)``: the trace
@@ -204,6 +279,7 @@ def simulate(
     po = si[s, I_POFF]
     obs = obs_all[si[s, I_OOFF]: si[s, I_OOFF] + si[s, I_NO]]
     NO = obs.shape[0]
+    bb = _bboxes(obs)
     D = si[s, I_ND]
     do = si[s, I_DOFF]
     ptr = aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1]
@@ -218,9 +294,12 @@ def simulate(
     # ---- robots ---------------------------------------------------------------------------------
     x = rf[ro:ro + R, R_X].copy()
     y = rf[ro:ro + R, R_Y].copy()
-    h = rf[ro:ro + R, R_H].copy()
+    # headings as unit vectors (no trigonometry per step); turn limits as cos/sin
+    hx = np.cos(rf[ro:ro + R, R_H])
+    hy = np.sin(rf[ro:ro + R, R_H])
     spd = rf[ro:ro + R, R_SPEED]
-    turn = rf[ro:ro + R, R_TURN]
+    cturn = np.cos(rf[ro:ro + R, R_TURN])
+    sturn = np.sin(rf[ro:ro + R, R_TURN])
     rrad = rf[ro:ro + R, R_RAD]
     rcapy = rf[ro:ro + R, R_CAP]
     rcost = rf[ro:ro + R, R_COST]
@@ -254,8 +333,13 @@ def simulate(
     eny = max(1, int(math.ceil(H / ecell)))
     visits = np.zeros((R, enx * eny), dtype=np.int32)
     ecur = -np.ones(R, dtype=np.int64)
+    # Sensing caches: position at the last full look and the margin to anything sensable.
+    so_f = np.zeros((R, 3))
+    sp_f = np.zeros((R, 3))
+    sp_ver = -np.ones(R, dtype=np.int64)
     # What each robot heard of parts.
     heard_free = np.zeros((R, P), dtype=np.bool_)
+    heard_any = np.zeros(R, dtype=np.bool_)  # some heard_free[r, :] may be set
     taken_until = np.zeros((R, P), dtype=np.int64)
     announced_at = np.full((R, P), -(1 << 40), dtype=np.int64)
 
@@ -267,6 +351,7 @@ def simulate(
     peff = pf[po:po + P, P_EFF]
     pbit = pcap[po:po + P]
     status = np.zeros(P, dtype=np.int64)
+    lying_ver = 0  # bumped whenever a part comes to lie at a new place
     att_cap = np.zeros(P)
     att_n = np.zeros(P, dtype=np.int64)
     aid_open = np.zeros(P, dtype=np.bool_)
@@ -290,10 +375,13 @@ def simulate(
     blocked = np.zeros((gny, gnx), dtype=np.bool_)
     known = np.zeros(NO, dtype=np.bool_)
     map_ver = 0
-    fields = np.empty((P + 1, gny * gnx), dtype=np.int32)  # row P: the goal
-    field_ver = -np.ones(P + 1, dtype=np.int64)
+    fields = work[: (P + 1) * gny * gnx].reshape((P + 1, gny * gnx))  # row P: the goal
+    field_trust = -np.ones(P + 1, dtype=np.int64)  # -1: not built; else distances up to it are exact
     field_tc = -np.ones(P + 1, dtype=np.int64)
     queue = np.empty(gny * gnx, dtype=np.int64)
+    # steering cache, rows 0..R-1 robots, R..R+P-1 parts: [target, map version, mode, until], [sub x, sub y, target x, target y]
+    nav_i = np.full((R + P, 4), -1, dtype=np.int64)
+    nav_f = np.zeros((R + P, 4))
 
     # ---- messages: two buffers, sent this step / delivered this step ----------------------------
     MCAP = 4 * R + 2 * P + 16
@@ -304,9 +392,7 @@ def simulate(
 
     for c in range(out_count.shape[0]):
         out_count[c] = 0
-    for r in range(R):
-        for k in range(NSTATE):
-            out_state[r, k] = 0
+    st_time = np.zeros((R, NSTATE), dtype=np.int32)
 
     # ---- trace ----------------------------------------------------------------------------------
     TN = limit + 1 if trace else 1
@@ -319,7 +405,7 @@ def simulate(
         for r in range(R):
             tr_r[0, r, 0] = x[r]
             tr_r[0, r, 1] = y[r]
-            tr_r[0, r, 2] = h[r]
+            tr_r[0, r, 2] = math.atan2(hy[r], hx[r])
             tr_r[0, r, 4] = -1
         for j in range(P):
             tr_p[0, j, 0] = px[j]
@@ -373,8 +459,8 @@ def simulate(
                     sub = int(msg[cur, m, M_SUB])
                     ddx = px[j] - x[r]
                     ddy = py[j] - y[r]
-                    dist = math.hypot(ddx, ddy)
-                    theta = abs(_wrap(math.atan2(ddy, ddx) - h[r]))
+                    dist = _hyp(ddx, ddy)
+                    theta = _angle(hx[r], hy[r], ddx, ddy)
                     go = False
                     origin = CONF_INPROCESS
                     if state[r] == SEARCH:
@@ -382,24 +468,19 @@ def simulate(
                     elif conflicts and state[r] != FAILED:
                         o1 = target[r]
                         # equation 2 for the called part and for the current one
-                        b2 = 0.0
-                        b1 = 0.0
                         o1x = px[o1] - x[r]
                         o1y = py[o1] - y[r]
-                        for k in range(NO):
-                            if point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r]:
-                                if segment_obstacle_distance(x[r], y[r], px[j], py[j], obs[k]) < rrad[r]:
-                                    b2 += 1.0
-                                if segment_obstacle_distance(x[r], y[r], px[o1], py[o1], obs[k]) < rrad[r]:
-                                    b1 += 1.0
+                        b2 = _crossing(x[r], y[r], px[j], py[j], rrad[r], rng_[r], obs, bb, dx, dy, dr)
+                        b1 = _crossing(x[r], y[r], px[o1], py[o1], rrad[r], rng_[r], obs, bb, dx, dy, dr)
                         c2 = cost(w, norm, dist, spd[r], theta, peff[j], prio[j], rcost[r], b2, True)
-                        c1 = cost(w, norm, math.hypot(o1x, o1y), spd[r], abs(_wrap(math.atan2(o1y, o1x) - h[r])),
+                        c1 = cost(w, norm, _hyp(o1x, o1y), spd[r], _angle(hx[r], hy[r], o1x, o1y),
                                   peff[o1], prio[o1], rcost[r], b1, True)
                         if c2 < c1:
                             go = True
                             origin = CONF_AID if sub == CALL_AID else CONF_INPROCESS
                     if not go:
                         heard_free[r, j] = True
+                        heard_any[r] = True
                         continue
                     c3 = cost(w, norm, dist, spd[r], theta, peff[j], 0.0, rcost[r], 0.0, False)
                     bid_part[r] = j
@@ -409,6 +490,7 @@ def simulate(
                     bid_better[r] = 0.0
                     bid_origin[r] = origin
                     heard_free[r, j] = True
+                    heard_any[r] = True
                     # broadcast the bid (into the buffer being filled)
                     if nmsg[nb] < MCAP:
                         q = nmsg[nb]
@@ -469,6 +551,7 @@ def simulate(
                 if att_n[o1] == 0 and status[o1] != DELIVERED:
                     if status[o1] == MOVING:
                         status[o1] = LYING
+                        lying_ver += 1
                     # announce the dropped part as free (a call)
                     if nmsg[nb] < MCAP:
                         q = nmsg[nb]
@@ -513,23 +596,51 @@ def simulate(
             st = state[r]
             if st == FAILED:
                 continue
-            # sense debris (team map) within range
-            for k in range(NO):
-                if not known[k] and point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r]:
-                    known[k] = True
-                    mark_obstacle(blocked, obs[k], ncell, inflate)
-                    map_ver += 1
-            # sense parts within range
+            # sense debris (team map) within range. Skipped, with the same outcome, while the robot
+            # has moved less than the margin by which all unknown debris was out of range.
+            ex = x[r] - so_f[r, 0]
+            ey = y[r] - so_f[r, 1]
+            if ex * ex + ey * ey >= so_f[r, 2] * so_f[r, 2]:
+                margin = np.inf
+                for k in range(NO):
+                    if known[k]:
+                        continue
+                    dd = point_obstacle_distance(x[r], y[r], obs[k]) - rng_[r]
+                    if dd <= 0.0:
+                        known[k] = True
+                        mark_obstacle(blocked, obs[k], ncell, inflate, fields, field_trust)
+                        map_ver += 1
+                    else:
+                        margin = min(margin, dd)
+                so_f[r, 0] = x[r]
+                so_f[r, 1] = y[r]
+                so_f[r, 2] = margin
+            # sense parts within range. Skipped likewise while no lying part can be in range (parts
+            # only come to lie somewhere new when dropped: lying_ver counts that).
             best = -1
             best_c = np.inf
-            for j in range(P):
-                if status[j] != LYING or j == target[r]:
+            ex = x[r] - sp_f[r, 0]
+            ey = y[r] - sp_f[r, 1]
+            sense = sp_ver[r] != lying_ver or ex * ex + ey * ey >= sp_f[r, 2] * sp_f[r, 2]
+            if sense:
+                sp_f[r, 0] = x[r]
+                sp_f[r, 1] = y[r]
+                sp_f[r, 2] = np.inf
+                sp_ver[r] = lying_ver
+            for j in range(P if sense else 0):
+                if status[j] != LYING:
                     continue
                 ddx = px[j] - x[r]
                 ddy = py[j] - y[r]
-                dist = math.hypot(ddx, ddy)
-                if dist - prad[j] > rng_[r]:
+                rch = rng_[r] + prad[j]
+                d2 = ddx * ddx + ddy * ddy
+                if d2 > rch * rch:
+                    sp_f[r, 2] = min(sp_f[r, 2], math.sqrt(d2) - rch)
                     continue
+                sp_f[r, 2] = 0.0
+                if j == target[r]:
+                    continue
+                dist = math.sqrt(d2)
                 if ((caps[r] >> pbit[j]) & 1) == 0:
                     # a part it cannot move: broadcast it (rule 2)
                     if t - announced_at[r, j] >= recall and att_n[j] == 0:
@@ -555,16 +666,13 @@ def simulate(
                     continue
                 if taken_until[r, j] > t:
                     continue
-                theta = abs(_wrap(math.atan2(ddy, ddx) - h[r]))
+                theta = _angle(hx[r], hy[r], ddx, ddy)
                 if st == SEARCH:
                     c = cost(w, norm, dist, spd[r], theta, peff[j], 0.0, rcost[r], 0.0, False)
                 else:
                     if not conflicts or bid_part[r] >= 0 or st == WAIT or t - announced_at[r, j] < recall:
                         continue
-                    b = 0.0
-                    for k in range(NO):
-                        if point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r] and segment_obstacle_distance(x[r], y[r], px[j], py[j], obs[k]) < rrad[r]:
-                            b += 1.0
+                    b = _crossing(x[r], y[r], px[j], py[j], rrad[r], rng_[r], obs, bb, dx, dy, dr)
                     c = cost(w, norm, dist, spd[r], theta, peff[j], prio[j], rcost[r], b, True)
                 if c < best_c:
                     best_c = c
@@ -582,20 +690,17 @@ def simulate(
             elif best >= 0:
                 # in-bound decision: is the sensed part cheaper (equation 2) than the current one?
                 o1 = target[r]
-                b1 = 0.0
-                for k in range(NO):
-                    if point_obstacle_distance(x[r], y[r], obs[k]) <= rng_[r] and segment_obstacle_distance(x[r], y[r], px[o1], py[o1], obs[k]) < rrad[r]:
-                        b1 += 1.0
+                b1 = _crossing(x[r], y[r], px[o1], py[o1], rrad[r], rng_[r], obs, bb, dx, dy, dr)
                 o1x = px[o1] - x[r]
                 o1y = py[o1] - y[r]
-                c1 = cost(w, norm, math.hypot(o1x, o1y), spd[r], abs(_wrap(math.atan2(o1y, o1x) - h[r])), peff[o1], prio[o1], rcost[r], b1, True)
+                c1 = cost(w, norm, _hyp(o1x, o1y), spd[r], _angle(hx[r], hy[r], o1x, o1y), peff[o1], prio[o1], rcost[r], b1, True)
                 announced_at[r, best] = t
                 if best_c < c1 and nmsg[nb] + 1 < MCAP:
                     # compete for it: call for it and bid at once
                     j = best
                     ddx = px[j] - x[r]
                     ddy = py[j] - y[r]
-                    c3 = cost(w, norm, math.hypot(ddx, ddy), spd[r], abs(_wrap(math.atan2(ddy, ddx) - h[r])), peff[j], 0.0, rcost[r], 0.0, False)
+                    c3 = cost(w, norm, _hyp(ddx, ddy), spd[r], _angle(hx[r], hy[r], ddx, ddy), peff[j], 0.0, rcost[r], 0.0, False)
                     q = nmsg[nb]
                     msg[nb, q, M_KIND] = MSG_CALL
                     msg[nb, q, M_SUB] = CALL_INBOUND
@@ -636,15 +741,17 @@ def simulate(
                 # a part heard of and not taken: search there first
                 mem = -1
                 md = np.inf
-                for j in range(P):
+                for j in range(P if heard_any[r] else 0):
                     if heard_free[r, j]:
                         if status[j] != LYING or taken_until[r, j] > t:
                             heard_free[r, j] = False
                             continue
-                        dd = math.hypot(px[j] - x[r], py[j] - y[r])
+                        dd = _hyp(px[j] - x[r], py[j] - y[r])
                         if dd < md:
                             md = dd
                             mem = j
+                if mem < 0:
+                    heard_any[r] = False
                 if mem >= 0:
                     tx = px[mem]
                     ty = py[mem]
@@ -656,7 +763,7 @@ def simulate(
                     if ec != ecur[r]:
                         ecur[r] = ec
                         visits[r, ec] += 1
-                    if wp_until[r] <= t or math.hypot(wx[r] - x[r], wy[r] - y[r]) < max(1.5, spd[r]):
+                    if wp_until[r] <= t or _hyp(wx[r] - x[r], wy[r] - y[r]) < max(1.5, spd[r]):
                         bestc = -1
                         bestv = 1 << 30
                         bestdd = np.inf
@@ -666,9 +773,9 @@ def simulate(
                             cj = c - ci * enx
                             ccx = (cj + 0.5) * ecell
                             ccy = (ci + 0.5) * ecell
-                            dd = math.hypot(ccx - x[r], ccy - y[r])
+                            dd = _hyp(ccx - x[r], ccy - y[r])
                             v = visits[r, c]
-                            if not _los(x[r], y[r], min(ccx, W - 1.0), min(ccy, H - 1.0), clear, obs, known):
+                            if not _los(x[r], y[r], min(ccx, W - 1.0), min(ccy, H - 1.0), clear, obs, known, bb):
                                 v += 1000
                             if v < bestv or (v == bestv and dd < bestdd):
                                 bestv = v
@@ -678,7 +785,7 @@ def simulate(
                         cj = bestc - ci * enx
                         wx[r] = min(max((cj + uniform(team)) * ecell, 1.0), W - 1.0)
                         wy[r] = min(max((ci + uniform(team)) * ecell, 1.0), H - 1.0)
-                        wp_until[r] = t + int(2.0 * math.hypot(wx[r] - x[r], wy[r] - y[r]) / spd[r]) + 20
+                        wp_until[r] = t + int(2.0 * _hyp(wx[r] - x[r], wy[r] - y[r]) / spd[r]) + 20
                     tx = wx[r]
                     ty = wy[r]
             elif st == APPROACH or st == HELP:
@@ -688,7 +795,7 @@ def simulate(
                     target[r] = -1
                     wp_until[r] = 0
                     continue
-                dist = math.hypot(px[j] - x[r], py[j] - y[r])
+                dist = _hyp(px[j] - x[r], py[j] - y[r])
                 if dist <= rrad[r] + prad[j] + CONTACT:
                     need = pw[j] * peff[j] if aid_open[j] else pw[j]
                     if att_cap[j] >= need or (status[j] == MOVING and not aid_open[j]):
@@ -767,38 +874,52 @@ def simulate(
                 continue
 
             # steer: straight while the line is clear of known debris, else down the field
-            want = math.atan2(ty - y[r], tx - x[r])
-            if fi >= 0 and NO > 0 and not _los(x[r], y[r], tx, ty, clear, obs, known):
-                tc = cell_of(tx, ty, ncell, gny, gnx)
-                if field_ver[fi] != map_ver or field_tc[fi] != tc:
-                    bfs_field(blocked, tc, fields[fi], queue)
-                    field_ver[fi] = map_ver
-                    field_tc[fi] = tc
-                    out_count[C_FIELDS] += 1
-                want = _descend(x[r], y[r], tx, ty, clear, fields[fi], gny, gnx, ncell, obs, known, want)
-            # turn (limited) and move
-            err = _wrap(want - h[r])
-            dturn = min(max(err, -turn[r]), turn[r])
-            h[r] = _wrap(h[r] + dturn)
-            err -= dturn
-            v = spd[r] * math.cos(err) if abs(err) < 0.5 * math.pi else 0.0
-            if v > 0.0:
-                dist = math.hypot(tx - x[r], ty - y[r])
-                if st != SEARCH:
-                    v = min(v, max(dist - rrad[r] - (prad[target[r]] if target[r] >= 0 else 0.0), 0.05))
-                for a in range(5):
-                    ang = h[r] + (0.0, 0.6, -0.6, 1.2, -1.2)[a]
-                    nx_ = x[r] + v * math.cos(ang)
-                    ny_ = y[r] + v * math.sin(ang)
-                    hit = _blocked_at(nx_, ny_, rrad[r], W, H, obs, dx, dy, dr)
-                    if hit == -1:
-                        x[r] = nx_
-                        y[r] = ny_
-                        break
-                    if hit >= 0 and not known[hit]:
-                        known[hit] = True  # bumped into it
-                        mark_obstacle(blocked, obs[hit], ncell, inflate)
-                        map_ver += 1
+            ux = tx - x[r]
+            uy = ty - y[r]
+            if fi >= 0 and NO > 0:  # (a call with many arrays costs their reference counts: only when needed)
+                ux, uy = _steer(r, x[r], y[r], tx, ty, clear, fi, map_ver, t, nav_i, nav_f, obs, known, bb, blocked, fields,
+                                field_trust, field_tc, queue, ncell, gny, gnx, out_count)
+            # turn (at most turn_rate) and move forward at speed * cos(remaining error)
+            L = math.sqrt(ux * ux + uy * uy)
+            if L < 1e-12:
+                continue
+            ux /= L
+            uy /= L
+            cth = hx[r] * ux + hy[r] * uy
+            if cth >= cturn[r]:
+                hx[r] = ux
+                hy[r] = uy
+            else:
+                sg = 1.0 if hx[r] * uy - hy[r] * ux >= 0.0 else -1.0
+                nhx = hx[r] * cturn[r] - sg * hy[r] * sturn[r]
+                nhy = sg * hx[r] * sturn[r] + hy[r] * cturn[r]
+                nl = math.sqrt(nhx * nhx + nhy * nhy)
+                hx[r] = nhx / nl
+                hy[r] = nhy / nl
+            ce = hx[r] * ux + hy[r] * uy
+            if ce <= 0.0:
+                continue
+            v = spd[r] * ce
+            if st != SEARCH:
+                ex = tx - x[r]
+                ey = ty - y[r]
+                v = min(v, max(math.sqrt(ex * ex + ey * ey) - rrad[r] - prad[target[r]], 0.05))
+            for a in range(5):
+                mx = hx[r] * SLIDE_C[a] - hy[r] * SLIDE_S[a]
+                my = hx[r] * SLIDE_S[a] + hy[r] * SLIDE_C[a]
+                nx_ = x[r] + v * mx
+                ny_ = y[r] + v * my
+                hit = _blocked_at(nx_, ny_, rrad[r], W, H, obs, bb, dx, dy, dr)
+                if a > 0:
+                    nav_i[r, 1] = -1  # off the straight line: look again next step
+                if hit == -1:
+                    x[r] = nx_
+                    y[r] = ny_
+                    break
+                if hit >= 0 and not known[hit]:
+                    known[hit] = True  # bumped into it
+                    mark_obstacle(blocked, obs[hit], ncell, inflate, fields, field_trust)
+                    map_ver += 1
 
         # ================= 3. parts move =================
         for j in range(P):
@@ -817,6 +938,7 @@ def simulate(
                         lead = r
             if lead < 0 or capsum < pw[j]:
                 status[j] = LYING
+                lying_ver += 1
                 for r in range(R):
                     if target[r] == j and state[r] == PUSH:
                         state[r] = WAIT
@@ -845,38 +967,43 @@ def simulate(
                         nev += 1
                 else:
                     out_count[C_OVERFLOW] += 1
-            want = math.atan2(gy - py[j], gx - px[j])
-            if NO > 0 and not _los(px[j], py[j], gx, gy, clear, obs, known):
-                tc = cell_of(gx, gy, ncell, gny, gnx)
-                if field_ver[P] != map_ver or field_tc[P] != tc:
-                    bfs_field(blocked, tc, fields[P], queue)
-                    field_ver[P] = map_ver
-                    field_tc[P] = tc
-                    out_count[C_FIELDS] += 1
-                want = _descend(px[j], py[j], gx, gy, clear, fields[P], gny, gnx, ncell, obs, known, want)
+            ux = gx - px[j]
+            uy = gy - py[j]
+            if NO > 0:
+                ux, uy = _steer(R + j, px[j], py[j], gx, gy, clear, P, map_ver, t, nav_i, nav_f, obs, known, bb, blocked,
+                                fields, field_trust, field_tc, queue, ncell, gny, gnx, out_count)
+            L = math.sqrt(ux * ux + uy * uy)
             moved = False
-            for a in range(5):
-                ang = want + (0.0, 0.6, -0.6, 1.2, -1.2)[a]
-                nx_ = px[j] + v * math.cos(ang)
-                ny_ = py[j] + v * math.sin(ang)
-                hit = _blocked_at(nx_, ny_, clear, W, H, obs, dx, dy, dr)
-                if hit == -1:
-                    px[j] = nx_
-                    py[j] = ny_
-                    moved = True
-                    want = ang
-                    break
-                if hit >= 0 and not known[hit]:
-                    known[hit] = True
-                    mark_obstacle(blocked, obs[hit], ncell, inflate)
-                    map_ver += 1
+            mx = 0.0
+            my = 0.0
+            if L > 1e-12:
+                ux /= L
+                uy /= L
+                for a in range(5):
+                    mx = ux * SLIDE_C[a] - uy * SLIDE_S[a]
+                    my = ux * SLIDE_S[a] + uy * SLIDE_C[a]
+                    nx_ = px[j] + v * mx
+                    ny_ = py[j] + v * my
+                    hit = _blocked_at(nx_, ny_, clear, W, H, obs, bb, dx, dy, dr)
+                    if a > 0:
+                        nav_i[R + j, 1] = -1
+                    if hit == -1:
+                        px[j] = nx_
+                        py[j] = ny_
+                        moved = True
+                        break
+                    if hit >= 0 and not known[hit]:
+                        known[hit] = True
+                        mark_obstacle(blocked, obs[hit], ncell, inflate, fields, field_trust)
+                        map_ver += 1
             for r in range(R):
                 if target[r] == j and state[r] == PUSH:
                     x[r] = px[j]
                     y[r] = py[j]
                     if moved:
-                        h[r] = want
-            if math.hypot(px[j] - gx, py[j] - gy) < gr:
+                        hx[r] = mx
+                        hy[r] = my
+            if _hyp(px[j] - gx, py[j] - gy) < gr:
                 status[j] = DELIVERED
                 out_deliv[j] = t
                 n_done += 1
@@ -913,17 +1040,21 @@ def simulate(
                     dh[k] = _wrap(-dh[k])
                 continue
             for q in range(NO):
-                if point_obstacle_distance(nx_, ny_, obs[q]) < dr[k]:
+                if not _far(nx_, ny_, dr[k], bb, q) and point_obstacle_distance(nx_, ny_, obs[q]) < dr[k]:
                     ok = False
                     break
             if ok:
                 for r in range(R):
-                    if math.hypot(nx_ - x[r], ny_ - y[r]) < dr[k] + rrad[r]:
+                    ex = nx_ - x[r]
+                    ey = ny_ - y[r]
+                    if ex * ex + ey * ey < (dr[k] + rrad[r]) * (dr[k] + rrad[r]):
                         ok = False
                         break
             if ok:
                 for j in range(P):
-                    if status[j] != DELIVERED and math.hypot(nx_ - px[j], ny_ - py[j]) < dr[k] + prad[j]:
+                    ex = nx_ - px[j]
+                    ey = ny_ - py[j]
+                    if status[j] != DELIVERED and ex * ex + ey * ey < (dr[k] + prad[j]) * (dr[k] + prad[j]):
                         ok = False
                         break
             if ok:
@@ -934,7 +1065,7 @@ def simulate(
 
         # ================= 5. book-keeping =================
         for r in range(R):
-            out_state[r, state[r]] += 1
+            st_time[r, state[r]] += 1
         # send: decide each message's recipients (loss, range, relay)
         for m in range(nmsg[nb]):
             sender = int(msg[nb, m, M_FROM])
@@ -943,7 +1074,7 @@ def simulate(
                 for r in range(R):
                     if r == sender or state[r] == FAILED:
                         continue
-                    if crange != np.inf and math.hypot(x[r] - x[sender], y[r] - y[sender]) > crange:
+                    if crange != np.inf and _hyp(x[r] - x[sender], y[r] - y[sender]) > crange:
                         continue
                     mask |= np.int64(1) << r
             else:
@@ -956,7 +1087,7 @@ def simulate(
                         if ((reach >> r) & 1) != 0 or state[r] == FAILED:
                             continue
                         for q in range(R):
-                            if ((reach >> q) & 1) != 0 and math.hypot(x[r] - x[q], y[r] - y[q]) <= crange:
+                            if ((reach >> q) & 1) != 0 and _hyp(x[r] - x[q], y[r] - y[q]) <= crange:
                                 reach |= np.int64(1) << r
                                 grew = True
                                 break
@@ -978,7 +1109,7 @@ def simulate(
             for r in range(R):
                 tr_r[t, r, 0] = x[r]
                 tr_r[t, r, 1] = y[r]
-                tr_r[t, r, 2] = h[r]
+                tr_r[t, r, 2] = math.atan2(hy[r], hx[r])
                 tr_r[t, r, 3] = state[r]
                 tr_r[t, r, 4] = target[r]
             for j in range(P):
@@ -990,15 +1121,20 @@ def simulate(
                 tr_d[t, k, 0] = dx[k]
                 tr_d[t, k, 1] = dy[k]
 
+    out_state[:, :] = st_time
     done = n_done == P
     score = t if done else penalty
     return t, score, done, tr_r, tr_p, tr_d, ev, nev
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndarray, ny: int, nx: int, cell: float,
-             obs: np.ndarray, known: np.ndarray, fallback: float) -> float:
-    """Heading down the distance field ``fv`` from (x, y), looking up to LOOKAHEAD cells ahead."""
+             obs: np.ndarray, known: np.ndarray, bb: np.ndarray):
+    """The point to aim at down the distance field ``fv`` from (x, y), up to LOOKAHEAD cells ahead.
+
+    Returns:
+        ``(sub_x, sub_y)``: a cell centre, or the target itself when the field gives no way.
+    """
     c = cell_of(x, y, cell, ny, nx)
     best = -1
     for step in range(LOOKAHEAD):
@@ -1020,7 +1156,7 @@ def _descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndar
                 v = fv[n]
                 if v < 0:
                     continue
-                dd = math.hypot((j + 0.5) * cell - tx, (i + 0.5) * cell - ty)
+                dd = _hyp((j + 0.5) * cell - tx, (i + 0.5) * cell - ty)
                 if v < nval or (v == nval and dd < ndist):
                     nval = v
                     ndist = dd
@@ -1030,18 +1166,68 @@ def _descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndar
         c = nxt
         ci = c // nx
         cj = c - ci * nx
-        if step == 0 or _los(x, y, (cj + 0.5) * cell, (ci + 0.5) * cell, clear, obs, known):
+        if step == 0 or _los(x, y, (cj + 0.5) * cell, (ci + 0.5) * cell, clear, obs, known, bb):
             best = c
         else:
             break
     if best < 0:
-        return fallback
+        return tx, ty
     bi = best // nx
     bj = best - bi * nx
-    return math.atan2((bi + 0.5) * cell - y, (bj + 0.5) * cell - x)
+    return (bj + 0.5) * cell, (bi + 0.5) * cell
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, error_model="numpy", inline="always")
+def _steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: int, map_ver: int, t: int,
+           nav_i: np.ndarray, nav_f: np.ndarray, obs: np.ndarray, known: np.ndarray, bb: np.ndarray, blocked: np.ndarray,
+           fields: np.ndarray, field_trust: np.ndarray, field_tc: np.ndarray, queue: np.ndarray, ncell: float, gny: int,
+           gnx: int, out_count: np.ndarray):
+    """The direction (dx, dy), not normalised, for body ``i`` (a robot, or R + part) at (x, y) toward (tx, ty) using field row ``fi``.
+
+    Straight while the line is clear of known debris; else down the field. The answer is cached
+    (``nav_i``, ``nav_f``): a clear line stays clear while the body follows it, the map is
+    unchanged and the target has not moved; a sub-goal from the field holds for a few steps.
+    """
+    if obs.shape[0] == 0 or fi < 0:
+        return tx - x, ty - y
+    if nav_i[i, 0] == fi and nav_i[i, 1] == map_ver and abs(nav_f[i, 2] - tx) + abs(nav_f[i, 3] - ty) < 0.5:
+        if nav_i[i, 2] == 0:
+            return tx - x, ty - y
+        ex = nav_f[i, 0] - x
+        ey = nav_f[i, 1] - y
+        if t < nav_i[i, 3] and ex * ex + ey * ey > 0.25 * ncell * ncell:
+            return ex, ey
+    nav_i[i, 0] = fi
+    nav_i[i, 1] = map_ver
+    nav_f[i, 2] = tx
+    nav_f[i, 3] = ty
+    if _los(x, y, tx, ty, clear, obs, known, bb):
+        nav_i[i, 2] = 0
+        return tx - x, ty - y
+    tc = cell_of(tx, ty, ncell, gny, gnx)
+    here = fields[fi, cell_of(x, y, ncell, gny, gnx)]
+    if field_tc[fi] != tc or field_trust[fi] < 0 or (field_trust[fi] < EXACT and (here < 0 or here > field_trust[fi])):
+        bfs_field(blocked, tc, fields[fi], queue)
+        field_trust[fi] = EXACT
+        field_tc[fi] = tc
+        out_count[C_FIELDS] += 1
+    sx, sy = _descend(x, y, tx, ty, clear, fields[fi], gny, gnx, ncell, obs, known, bb)
+    nav_i[i, 2] = 1
+    nav_i[i, 3] = t + 4
+    nav_f[i, 0] = sx
+    nav_f[i, 1] = sy
+    return sx - x, sy - y
+
+
+@njit(cache=True)
+def work_size(sf: np.ndarray, si: np.ndarray, s: int) -> int:
+    """Scratch elements :func:`simulate` needs for scenario ``s``."""
+    gny = max(1, int(math.ceil(sf[s, F_H] / sf[s, F_NAVCELL])))
+    gnx = max(1, int(math.ceil(sf[s, F_W] / sf[s, F_NAVCELL])))
+    return (si[s, I_NP] + 1) * gny * gnx
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
 def run_batch(
     m_scen: np.ndarray, m_weight: np.ndarray, m_trial: np.ndarray, m_conf: np.ndarray, weights: np.ndarray, seed: np.uint64,
     sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
@@ -1061,15 +1247,25 @@ def run_batch(
         out_state: int32 (sum of robots, NSTATE), mission ``i``'s robots at ``off_r[i]``.
         out_count: int64 (M, NCOUNT).
     """
-    for i in prange(m_scen.shape[0]):
-        s = m_scen[i]
-        nP = si[s, I_NP]
-        nR = si[s, I_NR]
-        res = simulate(
-            s, weights[m_weight[i]], seed, m_trial[i], m_conf[i], False,
-            sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx,
-            out_deliv[off_p[i]: off_p[i] + nP], out_state[off_r[i]: off_r[i] + nR], out_count[i],
-        )
-        out_steps[i] = res[0]
-        out_score[i] = res[1]
-        out_done[i] = res[2]
+    M = m_scen.shape[0]
+    need = 1
+    for s in range(sf.shape[0]):
+        need = max(need, work_size(sf, si, s))
+    # missions go in chunks; each chunk reuses one scratch buffer. Which chunk a mission is in
+    # changes nothing in its result.
+    size = max(1, min(16, M // 64 + 1))
+    nchunk = (M + size - 1) // size
+    for c in prange(nchunk):
+        work = np.empty(need, dtype=np.int32)
+        for i in range(c * size, min(M, (c + 1) * size)):
+            s = m_scen[i]
+            nP = si[s, I_NP]
+            nR = si[s, I_NR]
+            res = simulate(
+                s, weights[m_weight[i]], seed, m_trial[i], m_conf[i], False,
+                sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx,
+                out_deliv[off_p[i]: off_p[i] + nP], out_state[off_r[i]: off_r[i] + nR], out_count[i], work,
+            )
+            out_steps[i] = res[0]
+            out_score[i] = res[1]
+            out_done[i] = res[2]

@@ -30,11 +30,13 @@ def point_obstacle_distance(x: float, y: float, ob: np.ndarray) -> float:
         ob: One packed obstacle row, shape (5,).
     """
     if ob[0] == CIRCLE:
-        return math.hypot(x - ob[1], y - ob[2]) - ob[3]
+        ex = x - ob[1]
+        ey = y - ob[2]
+        return math.sqrt(ex * ex + ey * ey) - ob[3]
     dx = max(ob[1] - x, 0.0, x - ob[3])
     dy = max(ob[2] - y, 0.0, y - ob[4])
     if dx > 0.0 or dy > 0.0:
-        return math.hypot(dx, dy)
+        return math.sqrt(dx * dx + dy * dy)
     return -min(x - ob[1], ob[3] - x, y - ob[2], ob[4] - y)
 
 
@@ -57,7 +59,9 @@ def point_segment_distance(px: float, py: float, x0: float, y0: float, x1: float
     if L2 > 0.0:
         t = ((px - x0) * vx + (py - y0) * vy) / L2
         t = min(1.0, max(0.0, t))
-    return math.hypot(px - (x0 + t * vx), py - (y0 + t * vy))
+    ex = px - (x0 + t * vx)
+    ey = py - (y0 + t * vy)
+    return math.sqrt(ex * ex + ey * ey)
 
 
 @njit(cache=True)

@@ -33,9 +33,19 @@ def cell_of(x: float, y: float, cell: float, ny: int, nx: int) -> int:
     return i * nx + j
 
 
+#: ``trust`` value of a field that nothing has changed since it was built.
+EXACT = 1 << 40
+
+
 @njit(cache=True)
-def mark_obstacle(blocked: np.ndarray, ob: np.ndarray, cell: float, inflate: float) -> None:
-    """Block the cells of ``blocked`` (ny, nx) whose centres lie within ``inflate`` of obstacle ``ob``."""
+def mark_obstacle(blocked: np.ndarray, ob: np.ndarray, cell: float, inflate: float, fields: np.ndarray, trust: np.ndarray) -> None:
+    """Block the cells of ``blocked`` (ny, nx) whose centres lie within ``inflate`` of obstacle ``ob``.
+
+    Fields built before stay exact for every cell whose distance is at most the smallest distance
+    of a newly blocked cell (a shortest path from such a cell runs through strictly smaller
+    distances only, so it meets none of them). ``trust[f]`` is lowered to that bound for each
+    field row ``f`` of ``fields`` (nf, ny * nx); pass empty arrays when there are no fields.
+    """
     ny, nx = blocked.shape
     if ob[0] == 0:
         x0, y0, x1, y1 = ob[1] - ob[3], ob[2] - ob[3], ob[1] + ob[3], ob[2] + ob[3]
@@ -48,13 +58,20 @@ def mark_obstacle(blocked: np.ndarray, ob: np.ndarray, cell: float, inflate: flo
     for i in range(i0, i1 + 1):
         cy = (i + 0.5) * cell
         for j in range(j0, j1 + 1):
-            if point_obstacle_distance((j + 0.5) * cell, cy, ob) < inflate:
+            if not blocked[i, j] and point_obstacle_distance((j + 0.5) * cell, cy, ob) < inflate:
                 blocked[i, j] = True
+                c = i * nx + j
+                for f in range(trust.shape[0]):
+                    v = fields[f, c]
+                    if v >= 0 and v < trust[f]:
+                        trust[f] = v
 
 
 @njit(cache=True)
 def bfs_field(blocked: np.ndarray, target: int, field: np.ndarray, queue: np.ndarray) -> None:
     """8-connected breadth-first distances (in steps) to ``target`` over free cells.
+
+    Diagonal moves may not cut the corner between two cells of which one is blocked.
 
     Args:
         blocked: bool (ny, nx); the target cell counts as free even if blocked.
@@ -63,39 +80,78 @@ def bfs_field(blocked: np.ndarray, target: int, field: np.ndarray, queue: np.nda
         queue: int64 (ny * nx,), scratch space.
     """
     ny, nx = blocked.shape
-    field[:] = -1
-    field[target] = 0
+    w2 = nx + 2
+    # padded copy: -2 blocked or border, -1 free and not reached yet
+    d = np.full((ny + 2) * w2, -2, dtype=np.int32)
+    for i in range(ny):
+        row = (i + 1) * w2 + 1
+        for j in range(nx):
+            if not blocked[i, j]:
+                d[row + j] = -1
+    ti = target // nx
+    t0 = (ti + 1) * w2 + (target - ti * nx) + 1
+    d[t0] = 0
+    queue[0] = t0
     head = 0
     tail = 1
-    queue[0] = target
     while head < tail:
         c = queue[head]
         head += 1
-        ci = c // nx
-        cj = c - ci * nx
-        nd = field[c] + 1
-        for di in range(-1, 2):
-            i = ci + di
-            if i < 0 or i >= ny:
-                continue
-            for dj in range(-1, 2):
-                j = cj + dj
-                if j < 0 or j >= nx or (di == 0 and dj == 0):
-                    continue
-                n = i * nx + j
-                if field[n] >= 0 or blocked[i, j]:
-                    continue
-                if di != 0 and dj != 0 and (blocked[ci, j] or blocked[i, cj]):
-                    continue  # no corner cutting between two blocked cells
-                field[n] = nd
-                queue[tail] = n
-                tail += 1
+        nd = d[c] + 1
+        e = c + 1
+        if d[e] == -1:
+            d[e] = nd
+            queue[tail] = e
+            tail += 1
+        e = c - 1
+        if d[e] == -1:
+            d[e] = nd
+            queue[tail] = e
+            tail += 1
+        e = c + w2
+        if d[e] == -1:
+            d[e] = nd
+            queue[tail] = e
+            tail += 1
+        e = c - w2
+        if d[e] == -1:
+            d[e] = nd
+            queue[tail] = e
+            tail += 1
+        # diagonals, without cutting a blocked corner
+        right = d[c + 1] != -2
+        left = d[c - 1] != -2
+        up = d[c + w2] != -2
+        down = d[c - w2] != -2
+        if up and right and d[c + w2 + 1] == -1:
+            d[c + w2 + 1] = nd
+            queue[tail] = c + w2 + 1
+            tail += 1
+        if up and left and d[c + w2 - 1] == -1:
+            d[c + w2 - 1] = nd
+            queue[tail] = c + w2 - 1
+            tail += 1
+        if down and right and d[c - w2 + 1] == -1:
+            d[c - w2 + 1] = nd
+            queue[tail] = c - w2 + 1
+            tail += 1
+        if down and left and d[c - w2 - 1] == -1:
+            d[c - w2 - 1] = nd
+            queue[tail] = c - w2 - 1
+            tail += 1
+    for i in range(ny):
+        row = (i + 1) * w2 + 1
+        for j in range(nx):
+            v = d[row + j]
+            field[i * nx + j] = v if v >= 0 else -1
 
 
 def blocked_grid(obs: np.ndarray, width: float, height: float, cell: float, inflate: float) -> np.ndarray:
     """All obstacles of ``obs`` (n, 5) rasterised: bool array (ny, nx)."""
     ny, nx = grid_shape(width, height, cell)
     blocked = np.zeros((ny, nx), dtype=np.bool_)
+    nofields = np.zeros((0, ny * nx), dtype=np.int32)
+    notrust = np.zeros(0, dtype=np.int64)
     for k in range(obs.shape[0]):
-        mark_obstacle(blocked, obs[k], cell, inflate)
+        mark_obstacle(blocked, obs[k], cell, inflate, nofields, notrust)
     return blocked
