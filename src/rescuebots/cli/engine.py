@@ -1,9 +1,147 @@
-"""Engine commands (run, evaluate, bench); registered on the root app."""
+"""Engine commands: ``run`` (one mission), ``evaluate`` (a suite, many trials) and ``bench``."""
 
 from __future__ import annotations
 
+import json
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
 import typer
+
+from rescuebots.cli.common import console, fail, print_json
+
+WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
+
+
+def _check_out(path: Path, option: str) -> None:
+    if path.exists() and path.is_dir():
+        raise fail("is a folder; give a file name", source=str(path), field=option)
+    if not path.parent.exists():
+        raise fail("its folder does not exist; create it first", source=str(path), field=option)
+
+
+def run(
+    scenario: str = typer.Argument(..., help="A scenario file, 'cart', or a shipped scenario's name (e.g. paper50-07)."),
+    weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
+    no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The seed; with the trial it fixes every random draw."),
+    trial: int = typer.Option(0, "--trial", min=0, help="The trial number."),
+    as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
+    trace: Optional[Path] = typer.Option(None, "--trace", help="Write every step and event to this .jsonl file."),
+    timeline: Optional[Path] = typer.Option(None, "--timeline", help="Draw the mission's timeline to this .png file."),
+) -> None:
+    """Run one mission and summarise it."""
+    from rescuebots.engine.api import run_mission
+    from rescuebots.model.weights import load_weights
+    from rescuebots.scenarios.library import load_named_scenario
+
+    sc = load_named_scenario(scenario)
+    w = load_weights(weights)
+    for path, opt in ((trace, "--trace"), (timeline, "--timeline")):
+        if path is not None:
+            _check_out(path, opt)
+    if timeline is not None and timeline.suffix.lower() != ".png":
+        raise fail("must end in .png", source=str(timeline), field="--timeline")
+    res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None)
+    if trace is not None:
+        from rescuebots.engine.tracefile import write_trace
+
+        write_trace(res, sc, trace)
+    if timeline is not None:
+        from rescuebots.viz.timeline import draw_timeline
+
+        draw_timeline(res, sc, timeline)
+    if as_json:
+        print_json(res.to_dict())
+        return
+    status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red] (penalty {sc.limits.penalty})"
+    console.print(f"[bold]{sc.name}[/bold]: {status} in {res.steps} steps; score {res.score}  "
+                  f"(seed {seed}, trial {trial}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
+    done = sorted((d, pid) for pid, d in res.delivered.items() if d is not None)
+    console.print("delivered: " + (", ".join(f"{pid}@{d}" for d, pid in done) or "none"))
+    missing = [pid for pid, d in res.delivered.items() if d is None]
+    if missing:
+        console.print("not delivered: " + ", ".join(missing))
+    console.print("steps per state:")
+    for rid, row in res.state_steps.items():
+        console.print(f"  {rid:<14} " + "  ".join(f"{k} {v}" for k, v in row.items() if v))
+    c = res.counters
+    console.print(f"messages: {c['messages_sent']} sent, {c['messages_lost']} lost; calls {c['calls']}, bids {c['bids']}, "
+                  f"claims {c['claims']}, aid calls {c['aid_calls']}; conflicts: in-process {c['conflicts_in_process']}, "
+                  f"in-bound {c['conflicts_in_bound']}, aiding {c['conflicts_aiding']}")
+    if trace is not None:
+        console.print(f"trace written to {trace}")
+    if timeline is not None:
+        console.print(f"timeline drawn to {timeline}")
+
+
+def summary(S: np.ndarray, completed: np.ndarray) -> dict[str, float]:
+    """Distribution of suite scores ``S`` (trials,) and the share of missions completed."""
+    return {
+        "mean": float(np.mean(S)), "median": float(np.median(S)), "std": float(np.std(S, ddof=1)) if S.size > 1 else 0.0,
+        "min": float(np.min(S)), "max": float(np.max(S)), "completed_share": float(np.mean(completed)),
+    }
+
+
+def evaluate(
+    suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart), a folder or a scenario file."),
+    weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
+    trials: int = typer.Option(10, "--trials", min=1, max=1_000_000, help="Trials (whole runs of the suite)."),
+    no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The seed."),
+    as_json: bool = typer.Option(False, "--json", help="Print the result as JSON, with every trial's score."),
+) -> None:
+    """Score a suite over many trials and print the distribution of the suite score S."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from rescuebots.engine.api import evaluate_packed
+    from rescuebots.engine.pack import pack
+    from rescuebots.model.weights import as_mapping, load_weights
+    from rescuebots.scenarios.library import load_suite
+
+    s = load_suite(suite)
+    w = load_weights(weights)
+    packed = pack(list(s.scenarios))
+    t0 = time.perf_counter()
+    with Progress(TextColumn("evaluating"), BarColumn(), MofNCompleteColumn(), TextColumn("missions"), TimeRemainingColumn(),
+                  console=console if not as_json else None, transient=as_json, disable=as_json) as bar:
+        task = bar.add_task("missions", total=trials * len(s))
+        ev = evaluate_packed(packed, w, conflicts=not no_conflicts, trials=trials, seed=seed,
+                             chunk=max(len(s), 512), progress=lambda done, total: bar.update(task, completed=done))
+    dt = time.perf_counter() - t0
+    S = ev.suite_scores[0]
+    stats = summary(S, ev.completed[0])
+    if as_json:
+        print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "seed": seed,
+                    "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
+        return
+    console.print(f"[bold]{s.name}[/bold] ({len(s)} scenarios), weights {weights}, conflicts {'on' if not no_conflicts else 'off'}, "
+                  f"seed {seed}, {trials} trials in {dt:.1f} s")
+    console.print(f"suite score S: mean {stats['mean']:.1f}, median {stats['median']:.1f}, std {stats['std']:.1f}, "
+                  f"min {stats['min']:.0f}, max {stats['max']:.0f}")
+    console.print(f"missions completed within the step limit: {100 * stats['completed_share']:.1f}%")
+
+
+def bench(
+    trials: int = typer.Option(20, "--trials", min=1, help="Trials of paper50 to time."),
+    as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
+) -> None:
+    """Measure this machine: robot-steps and missions per second on paper50 (intuitive weights)."""
+    from rescuebots.engine.bench import measure
+
+    r = measure(trials=trials)
+    if as_json:
+        print_json(r)
+        return
+    console.print(f"paper50, intuitive weights, {r['trials']} trials ({r['missions']} missions) on {r['threads']} threads:")
+    console.print(f"  {r['robot_steps_per_s']:,.0f} robot-steps/s, {r['missions_per_s']:,.0f} missions/s")
+    console.print(f"  first call (compilation, or loading the compiled cache): {r['first_call_s']:.1f} s")
 
 
 def register(app: typer.Typer) -> None:
     """Add the engine's commands to ``app``."""
+    app.command("run")(run)
+    app.command("evaluate")(evaluate)
+    app.command("bench")(bench)

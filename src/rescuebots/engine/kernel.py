@@ -36,9 +36,11 @@ One step, in order:
    graph's priorities flow (equation 1).
 4. Dynamic obstacles move (bounce or random walk), reflected by walls, debris, robots and parts.
 
-Search (ours): each robot keeps its own coverage map of ``explore_cell`` cells; it heads for a
-random point in the least visited of eight randomly drawn cells, and picks anew on arrival or
-timeout. A robot that heard of a free part it can move, and is free, searches there first.
+Search (ours): each robot keeps its own coverage map of ``explore_cell`` cells; it heads straight
+for a random point (outside known debris) in the least visited of eight randomly drawn cells (a
+cell hidden behind known debris counts :data:`HIDDEN_PENALTY` visits more), sliding along debris
+in its way, and picks anew on arrival or timeout. (Searching does not plan paths: a field per
+waypoint would cost more than the rest of the mission.) A robot that heard of a free part it can move, and is free, searches there first.
 
 Navigation (ours): straight at the target while the line is clear of known debris (inflated by the
 body's clearance); otherwise down a breadth-first distance field over the known debris on a grid
@@ -101,6 +103,8 @@ NMF = 7
 CONTACT = 0.5
 #: A robot on its way that has not got closer for this many steps gives the part up.
 GIVE_UP = 300
+#: Extra visits counted for a search cell whose centre is hidden behind known debris.
+HIDDEN_PENALTY = 3
 #: Lookahead of field descent (cells).
 LOOKAHEAD = 5
 
@@ -375,9 +379,11 @@ def simulate(
     blocked = np.zeros((gny, gnx), dtype=np.bool_)
     known = np.zeros(NO, dtype=np.bool_)
     map_ver = 0
-    fields = work[: (P + 1) * gny * gnx].reshape((P + 1, gny * gnx))  # row P: the goal
-    field_trust = -np.ones(P + 1, dtype=np.int64)  # -1: not built; else distances up to it are exact
-    field_tc = -np.ones(P + 1, dtype=np.int64)
+    # field rows: part j, the goal (row P)
+    NFLD = P + 1
+    fields = work[: NFLD * gny * gnx].reshape((NFLD, gny * gnx))
+    field_trust = -np.ones(NFLD, dtype=np.int64)  # -1: not built; else distances up to it are exact
+    field_tc = -np.ones(NFLD, dtype=np.int64)
     queue = np.empty(gny * gnx, dtype=np.int64)
     # steering cache, rows 0..R-1 robots, R..R+P-1 parts: [target, map version, mode, until], [sub x, sub y, target x, target y]
     nav_i = np.full((R + P, 4), -1, dtype=np.int64)
@@ -776,15 +782,19 @@ def simulate(
                             dd = _hyp(ccx - x[r], ccy - y[r])
                             v = visits[r, c]
                             if not _los(x[r], y[r], min(ccx, W - 1.0), min(ccy, H - 1.0), clear, obs, known, bb):
-                                v += 1000
+                                v += HIDDEN_PENALTY
                             if v < bestv or (v == bestv and dd < bestdd):
                                 bestv = v
                                 bestdd = dd
                                 bestc = c
                         ci = bestc // enx
                         cj = bestc - ci * enx
-                        wx[r] = min(max((cj + uniform(team)) * ecell, 1.0), W - 1.0)
-                        wy[r] = min(max((ci + uniform(team)) * ecell, 1.0), H - 1.0)
+                        for attempt in range(4):  # a point of that cell not in known debris
+                            wx[r] = min(max((cj + uniform(team)) * ecell, 1.0), W - 1.0)
+                            wy[r] = min(max((ci + uniform(team)) * ecell, 1.0), H - 1.0)
+                            gc = cell_of(wx[r], wy[r], ncell, gny, gnx)
+                            if not blocked[gc // gnx, gc - (gc // gnx) * gnx]:
+                                break
                         wp_until[r] = t + int(2.0 * _hyp(wx[r] - x[r], wy[r] - y[r]) / spd[r]) + 20
                     tx = wx[r]
                     ty = wy[r]

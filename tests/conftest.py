@@ -1,0 +1,33 @@
+"""Shared fixtures: small scenarios built for one behaviour each."""
+
+from __future__ import annotations
+
+import copy
+from typing import Any
+
+import pytest
+
+from rescuebots.model.io import scenario_from_data
+
+
+def base_data(**over: Any) -> dict[str, Any]:
+    """A minimal valid scenario as plain data: one pusher, one part, goal at the right."""
+    d: dict[str, Any] = {
+        "name": "t",
+        "goal": {"position": [80.0, 50.0], "radius": 5.0},
+        "robots": [{"id": "a", "position": [20.0, 50.0], "heading": 0.0, "speed": 1.0, "capabilities": ["push"], "capacity": 2.0}],
+        "parts": [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "effort": 1.0, "capability": "push"}],
+        "communication": {"loss": 0.0},
+    }
+    d.update(copy.deepcopy(over))
+    return d
+
+
+@pytest.fixture
+def make():
+    """Build a validated scenario from base data with overrides."""
+
+    def _make(**over: Any):
+        return scenario_from_data(base_data(**over), "test")
+
+    return _make

@@ -1,0 +1,164 @@
+"""The scenario format: validation errors name the file, the field path and the problem."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from rescuebots.errors import RescueError
+from rescuebots.model.io import dump_scenario, load_scenario, parse_text, scenario_from_data, scenario_schema
+from tests.conftest import base_data
+
+
+def refused(data, source="bad.yaml"):
+    with pytest.raises(RescueError) as e:
+        scenario_from_data(data, source)
+    msg = str(e.value)
+    assert "\n" not in msg
+    assert msg.startswith(source + ": ")
+    return msg
+
+
+def test_minimal_scenario_gets_documented_defaults():
+    s = scenario_from_data(base_data(), "x")
+    assert s.limits.step_limit == 5000 and s.limits.penalty == 50000
+    assert s.communication.loss == 0.0 and s.communication.range is None
+    assert s.world.width == 100 and s.robots[0].cost == 1.0  # one capability: cost 1
+    assert s.limits.difficulty_threshold == 0.5
+
+
+def test_unknown_key_is_refused():
+    d = base_data()
+    d["robots"][0]["colour"] = "red"
+    assert "robots[0].colour: unknown key" in refused(d)
+
+
+def test_nan_and_infinity_are_refused():
+    d = base_data()
+    d["robots"][0]["capacity"] = float("nan")
+    assert "robots[0].capacity: must be a finite number" in refused(d)
+    d = base_data()
+    d["parts"][0]["weight"] = float("inf")
+    assert "parts[0].weight" in refused(d)
+
+
+def test_wrong_type_is_refused():
+    d = base_data()
+    d["robots"][0]["capacity"] = "2"
+    assert "robots[0].capacity: input should be a valid number" in refused(d)
+    d = base_data()
+    d["robots"][0]["capabilities"] = "push"
+    assert "robots[0].capabilities" in refused(d)
+
+
+def test_out_of_range_value_is_refused():
+    d = base_data()
+    d["robots"][0]["capacity"] = -1.0
+    assert "robots[0].capacity: input should be greater than 0" in refused(d)
+
+
+def test_duplicate_ids_are_refused():
+    d = base_data()
+    d["robots"].append(dict(d["robots"][0], position=[25.0, 40.0]))
+    assert "robots[1].id: duplicate id 'a'" in refused(d)
+
+
+def test_edge_to_unknown_part_is_refused():
+    assert "edges[0][1]: unknown part 'nope'" in refused(base_data(edges=[["p", "nope"]]))
+
+
+def test_robot_or_part_outside_the_world_is_refused():
+    d = base_data()
+    d["robots"][0]["position"] = [100.0, 50.0]
+    assert "robots[0].position: robot 'a'" in refused(d) and "outside the world" in refused(d)
+    d = base_data()
+    d["parts"][0]["position"] = [30.0, -3.0]
+    assert "parts[0].position" in refused(d)
+
+
+def test_body_inside_an_obstacle_is_refused():
+    d = base_data(obstacles=[{"id": "slab", "shape": "rect", "min": [28.0, 45.0], "max": [32.0, 55.0]}])
+    assert "parts[0].position: part 'p'" in refused(d) and "overlaps static obstacle 'slab'" in refused(d)
+    d = base_data(obstacles=[{"id": "rock", "shape": "circle", "position": [20.0, 52.0], "radius": 2.0}])
+    assert "robots[0].position" in refused(d)
+
+
+def test_capability_no_robot_has_is_refused():
+    d = base_data()
+    d["parts"][0]["capability"] = "grip"
+    assert "parts[0].capability: no robot has capability 'grip'" in refused(d)
+
+
+def test_part_heavier_than_all_capable_robots_is_refused():
+    d = base_data()
+    d["parts"][0]["weight"] = 2.5
+    assert "parts[0].weight: weight 2.5 exceeds the capacity" in refused(d)
+
+
+def test_bad_obstacle_shape_and_rect_corners():
+    assert "obstacles[0]: shape must be" in refused(base_data(obstacles=[{"id": "o", "shape": "hex", "position": [5.0, 5.0], "radius": 1.0}]))
+    assert "obstacles[0]: min must be below" in refused(base_data(obstacles=[{"id": "o", "shape": "rect", "min": [9.0, 9.0], "max": [5.0, 5.0]}]))
+
+
+def test_duplicate_yaml_and_json_keys_are_refused():
+    with pytest.raises(RescueError, match="x.yaml: duplicate key 'name' at line 2"):
+        parse_text("name: a\nname: b\n", "x.yaml")
+    with pytest.raises(RescueError, match="x.json: duplicate key 'name'"):
+        parse_text('{"name": "a", "name": "b"}', "x.json")
+    with pytest.raises(RescueError, match="x.json: NaN is not a number"):
+        parse_text('{"a": NaN}', "x.json")
+
+
+def test_syntax_errors_are_one_line(tmp_path):
+    f = tmp_path / "broken.yaml"
+    f.write_text("name: [unclosed\n")
+    with pytest.raises(RescueError) as e:
+        load_scenario(f)
+    assert str(e.value).startswith(str(f) + ": not valid YAML") and "\n" not in str(e.value)
+    with pytest.raises(RescueError, match="no such file"):
+        load_scenario(tmp_path / "missing.yaml")
+
+
+def test_hand_written_scenario_round_trips_through_yaml_and_json(tmp_path):
+    text = """
+name: hand-written
+description: a scenario written by hand
+world: {width: 60, height: 40}
+goal: {position: [30, 20], radius: 4}
+obstacles:
+  - {id: rock, shape: circle, position: [10, 30], radius: 3}
+  - {id: wall, shape: rect, min: [40, 5], max: [42, 25]}
+dynamic_obstacles:
+  - {id: dog, position: [50, 30], radius: 1, speed: 0.4, heading: 1.0, motion: random_walk, turn_sd: 0.2}
+robots:
+  - {id: r1, position: [5, 5], capabilities: [push, grip], capacity: 2.5, detection_range: 8}
+  - {id: r2, position: [55, 35], heading: 3.1, speed: 1.2, turn_rate: 0.4, radius: 0.6, capabilities: [lift], capacity: 4, operating_cost: 2.5}
+parts:
+  - {id: wheel, position: [15, 10], radius: 1.2, weight: 2, effort: 1.5, capability: push}
+  - {id: shaft, position: [50, 12], weight: 3.5, capability: lift}
+edges: [[wheel, shaft]]
+priority: 2.0
+communication: {loss: 0.05, range: 30, relay: true}
+limits: {step_limit: 3000, penalty: 40000, difficulty_threshold: 0.4}
+faults: {probability: 0.1, window: [10, 200], duration: 50}
+"""
+    src = tmp_path / "hand.yaml"
+    src.write_text(text)
+    s = load_scenario(src)
+    for suffix in (".yaml", ".json"):
+        out = tmp_path / f"copy{suffix}"
+        out.write_text(dump_scenario(s, "json" if suffix == ".json" else "yaml"))
+        back = load_scenario(out)
+        assert back == s
+        assert dump_scenario(back, "yaml") == dump_scenario(s, "yaml")
+    assert s.robots[0].cost == 2.0 and s.robots[1].cost == 2.5
+    assert s.communication.relay and s.faults.duration == 50
+
+
+def test_schema_is_exported():
+    schema = scenario_schema()
+    json.dumps(schema)
+    assert schema["title"] == "rescuebots scenario"
+    assert {"robots", "parts", "goal"} <= set(schema["required"])
+    assert "Robot" in schema["$defs"]
