@@ -12,6 +12,8 @@ try:  # Typer >= 0.20 vendors click
 except ImportError:  # pragma: no cover - older Typer
     from click import exceptions as _cx
 
+_ABORT = getattr(_cx, "Abort", KeyboardInterrupt)
+
 from rescuebots import __version__
 from rescuebots.cli import scenarios
 from rescuebots.errors import RescueError
@@ -39,8 +41,10 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
 
 def _register() -> None:
     from rescuebots.cli import engine as engine_cli
+    from rescuebots.cli import optimize as optimize_cli
 
     engine_cli.register(app)
+    optimize_cli.register(app)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -55,9 +59,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RescueError as e:
         sys.stderr.write(f"rescuebots: error: {e}\n")
         return _exit(2, argv)
-    except _cx.Abort:
+    except _ABORT:
         sys.stderr.write("rescuebots: interrupted\n")
         return _exit(130, argv)
+    except BrokenPipeError:  # output piped into a reader that stopped (head, less)
+        return _exit(0, argv)
     except KeyboardInterrupt:
         sys.stderr.write("rescuebots: interrupted\n")
         return _exit(130, argv)

@@ -1,0 +1,144 @@
+"""``rescuebots optimize`` and ``rescuebots runs list|show|export``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from rescuebots.cli.common import console, fail, print_json
+
+runs_app = typer.Typer(help="Read an experiment store: list runs, show one, export the tables as CSV.", no_args_is_help=True)
+
+
+def optimize(
+    suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart), a folder or a scenario file."),
+    no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Optimise for robots without conflict resolution."),
+    optimizer: str = typer.Option("ga", "--optimizer", help="ga (the paper's), cma (CMA-ES) or random."),
+    runs: int = typer.Option(1, "--runs", min=1, max=1000, help="Independent runs (the paper: fifteen)."),
+    population: int = typer.Option(20, "--population", min=2, max=10000, help="Weight sets per generation."),
+    max_generations: int = typer.Option(30, "--max-generations", min=1, max=100000, help="Cap on generations per run."),
+    trials: int = typer.Option(1, "--trials", min=1, max=10000, help="Trials of the suite per weight set per generation."),
+    elitism: int = typer.Option(1, "--elitism", min=0, max=5, help="GA: best parents copied into the next generation."),
+    mutation: str = typer.Option("uniform", "--mutation", help="GA: uniform (redraw in [-1, 1]) or gaussian (+N(0, 0.2))."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The experiment's seed."),
+    store: Path = typer.Option(..., "--store", help="The SQLite experiment store (created if missing)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the experiment stored in --store."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address, or 'local' to start a local cluster."),
+    as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
+) -> None:
+    """Tune the seven weights (the paper's GA by default), checkpointing every generation."""
+    from rich.progress import Progress, TextColumn
+
+    from rescuebots.engine.pack import canonical, pack
+    from rescuebots.experiment.store import Store
+    from rescuebots.model.weights import as_mapping
+    from rescuebots.optim.loop import OPTIMIZERS, optimize as run_optimize
+    from rescuebots.optim.runners import DaskRunner, LocalRunner
+    from rescuebots.scenarios.library import load_suite
+
+    if optimizer not in OPTIMIZERS:
+        raise fail(f"unknown optimizer; use one of {', '.join(OPTIMIZERS)}", field="--optimizer")
+    if mutation not in ("uniform", "gaussian"):
+        raise fail("must be uniform or gaussian", field="--mutation")
+    if elitism > population:
+        raise fail("cannot exceed --population", field="--elitism")
+    s = load_suite(suite)  # before touching the store: bad input leaves it unharmed
+    import hashlib
+
+    settings = {
+        "suite": s.name, "suite_hash": hashlib.sha256("".join(canonical(x) for x in s.scenarios).encode()).hexdigest()[:16],
+        "conflicts": not no_conflicts, "optimizer": optimizer, "runs": runs, "population": population,
+        "max_generations": max_generations, "trials": trials, "elitism": elitism, "mutation": mutation, "mutation_rate": 0.1,
+        "rel_tol": 0.01, "window": 3, "seed": seed,
+    }
+    st = Store(store)
+    packed = pack(list(s.scenarios))
+    runner = DaskRunner(packed, not no_conflicts, dask) if dask else LocalRunner(packed, not no_conflicts)
+    try:
+        with Progress(TextColumn("{task.description}"), console=console, disable=as_json, transient=False) as bar:
+            task = bar.add_task("starting", total=None)
+
+            def show(k: int, g: int, best: float, term) -> None:  # noqa: ANN001
+                bar.update(task, description=f"run {k + 1}/{runs}  {term.progress()}  best so far {best:,.1f}")
+
+            results = run_optimize(settings, st, runner, resume=resume, on_generation=show)
+    finally:
+        runner.close()
+        st.close()
+    best = min(results, key=lambda r: r.best_score)
+    if as_json:
+        print_json({"best_weights": as_mapping(best.best_weights), "best_score": best.best_score, "store": str(store),
+                    "runs": [{"run_id": r.run_id, "index": r.index, "seed": r.seed, "best_score": r.best_score,
+                              "best_weights": as_mapping(r.best_weights), "generations": r.generations, "stopped": r.reason}
+                             for r in results]})
+        return
+    console.print(f"{len(results)} run(s) of {optimizer} on {s.name} (conflicts {'on' if not no_conflicts else 'off'}); "
+                  f"best score {best.best_score:,.1f} (run {best.index + 1}, {best.generations} generations, {best.reason})")
+    for name, value in as_mapping(best.best_weights).items():
+        console.print(f"  {name:<10} {value:+.3f}")
+    console.print(f"stored in {store}")
+
+
+@runs_app.command("list")
+def runs_list(store: Path = typer.Option(..., "--store", help="The experiment store.")) -> None:
+    """One line per run."""
+    from rescuebots.experiment.store import Store
+
+    st = Store(store, create=False)
+    for r in st.runs():
+        se = r["settings"]
+        best = "" if r["best_score"] is None else f"best {r['best_score']:,.1f}"
+        console.print(f"{r['id']:>4}  {se['optimizer']:<6} {se['suite']:<10} conflicts {'on ' if se['conflicts'] else 'off'}  "
+                      f"run {r['idx'] + 1}/{se['runs']}  {r['status']:<8} {r['generations']:>4} generations  {best}")
+    st.close()
+
+
+@runs_app.command("show")
+def runs_show(
+    run_id: int = typer.Argument(..., help="The run's id (see 'runs list')."),
+    store: Path = typer.Option(..., "--store", help="The experiment store."),
+    as_json: bool = typer.Option(False, "--json", help="Print as JSON."),
+) -> None:
+    """A run's settings, seed, versions, result and score by generation."""
+    from rescuebots.experiment.store import Store
+    from rescuebots.model.weights import as_mapping
+
+    st = Store(store, create=False)
+    r = st.get_run(run_id)
+    gens = st.generations(run_id)
+    st.close()
+    if as_json:
+        print_json(r | {"generations_detail": gens})
+        return
+    console.print(f"run {r['id']} ({r['status']}), seed {r['seed']}, versions {r['versions']}")
+    console.print(f"settings: {r['settings']}")
+    for g in gens:
+        console.print(f"  generation {g['gen']:>3}: best {g['best']:,.1f}  mean {g['mean']:,.1f}  ({g['wall_s']:.2f} s)")
+    if r["best_weights"]:
+        console.print(f"best score {r['best_score']:,.1f}: " + ", ".join(f"{k} {v:+.3f}" for k, v in as_mapping(r["best_weights"]).items()))
+
+
+@runs_app.command("export")
+def runs_export(
+    store: Path = typer.Option(..., "--store", help="The experiment store."),
+    out: Path = typer.Option(..., "--out", help="Folder for the CSV files."),
+) -> None:
+    """Write the store's tables as CSV files."""
+    from rescuebots.experiment.store import Store
+
+    st = Store(store, create=False)
+    try:
+        files = st.export_csv(out)
+    except OSError as e:
+        raise fail(f"cannot be written ({e.strerror})", source=str(out)) from None
+    finally:
+        st.close()
+    console.print(f"wrote {', '.join(f.name for f in files)} to {out}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the commands to ``app``."""
+    app.command("optimize")(optimize)
+    app.add_typer(runs_app, name="runs")

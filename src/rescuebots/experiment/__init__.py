@@ -1,0 +1,1 @@
+"""Experiments: the SQLite store of runs, generations and weight sets."""
