@@ -139,6 +139,18 @@ def _angle(hx: float, hy: float, dx: float, dy: float) -> float:
     return math.acos(min(1.0, max(-1.0, c)))
 
 
+@njit(cache=True, inline="always")
+def _put(row: np.ndarray, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int) -> None:
+    """Fill one message record (columns M_KIND .. M_ROUND)."""
+    row[M_KIND] = kind
+    row[M_SUB] = sub
+    row[M_FROM] = sender
+    row[M_PART] = part
+    row[M_COST] = cost
+    row[M_CAP] = cap
+    row[M_ROUND] = rnd
+
+
 @njit(cache=True)
 def _ev(ev: np.ndarray, n: int, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> np.ndarray:
     if n >= ev.shape[0]:
@@ -500,13 +512,7 @@ def simulate(
                     # broadcast the bid (into the buffer being filled)
                     if nmsg[nb] < MCAP:
                         q = nmsg[nb]
-                        msg[nb, q, M_KIND] = MSG_BID
-                        msg[nb, q, M_SUB] = 0
-                        msg[nb, q, M_FROM] = r
-                        msg[nb, q, M_PART] = j
-                        msg[nb, q, M_COST] = c3
-                        msg[nb, q, M_CAP] = rcapy[r]
-                        msg[nb, q, M_ROUND] = bid_round[r]
+                        _put(msg[nb, q], MSG_BID, 0, r, j, c3, rcapy[r], bid_round[r])
                         nmsg[nb] += 1
                         out_count[C_BIDS] += 1
                         if trace:
@@ -561,13 +567,7 @@ def simulate(
                     # announce the dropped part as free (a call)
                     if nmsg[nb] < MCAP:
                         q = nmsg[nb]
-                        msg[nb, q, M_KIND] = MSG_CALL
-                        msg[nb, q, M_SUB] = CALL_DROP
-                        msg[nb, q, M_FROM] = r
-                        msg[nb, q, M_PART] = o1
-                        msg[nb, q, M_COST] = 0.0
-                        msg[nb, q, M_CAP] = pw[o1]
-                        msg[nb, q, M_ROUND] = t
+                        _put(msg[nb, q], MSG_CALL, CALL_DROP, r, o1, 0.0, pw[o1], t)
                         nmsg[nb] += 1
                         out_count[C_CALLS] += 1
                         if trace:
@@ -582,13 +582,7 @@ def simulate(
             heard_free[r, j] = False
             if nmsg[nb] < MCAP:
                 q = nmsg[nb]
-                msg[nb, q, M_KIND] = MSG_CLAIM
-                msg[nb, q, M_SUB] = 0
-                msg[nb, q, M_FROM] = r
-                msg[nb, q, M_PART] = j
-                msg[nb, q, M_COST] = bid_cost[r]
-                msg[nb, q, M_CAP] = rcapy[r]
-                msg[nb, q, M_ROUND] = bid_round[r]
+                _put(msg[nb, q], MSG_CLAIM, 0, r, j, bid_cost[r], rcapy[r], bid_round[r])
                 nmsg[nb] += 1
                 out_count[C_CLAIMS] += 1
                 if trace:
@@ -653,13 +647,7 @@ def simulate(
                         announced_at[r, j] = t
                         if nmsg[nb] < MCAP:
                             q = nmsg[nb]
-                            msg[nb, q, M_KIND] = MSG_CALL
-                            msg[nb, q, M_SUB] = CALL_FOUND
-                            msg[nb, q, M_FROM] = r
-                            msg[nb, q, M_PART] = j
-                            msg[nb, q, M_COST] = 0.0
-                            msg[nb, q, M_CAP] = pw[j]
-                            msg[nb, q, M_ROUND] = t
+                            _put(msg[nb, q], MSG_CALL, CALL_FOUND, r, j, 0.0, pw[j], t)
                             nmsg[nb] += 1
                             out_count[C_CALLS] += 1
                             if trace:
@@ -708,21 +696,9 @@ def simulate(
                     ddy = py[j] - y[r]
                     c3 = cost(w, norm, _hyp(ddx, ddy), spd[r], _angle(hx[r], hy[r], ddx, ddy), peff[j], 0.0, rcost[r], 0.0, False)
                     q = nmsg[nb]
-                    msg[nb, q, M_KIND] = MSG_CALL
-                    msg[nb, q, M_SUB] = CALL_INBOUND
-                    msg[nb, q, M_FROM] = r
-                    msg[nb, q, M_PART] = j
-                    msg[nb, q, M_COST] = 0.0
-                    msg[nb, q, M_CAP] = pw[j] - att_cap[j]
-                    msg[nb, q, M_ROUND] = t
+                    _put(msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, 0.0, pw[j] - att_cap[j], t)
                     q += 1
-                    msg[nb, q, M_KIND] = MSG_BID
-                    msg[nb, q, M_SUB] = 0
-                    msg[nb, q, M_FROM] = r
-                    msg[nb, q, M_PART] = j
-                    msg[nb, q, M_COST] = c3
-                    msg[nb, q, M_CAP] = rcapy[r]
-                    msg[nb, q, M_ROUND] = t
+                    _put(msg[nb, q], MSG_BID, 0, r, j, c3, rcapy[r], t)
                     nmsg[nb] += 2
                     out_count[C_CALLS] += 1
                     out_count[C_BIDS] += 1
@@ -865,13 +841,7 @@ def simulate(
                     last_call[j] = t
                     if nmsg[nb] < MCAP:
                         q = nmsg[nb]
-                        msg[nb, q, M_KIND] = MSG_CALL
-                        msg[nb, q, M_SUB] = CALL_WAIT
-                        msg[nb, q, M_FROM] = r
-                        msg[nb, q, M_PART] = j
-                        msg[nb, q, M_COST] = 0.0
-                        msg[nb, q, M_CAP] = pw[j] - att_cap[j]
-                        msg[nb, q, M_ROUND] = t
+                        _put(msg[nb, q], MSG_CALL, CALL_WAIT, r, j, 0.0, pw[j] - att_cap[j], t)
                         nmsg[nb] += 1
                         out_count[C_CALLS] += 1
                         if trace:
@@ -962,13 +932,7 @@ def simulate(
                 aid_open[j] = True
                 if nmsg[nb] < MCAP:
                     q = nmsg[nb]
-                    msg[nb, q, M_KIND] = MSG_CALL
-                    msg[nb, q, M_SUB] = CALL_AID
-                    msg[nb, q, M_FROM] = lead
-                    msg[nb, q, M_PART] = j
-                    msg[nb, q, M_COST] = 0.0
-                    msg[nb, q, M_CAP] = pw[j] * peff[j] - capsum
-                    msg[nb, q, M_ROUND] = t
+                    _put(msg[nb, q], MSG_CALL, CALL_AID, lead, j, 0.0, pw[j] * peff[j] - capsum, t)
                     nmsg[nb] += 1
                     out_count[C_CALLS] += 1
                     out_count[C_AIDS] += 1

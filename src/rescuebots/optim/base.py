@@ -30,6 +30,47 @@ class Optimizer(Protocol):
         """Continue from :meth:`state`."""
 
 
+class Tracked:
+    """What every optimiser here shares: the generation asked and not yet told, the generation
+    count, and the best weight set seen with its score (and their part of the state)."""
+
+    def __init__(self) -> None:
+        self.pending: np.ndarray | None = None
+        self.generation = 0
+        self.best_w = np.zeros(7)
+        self.best_s = np.inf
+
+    def _told(self, scores: np.ndarray) -> np.ndarray:
+        """Check the scores of the pending generation, note the best; returns them as float64."""
+        if self.pending is None:
+            raise RuntimeError("tell() before ask()")
+        scores = np.asarray(scores, dtype=np.float64).reshape(-1)
+        if scores.shape[0] != self.pending.shape[0]:
+            raise ValueError("one score per asked weight set")
+        i = int(np.argmin(scores))
+        if scores[i] < self.best_s:
+            self.best_s, self.best_w = float(scores[i]), self.pending[i].copy()
+        return scores
+
+    def _next_generation(self) -> None:
+        self.pending = None
+        self.generation += 1
+
+    def best(self) -> tuple[np.ndarray, float]:
+        """The best weight set scored so far and its score."""
+        return self.best_w.copy(), self.best_s
+
+    def _base_state(self) -> dict[str, Any]:
+        return {"generation": self.generation, "pending": None if self.pending is None else self.pending.tolist(),
+                "best_w": self.best_w.tolist(), "best_s": self.best_s if np.isfinite(self.best_s) else None}
+
+    def _load_base(self, state: dict[str, Any]) -> None:
+        self.generation = int(state["generation"])
+        self.pending = None if state["pending"] is None else np.array(state["pending"], dtype=np.float64)
+        self.best_w = np.array(state["best_w"], dtype=np.float64)
+        self.best_s = np.inf if state["best_s"] is None else float(state["best_s"])
+
+
 @dataclass
 class Termination:
     """Stop when the best score of ``window`` successive generations differs by less than

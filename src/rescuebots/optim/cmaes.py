@@ -15,13 +15,14 @@ from typing import Any
 import numpy as np
 
 from rescuebots.errors import RescueError
-from rescuebots.optim.base import HIGH, LOW
+from rescuebots.optim.base import HIGH, LOW, Tracked
 
 
-class CMAES:
+class CMAES(Tracked):
     """CMA-ES with ``population`` samples per generation, starting at 0 with sigma 0.5."""
 
     def __init__(self, seed: int = 0, population: int = 20, sigma0: float = 0.5) -> None:
+        super().__init__()
         try:
             import cma
         except ImportError:  # pragma: no cover - depends on the install
@@ -31,10 +32,6 @@ class CMAES:
         self.es = cma.CMAEvolutionStrategy(np.zeros(7), sigma0, opts)
         self.np_state = np.random.get_state()
         np.random.set_state(outer)
-        self.pending: np.ndarray | None = None
-        self.generation = 0
-        self.best_w = np.zeros(7)
-        self.best_s = np.inf
 
     def ask(self) -> np.ndarray:
         if self.pending is None:
@@ -51,27 +48,16 @@ class CMAES:
             np.random.set_state(outer)
 
     def tell(self, scores: np.ndarray) -> None:
-        if self.pending is None:
-            raise RuntimeError("tell() before ask()")
-        scores = np.asarray(scores, dtype=np.float64).reshape(-1)
+        """Their scores (lower is better)."""
+        scores = self._told(scores)
         self._own_rng(self.es.tell, list(self.pending), list(scores))
-        i = int(np.argmin(scores))
-        if scores[i] < self.best_s:
-            self.best_s, self.best_w = float(scores[i]), self.pending[i].copy()
-        self.pending = None
-        self.generation += 1
-
-    def best(self) -> tuple[np.ndarray, float]:
-        return self.best_w.copy(), self.best_s
+        self._next_generation()
 
     def state(self) -> dict[str, Any]:
-        return {"generation": self.generation, "pending": None if self.pending is None else self.pending.tolist(),
-                "best_w": self.best_w.tolist(), "best_s": self.best_s if np.isfinite(self.best_s) else None,
-                "es": base64.b64encode(pickle.dumps((self.es, self.np_state))).decode()}
+        """The state, JSON-serialisable (see the module docstring for its limit)."""
+        return self._base_state() | {"es": base64.b64encode(pickle.dumps((self.es, self.np_state))).decode()}
 
     def load(self, state: dict[str, Any]) -> None:
-        self.generation = int(state["generation"])
-        self.pending = None if state["pending"] is None else np.array(state["pending"], dtype=np.float64)
-        self.best_w = np.array(state["best_w"], dtype=np.float64)
-        self.best_s = np.inf if state["best_s"] is None else float(state["best_s"])
+        """Continue from :meth:`state`."""
+        self._load_base(state)
         self.es, self.np_state = pickle.loads(base64.b64decode(state["es"]))  # noqa: S301 - our own store

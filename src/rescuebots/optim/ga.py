@@ -22,10 +22,10 @@ from typing import Any
 
 import numpy as np
 
-from rescuebots.optim.base import HIGH, LOW
+from rescuebots.optim.base import HIGH, LOW, Tracked
 
 
-class PaperGA:
+class PaperGA(Tracked):
     """The paper's GA. See the module docstring for the operators."""
 
     def __init__(
@@ -42,15 +42,12 @@ class PaperGA:
             raise ValueError("need population >= 2, n_parents >= 2 and 0 <= elitism <= n_parents")
         if mutation not in ("uniform", "gaussian"):
             raise ValueError("mutation is 'uniform' or 'gaussian'")
+        super().__init__()
         self.population, self.n_parents, self.elitism = population, n_parents, elitism
         self.mutation_rate, self.mutation, self.mutation_sd = mutation_rate, mutation, mutation_sd
         self.rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
         self.parents = np.zeros((0, 7))
         self.parent_scores = np.zeros(0)
-        self.pending: np.ndarray | None = None
-        self.generation = 0
-        self.best_w = np.zeros(7)
-        self.best_s = np.inf
 
     # ---- operators ----------------------------------------------------------------------------
     def selection_probabilities(self, n: int) -> np.ndarray:
@@ -96,40 +93,22 @@ class PaperGA:
 
     def tell(self, scores: np.ndarray) -> None:
         """Scores of the asked generation (lower is better)."""
-        if self.pending is None:
-            raise RuntimeError("tell() before ask()")
-        scores = np.asarray(scores, dtype=np.float64).reshape(-1)
-        if scores.shape[0] != self.pending.shape[0]:
-            raise ValueError("one score per asked weight set")
+        scores = self._told(scores)
+        assert self.pending is not None
         pool_w = np.concatenate([self.parents, self.pending])
         pool_s = np.concatenate([self.parent_scores, scores])
         order = np.argsort(pool_s, kind="stable")[: self.n_parents]
         self.parents, self.parent_scores = pool_w[order], pool_s[order]
-        i = int(np.argmin(scores))
-        if scores[i] < self.best_s:
-            self.best_s, self.best_w = float(scores[i]), self.pending[i].copy()
-        self.pending = None
-        self.generation += 1
-
-    def best(self) -> tuple[np.ndarray, float]:
-        """The best weight set scored so far and its score."""
-        return self.best_w.copy(), self.best_s
+        self._next_generation()
 
     def state(self) -> dict[str, Any]:
         """The full state, JSON-serialisable."""
-        return {
-            "generation": self.generation, "parents": self.parents.tolist(), "parent_scores": self.parent_scores.tolist(),
-            "pending": None if self.pending is None else self.pending.tolist(),
-            "best_w": self.best_w.tolist(), "best_s": self.best_s if np.isfinite(self.best_s) else None,
-            "rng": self.rng.bit_generator.state,
-        }
+        return self._base_state() | {"parents": self.parents.tolist(), "parent_scores": self.parent_scores.tolist(),
+                                     "rng": self.rng.bit_generator.state}
 
     def load(self, state: dict[str, Any]) -> None:
         """Continue from :meth:`state`."""
-        self.generation = int(state["generation"])
+        self._load_base(state)
         self.parents = np.array(state["parents"], dtype=np.float64).reshape(-1, 7)
         self.parent_scores = np.array(state["parent_scores"], dtype=np.float64)
-        self.pending = None if state["pending"] is None else np.array(state["pending"], dtype=np.float64)
-        self.best_w = np.array(state["best_w"], dtype=np.float64)
-        self.best_s = np.inf if state["best_s"] is None else float(state["best_s"])
         self.rng.bit_generator.state = state["rng"]
