@@ -112,7 +112,8 @@ def test_other_optimisers_speak_ask_tell_in_the_box(cls):
     st = opt.state()
     again = cls(seed=2, population=10)
     again.load(st)
-    if cls is RandomSearch:  # CMA-ES resumes its distribution, not its random stream (see cmaes.py)
-        assert np.array_equal(again.ask(), opt.ask())
-    else:
-        assert np.allclose(again.es.mean, opt.es.mean)
+    assert np.array_equal(again.ask(), opt.ask())
+    # and the two continue alike
+    again.tell(f(again.ask()))
+    opt.tell(f(opt.ask()))
+    assert np.array_equal(again.ask(), opt.ask())
