@@ -29,6 +29,10 @@ CREATE TABLE IF NOT EXISTS runs(
 CREATE TABLE IF NOT EXISTS generations(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, best REAL NOT NULL, mean REAL NOT NULL,
     wall_s REAL NOT NULL, state TEXT NOT NULL, bests TEXT NOT NULL, PRIMARY KEY(run_id, gen));
+CREATE TABLE IF NOT EXISTS evaluations(
+    experiment TEXT NOT NULL, label TEXT NOT NULL, chunk INTEGER NOT NULL, weights TEXT NOT NULL, conflicts INTEGER NOT NULL,
+    seed INTEGER NOT NULL, trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, suite_scores TEXT NOT NULL,
+    completed TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, label, chunk));
 CREATE TABLE IF NOT EXISTS individuals(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, idx INTEGER NOT NULL, weights TEXT NOT NULL,
     score REAL NOT NULL, trial_scores TEXT NOT NULL, PRIMARY KEY(run_id, gen, idx));
@@ -170,6 +174,20 @@ class Store:
         self.db.execute("UPDATE runs SET status='finished', finished=?, best_score=?, best_weights=?, reason=? WHERE id=?",
                         (time.time(), best_score, json.dumps(best_weights), reason, run_id))
 
+    def add_evaluation(self, experiment: str, label: str, chunk: int, weights: list[float], conflicts: bool, seed: int,
+                       trial_offset: int, suite_scores: list[int], completed: list[int], wall_s: float) -> None:
+        """Store one chunk of trials of a weight set (``suite_scores`` and ``completed`` per trial)."""
+        self.db.execute("INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                        (experiment, label, chunk, json.dumps(weights), int(conflicts), seed, trial_offset, len(suite_scores),
+                         json.dumps([int(v) for v in suite_scores]), json.dumps([int(v) for v in completed]), wall_s))
+
+    def evaluation_chunks(self, experiment: str, label: str) -> list[dict[str, Any]]:
+        """The stored chunks of one evaluation, in order."""
+        cur = self.db.execute("SELECT chunk, weights, conflicts, seed, trial_offset, trials, suite_scores, completed, wall_s "
+                              "FROM evaluations WHERE experiment=? AND label=? ORDER BY chunk", (experiment, label))
+        return [{"chunk": c, "weights": json.loads(w), "conflicts": bool(cf), "seed": sd, "trial_offset": to, "trials": n,
+                 "suite_scores": json.loads(ss), "completed": json.loads(cp), "wall_s": ws} for c, w, cf, sd, to, n, ss, cp, ws in cur]
+
     def integrity(self) -> str:
         """``PRAGMA integrity_check``'s answer (``ok`` when sound)."""
         return self.db.execute("PRAGMA integrity_check").fetchone()[0]
@@ -178,7 +196,7 @@ class Store:
         """Write every table as CSV into ``out``; returns the files."""
         out.mkdir(parents=True, exist_ok=True)
         files = []
-        for table in ("experiments", "runs", "generations", "individuals"):
+        for table in ("experiments", "runs", "generations", "individuals", "evaluations"):
             cur = self.db.execute(f"SELECT * FROM {table}")  # noqa: S608 - fixed names
             p = out / f"{table}.csv"
             with open(p, "w", newline="") as f:

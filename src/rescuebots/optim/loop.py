@@ -94,6 +94,7 @@ def optimize(
     *,
     resume: bool = False,
     on_generation: Callable[[int, int, float, Termination], None] | None = None,
+    kind: str = "optimize",
 ) -> list[RunResult]:
     """Run (or resume) every run of an experiment.
 
@@ -105,8 +106,9 @@ def optimize(
         runner: Scores weight sets (see :mod:`rescuebots.optim.runners`).
         resume: Continue a stored experiment with the same settings.
         on_generation: Called as ``(run index, generation, best so far, termination)``.
+        kind: The experiment's kind in the store (experiments of one kind are compared on resume).
     """
-    key = open_experiment(store, settings, resume)
+    key = open_experiment(store, settings, resume, kind)
     results = []
     for k in range(settings["runs"]):
         seed = run_seed(settings["seed"], k)

@@ -23,18 +23,24 @@ class LocalRunner:
         self.packed, self.conflicts = packed, conflicts
 
     def __call__(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> np.ndarray:
-        ev = evaluate_packed(self.packed, weights, conflicts=self.conflicts, trials=trials, seed=seed, trial_offset=trial_offset)
-        return ev.suite_scores
+        return self.scores(weights, trials=trials, seed=seed, trial_offset=trial_offset)[0]
+
+    def scores(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray]:
+        """Suite scores and missions completed, both int64 (n, trials)."""
+        return _score_chunk(self.packed, weights, self.conflicts, trials, seed, trial_offset, None)
 
     def close(self) -> None:
         """Nothing to release."""
 
 
-def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int) -> np.ndarray:
-    import numba
+def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int,
+                 threads: int | None = 1) -> tuple[np.ndarray, np.ndarray]:
+    if threads is not None:
+        import numba
 
-    numba.set_num_threads(1)  # one task per worker thread
-    return evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset).suite_scores
+        numba.set_num_threads(threads)  # on a worker: one task per worker thread
+    ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset)
+    return ev.suite_scores, ev.completed.sum(axis=-1)
 
 
 class DaskRunner:
@@ -69,11 +75,21 @@ class DaskRunner:
         self.packed = self.client.scatter(packed, broadcast=True)
 
     def __call__(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> np.ndarray:
-        futures = [
-            self.client.submit(_score_chunk, self.packed, weights[a : a + self.chunk], self.conflicts, trials, seed, trial_offset, pure=False)
-            for a in range(0, weights.shape[0], self.chunk)
-        ]
-        return np.concatenate(self.client.gather(futures), axis=0)
+        return self.scores(weights, trials=trials, seed=seed, trial_offset=trial_offset)[0]
+
+    def scores(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray]:
+        """Suite scores and missions completed, both int64 (n, trials); tasks split weight sets
+        in chunks and, for a single weight set, its trials."""
+        if weights.shape[0] == 1 and trials > 1:
+            step = max(1, trials // (4 * max(1, len(self.client.scheduler_info()["workers"]))))
+            parts = [(weights, min(step, trials - a), trial_offset + a) for a in range(0, trials, step)]
+            axis = 1
+        else:
+            parts = [(weights[a : a + self.chunk], trials, trial_offset) for a in range(0, weights.shape[0], self.chunk)]
+            axis = 0
+        futures = [self.client.submit(_score_chunk, self.packed, w, self.conflicts, n, seed, off, pure=False) for w, n, off in parts]
+        got = self.client.gather(futures)
+        return np.concatenate([g[0] for g in got], axis=axis), np.concatenate([g[1] for g in got], axis=axis)
 
     def close(self) -> None:
         """Close the client (and the local cluster, if we started it)."""

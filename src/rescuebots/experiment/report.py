@@ -1,0 +1,206 @@
+"""The report of a reproduction, built from the store alone (``rescuebots report``).
+
+Writes into the output folder: ``report.md`` (readable on its own, figures embedded), ``tables/``
+(each table as Markdown and CSV) and ``figures/`` (each figure as PNG and SVG). Everything is
+written to a temporary folder first and moved into place at the end, so a failed report never
+leaves a half-written one.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from rescuebots.errors import RescueError
+from rescuebots.experiment.stats import compare, magnitude
+from rescuebots.experiment.store import Store
+from rescuebots.model.cost import TERMS
+from rescuebots.model.weights import NAMED, as_mapping, as_vector
+
+#: The paper's reported figures (Table 3 and the findings of section 5).
+PAPER_TABLE3 = {"std": 1368.7, "median": 90623.0, "mean": 90535.63}
+#: The paper's comparisons: (figure, first, second, what the paper found).
+COMPARISONS = (
+    ("Figure 3", "intuitive-nocr", "ga-nocr", "GA weights beat intuitive ones without conflict resolution"),
+    ("Figure 4", "intuitive-cr", "ga-cr", "GA weights beat intuitive ones with conflict resolution"),
+    ("Figure 5", "ga-nocr", "ga-cr", "conflict resolution beats none (GA weights of each)"),
+)
+LABELS = {"ga-cr": "GA weights, conflict resolution", "ga-nocr": "GA weights, no conflict resolution",
+          "intuitive-cr": "intuitive weights, conflict resolution", "intuitive-nocr": "intuitive weights, no conflict resolution"}
+#: Figures 6 to 11 of the paper, then ours for obstacles.
+WEIGHT_FIGURES = (("Figure 6", "angle"), ("Figure 7", "distance"), ("Figure 8", "velocity"), ("Figure 9", "priority"),
+                  ("Figure 10", "cost"), ("Figure 11", "effort"), ("Figure 12 (ours)", "obstacles"))
+
+
+@dataclass
+class ReportData:
+    """What the report shows, read from the store."""
+
+    key: str
+    settings: dict[str, Any]
+    ga: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # label -> runs (with "history")
+    evals: dict[str, dict[str, Any]] = field(default_factory=dict)  # label -> weights, S, completed, missions
+    wall_s: float = 0.0
+    versions: dict[str, str] = field(default_factory=dict)
+
+
+def load_report_data(store: Store) -> ReportData:
+    """Read the (single, or most recent) reproduction in ``store``.
+
+    Raises:
+        RescueError: when the store holds no finished reproduction.
+    """
+    exps = store.db.execute("SELECT key, settings FROM experiments WHERE kind='reproduce' ORDER BY created DESC").fetchall()
+    if not exps:
+        raise RescueError("holds no reproduction; run 'rescuebots reproduce --store FILE' first", source=str(store.path))
+    key, settings = exps[0][0], json.loads(exps[0][1])
+    data = ReportData(key=key, settings=settings)
+    for label in ("ga-cr", "ga-nocr"):
+        runs = []
+        for (exp_key,) in store.db.execute("SELECT key FROM experiments WHERE kind=?", (f"reproduce-{label}",)):
+            for (rid,) in store.db.execute("SELECT id FROM runs WHERE experiment=? ORDER BY idx", (exp_key,)):
+                r = store.get_run(rid)
+                if r["settings"].get("parent") != key:
+                    break
+                if r["status"] != "finished":
+                    raise RescueError(f"its reproduction is not finished ({label} run {r['idx'] + 1}); add --resume to finish it",
+                                      source=str(store.path))
+                r["history"] = store.generations(rid)
+                runs.append(r)
+        if len(runs) != settings["ga_runs"]:
+            raise RescueError(f"its reproduction is not finished ({label}); add --resume to finish it", source=str(store.path))
+        data.ga[label] = runs
+        data.versions = runs[0]["versions"]
+    for label in ("ga-cr", "ga-nocr", "intuitive-nocr", "intuitive-cr"):
+        chunks = store.evaluation_chunks(key, label)
+        S = [v for c in chunks for v in c["suite_scores"]]
+        if len(S) != settings["final_trials"]:
+            raise RescueError(f"its reproduction is not finished (evaluation {label}); add --resume to finish it", source=str(store.path))
+        data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
+                             "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"]}
+    row = store.db.execute("SELECT value FROM meta WHERE key=?", (f"reproduce-wall:{key}",)).fetchone()
+    data.wall_s = float(row[0]) if row else 0.0
+    return data
+
+
+def _table(path: Path, header: list[str], rows: list[list[Any]]) -> str:
+    """Write a table as CSV and Markdown; returns the Markdown."""
+    with open(path.with_suffix(".csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+
+    def cell(v: Any) -> str:
+        return f"{v:,.2f}" if isinstance(v, float) else str(v)
+
+    md = "| " + " | ".join(header) + " |\n| " + " | ".join("---" for _ in header) + " |\n"
+    md += "".join("| " + " | ".join(cell(v) for v in r) + " |\n" for r in rows)
+    path.with_suffix(".md").write_text(md)
+    return md
+
+
+def tables(data: ReportData, folder: Path) -> dict[str, str]:
+    """Write every table; returns their Markdown by name."""
+    folder.mkdir(parents=True, exist_ok=True)
+    out: dict[str, str] = {}
+    n_scen = data.settings.get("n_scenarios")
+    runs = data.ga["ga-cr"]
+    best_run = min(runs, key=lambda r: r["best_score"])
+    out["table2"] = _table(folder / "table2", ["weight", "value"], [[t, round(v, 4)] for t, v in as_mapping(best_run["best_weights"]).items()])
+    bests = np.array([r["best_score"] for r in runs])
+    t3 = [["standard deviation", float(np.std(bests, ddof=1)) if bests.size > 1 else 0.0],
+          ["median", float(np.median(bests))], ["mean", float(np.mean(bests))], ["runs", len(bests)]]
+    out["table3"] = _table(folder / "table3", ["statistic of the best scores of the GA runs", "value"], t3)
+    intuitive = as_mapping(as_vector(NAMED["intuitive"]))
+    ga_cr = as_mapping(data.evals["ga-cr"]["weights"])
+    ga_nocr = as_mapping(data.evals["ga-nocr"]["weights"])
+    out["table4"] = _table(folder / "table4", ["weight", "CR: intuitive", "CR: GA", "no CR: intuitive", "no CR: GA"],
+                           [[t, intuitive[t], round(ga_cr[t], 4), intuitive[t], round(ga_nocr[t], 4)] for t in TERMS])
+    rows = []
+    for fig, a, b, _ in COMPARISONS:
+        c = compare(data.evals[a]["S"], data.evals[b]["S"], seed=data.settings["seed"])
+        rows.append([fig, LABELS[a], LABELS[b], round(c["median_a"], 1), f"[{c['low_a']:,.0f}, {c['high_a']:,.0f}]",
+                     round(c["median_b"], 1), f"[{c['low_b']:,.0f}, {c['high_b']:,.0f}]", c["U"], f"{c['p']:.3g}",
+                     round(c["cliffs_delta"], 3), magnitude(c["cliffs_delta"]),
+                     f"{100 * data.evals[a]['completed'].mean() / max(1, n_scen or 1):.1f}%",
+                     f"{100 * data.evals[b]['completed'].mean() / max(1, n_scen or 1):.1f}%"])
+    out["stats"] = _table(folder / "comparisons", ["comparison", "first", "second", "median S (first)", "95% CI", "median S (second)",
+                                                    "95% CI", "Mann-Whitney U", "p", "Cliff's delta", "effect",
+                                                    "missions completed (first)", "missions completed (second)"], rows)
+    verdict = []
+    for fig, a, b, finding in COMPARISONS:
+        c = compare(data.evals[a]["S"], data.evals[b]["S"], seed=data.settings["seed"])
+        holds = c["median_b"] < c["median_a"] and c["p"] < 0.05
+        verdict.append([fig, finding, "yes" if holds else "no",
+                        f"median S {c['median_a']:,.0f} vs {c['median_b']:,.0f}, p = {c['p']:.3g}, delta = {c['cliffs_delta']:.2f}"])
+    verdict += [["Table 3", "median of the best GA scores (CR)", f"paper {PAPER_TABLE3['median']:,.0f}", f"this run {np.median(bests):,.0f}"],
+                ["Table 3", "mean of the best GA scores (CR)", f"paper {PAPER_TABLE3['mean']:,.2f}", f"this run {np.mean(bests):,.2f}"],
+                ["Table 3", "standard deviation (CR)", f"paper {PAPER_TABLE3['std']:,.1f}", f"this run {t3[0][1]:,.1f}"]]
+    out["paper"] = _table(folder / "paper_vs_run", ["where", "the paper's finding or figure", "holds here / paper", "this run"], verdict)
+    s = data.settings
+    out["settings"] = _table(folder / "settings", ["setting", "value"],
+                             [[k, json.dumps(v) if not isinstance(v, (int, float, str)) else v] for k, v in sorted(s.items())]
+                             + [["versions", json.dumps(data.versions)], ["wall time (s)", round(data.wall_s, 1)]])
+    return out
+
+
+def build_report(store: Store, out: Path) -> Path:
+    """Write the whole report of the reproduction in ``store`` into ``out``; returns report.md."""
+    from rescuebots.viz import figures
+
+    data = load_report_data(store)
+    from rescuebots.scenarios.library import load_suite
+
+    data.settings["n_scenarios"] = len(load_suite(data.settings["suite"]))
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=".report-", dir=out.parent))
+    except OSError as e:
+        raise RescueError(f"cannot be written ({e.strerror})", source=str(out)) from None
+    try:
+        md = tables(data, tmp / "tables")
+        fig = tmp / "figures"
+        fig.mkdir()
+        best_run = min(data.ga["ga-cr"], key=lambda r: r["best_score"])
+        files = {"fig2": figures.score_by_generation(fig / "fig2", [[g["best"] for g in r["history"]] for r in data.ga["ga-cr"]],
+                                                     best_index=data.ga["ga-cr"].index(best_run))}
+        for name, (figname, a, b, _) in zip(("fig3", "fig4", "fig5"), COMPARISONS):
+            files[name] = figures.trial_scores(fig / name, data.evals[a]["S"], data.evals[b]["S"], LABELS[a], LABELS[b],
+                                               f"{figname}: {LABELS[a]} against {LABELS[b]}")
+        for i, (figname, term) in enumerate(WEIGHT_FIGURES):
+            values = [as_mapping(r["best_weights"])[term] for r in data.ga["ga-cr"]]
+            files[f"fig{6 + i}"] = figures.weight_trend(fig / f"fig{6 + i}_{term}", values, f"{figname}: best {term} weight across GA runs")
+        s = data.settings
+        text = [f"# Reproduction of the immunized multi-robot search and rescue experiment ({s['preset']} preset)", "",
+                f"Suite `{s['suite']}` ({s['n_scenarios']} scenarios, hash {s['suite_hash']}); {s['ga_runs']} GA runs per setting, "
+                f"population {s['population']}, at most {s['max_generations']} generations; {s['final_trials']} trials per evaluation; "
+                f"seed {s['seed']}; wall time {data.wall_s:,.0f} s; versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
+                "## What holds", "", md["paper"], "",
+                "## Table 2: the best weight set of the GA (conflict resolution)", "", md["table2"], "",
+                "## Table 3: the best scores of the GA runs (conflict resolution)", "", md["table3"], "",
+                "## Table 4: the four weight sets", "", md["table4"], "",
+                "## The comparisons, with the statistics the paper lacks", "",
+                "Median suite score S with a 95% bootstrap interval, the two-sided Mann-Whitney U test, Cliff's delta "
+                "(negative: the first scores lower, i.e. better) and the share of missions that finished within the step limit.", "",
+                md["stats"], "", "## Figures", ""]
+        captions = {"fig2": "Figure 2: best score by generation (the run of Table 2 in bold)",
+                    "fig3": "Figure 3", "fig4": "Figure 4", "fig5": "Figure 5"}
+        for name, path in files.items():
+            cap = captions.get(name, path.stem.replace("_", " "))
+            text += [f"![{cap}](figures/{path.name})", ""]
+        text += ["## Settings", "", md["settings"]]
+        (tmp / "report.md").write_text("\n".join(text) + "\n")
+        if out.exists():
+            shutil.rmtree(out)
+        tmp.replace(out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out / "report.md"

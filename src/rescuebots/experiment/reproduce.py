@@ -1,0 +1,173 @@
+"""The paper's experiment (section 4.2; MODEL.md section 13), stored step by step.
+
+1. The GA with conflict resolution, ``ga_runs`` times (the paper: fifteen).
+2. The best weight set of those runs, ``final_trials`` trials of the suite, with conflict resolution.
+3. The GA without conflict resolution, ``ga_runs`` times.
+4. Its best weight set, ``final_trials`` trials, without conflict resolution.
+5. The intuitive weights (Table 1), ``final_trials`` trials, without conflict resolution.
+6. The intuitive weights, ``final_trials`` trials, with conflict resolution.
+
+Every generation of every GA run and every chunk of ``chunk_trials`` trials is committed to the
+store before the next begins, so a killed run resumes where it stopped and finishes with the same
+numbers. Steps 2, 4, 5 and 6 use one evaluation seed and trials 0 .. final_trials - 1, so the
+pairs the paper compares are scored on the same missions. The report is built from the store
+alone (:mod:`rescuebots.experiment.report`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+from rescuebots.engine.pack import canonical, pack
+from rescuebots.experiment.store import Store
+from rescuebots.model.weights import load_weights
+from rescuebots.optim.loop import open_experiment, optimize, settings_key
+from rescuebots.scenarios.library import Suite, load_suite
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "paper": {"suite": "paper50", "ga_runs": 15, "population": 20, "max_generations": 30, "ga_trials": 1,
+              "final_trials": 1000, "chunk_trials": 100, "seed": 2013},
+    "quick": {"suite": "smoke", "ga_runs": 3, "population": 10, "max_generations": 6, "ga_trials": 1,
+              "final_trials": 40, "chunk_trials": 20, "seed": 2013},
+}
+
+#: The four evaluations: label -> (weights source, conflicts).
+EVALUATIONS: dict[str, tuple[str, bool]] = {
+    "ga-cr": ("ga-cr", True),
+    "ga-nocr": ("ga-nocr", False),
+    "intuitive-nocr": ("intuitive", False),
+    "intuitive-cr": ("intuitive", True),
+}
+GA_KINDS = {"ga-cr": True, "ga-nocr": False}
+
+
+def load_preset(spec: str) -> dict[str, Any]:
+    """A preset by name (``paper``, ``quick``) or from a YAML/JSON file.
+
+    A file holds ``base`` (``paper`` or ``quick``, default ``quick``) and any keys of
+    :data:`PRESETS` to override, e.g. ``{base: paper, ga_runs: 5, final_trials: 200}``.
+
+    Raises:
+        RescueError: for an unknown name, a missing file, an unknown key or a bad value.
+    """
+    from pathlib import Path
+
+    from rescuebots.errors import RescueError
+    from rescuebots.model.io import parse_text, read_text
+
+    if spec in PRESETS:
+        return dict(PRESETS[spec]) | {"preset": spec}
+    p = Path(spec)
+    if not p.exists() and p.suffix.lower() not in (".yaml", ".yml", ".json"):
+        raise RescueError(f"unknown preset; use one of {', '.join(PRESETS)} or a .yaml/.json file", source=spec, field="--preset")
+    data = parse_text(read_text(p), spec)
+    if not isinstance(data, dict):
+        raise RescueError("a preset file is a mapping of settings", source=spec)
+    base = data.pop("base", "quick")
+    if base not in PRESETS:
+        raise RescueError(f"must be one of {', '.join(PRESETS)}", source=spec, field="base")
+    out = dict(PRESETS[base])
+    for k, v in data.items():
+        if k not in out:
+            raise RescueError(f"unknown key; use base or one of {', '.join(out)}", source=spec, field=str(k))
+        if k == "suite":
+            if not isinstance(v, str):
+                raise RescueError("must be a suite name or path", source=spec, field=k)
+        elif isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            raise RescueError(f"must be a whole number of at least 1 (got {v!r})", source=spec, field=str(k))
+        out[k] = v
+    if out["population"] < 2:
+        raise RescueError("must be at least 2", source=spec, field="population")
+    return out | {"preset": p.stem}
+
+
+def suite_hash(suite: Suite) -> str:
+    """A short hash of a suite's scenarios (what its results depend on)."""
+    return hashlib.sha256("".join(canonical(s) for s in suite.scenarios).encode()).hexdigest()[:16]
+
+
+def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:
+    """The settings of a preset (a name, or a mapping with the keys of :data:`PRESETS`)."""
+    p = load_preset(preset) if isinstance(preset, str) else dict(preset)
+    suite = load_suite(p["suite"])
+    p.setdefault("preset", "custom")
+    p["suite_hash"] = suite_hash(suite)
+    return p, suite
+
+
+def ga_settings(settings: dict[str, Any], conflicts: bool) -> dict[str, Any]:
+    """The optimiser settings of one GA step."""
+    return {
+        "suite": settings["suite"], "suite_hash": settings["suite_hash"], "conflicts": conflicts, "optimizer": "ga",
+        "runs": settings["ga_runs"], "population": settings["population"], "max_generations": settings["max_generations"],
+        "trials": settings["ga_trials"], "elitism": 1, "mutation": "uniform", "mutation_rate": 0.1, "rel_tol": 0.01,
+        "window": 3, "seed": settings["seed"] + (0 if conflicts else 1),
+    }
+
+
+@dataclass
+class Progress:
+    """Progress callbacks: ``step(label, total)`` starts a step, ``advance(label, n)`` moves it."""
+
+    step: Callable[[str, int], None] = lambda label, total: None
+    advance: Callable[[str, int], None] = lambda label, n: None
+
+
+def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
+                  progress: Progress | None = None) -> str:
+    """Run (or resume) the experiment into ``store``; returns its key."""
+    from rescuebots.optim.runners import DaskRunner, LocalRunner
+
+    progress = progress or Progress()
+    settings, suite = reproduce_settings(preset)
+    key = open_experiment(store, settings, resume, kind="reproduce")
+    packed = pack(list(suite.scenarios))
+    t_start = time.time()
+    best: dict[str, list[float]] = {}
+    runners: dict[bool, Any] = {}
+
+    def runner(conflicts: bool) -> Any:
+        if conflicts not in runners:
+            runners[conflicts] = DaskRunner(packed, conflicts, dask) if dask else LocalRunner(packed, conflicts)
+        return runners[conflicts]
+
+    try:
+        for label, conflicts in GA_KINDS.items():
+            gs = ga_settings(settings, conflicts) | {"parent": key}
+            kind = f"reproduce-{label}"
+            progress.step(label, gs["runs"] * gs["max_generations"])
+
+            def on_gen(k: int, g: int, b: float, term: Any, _label: str = label, _cap: int = gs["max_generations"]) -> None:
+                progress.advance(_label, 1 if not term.done else _cap - g)
+
+            results = optimize(gs, store, runner(conflicts), resume=settings_key(gs) in store.experiments(kind),
+                               on_generation=on_gen, kind=kind)
+            top = min(results, key=lambda r: r.best_score)
+            best[label] = top.best_weights
+        for label, (source, conflicts) in EVALUATIONS.items():
+            w = best[source] if source in best else [float(v) for v in load_weights(source)]
+            chunks = store.evaluation_chunks(key, label)
+            total = settings["final_trials"]
+            step = settings["chunk_trials"]
+            progress.step(f"eval {label}", total)
+            progress.advance(f"eval {label}", sum(c["trials"] for c in chunks))
+            for c in range(len(chunks), (total + step - 1) // step):
+                off = c * step
+                n = min(step, total - off)
+                t0 = time.perf_counter()
+                S, done = runner(conflicts).scores(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
+                store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, [int(v) for v in S[0]],
+                                     [int(v) for v in done[0]], time.perf_counter() - t0)
+                progress.advance(f"eval {label}", n)
+    finally:
+        for r in runners.values():
+            r.close()
+    row = store.db.execute("SELECT value FROM meta WHERE key=?", (f"reproduce-wall:{key}",)).fetchone()
+    before = float(row[0]) if row else 0.0
+    store.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (f"reproduce-wall:{key}", str(before + time.time() - t_start)))
+    return key

@@ -1,0 +1,48 @@
+"""The statistics the paper lacks: bootstrap intervals, the Mann-Whitney U test, an effect size."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def bootstrap_median(x: np.ndarray, n_boot: int = 2000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
+    """The median of ``x`` and a percentile bootstrap interval (seeded, so reports repeat).
+
+    Returns:
+        ``(median, low, high)``.
+    """
+    x = np.asarray(x, dtype=np.float64)
+    rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
+    meds = np.median(x[rng.integers(0, x.size, size=(n_boot, x.size))], axis=1)
+    a = (1.0 - level) / 2.0
+    return float(np.median(x)), float(np.quantile(meds, a)), float(np.quantile(meds, 1.0 - a))
+
+
+def compare(a: np.ndarray, b: np.ndarray, seed: int = 0) -> dict[str, float]:
+    """Compare two samples of suite scores (lower is better).
+
+    Returns:
+        Medians with 95% bootstrap intervals, the two-sided Mann-Whitney U (for ``a``) and its p
+        value, and Cliff's delta = P(a > b) - P(a < b): negative when ``a`` tends to score lower
+        (better) than ``b``; |delta| < 0.147 negligible, < 0.33 small, < 0.474 medium, else large.
+    """
+    from scipy.stats import mannwhitneyu
+
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    ma, la, ha = bootstrap_median(a, seed=seed)
+    mb, lb, hb = bootstrap_median(b, seed=seed + 1)
+    if np.all(a == a[0]) and np.all(b == a[0]):
+        u, p = a.size * b.size / 2.0, 1.0
+    else:
+        res = mannwhitneyu(a, b, alternative="two-sided")
+        u, p = float(res.statistic), float(res.pvalue)
+    delta = 2.0 * u / (a.size * b.size) - 1.0
+    return {"median_a": ma, "low_a": la, "high_a": ha, "median_b": mb, "low_b": lb, "high_b": hb,
+            "U": u, "p": p, "cliffs_delta": delta, "n_a": float(a.size), "n_b": float(b.size)}
+
+
+def magnitude(delta: float) -> str:
+    """Words for the size of Cliff's delta (Romano et al. 2006 thresholds)."""
+    d = abs(delta)
+    return "negligible" if d < 0.147 else "small" if d < 0.33 else "medium" if d < 0.474 else "large"

@@ -1,0 +1,157 @@
+"""The reproduction end to end on a small preset: every file of the report, its numbers against
+the store, the report rebuilt from the store alone, and a killed run resumed to the same numbers."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from rescuebots.cli.main import main
+from rescuebots.experiment.report import build_report, load_report_data
+from rescuebots.experiment.reproduce import EVALUATIONS, run_reproduce
+from rescuebots.experiment.stats import bootstrap_median, compare
+from rescuebots.experiment.store import Store
+
+TINY = {"suite": "smoke", "ga_runs": 2, "population": 4, "max_generations": 3, "ga_trials": 1,
+        "final_trials": 12, "chunk_trials": 5, "seed": 7, "preset": "tiny"}
+
+FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6_angle", "fig7_distance", "fig8_velocity", "fig9_priority",
+           "fig10_cost", "fig11_effort", "fig12_obstacles"]
+TABLES = ["table2", "table3", "table4", "comparisons", "paper_vs_run", "settings"]
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.reader(f))
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    d = tmp_path_factory.mktemp("repro")
+    st = Store(d / "s.db")
+    run_reproduce(dict(TINY), st)
+    path = build_report(st, d / "report")
+    return st, d, path
+
+
+def test_every_table_and_figure_is_written(tiny):
+    st, d, path = tiny
+    text = path.read_text()
+    for t in TABLES:
+        assert (d / "report" / "tables" / f"{t}.md").stat().st_size > 0
+        assert len(read_csv(d / "report" / "tables" / f"{t}.csv")) >= 2
+    for f in FIGURES:
+        png = d / "report" / "figures" / f"{f}.png"
+        svg = d / "report" / "figures" / f"{f}.svg"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and svg.read_text().lstrip().startswith("<?xml")
+        assert f"figures/{f}.png" in text
+    for heading in ("Table 2", "Table 3", "Table 4", "What holds", "Mann-Whitney", "Settings"):
+        assert heading in text
+
+
+def test_table_numbers_match_the_store(tiny):
+    st, d, _ = tiny
+    data = load_report_data(st)
+    bests = np.array([r["best_score"] for r in data.ga["ga-cr"]])
+    t3 = {row[0]: float(row[1]) for row in read_csv(d / "report" / "tables" / "table3.csv")[1:]}
+    assert t3["median"] == np.median(bests) and t3["mean"] == pytest.approx(np.mean(bests))
+    assert t3["standard deviation"] == pytest.approx(np.std(bests, ddof=1))
+    best_run = min(data.ga["ga-cr"], key=lambda r: r["best_score"])
+    t2 = [float(row[1]) for row in read_csv(d / "report" / "tables" / "table2.csv")[1:]]
+    assert t2 == pytest.approx([round(v, 4) for v in best_run["best_weights"]])
+    # the GA weights evaluated are the best of the runs; the evaluations hold every trial
+    assert data.evals["ga-cr"]["weights"] == best_run["best_weights"]
+    for label in EVALUATIONS:
+        assert data.evals[label]["S"].shape == (TINY["final_trials"],)
+    rows = read_csv(d / "report" / "tables" / "comparisons.csv")[1:]
+    c = compare(data.evals["intuitive-nocr"]["S"], data.evals["ga-nocr"]["S"], seed=TINY["seed"])
+    assert float(rows[0][3]) == pytest.approx(round(c["median_a"], 1)) and float(rows[0][7]) == pytest.approx(c["U"])
+    assert float(rows[0][3]) == pytest.approx(np.median(data.evals["intuitive-nocr"]["S"]))
+
+
+def test_evaluations_are_what_the_engine_gives(tiny):
+    from rescuebots.engine.api import evaluate
+    from rescuebots.scenarios.library import load_suite
+
+    st, _, _ = tiny
+    data = load_report_data(st)
+    e = data.evals["intuitive-cr"]
+    again = evaluate(load_suite("smoke"), e["weights"], conflicts=True, trials=TINY["final_trials"], seed=e["seed"])
+    assert np.array_equal(again.suite_scores[0], e["S"])
+
+
+def test_the_report_is_rebuilt_from_the_store_alone(tiny, capsys):
+    st, d, _ = tiny
+    assert main(["report", "--store", str(d / "s.db"), "--out", str(d / "again")]) == 0
+    for t in TABLES:
+        assert (d / "again" / "tables" / f"{t}.csv").read_text() == (d / "report" / "tables" / f"{t}.csv").read_text()
+
+
+def test_bootstrap_and_effect_size_on_known_samples():
+    a = np.arange(100.0)
+    m, lo, hi = bootstrap_median(a, seed=1)
+    assert m == 49.5 and lo < 49.5 < hi
+    c = compare(a, a + 1000)
+    assert c["cliffs_delta"] == -1.0 and c["p"] < 1e-10
+    assert compare(a, a)["cliffs_delta"] == 0.0
+
+
+def test_an_unfinished_store_is_refused(tmp_path, capsys):
+    st = Store(tmp_path / "empty.db")
+    st.close()
+    assert main(["report", "--store", str(tmp_path / "empty.db"), "--out", str(tmp_path / "r")]) == 2
+    assert "holds no reproduction" in capsys.readouterr().err
+    assert not (tmp_path / "r").exists()
+
+
+def test_bad_presets_are_refused(tmp_path, capsys):
+    assert main(["reproduce", "--preset", "huge", "--out", str(tmp_path / "r")]) == 2
+    assert "unknown preset" in capsys.readouterr().err
+    f = tmp_path / "p.yaml"
+    f.write_text("base: quick\nga_runs: 0\n")
+    assert main(["reproduce", "--preset", str(f), "--out", str(tmp_path / "r")]) == 2
+    assert "ga_runs: must be a whole number" in capsys.readouterr().err
+    f.write_text("base: quick\nruns: 3\n")
+    assert main(["reproduce", "--preset", str(f), "--out", str(tmp_path / "r")]) == 2
+    assert "runs: unknown key" in capsys.readouterr().err
+    assert not list(tmp_path.glob("r*"))
+
+
+def test_killed_reproduce_resumes_to_the_same_report_numbers(tmp_path):
+    preset = tmp_path / "mid.yaml"
+    preset.write_text("base: quick\nsuite: paper50\nga_runs: 2\npopulation: 6\nmax_generations: 6\nfinal_trials: 30\nchunk_trials: 10\n")
+    cmd = [sys.executable, "-m", "rescuebots.cli.main", "reproduce", "--preset", str(preset)]
+    whole = subprocess.run([*cmd, "--out", str(tmp_path / "whole"), "--store", str(tmp_path / "whole.db")], capture_output=True, text=True)
+    assert whole.returncode == 0, whole.stderr
+    db = tmp_path / "killed.db"
+    proc = subprocess.Popen([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+        try:
+            con = sqlite3.connect(db, timeout=1)
+            n = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
+            con.close()
+        except sqlite3.Error:
+            continue
+        if n >= 4:
+            break
+    assert proc.poll() is None, "reproduce ended before it could be killed"
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (tmp_path / "killed" / "report.md").exists()
+    con = sqlite3.connect(db)
+    assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+    con.close()
+    again = subprocess.run([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db), "--resume"], capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr
+    for t in ("table2", "table3", "table4", "comparisons", "paper_vs_run"):
+        assert (tmp_path / "killed" / "tables" / f"{t}.csv").read_text() == (tmp_path / "whole" / "tables" / f"{t}.csv").read_text(), t
