@@ -30,6 +30,7 @@ def run(
     trial: int = typer.Option(0, "--trial", min=0, help="The trial number."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
     trace: Optional[Path] = typer.Option(None, "--trace", help="Write every step and event to this .jsonl file."),
+    timeline: Optional[Path] = typer.Option(None, "--timeline", help="Draw the mission over time to this .png file."),
 ) -> None:
     """Run one mission and summarise it."""
     from rescuebots.engine.api import run_mission
@@ -40,11 +41,19 @@ def run(
     w = load_weights(weights)
     if trace is not None:
         _check_out(trace, "--trace")
-    res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None)
+    if timeline is not None:
+        _check_out(timeline, "--timeline")
+        if timeline.suffix.lower() != ".png":
+            raise fail("must end in .png", source=str(timeline), field="--timeline")
+    res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None)
     if trace is not None:
         from rescuebots.engine.tracefile import write_trace
 
         write_trace(res, sc, trace)
+    if timeline is not None:
+        from rescuebots.viz.timeline import draw_timeline
+
+        draw_timeline(res, sc, timeline)
     if as_json:
         print_json(res.to_dict())
         return
@@ -65,6 +74,8 @@ def run(
                   f"in-bound {c['conflicts_in_bound']}, aiding {c['conflicts_aiding']}")
     if trace is not None:
         console.print(f"trace written to {trace}")
+    if timeline is not None:
+        console.print(f"timeline drawn to {timeline}")
 
 
 def summary(S: np.ndarray, completed: np.ndarray) -> dict[str, float]:

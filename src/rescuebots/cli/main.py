@@ -42,11 +42,13 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
 def _register() -> None:
     from rescuebots.cli import engine as engine_cli
     from rescuebots.cli import optimize as optimize_cli
+    from rescuebots.cli import replay as replay_cli
     from rescuebots.cli import reproduce as reproduce_cli
 
     engine_cli.register(app)
     optimize_cli.register(app)
     reproduce_cli.register(app)
+    replay_cli.register(app)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
