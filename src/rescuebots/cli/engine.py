@@ -146,3 +146,34 @@ def register(app: typer.Typer) -> None:
     app.command("run")(run)
     app.command("evaluate")(evaluate)
     app.command("bench")(bench)
+    app.command("check")(check_cmd)
+
+
+def check_cmd(
+    scenarios: list[str] = typer.Argument(None, help="Scenarios to check (default: cart and smoke-00)."),
+    weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
+    seed: int = typer.Option(0, "--seed", min=0, help="The seed."),
+    no_python: bool = typer.Option(False, "--no-python", help="Skip the (slower) plain-Python comparison."),
+    dask: bool = typer.Option(False, "--dask", help="Also compare with a local Dask cluster."),
+    as_json: bool = typer.Option(False, "--json", help="Print the results as JSON."),
+) -> None:
+    """Check that results are bit-identical across repeats, batches, threads, processes and modes.
+
+    Exit code 0 when every check passes, 1 when one fails, 2 for bad input.
+    """
+    from rescuebots.engine.check import check
+    from rescuebots.model.weights import load_weights
+    from rescuebots.scenarios.library import load_named_scenario
+
+    names = scenarios or ["cart", "smoke-00"]
+    for n in names:
+        load_named_scenario(n)
+    res = check(names, load_weights(weights), seed=seed, python=not no_python, dask=dask)
+    if as_json:
+        print_json([r.__dict__ for r in res])
+    else:
+        for r in res:
+            console.print(f"{'[green]pass[/green]' if r.passed else '[red]FAIL[/red]'}  {r.scenario:<12} {r.check:<36} {r.detail}")
+        console.print(f"{sum(r.passed for r in res)} passed, {sum(not r.passed for r in res)} failed")
+    if not all(r.passed for r in res):
+        raise typer.Exit(1)

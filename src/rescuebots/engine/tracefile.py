@@ -10,12 +10,11 @@ robots ``[x, y, heading, state, target]``, parts ``[x, y, status, priority]``, m
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 from rescuebots.engine.api import MissionResult
 from rescuebots.engine.kernel import STATE_NAMES
-from rescuebots.errors import RescueError
+from rescuebots.fileio import atomic_write
 from rescuebots.model.scenario import Scenario
 
 
@@ -28,8 +27,8 @@ def write_trace(result: MissionResult, scenario: Scenario, path: str | Path) -> 
     events: dict[int, list[dict[str, object]]] = {}
     for rec in tr.event_records(scenario):
         events.setdefault(int(rec["step"]), []).append(rec)  # type: ignore[arg-type]
-    tmp = p.with_name(p.name + ".part")
-    try:
+
+    def write(tmp: Path) -> None:
         with open(tmp, "w", encoding="utf-8") as f:
             header = {
                 "type": "header", "states": list(STATE_NAMES), "robots": [r.id for r in scenario.robots],
@@ -45,8 +44,5 @@ def write_trace(result: MissionResult, scenario: Scenario, path: str | Path) -> 
                     "events": events.get(t, []),
                 }
                 f.write(json.dumps(rec) + "\n")
-        os.replace(tmp, p)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise RescueError(f"cannot be written ({e.strerror})", source=str(p)) from None
-    return p
+
+    return atomic_write(p, write)

@@ -85,8 +85,7 @@ def load_report_data(store: Store) -> ReportData:
             raise RescueError(f"its reproduction is not finished (evaluation {label}); add --resume to finish it", source=str(store.path))
         data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
                              "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"]}
-    row = store.db.execute("SELECT value FROM meta WHERE key=?", (f"reproduce-wall:{key}",)).fetchone()
-    data.wall_s = float(row[0]) if row else 0.0
+    data.wall_s = store.wall_time(key)
     return data
 
 
@@ -200,6 +199,9 @@ def build_report(store: Store, out: Path) -> Path:
         if out.exists():
             shutil.rmtree(out)
         tmp.replace(out)
+    except OSError as e:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise RescueError(f"cannot be written ({e.strerror or e}); nothing was left half-written", source=str(out)) from None
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -167,7 +167,5 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
     finally:
         for r in runners.values():
             r.close()
-    row = store.db.execute("SELECT value FROM meta WHERE key=?", (f"reproduce-wall:{key}",)).fetchone()
-    before = float(row[0]) if row else 0.0
-    store.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (f"reproduce-wall:{key}", str(before + time.time() - t_start)))
+    store.add_wall_time(key, time.time() - t_start)
     return key

@@ -51,6 +51,20 @@ def versions() -> dict[str, str]:
     return {"rescuebots": __version__, "numba": numba.__version__, "numpy": numpy.__version__, "python": platform.python_version()}
 
 
+def _writes(method):  # noqa: ANN001, ANN201
+    """Turn SQLite's failures (a full disk, a read-only file) into one-line errors naming the store."""
+    import functools
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003, ANN202
+        try:
+            return method(self, *args, **kwargs)
+        except sqlite3.Error as e:
+            raise RescueError(f"cannot be written ({e}); the store keeps everything committed before", source=str(self.path)) from None
+
+    return wrapper
+
+
 class Store:
     """An experiment store file.
 
@@ -104,10 +118,12 @@ class Store:
         """Settings of the stored experiments of ``kind``, by key."""
         return {k: json.loads(s) for k, s in self.db.execute("SELECT key, settings FROM experiments WHERE kind=?", (kind,))}
 
+    @_writes
     def add_experiment(self, key: str, kind: str, settings: dict[str, Any]) -> None:
         """Record an experiment's settings (once)."""
         self.db.execute("INSERT OR IGNORE INTO experiments VALUES (?, ?, ?, ?)", (key, kind, json.dumps(settings, sort_keys=True), time.time()))
 
+    @_writes
     def run(self, experiment: str, idx: int, seed: int) -> dict[str, Any]:
         """The run ``idx`` of an experiment, created if new."""
         self.db.execute(
@@ -151,6 +167,7 @@ class Store:
         return [{"gen": g, "best": b, "mean": m, "wall_s": w} for g, b, m, w in
                 self.db.execute("SELECT gen, best, mean, wall_s FROM generations WHERE run_id=? ORDER BY gen", (run_id,))]
 
+    @_writes
     def commit_generation(self, run_id: int, gen: int, weights: Any, scores: Any, trial_scores: Any, state: dict[str, Any],
                           bests: list[float], wall_s: float) -> None:
         """Write one generation, its weight sets and the optimiser's state, atomically."""
@@ -169,11 +186,13 @@ class Store:
             self.db.execute("ROLLBACK")
             raise
 
+    @_writes
     def finish_run(self, run_id: int, best_weights: list[float], best_score: float, reason: str) -> None:
         """Mark a run finished with its result."""
         self.db.execute("UPDATE runs SET status='finished', finished=?, best_score=?, best_weights=?, reason=? WHERE id=?",
                         (time.time(), best_score, json.dumps(best_weights), reason, run_id))
 
+    @_writes
     def add_evaluation(self, experiment: str, label: str, chunk: int, weights: list[float], conflicts: bool, seed: int,
                        trial_offset: int, suite_scores: list[int], completed: list[int], wall_s: float) -> None:
         """Store one chunk of trials of a weight set (``suite_scores`` and ``completed`` per trial)."""
@@ -187,6 +206,19 @@ class Store:
                               "FROM evaluations WHERE experiment=? AND label=? ORDER BY chunk", (experiment, label))
         return [{"chunk": c, "weights": json.loads(w), "conflicts": bool(cf), "seed": sd, "trial_offset": to, "trials": n,
                  "suite_scores": json.loads(ss), "completed": json.loads(cp), "wall_s": ws} for c, w, cf, sd, to, n, ss, cp, ws in cur]
+
+    @_writes
+    def add_wall_time(self, key: str, seconds: float) -> float:
+        """Add ``seconds`` to the wall time recorded for experiment ``key``; returns the total."""
+        row = self.db.execute("SELECT value FROM meta WHERE key=?", (f"wall:{key}",)).fetchone()
+        total = (float(row[0]) if row else 0.0) + seconds
+        self.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (f"wall:{key}", str(total)))
+        return total
+
+    def wall_time(self, key: str) -> float:
+        """The wall time recorded for experiment ``key`` (0 if none)."""
+        row = self.db.execute("SELECT value FROM meta WHERE key=?", (f"wall:{key}",)).fetchone()
+        return float(row[0]) if row else 0.0
 
     def integrity(self) -> str:
         """``PRAGMA integrity_check``'s answer (``ok`` when sound)."""

@@ -162,18 +162,15 @@ def dump_scenario(s: Scenario, fmt: str = "yaml") -> str:
 
 def save_scenario(s: Scenario, path: str | Path) -> Path:
     """Write a scenario to ``path``; the format follows the suffix (``.json`` or YAML)."""
+    from rescuebots.fileio import atomic_write
+
     p = Path(path)
-    fmt = "json" if p.suffix.lower() == ".json" else "yaml"
-    text = dump_scenario(s, fmt)
-    tmp = p.with_name(p.name + ".tmp")
+    text = dump_scenario(s, "json" if p.suffix.lower() == ".json" else "yaml")
     try:
         p.parent.mkdir(parents=True, exist_ok=True)
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(p)
     except OSError as e:
-        tmp.unlink(missing_ok=True)
         raise RescueError(f"cannot be written ({e.strerror})", source=str(p)) from None
-    return p
+    return atomic_write(p, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
 def scenario_schema() -> dict[str, Any]:

@@ -15,7 +15,7 @@ valid and solvable: every robot and part can reach the goal on the navigation gr
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -166,7 +166,11 @@ def generate_scenario(seed: int, index: int, config: GeneratorConfig | None = No
     name = name or f"gen-{seed}-{index:02d}"
     for attempt in range(100):
         rng = np.random.default_rng(np.random.SeedSequence([seed, index, attempt]))
-        data = _draw(rng, cfg, shape, name)
+        try:
+            # after fifty crowded failures, try without debris (it always fits)
+            data = _draw(rng, cfg if attempt < 50 else replace(cfg, obstacles=(0, 0), concave_share=0.0), shape, name)
+        except RuntimeError:  # no free place left in a crowded world
+            continue
         if data is not None and _solvable(data):
             return scenario_from_data(data, name)
     raise RuntimeError(f"could not generate a solvable scenario for seed {seed} index {index}")  # pragma: no cover
@@ -235,8 +239,11 @@ def _draw(rng: np.random.Generator, cfg: GeneratorConfig, shape: str, name: str)
     else:
         n_parts = int(rng.integers(cfg.parts[0], cfg.parts[1] + 1))
         specs = []
+        present = [c for c in ("push", "grip", "lift") if any(c in r["capabilities"] for r in robots)]
         for j in range(n_parts):
             cap = ["push", "grip", "lift"][int(rng.integers(0, 3))]
+            if cap not in present:  # small teams lack a capability: use one they have
+                cap = present[0]
             capable = sorted((r["capacity"] for r in robots if cap in r["capabilities"]), reverse=True)
             if len(capable) >= 2 and rng.random() < cfg.heavy_share:
                 w = _r(rng.uniform(capable[0] + 0.1, capable[0] + capable[1]))

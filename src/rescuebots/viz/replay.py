@@ -103,8 +103,8 @@ def write_animation(sc: dict[str, Any], out: Path, progress: Callable[[int, int]
         raise RescueError("writing .mp4 needs ffmpeg, which is not installed (apt-get install ffmpeg); or write .gif or .html",
                           source=str(out))
     frames = render_frames(sc, progress)
-    tmp = out.with_name(out.name + ".part" + suffix)
-    try:
+
+    def write(tmp: Path) -> None:
         if suffix == ".gif":
             frames[0].save(tmp, save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0, format="GIF")
         else:
@@ -118,9 +118,8 @@ def write_animation(sc: dict[str, Any], out: Path, progress: Callable[[int, int]
                 p.stdin.write(f.crop((0, 0, w2, h2)).tobytes())
             p.stdin.close()
             if p.wait() != 0:
-                raise RescueError("ffmpeg failed to write the video", source=str(out))
-        tmp.replace(out)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise RescueError(f"cannot be written ({e.strerror})", source=str(out)) from None
-    return out
+                raise OSError("ffmpeg failed to write the video")
+
+    from rescuebots.fileio import atomic_write
+
+    return atomic_write(out, write, suffix=suffix)

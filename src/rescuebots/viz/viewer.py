@@ -11,7 +11,6 @@ import json
 from pathlib import Path
 from typing import Any
 
-from rescuebots.errors import RescueError
 
 #: Frames at most in a viewer file (long missions are sampled).
 MAX_FRAMES = 2000
@@ -157,11 +156,7 @@ def viewer_html(sc: dict[str, Any]) -> str:
 
 def write_viewer(sc: dict[str, Any], out: Path) -> Path:
     """Write the viewer page (atomically)."""
-    tmp = out.with_name(out.name + ".part")
-    try:
-        tmp.write_text(viewer_html(sc), encoding="utf-8")
-        tmp.replace(out)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise RescueError(f"cannot be written ({e.strerror})", source=str(out)) from None
-    return out
+    from rescuebots.fileio import atomic_write
+
+    html = viewer_html(sc)
+    return atomic_write(out, lambda tmp: tmp.write_text(html, encoding="utf-8"))

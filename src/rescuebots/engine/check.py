@@ -1,0 +1,110 @@
+"""The determinism checker (``rescuebots check``), in the spirit of Gymnasium's env checker.
+
+For each scenario it runs one traced mission and compares a digest of its result and its whole
+trace across: a repeat; the same mission inside a larger batch; one against two threads; a worker
+process started with ``fork`` and one with ``spawn``; interpreters with other ``PYTHONHASHSEED``
+values; the same code run as plain Python (``NUMBA_DISABLE_JIT=1``); and, optionally, a local Dask
+cluster. Every check must give the identical digest.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing as mp
+import os
+import subprocess
+import sys
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+
+@dataclass
+class CheckResult:
+    """One check of one scenario."""
+
+    scenario: str
+    check: str
+    passed: bool
+    detail: str
+
+
+def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool) -> str:
+    """SHA-256 of a traced mission's result and every array of its trace."""
+    import warnings
+
+    from rescuebots.engine.api import run_mission
+    from rescuebots.scenarios.library import load_named_scenario
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # plain-Python uint64 arithmetic wraps, with a warning
+        r = run_mission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
+                        trial=trial, trace=True)
+    h = hashlib.sha256(json.dumps(r.to_dict(), sort_keys=True).encode())
+    for a in (r.trace.robots, r.trace.parts, r.trace.dynamic, r.trace.events):
+        h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()
+
+
+def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker process
+    return digest(*args)
+
+
+def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, batch: bool, threads: int) -> str:
+    """Digest of the score of a mission computed by the batch call (alone, or among others)."""
+    import numba
+
+    from rescuebots.engine.api import evaluate
+    from rescuebots.scenarios.library import load_named_scenario, load_suite
+
+    s = load_named_scenario(name)
+    scen = [s] + (list(load_suite("smoke").scenarios) if batch else [])
+    before = numba.get_num_threads()
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    try:
+        ev = evaluate(scen, np.asarray(weights, dtype=np.float64), conflicts=conflicts, trials=trial + 1 + (2 if batch else 0), seed=seed)
+    finally:
+        numba.set_num_threads(before)
+    return f"{int(ev.scores[0, trial, 0])}:{int(ev.steps[0, trial, 0])}:{ev.counters[0, trial, 0].tolist()}"
+
+
+def _subprocess_digest(args: tuple, env: dict[str, str]) -> str:
+    code = "import sys, json; from rescuebots.engine.check import digest; print(digest(*json.loads(sys.argv[1])))"
+    p = subprocess.run([sys.executable, "-c", code, json.dumps(list(args))], capture_output=True, text=True, env={**os.environ, **env}, timeout=600)
+    if p.returncode != 0:
+        return "error: " + (p.stderr.strip().splitlines() or ["?"])[-1]
+    return p.stdout.strip()
+
+
+def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: int = 0, conflicts: bool = True,
+          python: bool = True, dask: bool = False) -> list[CheckResult]:
+    """Run every check on every scenario; see the module docstring."""
+    out: list[CheckResult] = []
+    w = [float(v) for v in weights]
+    for name in names:
+        args = (name, w, seed, trial, conflicts)
+        ref = digest(*args)
+
+        def add(check_name: str, got: str, expect: str = ref) -> None:
+            out.append(CheckResult(name, check_name, got == expect, got[:16] if got == expect else f"{got[:60]} != {expect[:16]}"))
+
+        add("repeat", digest(*args))
+        alone = _score_digest(name, w, seed, trial, conflicts, batch=False, threads=1)
+        add("batch composition", _score_digest(name, w, seed, trial, conflicts, batch=True, threads=1), alone)
+        add("one vs two threads", _score_digest(name, w, seed, trial, conflicts, batch=True, threads=2), alone)
+        for method in ("fork", "spawn"):
+            if method in mp.get_all_start_methods():
+                with mp.get_context(method).Pool(1) as pool:
+                    add(f"worker process ({method})", pool.apply(_digest_in_child, (args,)))
+        for hs in ("0", "12345"):
+            add(f"PYTHONHASHSEED={hs}", _subprocess_digest(args, {"PYTHONHASHSEED": hs}))
+        if python:
+            add("plain Python (NUMBA_DISABLE_JIT=1)", _subprocess_digest(args, {"NUMBA_DISABLE_JIT": "1"}))
+        if dask:
+            from dask.distributed import Client, LocalCluster
+
+            with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None) as cl, Client(cl) as c:
+                add("local Dask cluster", c.submit(digest, *args, pure=False).result())
+    return out
