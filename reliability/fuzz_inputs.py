@@ -23,7 +23,7 @@ from rescuebots.model.weights import weights_from_data
 from rescuebots.scenarios.generator import make_cart
 
 ATOMS = [None, True, False, 0, -1, 1, 2.5, -3.7, 1e308, -1e308, float("nan"), float("inf"), "", "push", "x" * 40, "grip", [], {}, [1, 2], {"a": 1}]
-WORDS = ["run", "evaluate", "scenarios", "validate", "show", "schema", "list", "runs", "report", "check", "cart", "smoke-00",
+WORDS = ["run", "evaluate", "scenarios", "validate", "show", "schema", "list", "runs", "report", "cart", "smoke-00",
          "smoke", "nope", "--suite", "--weights", "--trials", "--seed", "--json", "--store", "--out", "--no-conflicts",
          "intuitive", "-1", "0", "2", "x.yaml", "--bogus", "--count", "--help", "generate", "export", "--no-python"]
 

@@ -71,3 +71,26 @@ def check_invariants(s, res) -> None:
     assert res.score == (res.steps if res.completed else s.limits.penalty)
     assert res.steps <= s.limits.step_limit and res.steps <= res.score <= max(res.steps, s.limits.penalty)
     assert sum(sum(v.values()) for v in res.state_steps.values()) == res.steps * len(s.robots)
+
+
+def kill_after_generations(proc, db, n: int, timeout: float = 120.0) -> None:
+    """SIGKILL ``proc`` once the store ``db`` holds ``n`` committed generations (or fail)."""
+    import os
+    import signal
+    import sqlite3
+    import time
+
+    deadline = time.time() + timeout
+    while time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+        try:
+            con = sqlite3.connect(db, timeout=1)
+            have = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
+            con.close()
+        except sqlite3.Error:
+            continue
+        if have >= n:
+            break
+    assert proc.poll() is None, "the run ended before it could be killed"
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()

@@ -4,17 +4,15 @@ the store, the report rebuilt from the store alone, and a killed run resumed to 
 from __future__ import annotations
 
 import csv
-import os
-import signal
 import sqlite3
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
 
 from rescuebots.cli.main import main
+from tests.helpers import kill_after_generations
 from rescuebots.experiment.report import build_report, load_report_data
 from rescuebots.experiment.reproduce import EVALUATIONS, run_reproduce
 from rescuebots.experiment.stats import bootstrap_median, compare
@@ -133,20 +131,7 @@ def test_killed_reproduce_resumes_to_the_same_report_numbers(tmp_path):
     assert whole.returncode == 0, whole.stderr
     db = tmp_path / "killed.db"
     proc = subprocess.Popen([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline and proc.poll() is None:
-        time.sleep(0.05)
-        try:
-            con = sqlite3.connect(db, timeout=1)
-            n = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
-            con.close()
-        except sqlite3.Error:
-            continue
-        if n >= 4:
-            break
-    assert proc.poll() is None, "reproduce ended before it could be killed"
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
+    kill_after_generations(proc, db, 4)
     assert not (tmp_path / "killed" / "report.md").exists()
     con = sqlite3.connect(db)
     assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"

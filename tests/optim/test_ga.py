@@ -72,13 +72,18 @@ def test_state_round_trip_continues_exactly():
     b = PaperGA(seed=6, population=6)
     rng = np.random.default_rng(0)
     for g in range(4):
-        pa = a.ask()
+        a.ask()
         a.tell(rng.random(6))
     state = a.state()
     c = PaperGA(seed=99, population=6)
     c.load(state)
     assert np.array_equal(a.ask(), c.ask())
-    del b
+    # a fresh GA with the same seed, told the same scores, retraces the same path
+    rng = np.random.default_rng(0)
+    for g in range(4):
+        b.ask()
+        b.tell(rng.random(6))
+    assert np.array_equal(b.ask(), a.ask())
 
 
 def test_termination_by_the_paper_rule_and_by_the_cap():

@@ -4,18 +4,16 @@ a real local Dask cluster, and bad input."""
 from __future__ import annotations
 
 import json
-import os
-import signal
 import sqlite3
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
 
 from rescuebots.cli.main import main
-from rescuebots.engine.api import evaluate
+from tests.helpers import kill_after_generations
+from rescuebots.engine.api import evaluate, evaluate_packed
 from rescuebots.engine.pack import pack
 from rescuebots.experiment.store import Store
 from rescuebots.optim.loop import optimize
@@ -52,8 +50,10 @@ def test_store_holds_settings_seeds_versions_generations_and_every_weight_set(tm
         n = st.db.execute("SELECT COUNT(*) FROM individuals WHERE run_id=?", (r["id"],)).fetchone()[0]
         assert n == 8 * len(gens)
         # the stored score of a weight set is what the engine gives it on its generation's trials
-        w, s, ts, g = st.db.execute("SELECT weights, score, trial_scores, gen FROM individuals WHERE run_id=? LIMIT 1", (r["id"],)).fetchone()
-        again = evaluate(p, json.loads(w), trials=2, seed=r["seed"], conflicts=True)
+        w, s, ts, g = st.db.execute("SELECT weights, score, trial_scores, gen FROM individuals WHERE run_id=? ORDER BY gen DESC LIMIT 1",
+                                    (r["id"],)).fetchone()
+        again = evaluate_packed(p, json.loads(w), trials=2, seed=r["seed"], conflicts=True, trial_offset=g * 2).suite_scores[0]
+        assert again.tolist() == json.loads(ts) and again.mean() == s
     assert st.integrity() == "ok"
     # rerunning without --resume is refused; with it, nothing is recomputed
     with pytest.raises(Exception, match="already holds this experiment"):
@@ -63,7 +63,6 @@ def test_store_holds_settings_seeds_versions_generations_and_every_weight_set(tm
     with pytest.raises(Exception, match="other settings \\(population\\)"):
         optimize(dict(SETTINGS, population=9), st, LocalRunner(p, True), resume=True)
     st.close()
-    del g, s, ts
 
 
 def _cli(args, **kw):
@@ -78,21 +77,7 @@ def test_sigkill_mid_run_then_resume_gives_the_uninterrupted_result(tmp_path):
     db = tmp_path / "killed.db"
     proc = subprocess.Popen([sys.executable, "-m", "rescuebots.cli.main", *args, "--store", str(db)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    gens = 0
-    while time.time() < deadline and proc.poll() is None:
-        time.sleep(0.05)
-        try:
-            con = sqlite3.connect(db, timeout=1)
-            gens = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
-            con.close()
-        except sqlite3.Error:
-            continue
-        if gens >= 2:
-            break
-    assert proc.poll() is None, "the run ended before it could be killed"
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
+    kill_after_generations(proc, db, 2)
     con = sqlite3.connect(db)
     assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
     kept = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]

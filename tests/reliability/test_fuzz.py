@@ -13,6 +13,7 @@ from rescuebots.errors import RescueError
 from rescuebots.model.io import parse_text, scenario_from_data, to_data
 from rescuebots.model.weights import weights_from_data
 from rescuebots.scenarios.generator import make_cart
+from reliability.fuzz_inputs import paths
 
 CART = to_data(make_cart()) | {"name": "cart"}
 json_values = st.recursive(st.none() | st.booleans() | st.integers(-10**6, 10**6) | st.floats(allow_nan=True) | st.text(max_size=8),
@@ -31,17 +32,6 @@ def test_random_text_gives_our_error_or_a_scenario(text, name):
         scenario_from_data(parse_text(text, name), name)
     except RescueError as e:
         one_line_error(e, name)
-
-
-def paths(d, prefix=()):
-    if isinstance(d, dict):
-        for k, v in d.items():
-            yield (*prefix, k)
-            yield from paths(v, (*prefix, k))
-    elif isinstance(d, list):
-        for i, v in enumerate(d):
-            yield (*prefix, i)
-            yield from paths(v, (*prefix, i))
 
 
 ALL_PATHS = list(paths(CART))
