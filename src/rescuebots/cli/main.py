@@ -39,7 +39,15 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
     """rescuebots: multi-robot search and rescue."""
 
 
+_registered = False
+
+
 def _register() -> None:
+    """Add the command groups to the app, once (main() may be called many times in one process)."""
+    global _registered
+    if _registered:
+        return
+    _registered = True
     from rescuebots.cli import engine as engine_cli
     from rescuebots.cli import optimize as optimize_cli
     from rescuebots.cli import replay as replay_cli
