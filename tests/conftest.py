@@ -3,9 +3,16 @@
 from __future__ import annotations
 
 import copy
+import os
 from typing import Any
 
 import pytest
+from hypothesis import settings
+
+# CI runs Hypothesis derandomised, so a red CI always reproduces; local runs explore afresh.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 from rescuebots.model.io import scenario_from_data
 

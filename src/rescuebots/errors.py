@@ -18,11 +18,18 @@ class RescueError(Exception):
     """
 
     def __init__(self, message: str, *, source: str | None = None, field: str | None = None) -> None:
-        self.source = source
-        self.field = field
+        self.source = _printable(source)
+        self.field = _printable(field)
         self.detail = " ".join(str(message).split())
-        parts = [p for p in (source, field) if p]
+        parts = [p for p in (self.source, self.field) if p]
         super().__init__(": ".join([*parts, self.detail]))
+
+
+def _printable(text: str | None) -> str | None:
+    """``text`` as is when printable on one line, else its escaped repr (a key may hold a newline)."""
+    if text is None or text.isprintable():
+        return text
+    return repr(text)
 
 
 def field_path(loc: tuple[object, ...] | list[object]) -> str:
