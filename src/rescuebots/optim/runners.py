@@ -64,15 +64,18 @@ class DaskRunner:
             if address == "local":
                 import os
 
-                self.cluster = LocalCluster(n_workers=n_workers or (os.cpu_count() or 1), threads_per_worker=1, processes=True,
-                                            host="127.0.0.1", dashboard_address=None)
+                n = n_workers or (os.cpu_count() or 1)
+                self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None)
                 self.client = Client(self.cluster)
+                self.client.wait_for_workers(n, timeout=120)
             else:
                 self.client = Client(address, timeout=10)
         except (OSError, TimeoutError) as e:
             raise RescueError(f"cannot reach the Dask scheduler ({e})", source=address, field="--dask") from None
         self.conflicts, self.chunk = conflicts, max(1, chunk)
-        self.packed = self.client.scatter(packed, broadcast=True)
+        # The suite travels with each task (it is small) rather than scattered: a scattered copy
+        # is lost with a worker that dies, and the tasks that need it are then cancelled.
+        self.packed = packed
 
     def __call__(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> np.ndarray:
         return self.scores(weights, trials=trials, seed=seed, trial_offset=trial_offset)[0]
