@@ -49,7 +49,7 @@ def small_disk(tmp_path):
     d = tmp_path / "disk"
     d.mkdir()
     if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=400k", "tmpfs", str(d)], capture_output=True).returncode != 0:
-        pytest.skip("cannot mount a tmpfs here (needs root): the full-disk case is untested on this machine")
+        pytest.skip(reason="cannot mount a tmpfs here (needs root): the full-disk and read-only cases are untested on this machine")
     yield d
     subprocess.run(["umount", "-l", str(d)], capture_output=True)
 

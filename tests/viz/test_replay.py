@@ -44,7 +44,7 @@ def test_without_ffmpeg_mp4_is_refused_clearly(tmp_path):
     p = subprocess.run([sys.executable, "-m", "rescuebots.cli.main", "replay", "cart", "--out", str(tmp_path / "x.mp4")],
                        capture_output=True, text=True, env=env)
     if shutil.which("ffmpeg", path=env["PATH"]):
-        pytest.skip("ffmpeg sits beside python here; cannot hide it")
+        pytest.skip(reason="ffmpeg sits beside python here; cannot hide it")
     assert p.returncode == 2 and "needs ffmpeg" in p.stderr and p.stderr.count("\n") == 1
     assert not (tmp_path / "x.mp4").exists()
 

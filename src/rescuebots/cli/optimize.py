@@ -31,7 +31,7 @@ def optimize(
     """Tune the seven weights (the paper's GA by default), checkpointing every generation."""
     from rich.progress import Progress, TextColumn
 
-    from rescuebots.engine.pack import canonical, pack
+    from rescuebots.engine.pack import pack, suite_hash
     from rescuebots.experiment.store import Store
     from rescuebots.model.weights import as_mapping
     from rescuebots.optim.loop import OPTIMIZERS, optimize as run_optimize
@@ -45,10 +45,8 @@ def optimize(
     if elitism > population:
         raise fail("cannot exceed --population", field="--elitism")
     s = load_suite(suite)  # before touching the store: bad input leaves it unharmed
-    import hashlib
-
     settings = {
-        "suite": s.name, "suite_hash": hashlib.sha256("".join(canonical(x) for x in s.scenarios).encode()).hexdigest()[:16],
+        "suite": s.name, "suite_hash": suite_hash(s.scenarios),
         "conflicts": not no_conflicts, "optimizer": optimizer, "runs": runs, "population": population,
         "max_generations": max_generations, "trials": trials, "elitism": elitism, "mutation": mutation, "mutation_rate": 0.1,
         "rel_tol": 0.01, "window": 3, "seed": seed,

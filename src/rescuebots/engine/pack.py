@@ -47,6 +47,13 @@ def canonical(s: Scenario) -> str:
     return json.dumps(to_data(s) | {"name": s.name}, sort_keys=True, separators=(",", ":"))
 
 
+def suite_hash(scenarios: Sequence[Scenario]) -> str:
+    """A short hash of scenarios' canonical texts: what a suite's results depend on."""
+    import hashlib
+
+    return hashlib.sha256("".join(canonical(s) for s in scenarios).encode()).hexdigest()[:16]
+
+
 @dataclass
 class PackedSuite:
     """Scenarios as arrays. Shapes: ``S`` scenarios, ``R``/``P``/``O``/``D`` robots, parts,

@@ -16,14 +16,13 @@ alone (:mod:`rescuebots.experiment.report`).
 
 from __future__ import annotations
 
-import hashlib
 import time
 from dataclasses import dataclass
 from typing import Any, Callable
 
 import numpy as np
 
-from rescuebots.engine.pack import canonical, pack
+from rescuebots.engine.pack import pack, suite_hash
 from rescuebots.experiment.store import Store
 from rescuebots.model.weights import load_weights
 from rescuebots.optim.loop import open_experiment, optimize, settings_key
@@ -86,17 +85,12 @@ def load_preset(spec: str) -> dict[str, Any]:
     return out | {"preset": p.stem}
 
 
-def suite_hash(suite: Suite) -> str:
-    """A short hash of a suite's scenarios (what its results depend on)."""
-    return hashlib.sha256("".join(canonical(s) for s in suite.scenarios).encode()).hexdigest()[:16]
-
-
 def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:
     """The settings of a preset (a name, or a mapping with the keys of :data:`PRESETS`)."""
     p = load_preset(preset) if isinstance(preset, str) else dict(preset)
     suite = load_suite(p["suite"])
     p.setdefault("preset", "custom")
-    p["suite_hash"] = suite_hash(suite)
+    p["suite_hash"] = suite_hash(suite.scenarios)
     return p, suite
 
 
