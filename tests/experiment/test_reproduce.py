@@ -86,6 +86,13 @@ def test_evaluations_are_what_the_engine_gives(tiny):
     assert np.array_equal(again.suite_scores[0], e["S"])
 
 
+def test_running_a_finished_reproduction_again_only_rebuilds_its_report(tiny):
+    st, d, _ = tiny
+    before = st.db.execute("SELECT COUNT(*) FROM individuals").fetchone()[0]
+    run_reproduce(dict(TINY), st)  # no --resume needed: nothing is simulated again
+    assert st.db.execute("SELECT COUNT(*) FROM individuals").fetchone()[0] == before
+
+
 def test_the_report_is_rebuilt_from_the_store_alone(tiny, capsys):
     st, d, _ = tiny
     assert main(["report", "--store", str(d / "s.db"), "--out", str(d / "again")]) == 0

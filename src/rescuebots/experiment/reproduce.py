@@ -112,6 +112,11 @@ class Progress:
     advance: Callable[[str, int], None] = lambda label, n: None
 
 
+def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
+    """Whether every evaluation of the reproduction ``key`` is stored in full."""
+    return all(sum(c["trials"] for c in store.evaluation_chunks(key, label)) == settings["final_trials"] for label in EVALUATIONS)
+
+
 def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
                   progress: Progress | None = None) -> str:
     """Run (or resume) the experiment into ``store``; returns its key."""
@@ -119,6 +124,9 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
 
     progress = progress or Progress()
     settings, suite = reproduce_settings(preset)
+    key = settings_key(settings)
+    if not resume and key in store.experiments("reproduce") and is_finished(store, key, settings):
+        return key  # the same experiment, already whole in the store: nothing to simulate
     key = open_experiment(store, settings, resume, kind="reproduce")
     packed = pack(list(suite.scenarios))
     t_start = time.time()
