@@ -122,9 +122,10 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
     ga_nocr = as_mapping(data.evals["ga-nocr"]["weights"])
     out["table4"] = _table(folder / "table4", ["weight", "CR: intuitive", "CR: GA", "no CR: intuitive", "no CR: GA"],
                            [[t, intuitive[t], round(ga_cr[t], 4), intuitive[t], round(ga_nocr[t], 4)] for t in TERMS])
+    comparisons = {fig: compare(data.evals[a]["S"], data.evals[b]["S"], seed=data.settings["seed"]) for fig, a, b, _ in COMPARISONS}
     rows = []
     for fig, a, b, _ in COMPARISONS:
-        c = compare(data.evals[a]["S"], data.evals[b]["S"], seed=data.settings["seed"])
+        c = comparisons[fig]
         rows.append([fig, LABELS[a], LABELS[b], round(c["median_a"], 1), f"[{c['low_a']:,.0f}, {c['high_a']:,.0f}]",
                      round(c["median_b"], 1), f"[{c['low_b']:,.0f}, {c['high_b']:,.0f}]", c["U"], f"{c['p']:.3g}",
                      round(c["cliffs_delta"], 3), magnitude(c["cliffs_delta"]),
@@ -135,7 +136,7 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
                                                     "missions completed (first)", "missions completed (second)"], rows)
     verdict = []
     for fig, a, b, finding in COMPARISONS:
-        c = compare(data.evals[a]["S"], data.evals[b]["S"], seed=data.settings["seed"])
+        c = comparisons[fig]
         holds = c["median_b"] < c["median_a"] and c["p"] < 0.05
         verdict.append([fig, finding, "yes" if holds else "no",
                         f"median S {c['median_a']:,.0f} vs {c['median_b']:,.0f}, p = {c['p']:.3g}, delta = {c['cliffs_delta']:.2f}"])
