@@ -1,7 +1,15 @@
-"""Fuzz the scenario and weight loaders and the command line with random and mutated inputs
-(hand-run; RELIABILITY.md). Anything but the package's own one-line error is a finding.
+"""Fuzz the readers, the validator, the engine and the command line with random and mutated inputs
+(hand-run; RELIABILITY.md). Anything but the package's own one-line error is a finding, and so is
+an input that validates and then fails to run.
 
-    python reliability/fuzz_inputs.py [--inputs 100000] [--cli 3000] [--seed 0]
+    python reliability/fuzz_inputs.py [--inputs 100000] [--cli 3000] [--seed 0] [--kinds bounds,structure,run]
+
+Kinds (round-robin over ``--kinds``): ``text`` (random YAML/JSON text), ``mutated`` (the cart
+scenario with random mutations), ``weights`` (random weight data), ``bounds`` (a scenario with one
+to three fields at or one step beyond a bound of the schema, plus a random mutation; a valid one is
+then run), ``structure`` (nesting, long literals, complex keys, aliases, non-text keys and tags,
+through the scenario, weight and preset readers) and ``run`` (mutated scenarios; every one that
+validates is run to the end).
 """
 
 from __future__ import annotations
@@ -14,18 +22,24 @@ import json
 import os
 import random
 import tempfile
+import time
 import traceback
+from pathlib import Path
 
 from rescuebots.cli.main import main as cli
 from rescuebots.errors import RescueError
 from rescuebots.model.io import parse_text, scenario_from_data, to_data
 from rescuebots.model.weights import weights_from_data
 from rescuebots.scenarios.generator import make_cart
+from reliability.attacks import beyond, bounds, full_data, structure_attack
 
 ATOMS = [None, True, False, 0, -1, 1, 2.5, -3.7, 1e308, -1e308, float("nan"), float("inf"), "", "push", "x" * 40, "grip", [], {}, [1, 2], {"a": 1}]
 WORDS = ["run", "evaluate", "scenarios", "validate", "show", "schema", "list", "runs", "report", "cart", "smoke-00",
          "smoke", "nope", "--suite", "--weights", "--trials", "--seed", "--json", "--store", "--out", "--no-conflicts",
-         "intuitive", "-1", "0", "2", "x.yaml", "--bogus", "--count", "--help", "generate", "export", "--no-python"]
+         "intuitive", "-1", "0", "2", "x.yaml", "--bogus", "--count", "--help", "generate", "export", "--no-python",
+         "--trial", "2147483648", "9223372036854775808", "--dask", "nonsense", "--experiment"]
+KINDS = ("text", "mutated", "weights", "bounds", "structure", "run")
+WEIGHT_BASE = {"distance": 1, "velocity": 0, "angle": 0, "effort": 0, "priority": 0, "cost": 0, "obstacles": 0}
 
 
 def paths(d, prefix=()):
@@ -39,9 +53,9 @@ def paths(d, prefix=()):
             yield from paths(v, (*prefix, i))
 
 
-def mutate(rng, d, all_paths):
+def mutate(rng, d, all_paths, times=(1, 4)):
     d = copy.deepcopy(d)
-    for _ in range(rng.randint(1, 4)):
+    for _ in range(rng.randint(*times)):
         path = rng.choice(all_paths)
         node = d
         try:
@@ -66,53 +80,131 @@ def random_text(rng):
     return "".join(rng.choice(alphabet) for _ in range(rng.randint(0, 200)))
 
 
+class Fuzzer:
+    """One seeded fuzzing session; :meth:`one` tries one input of a kind and returns a finding or None."""
+
+    def __init__(self, seed: int, folder: Path) -> None:
+        self.rng = random.Random(seed)
+        self.folder = folder
+        self.cart = to_data(make_cart()) | {"name": "cart"}
+        self.cart_paths = list(paths(self.cart))
+        self.full = full_data()
+        self.full_paths = list(paths(self.full))
+        self.bounds = bounds()
+        self.counts = {k: 0 for k in KINDS} | {"valid": 0, "ran": 0, "our_error": 0}
+        self.run_seconds = 0.0
+
+    def _run(self, s) -> None:
+        from rescuebots.engine.api import evaluate, run_mission
+        from rescuebots.model.weights import load_weights
+
+        t0 = time.perf_counter()
+        w = load_weights(self.rng.choice(["intuitive", "paper-ga", "paper-ga-nocr"]))
+        seed = self.rng.randrange(2**63)
+        trial = self.rng.randrange(2**31)
+        res = run_mission(s, w, conflicts=self.rng.random() < 0.5, seed=seed, trial=trial)
+        assert res.score == (res.steps if res.completed else s.limits.penalty)
+        if self.rng.random() < 0.05:
+            evaluate([s, s], w, trials=2, seed=seed)
+        self.counts["ran"] += 1
+        self.run_seconds += time.perf_counter() - t0
+
+    def _validate(self, data, source) -> None:
+        s = scenario_from_data(data, source)
+        self.counts["valid"] += 1
+        return s
+
+    def one(self, kind: str):
+        rng = self.rng
+        self.counts[kind] += 1
+        try:
+            if kind == "text":
+                name = rng.choice(["f.yaml", "f.json"])
+                scenario_from_data(parse_text(random_text(rng), name), name)
+                self.counts["valid"] += 1
+            elif kind == "mutated":
+                self._validate(mutate(rng, self.cart, self.cart_paths), "m.yaml")
+            elif kind == "weights":
+                weights_from_data(rng.choice([mutate(rng, WEIGHT_BASE, [(k,) for k in WEIGHT_BASE]),
+                                              [rng.choice(ATOMS) for _ in range(rng.randint(0, 9))], rng.choice(ATOMS)]), "w.yaml")
+                self.counts["valid"] += 1
+            elif kind == "bounds":
+                d = copy.deepcopy(self.full)
+                for _ in range(rng.randint(1, 3)):
+                    path, kw, limit, typ = rng.choice(self.bounds)
+                    beyond(d, path, kw, limit, typ, at=rng.random() < 0.5)
+                if rng.random() < 0.3:
+                    d = mutate(rng, d, self.full_paths, times=(1, 1))
+                text = json.dumps(d)
+                s = self._validate(parse_text(text, "b.json"), "b.json")
+                self._run(s)
+            elif kind == "structure":
+                name, text = structure_attack(rng)
+                reader = rng.randrange(3)
+                if reader == 0:
+                    scenario_from_data(parse_text(text, name), name)
+                elif reader == 1:
+                    weights_from_data(parse_text(text, name), name)
+                else:
+                    from rescuebots.experiment.reproduce import load_preset
+
+                    f = self.folder / ("p" + Path(name).suffix)
+                    f.write_text(text)
+                    load_preset(str(f))
+                self.counts["valid"] += 1
+            else:  # run: whatever validates, runs
+                s = self._validate(mutate(rng, self.cart, self.cart_paths, times=(1, 3)), "r.yaml")
+                self._run(s)
+        except RescueError as e:
+            self.counts["our_error"] += 1
+            if "\n" in str(e):
+                return ("multi-line", kind, str(e)[:200])
+        except Exception:  # noqa: BLE001 - a finding
+            tb = traceback.format_exc().splitlines()
+            where = next((ln.strip() for ln in reversed(tb) if ln.strip().startswith("File ")), "")
+            return (kind, tb[-1][:300], where[-160:])
+        return None
+
+    def cli_line(self):
+        argv = [self.rng.choice(WORDS) for _ in range(self.rng.randint(0, 6))]
+        err, out = io.StringIO(), io.StringIO()
+        try:
+            with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+                code = cli(argv)
+            if code not in (0, 1, 2) or "Traceback" in err.getvalue():
+                return ("cli", " ".join(argv), code)
+        except BaseException as e:  # noqa: BLE001 - a finding
+            return ("cli-raised", " ".join(argv), repr(e)[:200])
+        return None
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--inputs", type=int, default=100_000)
     ap.add_argument("--cli", type=int, default=3000)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--kinds", default=",".join(KINDS), help=f"comma-separated, of {', '.join(KINDS)}")
     a = ap.parse_args()
-    rng = random.Random(a.seed)
-    cart = to_data(make_cart()) | {"name": "cart"}
-    all_paths = list(paths(cart))
-    counts = {"text": 0, "mutated": 0, "weights": 0, "cli": 0, "valid": 0, "our_error": 0, "findings": 0}
+    kinds = [k for k in a.kinds.split(",") if k]
     findings = []
-    for i in range(a.inputs):
-        kind = ("text", "mutated", "mutated", "weights")[i % 4]
-        counts[kind] += 1
-        try:
-            if kind == "text":
-                name = rng.choice(["f.yaml", "f.json"])
-                scenario_from_data(parse_text(random_text(rng), name), name)
-            elif kind == "mutated":
-                scenario_from_data(mutate(rng, cart, all_paths), "m.yaml")
-            else:
-                weights_from_data(rng.choice([mutate(rng, {"distance": 1, "velocity": 0, "angle": 0, "effort": 0, "priority": 0,
-                                                          "cost": 0, "obstacles": 0}, [(k,) for k in "distance velocity angle effort priority cost obstacles".split()]),
-                                              [rng.choice(ATOMS) for _ in range(rng.randint(0, 9))], rng.choice(ATOMS)]), "w.yaml")
-            counts["valid"] += 1
-        except RescueError as e:
-            counts["our_error"] += 1
-            if "\n" in str(e):
-                findings.append(("multi-line", str(e)[:200]))
-        except Exception:  # noqa: BLE001 - a finding
-            findings.append((kind, traceback.format_exc().splitlines()[-1]))
-    cwd = os.getcwd()
+    t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as d:
+        fz = Fuzzer(a.seed, Path(d))
+        for i in range(a.inputs):
+            f = fz.one(kinds[i % len(kinds)])
+            if f is not None:
+                findings.append(f)
+        cwd = os.getcwd()
         os.chdir(d)
-        for _ in range(a.cli):
-            argv = [rng.choice(WORDS) for _ in range(rng.randint(0, 6))]
-            counts["cli"] += 1
-            err, out = io.StringIO(), io.StringIO()
-            try:
-                with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
-                    code = cli(argv)
-                if code not in (0, 1, 2) or "Traceback" in err.getvalue():
-                    findings.append(("cli", " ".join(argv), code))
-            except BaseException as e:  # noqa: BLE001 - a finding
-                findings.append(("cli-raised", " ".join(argv), repr(e)[:200]))
-        os.chdir(cwd)
-    counts["findings"] = len(findings)
+        try:
+            for _ in range(a.cli):
+                f = fz.cli_line()
+                if f is not None:
+                    findings.append(f)
+        finally:
+            os.chdir(cwd)
+    counts = fz.counts | {"cli": a.cli, "findings": len(findings), "seconds": round(time.perf_counter() - t0, 1),
+                          "run_seconds": round(fz.run_seconds, 1)}
     print(json.dumps({"counts": counts, "findings": findings[:20]}, indent=1))
 
 

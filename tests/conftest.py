@@ -38,3 +38,26 @@ def make():
         return scenario_from_data(base_data(**over), "test")
 
     return _make
+
+
+@pytest.fixture
+def tmpfs(tmp_path):
+    """Mount a small tmpfs of a given size and name: ``tmpfs("400k", "disk", "what goes untested")``.
+
+    Skips (printing why) where mounting is not allowed; unmounts afterwards.
+    """
+    import subprocess
+
+    mounted = []
+
+    def _mount(size: str, name: str, untested: str):
+        d = tmp_path / name
+        d.mkdir()
+        if subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(d)], capture_output=True).returncode != 0:
+            pytest.skip(reason=f"cannot mount a tmpfs here (needs root): {untested} untested on this machine")
+        mounted.append(d)
+        return d
+
+    yield _mount
+    for d in mounted:
+        subprocess.run(["umount", "-l", str(d)], capture_output=True)

@@ -84,7 +84,7 @@ def kill_after_generations(proc, db, n: int, timeout: float = 120.0) -> None:
     while time.time() < deadline and proc.poll() is None:
         time.sleep(0.05)
         try:
-            con = sqlite3.connect(db, timeout=1)
+            con = sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=1)  # never creates the file
             have = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
             con.close()
         except sqlite3.Error:

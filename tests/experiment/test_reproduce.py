@@ -16,7 +16,7 @@ from tests.helpers import kill_after_generations
 from rescuebots.experiment.report import build_report, load_report_data
 from rescuebots.experiment.reproduce import EVALUATIONS, run_reproduce
 from rescuebots.experiment.stats import bootstrap_median, compare
-from rescuebots.experiment.store import Store
+from rescuebots.store import Store
 
 TINY = {"suite": "smoke", "ga_runs": 2, "population": 4, "max_generations": 3, "ga_trials": 1,
         "final_trials": 12, "chunk_trials": 5, "seed": 7, "preset": "tiny"}

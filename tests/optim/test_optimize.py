@@ -15,7 +15,7 @@ from rescuebots.cli.main import main
 from tests.helpers import kill_after_generations
 from rescuebots.engine.api import evaluate, evaluate_packed
 from rescuebots.engine.pack import pack
-from rescuebots.experiment.store import Store
+from rescuebots.store import Store
 from rescuebots.optim.loop import optimize
 from rescuebots.optim.runners import DaskRunner, LocalRunner
 from rescuebots.scenarios.library import load_suite
@@ -144,5 +144,6 @@ def test_runs_commands(tmp_path, capsys):
     shown = json.loads(capsys.readouterr().out)
     assert shown["settings"]["optimizer"] == "random" and len(shown["generations_detail"]) == 3
     assert main(["runs", "export", "--store", str(db), "--out", str(tmp_path / "csv")]) == 0
-    assert {p.name for p in (tmp_path / "csv").iterdir()} == {"experiments.csv", "runs.csv", "generations.csv", "individuals.csv", "evaluations.csv"}
+    assert {p.name for p in (tmp_path / "csv").iterdir()} == {"experiments.csv", "suites.csv", "runs.csv", "generations.csv", "individuals.csv",
+                                                            "evaluations.csv", "sessions.csv", ".rescuebots-output"}
     assert main(["runs", "show", "99", "--store", str(db)]) == 2

@@ -45,13 +45,8 @@ def test_a_dask_worker_killed_mid_evaluation_changes_nothing():
 
 
 @pytest.fixture
-def small_disk(tmp_path):
-    d = tmp_path / "disk"
-    d.mkdir()
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=400k", "tmpfs", str(d)], capture_output=True).returncode != 0:
-        pytest.skip(reason="cannot mount a tmpfs here (needs root): the full-disk and read-only cases are untested on this machine")
-    yield d
-    subprocess.run(["umount", "-l", str(d)], capture_output=True)
+def small_disk(tmpfs):
+    return tmpfs("400k", "disk", "the full-disk and read-only cases are")
 
 
 def test_a_full_disk_gives_a_clear_error_and_an_intact_store(small_disk):

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import copy
 
+import pytest
+
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -97,3 +99,18 @@ def test_random_command_lines_exit_cleanly(tmp_path_factory, capsys, argv):
     assert "Traceback" not in out.err
     if code == 2:
         assert out.err.strip().count("\n") == 0 or out.err.startswith("invalid:"), out.err
+
+
+@pytest.mark.parametrize("kind", ["bounds", "structure", "run"])
+def test_bounds_structure_attacks_and_validated_files_that_run(tmp_path, kind):
+    """The hand-run fuzzer's new classes, a few hundred inputs each: values at and one step beyond
+    every schema bound (valid ones run), structure attacks on every reader, and mutated files that
+    validate and are then run. A finding is anything but our one-line error."""
+    from reliability.fuzz_inputs import Fuzzer
+
+    fz = Fuzzer(seed=11, folder=tmp_path)
+    findings = [f for f in (fz.one(kind) for _ in range(200)) if f is not None]
+    assert findings == []
+    assert fz.counts["our_error"] > 0
+    if kind != "structure":
+        assert fz.counts["ran"] > 0, "no input validated, so none was run"

@@ -62,7 +62,7 @@ def test_importing_and_running_a_mission_does_not_import_matplotlib():
             "from rescuebots.scenarios import load_named_scenario, load_suite;"
             "r = run_mission(load_named_scenario('cart'), load_weights('intuitive'), trace=True);"
             "evaluate(load_suite('smoke'), load_weights('intuitive'), trials=2);"
-            "import rescuebots.optim.loop, rescuebots.experiment.store;"
+            "import rescuebots.optim.loop, rescuebots.store;"
             "bad = [m for m in sys.modules if m.startswith(('matplotlib', 'rescuebots.viz'))]; print(bad); sys.exit(1 if bad else 0)")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert p.returncode == 0, p.stdout + p.stderr

@@ -9,24 +9,23 @@ from typing import Optional
 import numpy as np
 import typer
 
-from rescuebots.cli.common import console, fail, print_json
+from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine, print_json, progress_columns
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
 
 
 def _check_out(path: Path, option: str) -> None:
-    if path.exists() and path.is_dir():
-        raise fail("is a folder; give a file name", source=str(path), field=option)
-    if not path.parent.exists():
-        raise fail("its folder does not exist; create it first", source=str(path), field=option)
+    from rescuebots.fileio import check_output_file
+
+    check_output_file(path, option)
 
 
 def run(
     scenario: str = typer.Argument(..., help="A scenario file, 'cart', or a shipped scenario's name (e.g. paper50-07)."),
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The seed; with the trial it fixes every random draw."),
-    trial: int = typer.Option(0, "--trial", min=0, help="The trial number."),
+    seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed; with the trial it fixes every random draw."),
+    trial: int = typer.Option(0, "--trial", min=0, max=MAX_TRIAL, help="The trial number."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
     trace: Optional[Path] = typer.Option(None, "--trace", help="Write every step and event to this .jsonl file."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", help="Draw the mission over time to this .png file."),
@@ -44,6 +43,7 @@ def run(
         _check_out(timeline, "--timeline")
         if timeline.suffix.lower() != ".png":
             raise fail("must end in .png", source=str(timeline), field="--timeline")
+    prepare_engine(quiet=as_json)
     res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None)
     if trace is not None:
         from rescuebots.engine.tracefile import write_trace
@@ -90,11 +90,11 @@ def evaluate(
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     trials: int = typer.Option(10, "--trials", min=1, max=1_000_000, help="Trials (whole runs of the suite)."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The seed."),
+    seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON, with every trial's score."),
 ) -> None:
     """Score a suite over many trials and print the distribution of the suite score S."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    from rich.progress import Progress
 
     from rescuebots.engine.api import evaluate_packed
     from rescuebots.engine.pack import pack
@@ -104,9 +104,10 @@ def evaluate(
     s = load_suite(suite)
     w = load_weights(weights)
     packed = pack(list(s.scenarios))
+    prepare_engine(quiet=as_json)
     t0 = time.perf_counter()
-    with Progress(TextColumn("evaluating"), BarColumn(), MofNCompleteColumn(), TextColumn("missions"), TimeRemainingColumn(),
-                  console=console if not as_json else None, transient=as_json, disable=as_json) as bar:
+    with Progress(*progress_columns("evaluating missions"), console=console if not as_json else None, transient=as_json,
+                  disable=as_json) as bar:
         task = bar.add_task("missions", total=trials * len(s))
         ev = evaluate_packed(packed, w, conflicts=not no_conflicts, trials=trials, seed=seed,
                              chunk=max(len(s), 512), progress=lambda done, total: bar.update(task, completed=done))
@@ -151,7 +152,7 @@ def register(app: typer.Typer) -> None:
 def check_cmd(
     scenarios: list[str] = typer.Argument(None, help="Scenarios to check (default: cart and smoke-00)."),
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
-    seed: int = typer.Option(0, "--seed", min=0, help="The seed."),
+    seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     no_python: bool = typer.Option(False, "--no-python", help="Skip the (slower) plain-Python comparison."),
     dask: bool = typer.Option(False, "--dask", help="Also compare with a local Dask cluster."),
     as_json: bool = typer.Option(False, "--json", help="Print the results as JSON."),
@@ -167,6 +168,7 @@ def check_cmd(
     names = scenarios or ["cart", "smoke-00"]
     for n in names:
         load_named_scenario(n)
+    prepare_engine(quiet=as_json)
     res = check(names, load_weights(weights), seed=seed, python=not no_python, dask=dask)
     if as_json:
         print_json([r.__dict__ for r in res])

@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from rescuebots.cli.common import console, fail, print_json
+from rescuebots.cli.common import MAX_SEED, check_dask, console, fail, print_json, prepare_engine
 
 runs_app = typer.Typer(help="Read an experiment store: list runs, show one, export the tables as CSV.", no_args_is_help=True)
 
@@ -22,7 +22,7 @@ def optimize(
     trials: int = typer.Option(1, "--trials", min=1, max=10000, help="Trials of the suite per weight set per generation."),
     elitism: int = typer.Option(1, "--elitism", min=0, max=5, help="GA: best parents copied into the next generation."),
     mutation: str = typer.Option("uniform", "--mutation", help="GA: uniform (redraw in [-1, 1]) or gaussian (+N(0, 0.2))."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The experiment's seed."),
+    seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The experiment's seed."),
     store: Path = typer.Option(..., "--store", help="The SQLite experiment store (created if missing)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the experiment stored in --store."),
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address, or 'local' to start a local cluster."),
@@ -32,7 +32,7 @@ def optimize(
     from rich.progress import Progress, TextColumn
 
     from rescuebots.engine.pack import pack, suite_hash
-    from rescuebots.experiment.store import Store
+    from rescuebots.store import Store
     from rescuebots.model.weights import as_mapping
     from rescuebots.optim.loop import OPTIMIZERS, optimize as run_optimize
     from rescuebots.optim.runners import DaskRunner, LocalRunner
@@ -44,6 +44,7 @@ def optimize(
         raise fail("must be uniform or gaussian", field="--mutation")
     if elitism > population:
         raise fail("cannot exceed --population", field="--elitism")
+    check_dask(dask)
     s = load_suite(suite)  # before touching the store: bad input leaves it unharmed
     settings = {
         "suite": s.name, "suite_hash": suite_hash(s.scenarios),
@@ -51,8 +52,14 @@ def optimize(
         "max_generations": max_generations, "trials": trials, "elitism": elitism, "mutation": mutation, "mutation_rate": 0.1,
         "rel_tol": 0.01, "window": 3, "seed": seed,
     }
-    st = Store(store)
     packed = pack(list(s.scenarios))
+    st = Store(store)
+    try:
+        st.add_suite(settings["suite_hash"], s.scenarios)
+        prepare_engine(quiet=as_json)
+    except BaseException:
+        st.close()
+        raise
     runner = DaskRunner(packed, not no_conflicts, dask) if dask else LocalRunner(packed, not no_conflicts)
     try:
         with Progress(TextColumn("{task.description}"), console=console, disable=as_json, transient=False) as bar:
@@ -80,38 +87,46 @@ def optimize(
 
 
 @runs_app.command("list")
-def runs_list(store: Path = typer.Option(..., "--store", help="The experiment store.")) -> None:
-    """One line per run."""
-    from rescuebots.experiment.store import Store
+def runs_list(store: Path = typer.Option(..., "--store", help="The experiment store (opened read-only).")) -> None:
+    """The experiments in a store (with their ids, for 'report --experiment'), then one line per run."""
+    from rescuebots.store import Store
 
-    st = Store(store, create=False)
-    for r in st.runs():
+    with Store(store, readonly=True) as st:
+        exps = st.experiment_list()
+        runs = st.runs()
+        sessions = {e["key"]: st.sessions(e["key"]) for e in exps}
+    for e in exps:
+        se = e["settings"]
+        what = ", ".join(f"{k} {se[k]}" for k in ("preset", "suite", "optimizer", "seed", "parent") if k in se)
+        ses = sessions[e["key"]]
+        wall = f"; {sum(x['elapsed'] for x in ses):,.0f} s in {len(ses)} session{'s' if len(ses) != 1 else ''}" if ses else ""
+        console.print(f"experiment {e['key']}  {e['kind']:<20} {what}{wall}", markup=False)
+    for r in runs:
         se = r["settings"]
         best = "" if r["best_score"] is None else f"best {r['best_score']:,.1f}"
         console.print(f"{r['id']:>4}  {se['optimizer']:<6} {se['suite']:<10} conflicts {'on ' if se['conflicts'] else 'off'}  "
-                      f"run {r['idx'] + 1}/{se['runs']}  {r['status']:<8} {r['generations']:>4} generations  {best}")
-    st.close()
+                      f"run {r['idx'] + 1}/{se['runs']}  {r['status']:<8} {r['generations']:>4} generations  {best}  "
+                      f"(experiment {r['experiment']})", markup=False)
 
 
 @runs_app.command("show")
 def runs_show(
-    run_id: int = typer.Argument(..., help="The run's id (see 'runs list')."),
-    store: Path = typer.Option(..., "--store", help="The experiment store."),
+    run_id: int = typer.Argument(..., min=0, max=MAX_SEED, help="The run's id (see 'runs list')."),
+    store: Path = typer.Option(..., "--store", help="The experiment store (opened read-only)."),
     as_json: bool = typer.Option(False, "--json", help="Print as JSON."),
 ) -> None:
     """A run's settings, seed, versions, result and score by generation."""
-    from rescuebots.experiment.store import Store
     from rescuebots.model.weights import as_mapping
+    from rescuebots.store import Store
 
-    st = Store(store, create=False)
-    r = st.get_run(run_id)
-    gens = st.generations(run_id)
-    st.close()
+    with Store(store, readonly=True) as st:
+        r = st.get_run(run_id)
+        gens = st.generations(run_id)
     if as_json:
         print_json(r | {"generations_detail": gens})
         return
-    console.print(f"run {r['id']} ({r['status']}), seed {r['seed']}, versions {r['versions']}")
-    console.print(f"settings: {r['settings']}")
+    console.print(f"run {r['id']} ({r['status']}), seed {r['seed']}, versions {r['versions']}", markup=False)
+    console.print(f"settings: {r['settings']}", markup=False)
     for g in gens:
         console.print(f"  generation {g['gen']:>3}: best {g['best']:,.1f}  mean {g['mean']:,.1f}  ({g['wall_s']:.2f} s)")
     if r["best_weights"]:
@@ -120,20 +135,18 @@ def runs_show(
 
 @runs_app.command("export")
 def runs_export(
-    store: Path = typer.Option(..., "--store", help="The experiment store."),
-    out: Path = typer.Option(..., "--out", help="Folder for the CSV files."),
+    store: Path = typer.Option(..., "--store", help="The experiment store (opened read-only)."),
+    out: Path = typer.Option(..., "--out", help="Folder for the CSV files: new, empty, or an earlier export (replaced)."),
 ) -> None:
     """Write the store's tables as CSV files."""
-    from rescuebots.experiment.store import Store
+    from rescuebots.fileio import check_output_folder, write_folder
+    from rescuebots.store import Store
 
-    st = Store(store, create=False)
-    try:
-        files = st.export_csv(out)
-    except OSError as e:
-        raise fail(f"cannot be written ({e.strerror})", source=str(out)) from None
-    finally:
-        st.close()
-    console.print(f"wrote {', '.join(f.name for f in files)} to {out}")
+    check_output_folder(out)
+    with Store(store, readonly=True) as st:
+        names: list[str] = []
+        write_folder(out, lambda tmp: names.extend(f.name for f in st.export_csv(tmp)), kind="tables")
+    console.print(f"wrote {', '.join(names)} to {out}")
 
 
 def register(app: typer.Typer) -> None:

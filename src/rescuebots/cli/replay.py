@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from rescuebots.cli.common import console, fail
+from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine
 from rescuebots.cli.engine import WEIGHTS_HELP, _check_out
 
 
@@ -15,8 +15,8 @@ def replay(
     out: Path = typer.Option(..., "--out", help="OUT.gif, OUT.mp4 (needs ffmpeg) or OUT.html (a self-contained viewer)."),
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The seed."),
-    trial: int = typer.Option(0, "--trial", min=0, help="The trial number."),
+    seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
+    trial: int = typer.Option(0, "--trial", min=0, max=MAX_TRIAL, help="The trial number."),
 ) -> None:
     """Run one mission and draw it."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
@@ -30,6 +30,7 @@ def replay(
         raise fail("must end in .gif, .mp4 or .html", source=str(out), field="--out")
     _check_out(out, "--out")
     sc = load_named_scenario(scenario)
+    prepare_engine()
     res = run_mission(sc, load_weights(weights), conflicts=not no_conflicts, seed=seed, trial=trial, trace=True)
     from rescuebots.viz.scene import scene
 

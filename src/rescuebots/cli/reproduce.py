@@ -8,35 +8,35 @@ from typing import Optional
 
 import typer
 
-from rescuebots.cli.common import console, fail
+from rescuebots.cli.common import console
 
 
 def reproduce(
     preset: str = typer.Option("quick", "--preset", help="paper (the full experiment), quick (a few minutes), or a .yaml file of settings."),
-    out: Path = typer.Option(..., "--out", help="Folder for the report (replaced when the report is written)."),
+    out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced); anything else is refused."),
     store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the reproduction stored in --store."),
-    dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address, or 'local'."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
 ) -> None:
     """Run the paper's six-step experiment into the store, then write its report from the store."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import Progress
 
+    from rescuebots.cli.common import check_dask, prepare_engine, progress_columns
     from rescuebots.experiment.report import build_report
     from rescuebots.experiment.reproduce import Progress as Hooks, load_preset, run_reproduce
-    from rescuebots.experiment.store import Store
+    from rescuebots.fileio import check_output_folder
+    from rescuebots.store import Store
 
-    settings = load_preset(preset)  # bad input is refused before anything is written
-    from rescuebots.scenarios.library import load_suite
-
-    load_suite(settings["suite"])
-    if out.exists() and not out.is_dir():
-        raise fail("exists and is not a folder", source=str(out), field="--out")
+    # Bad input is refused before anything is written or simulated.
+    settings = load_preset(preset)
+    check_dask(dask)
+    check_output_folder(out)
     store = store or out.with_name(out.name + ".db")
-    st = Store(store)
+    st = Store(store, command=f"rescuebots reproduce --preset {preset} --out {out}")
     t0 = time.perf_counter()
     try:
-        with Progress(TextColumn("{task.description:<22}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                      TextColumn("left"), TimeRemainingColumn(), console=console) as bar:
+        prepare_engine()
+        with Progress(*progress_columns(), console=console) as bar:
             tasks: dict[str, int] = {}
 
             def step(label: str, total: int) -> None:
@@ -45,24 +45,28 @@ def reproduce(
             def advance(label: str, n: int) -> None:
                 bar.advance(tasks[label], n)
 
-            run_reproduce(settings, st, resume=resume, dask=dask, progress=Hooks(step, advance))
-        path = build_report(st, out)
+            key = run_reproduce(settings, st, resume=resume, dask=dask, progress=Hooks(step, advance),
+                                command=f"rescuebots reproduce --preset {preset}" + (" --resume" if resume else ""))
+        path = build_report(st, out, key)
     finally:
         st.close()
-    console.print(f"report written to {path} ({time.perf_counter() - t0:.0f} s); store {store}")
+    console.print(f"report written to {path} ({time.perf_counter() - t0:.0f} s); experiment {key} in store {store}")
 
 
 def report(
-    store: Path = typer.Option(..., "--store", help="The experiment store of a reproduction."),
-    out: Path = typer.Option(..., "--out", help="Folder for the report (replaced)."),
+    store: Path = typer.Option(..., "--store", help="The experiment store of a reproduction (opened read-only)."),
+    out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced)."),
+    experiment: Optional[str] = typer.Option(None, "--experiment", help="The reproduction's id (or its start), when the store holds several; see 'runs list'."),
 ) -> None:
-    """Rebuild the report from a store, without simulating again."""
+    """Rebuild the report from a store alone, without simulating again."""
     from rescuebots.experiment.report import build_report
-    from rescuebots.experiment.store import Store
+    from rescuebots.fileio import check_output_folder
+    from rescuebots.store import Store
 
-    st = Store(store, create=False)
+    check_output_folder(out)
+    st = Store(store, readonly=True)
     try:
-        path = build_report(st, out)
+        path = build_report(st, out, experiment)
     finally:
         st.close()
     console.print(f"report written to {path}")

@@ -29,18 +29,24 @@ def list_() -> None:
 @app.command("export")
 def export(
     suite: str = typer.Argument(..., help="A shipped suite (paper50, smoke, cart), a folder or a file."),
-    out: Path = typer.Option(..., "--out", help="Folder to write the scenario files into (created if missing)."),
+    out: Path = typer.Option(..., "--out", help="Folder for the scenario files: new, empty, or an earlier export (replaced)."),
     fmt: str = typer.Option("yaml", "--format", help="yaml or json."),
 ) -> None:
     """Write a suite's scenarios as files, one per scenario."""
+    from rescuebots.fileio import check_output_folder, write_folder
     from rescuebots.model.io import save_scenario
     from rescuebots.scenarios.library import load_suite
 
     if fmt not in ("yaml", "json"):
         raise fail("must be yaml or json", field="--format")
+    check_output_folder(out)
     s = load_suite(suite)
-    for sc in s.scenarios:
-        save_scenario(sc, out / f"{sc.name}.{fmt}")
+
+    def fill(tmp: Path) -> None:
+        for sc in s.scenarios:
+            save_scenario(sc, tmp / f"{sc.name}.{fmt}")
+
+    write_folder(out, fill, kind="scenarios")
     console.print(f"wrote {len(s)} scenario files to {out}")
 
 
@@ -74,25 +80,28 @@ def validate(paths: List[Path] = typer.Argument(..., help="Scenario files or fol
 @app.command("generate")
 def generate(
     count: int = typer.Option(..., "--count", min=1, max=10000, help="How many scenarios."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The generator's seed."),
-    out: Path = typer.Option(..., "--out", help="Folder to write them into."),
+    seed: int = typer.Option(0, "--seed", min=0, max=2**63 - 1, help="The generator's seed."),
+    out: Path = typer.Option(..., "--out", help="Folder for them: new, empty, or an earlier output of this command (replaced)."),
     small: bool = typer.Option(False, "--small", help="Small scenarios, like the smoke suite."),
 ) -> None:
     """Generate varied, solvable scenarios from a seed, and write them with a manifest."""
     import yaml
 
+    from rescuebots.fileio import check_output_folder, write_folder
     from rescuebots.model.io import save_scenario
     from rescuebots.scenarios.generator import generate_suite
     from rescuebots.scenarios.library import SUITES
 
     cfg = SUITES["smoke"][2] if small else SUITES["paper50"][2]
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "suite.yaml").write_text(yaml.safe_dump({"name": out.name, "seed": seed, "count": count, "generator": cfg.to_dict()}, sort_keys=False))
-    except OSError as e:
-        raise fail(f"cannot be written ({e.strerror})", source=str(out)) from None
-    for s in generate_suite(seed, count, cfg, prefix=f"gen-{seed}"):
-        save_scenario(s, out / f"{s.name}.yaml")
+    check_output_folder(out)
+
+    def fill(tmp: Path) -> None:
+        (tmp / "suite.yaml").write_text(yaml.safe_dump({"name": out.name, "seed": seed, "count": count, "generator": cfg.to_dict()},
+                                                       sort_keys=False))
+        for s in generate_suite(seed, count, cfg, prefix=f"gen-{seed}"):
+            save_scenario(s, tmp / f"{s.name}.yaml")
+
+    write_folder(out, fill, kind="scenarios")
     console.print(f"wrote {count} scenarios (seed {seed}) to {out}")
 
 
@@ -131,14 +140,12 @@ def show(
 @app.command("schema")
 def schema(out: Optional[Path] = typer.Option(None, "--out", help="Write to this file instead of standard output.")) -> None:
     """Print the JSON Schema of the scenario format (for editors)."""
+    from rescuebots.fileio import atomic_write, signature
     from rescuebots.model.io import scenario_schema
 
-    text = json.dumps(scenario_schema(), indent=2) + "\n"
     if out is None:
-        typer.echo(text, nl=False)
+        typer.echo(json.dumps(scenario_schema(), indent=2) + "\n", nl=False)
         return
-    try:
-        out.write_text(text)
-    except OSError as e:
-        raise fail(f"cannot be written ({e.strerror})", source=str(out)) from None
+    text = json.dumps(scenario_schema() | {"$comment": f"written by {signature()}"}, indent=2) + "\n"
+    atomic_write(out, lambda tmp: tmp.write_text(text, encoding="utf-8"), option="--out")
     console.print(f"wrote {out}")

@@ -15,6 +15,8 @@ from rescuebots.model.scenario import Scenario
 from rescuebots.model.weights import as_mapping
 
 WeightsLike = np.ndarray | Sequence[float] | Sequence[Sequence[float]]
+#: Largest trace kept in memory (bytes): a trace holds every step of every robot and part.
+MAX_TRACE_BYTES = 4 << 30
 
 
 def _weights(w: WeightsLike) -> np.ndarray:
@@ -32,6 +34,13 @@ def _seed(seed: int) -> np.uint64:
     if not 0 <= int(seed) < 2**64:
         raise ValueError("seed must be in [0, 2**64)")
     return np.uint64(int(seed))
+
+
+def _trial(trial: int) -> int:
+    """A trial number as the engine takes it (int64: the compiled signature never changes)."""
+    if not 0 <= int(trial) < 2**63:
+        raise ValueError("trial must be in [0, 2**63)")
+    return int(trial)
 
 
 @dataclass
@@ -134,12 +143,19 @@ def run_mission(
     w = _weights(weights)[0]
     p = pack([scenario])
     R, P = len(scenario.robots), len(scenario.parts)
+    if trace:
+        need = (scenario.limits.step_limit + 1) * (5 * R + 4 * P + 2 * len(scenario.dynamic_obstacles)) * 8
+        if need > MAX_TRACE_BYTES:
+            from rescuebots.errors import RescueError
+
+            raise RescueError(f"a trace of this mission would need {need / 2**30:,.1f} GiB (at most {MAX_TRACE_BYTES >> 30}); "
+                              "lower limits.step_limit, or run it without a trace", source=scenario.name, field="limits.step_limit")
     deliv = np.zeros(P, dtype=np.int32)
     states = np.zeros((R, K.NSTATE), dtype=np.int32)
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
     steps, score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
-        0, w, _seed(seed), int(trial), bool(conflicts), bool(trace), *p.arrays(), deliv, states, counts, work
+        0, w, _seed(seed), np.int64(_trial(trial)), bool(conflicts), bool(trace), *p.arrays(), deliv, states, counts, work
     )
     tr = None
     if trace:
@@ -261,3 +277,27 @@ def evaluate(
     """
     packed = suite if isinstance(suite, PackedSuite) else pack(list(getattr(suite, "scenarios", suite)))
     return evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, progress=progress, chunk=chunk)
+
+
+def engine_compiled() -> bool:
+    """Whether the compiled engine is in numba's cache for this source (False when unsure)."""
+    try:
+        for fn in (K.run_batch, K.simulate):
+            if fn.signatures:  # compiled in this process already
+                continue
+            if not fn._cache._cache_file._load_index():  # numba's on-disk index for this source
+                return False
+        return True
+    except Exception:  # noqa: BLE001 - numba's internals moved: say we are compiling, harmlessly
+        return False
+
+
+def warm_up() -> None:
+    """Compile (or load from the cache) everything a mission and a batch need, on a tiny mission."""
+    from rescuebots.model.weights import NAMED, as_vector
+    from rescuebots.scenarios.generator import make_cart
+
+    cart = make_cart()
+    w = as_vector(NAMED["intuitive"])
+    evaluate([cart], w, trials=1)
+    run_mission(cart, w, trace=False)

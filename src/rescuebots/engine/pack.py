@@ -84,10 +84,19 @@ class PackedSuite:
 
 
 def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
-    """Pack scenarios for the engine."""
+    """Pack scenarios for the engine.
+
+    Raises:
+        RescueError: when the scenarios use more distinct capabilities together than the engine
+            keeps as bits (:data:`~rescuebots.model.scenario.MAX_CAPABILITIES`).
+    """
+    from rescuebots.errors import RescueError
+    from rescuebots.model.scenario import MAX_CAPABILITIES
+
     caps = sorted({c for s in scenarios for r in s.robots for c in r.capabilities})
-    if len(caps) > 62:
-        raise ValueError("at most 62 distinct capabilities in one batch")
+    if len(caps) > MAX_CAPABILITIES:
+        raise RescueError(f"these {len(scenarios)} scenarios use {len(caps)} distinct capabilities together; the engine takes at "
+                          f"most {MAX_CAPABILITIES} in one suite (split the suite)", source=scenarios[0].name if scenarios else None)
     bit = {c: i for i, c in enumerate(caps)}
     S = len(scenarios)
     sf = np.zeros((S, NF))

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from rescuebots.engine.api import MissionResult
 from rescuebots.engine.kernel import STATE_NAMES
-from rescuebots.fileio import atomic_write
+from rescuebots.fileio import atomic_write, signature
 from rescuebots.model.scenario import Scenario
 
 
@@ -31,7 +31,7 @@ def write_trace(result: MissionResult, scenario: Scenario, path: str | Path) -> 
     def write(tmp: Path) -> None:
         with open(tmp, "w", encoding="utf-8") as f:
             header = {
-                "type": "header", "states": list(STATE_NAMES), "robots": [r.id for r in scenario.robots],
+                "type": "header", "written_by": signature(), "states": list(STATE_NAMES), "robots": [r.id for r in scenario.robots],
                 "parts": [q.id for q in scenario.parts], **result.to_dict(),
             }
             f.write(json.dumps(header) + "\n")
@@ -45,4 +45,4 @@ def write_trace(result: MissionResult, scenario: Scenario, path: str | Path) -> 
                 }
                 f.write(json.dumps(rec) + "\n")
 
-    return atomic_write(p, write)
+    return atomic_write(p, write, option="--trace")

@@ -2,16 +2,19 @@
 
 Writes into the output folder: ``report.md`` (readable on its own, figures embedded), ``tables/``
 (each table as Markdown and CSV) and ``figures/`` (each figure as PNG and SVG). Everything is
-written to a temporary folder first and moved into place at the end, so a failed report never
-leaves a half-written one.
+written to a folder beside it first and renamed into place at the end
+(:func:`rescuebots.fileio.write_folder`), so a failed report never leaves a half-written one, and
+a folder holding anything this program did not write there is refused, untouched.
+
+Everything comes from the store: the settings, the scenarios (their full data), every mission's
+result and the time of every session. Moving or deleting the suite's files changes nothing in a
+rebuilt report.
 """
 
 from __future__ import annotations
 
 import csv
 import json
-import shutil
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,7 +23,7 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.experiment.stats import compare, magnitude
-from rescuebots.experiment.store import Store
+from rescuebots.store import Store
 from rescuebots.model.cost import TERMS
 from rescuebots.model.weights import NAMED, as_mapping, as_vector
 
@@ -48,31 +51,31 @@ class ReportData:
     ga: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # label -> runs (with "history")
     evals: dict[str, dict[str, Any]] = field(default_factory=dict)  # label -> weights, S, completed, missions
     wall_s: float = 0.0
+    sessions: int = 0
+    scenarios: list[str] = field(default_factory=list)
     versions: dict[str, str] = field(default_factory=dict)
 
 
-def load_report_data(store: Store) -> ReportData:
-    """Read the (single, or most recent) reproduction in ``store``.
+def load_report_data(store: Store, key: str | None = None) -> ReportData:
+    """Read the reproduction ``key`` (an id or its prefix; the only one when None) from ``store``.
 
     Raises:
-        RescueError: when the store holds no finished reproduction.
+        RescueError: when the store holds no such finished reproduction, or several and no key.
     """
-    exps = store.db.execute("SELECT key, settings FROM experiments WHERE kind='reproduce' ORDER BY created DESC").fetchall()
-    if not exps:
-        raise RescueError("holds no reproduction; run 'rescuebots reproduce --store FILE' first", source=str(store.path))
-    key, settings = exps[0][0], json.loads(exps[0][1])
+    key = store.find_experiment("reproduce", key)
+    settings = store.experiments("reproduce")[key]
     data = ReportData(key=key, settings=settings)
+    data.scenarios = [sc.name for sc in store.suite(settings["suite_hash"])]
     for label in ("ga-cr", "ga-nocr"):
         runs = []
-        for (exp_key,) in store.db.execute("SELECT key FROM experiments WHERE kind=?", (f"reproduce-{label}",)):
-            for (rid,) in store.db.execute("SELECT id FROM runs WHERE experiment=? ORDER BY idx", (exp_key,)):
-                r = store.get_run(rid)
-                if r["settings"].get("parent") != key:
-                    break
+        for exp_key, exp in store.experiments(f"reproduce-{label}").items():
+            if exp.get("parent") != key:
+                continue
+            for r in store.runs(exp_key):
                 if r["status"] != "finished":
                     raise RescueError(f"its reproduction is not finished ({label} run {r['idx'] + 1}); add --resume to finish it",
                                       source=str(store.path))
-                r["history"] = store.generations(rid)
+                r["history"] = store.generations(r["id"])
                 runs.append(r)
         if len(runs) != settings["ga_runs"]:
             raise RescueError(f"its reproduction is not finished ({label}); add --resume to finish it", source=str(store.path))
@@ -85,7 +88,9 @@ def load_report_data(store: Store) -> ReportData:
             raise RescueError(f"its reproduction is not finished (evaluation {label}); add --resume to finish it", source=str(store.path))
         data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
                              "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"]}
-    data.wall_s = store.wall_time(key)
+    sessions = store.sessions(key)
+    data.wall_s = sum(x["elapsed"] for x in sessions)
+    data.sessions = len(sessions)
     return data
 
 
@@ -109,7 +114,7 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
     """Write every table; returns their Markdown by name."""
     folder.mkdir(parents=True, exist_ok=True)
     out: dict[str, str] = {}
-    n_scen = data.settings.get("n_scenarios")
+    n_scen = len(data.scenarios)
     runs = data.ga["ga-cr"]
     best_run = min(runs, key=lambda r: r["best_score"])
     out["table2"] = _table(folder / "table2", ["weight", "value"], [[t, round(v, 4)] for t, v in as_mapping(best_run["best_weights"]).items()])
@@ -147,63 +152,68 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
     s = data.settings
     out["settings"] = _table(folder / "settings", ["setting", "value"],
                              [[k, json.dumps(v) if not isinstance(v, (int, float, str)) else v] for k, v in sorted(s.items())]
-                             + [["versions", json.dumps(data.versions)], ["wall time (s)", round(data.wall_s, 1)]])
+                             + [["experiment id", data.key], ["versions", json.dumps(data.versions)],
+                                ["wall time (s), all sessions", round(data.wall_s, 1)], ["sessions (1: never resumed)", data.sessions]])
     return out
 
 
-def build_report(store: Store, out: Path) -> Path:
-    """Write the whole report of the reproduction in ``store`` into ``out``; returns report.md."""
+def _wall(data: ReportData) -> str:
+    if data.sessions <= 1:
+        return f"wall time {data.wall_s:,.0f} s"
+    return f"wall time {data.wall_s:,.0f} s summed over {data.sessions} sessions (resumed {data.sessions - 1} time{'s' if data.sessions > 2 else ''})"
+
+
+def build_report(store: Store, out: Path, key: str | None = None) -> Path:
+    """Write the whole report of reproduction ``key`` in ``store`` into ``out``; returns report.md.
+
+    Args:
+        store: The store (opened for reading is enough).
+        out: The report folder: missing, empty, or an earlier report (replaced); anything else is
+            refused, untouched.
+        key: The experiment's id or a prefix of it; None when the store holds only one.
+    """
+    from rescuebots.fileio import check_output_folder, write_folder
+
+    check_output_folder(out)
+    data = load_report_data(store, key)
+    write_folder(out, lambda tmp: _write_report(data, tmp), kind="report")
+    return out / "report.md"
+
+
+def _write_report(data: ReportData, tmp: Path) -> None:
+    """Every file of the report, into the folder ``tmp``."""
     from rescuebots.viz import figures
 
-    data = load_report_data(store)
-    from rescuebots.scenarios.library import load_suite
-
-    data.settings["n_scenarios"] = len(load_suite(data.settings["suite"]))
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=".report-", dir=out.parent))
-    except OSError as e:
-        raise RescueError(f"cannot be written ({e.strerror})", source=str(out)) from None
-    try:
-        md = tables(data, tmp / "tables")
-        fig = tmp / "figures"
-        fig.mkdir()
-        best_run = min(data.ga["ga-cr"], key=lambda r: r["best_score"])
-        files = {"fig2": figures.score_by_generation(fig / "fig2", [[g["best"] for g in r["history"]] for r in data.ga["ga-cr"]],
-                                                     best_index=data.ga["ga-cr"].index(best_run))}
-        for name, (figname, a, b, _) in zip(("fig3", "fig4", "fig5"), COMPARISONS):
-            files[name] = figures.trial_scores(fig / name, data.evals[a]["S"], data.evals[b]["S"], LABELS[a], LABELS[b],
-                                               f"{figname}: {LABELS[a]} against {LABELS[b]}")
-        for i, (figname, term) in enumerate(WEIGHT_FIGURES):
-            values = [as_mapping(r["best_weights"])[term] for r in data.ga["ga-cr"]]
-            files[f"fig{6 + i}"] = figures.weight_trend(fig / f"fig{6 + i}_{term}", values, f"{figname}: best {term} weight across GA runs")
-        s = data.settings
-        text = [f"# Reproduction of the immunized multi-robot search and rescue experiment ({s['preset']} preset)", "",
-                f"Suite `{s['suite']}` ({s['n_scenarios']} scenarios, hash {s['suite_hash']}); {s['ga_runs']} GA runs per setting, "
-                f"population {s['population']}, at most {s['max_generations']} generations; {s['final_trials']} trials per evaluation; "
-                f"seed {s['seed']}; wall time {data.wall_s:,.0f} s; versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
-                "## What holds", "", md["paper"], "",
-                "## Table 2: the best weight set of the GA (conflict resolution)", "", md["table2"], "",
-                "## Table 3: the best scores of the GA runs (conflict resolution)", "", md["table3"], "",
-                "## Table 4: the four weight sets", "", md["table4"], "",
-                "## The comparisons, with the statistics the paper lacks", "",
-                "Median suite score S with a 95% bootstrap interval, the two-sided Mann-Whitney U test, Cliff's delta "
-                "(negative: the first scores lower, i.e. better) and the share of missions that finished within the step limit.", "",
-                md["stats"], "", "## Figures", ""]
-        captions = {"fig2": "Figure 2: best score by generation (the run of Table 2 in bold)",
-                    "fig3": "Figure 3", "fig4": "Figure 4", "fig5": "Figure 5"}
-        for name, path in files.items():
-            cap = captions.get(name, path.stem.replace("_", " "))
-            text += [f"![{cap}](figures/{path.name})", ""]
-        text += ["## Settings", "", md["settings"]]
-        (tmp / "report.md").write_text("\n".join(text) + "\n")
-        if out.exists():
-            shutil.rmtree(out)
-        tmp.replace(out)
-    except OSError as e:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise RescueError(f"cannot be written ({e.strerror or e}); nothing was left half-written", source=str(out)) from None
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out / "report.md"
+    md = tables(data, tmp / "tables")
+    fig = tmp / "figures"
+    fig.mkdir()
+    best_run = min(data.ga["ga-cr"], key=lambda r: r["best_score"])
+    files = {"fig2": figures.score_by_generation(fig / "fig2", [[g["best"] for g in r["history"]] for r in data.ga["ga-cr"]],
+                                                 best_index=data.ga["ga-cr"].index(best_run))}
+    for name, (figname, a, b, _) in zip(("fig3", "fig4", "fig5"), COMPARISONS):
+        files[name] = figures.trial_scores(fig / name, data.evals[a]["S"], data.evals[b]["S"], LABELS[a], LABELS[b],
+                                           f"{figname}: {LABELS[a]} against {LABELS[b]}")
+    for i, (figname, term) in enumerate(WEIGHT_FIGURES):
+        values = [as_mapping(r["best_weights"])[term] for r in data.ga["ga-cr"]]
+        files[f"fig{6 + i}"] = figures.weight_trend(fig / f"fig{6 + i}_{term}", values, f"{figname}: best {term} weight across GA runs")
+    s = data.settings
+    text = [f"# Reproduction of the immunized multi-robot search and rescue experiment ({s['preset']} preset)", "",
+            f"Experiment `{data.key}`. Suite `{s['suite']}` ({len(data.scenarios)} scenarios, hash {s['suite_hash']}, kept in the store); "
+            f"{s['ga_runs']} GA runs per setting, population {s['population']}, at most {s['max_generations']} generations; "
+            f"{s['final_trials']} trials per evaluation; seed {s['seed']}; {_wall(data)}; "
+            f"versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
+            "## What holds", "", md["paper"], "",
+            "## Table 2: the best weight set of the GA (conflict resolution)", "", md["table2"], "",
+            "## Table 3: the best scores of the GA runs (conflict resolution)", "", md["table3"], "",
+            "## Table 4: the four weight sets", "", md["table4"], "",
+            "## The comparisons, with the statistics the paper lacks", "",
+            "Median suite score S with a 95% bootstrap interval, the two-sided Mann-Whitney U test, Cliff's delta "
+            "(negative: the first scores lower, i.e. better) and the share of missions that finished within the step limit.", "",
+            md["stats"], "", "## Figures", ""]
+    captions = {"fig2": "Figure 2: best score by generation (the run of Table 2 in bold)",
+                "fig3": "Figure 3", "fig4": "Figure 4", "fig5": "Figure 5"}
+    for name, path in files.items():
+        cap = captions.get(name, path.stem.replace("_", " "))
+        text += [f"![{cap}](figures/{path.name})", ""]
+    text += ["## Settings", "", md["settings"]]
+    (tmp / "report.md").write_text("\n".join(text) + "\n")

@@ -23,7 +23,7 @@ from typing import Any, Callable
 import numpy as np
 
 from rescuebots.engine.pack import pack, suite_hash
-from rescuebots.experiment.store import Store
+from rescuebots.store import Store
 from rescuebots.model.weights import load_weights
 from rescuebots.optim.loop import open_experiment, optimize, settings_key
 from rescuebots.scenarios.library import Suite, load_suite
@@ -45,19 +45,30 @@ EVALUATIONS: dict[str, tuple[str, bool]] = {
 GA_KINDS = {"ga-cr": True, "ga-nocr": False}
 
 
+#: Bounds of a preset's settings: (least, most). Seeds fit SQLite's and the engine's integers.
+BOUNDS: dict[str, tuple[int, int]] = {
+    "ga_runs": (1, 1000), "population": (2, 10_000), "max_generations": (1, 100_000), "ga_trials": (1, 10_000),
+    "final_trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1),
+}
+
+
 def load_preset(spec: str) -> dict[str, Any]:
-    """A preset by name (``paper``, ``quick``) or from a YAML/JSON file.
+    """A preset by name (``paper``, ``quick``) or from a YAML/JSON file, checked in full.
 
     A file holds ``base`` (``paper`` or ``quick``, default ``quick``) and any keys of
-    :data:`PRESETS` to override, e.g. ``{base: paper, ga_runs: 5, final_trials: 200}``.
+    :data:`PRESETS` to override, e.g. ``{base: paper, ga_runs: 5, final_trials: 200}``. Every
+    value is checked against :data:`BOUNDS` and the suite is resolved here, so nothing about the
+    settings can fail once the simulation has started.
 
     Raises:
-        RescueError: for an unknown name, a missing file, an unknown key or a bad value.
+        RescueError: for an unknown name, a missing file, an unknown key, a bad value or an unknown
+            suite, naming the file and the field.
     """
     from pathlib import Path
 
     from rescuebots.errors import RescueError
     from rescuebots.model.io import parse_text, read_text
+    from rescuebots.scenarios.library import load_suite
 
     if spec in PRESETS:
         return dict(PRESETS[spec]) | {"preset": spec}
@@ -67,21 +78,26 @@ def load_preset(spec: str) -> dict[str, Any]:
     data = parse_text(read_text(p), spec)
     if not isinstance(data, dict):
         raise RescueError("a preset file is a mapping of settings", source=spec)
+    data = dict(data)
     base = data.pop("base", "quick")
-    if base not in PRESETS:
+    if not isinstance(base, str) or base not in PRESETS:
         raise RescueError(f"must be one of {', '.join(PRESETS)}", source=spec, field="base")
     out = dict(PRESETS[base])
     for k, v in data.items():
-        if k not in out:
+        if not isinstance(k, str) or k not in out:
             raise RescueError(f"unknown key; use base or one of {', '.join(out)}", source=spec, field=str(k))
         if k == "suite":
-            if not isinstance(v, str):
+            if not isinstance(v, str) or not 0 < len(v) <= 4096:
                 raise RescueError("must be a suite name or path", source=spec, field=k)
-        elif isinstance(v, bool) or not isinstance(v, int) or v < 1:
-            raise RescueError(f"must be a whole number of at least 1 (got {v!r})", source=spec, field=str(k))
+        else:
+            lo, hi = BOUNDS[k]
+            if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
+                raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
         out[k] = v
-    if out["population"] < 2:
-        raise RescueError("must be at least 2", source=spec, field="population")
+    try:
+        load_suite(out["suite"])
+    except RescueError as e:
+        raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != out["suite"] else e.detail, source=spec, field="suite") from None
     return out | {"preset": p.stem}
 
 
@@ -91,6 +107,7 @@ def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Su
     suite = load_suite(p["suite"])
     p.setdefault("preset", "custom")
     p["suite_hash"] = suite_hash(suite.scenarios)
+    p["n_scenarios"] = len(suite)
     return p, suite
 
 
@@ -118,8 +135,13 @@ def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
 
 
 def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
-                  progress: Progress | None = None) -> str:
-    """Run (or resume) the experiment into ``store``; returns its key."""
+                  progress: Progress | None = None, command: str = "reproduce") -> str:
+    """Run (or resume) the experiment into ``store``; returns its key.
+
+    The suite's scenarios are kept in the store, every mission's result too, and the time of this
+    process is added to the experiment's sessions as it goes (a killed run keeps the time up to its
+    last commit).
+    """
     from rescuebots.optim.runners import DaskRunner, LocalRunner
 
     progress = progress or Progress()
@@ -128,8 +150,9 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
     if not resume and key in store.experiments("reproduce") and is_finished(store, key, settings):
         return key  # the same experiment, already whole in the store: nothing to simulate
     key = open_experiment(store, settings, resume, kind="reproduce")
+    store.add_suite(settings["suite_hash"], suite.scenarios)
+    store.begin_session(key, command)
     packed = pack(list(suite.scenarios))
-    t_start = time.time()
     best: dict[str, list[float]] = {}
     runners: dict[bool, Any] = {}
 
@@ -162,12 +185,12 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
                 off = c * step
                 n = min(step, total - off)
                 t0 = time.perf_counter()
-                S, done = runner(conflicts).scores(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
-                store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, [int(v) for v in S[0]],
-                                     [int(v) for v in done[0]], time.perf_counter() - t0)
+                sc, steps, done = runner(conflicts).missions(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
+                store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0],
+                                     time.perf_counter() - t0)
                 progress.advance(f"eval {label}", n)
     finally:
         for r in runners.values():
             r.close()
-    store.add_wall_time(key, time.time() - t_start)
+        store.end_session()
     return key

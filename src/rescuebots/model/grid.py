@@ -13,11 +13,15 @@ in O(cells). Steering descends them (see :mod:`rescuebots.engine.kernel`).
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numba import njit
 
 from rescuebots.model.geometry import point_obstacle_distance
+
+if TYPE_CHECKING:
+    from rescuebots.model.scenario import Scenario
 
 
 def grid_shape(width: float, height: float, cell: float) -> tuple[int, int]:
@@ -155,3 +159,30 @@ def blocked_grid(obs: np.ndarray, width: float, height: float, cell: float, infl
     for k in range(obs.shape[0]):
         mark_obstacle(blocked, obs[k], cell, inflate, nofields, notrust)
     return blocked
+
+
+def unreachable(s: "Scenario") -> tuple[str, int] | None:
+    """The first robot or part of ``s`` that cannot reach the goal through the static debris.
+
+    Reachability is on the navigation grid the engine itself uses (cell ``protocol.nav_cell``,
+    debris inflated by the largest body radius plus half a cell), with the whole map known: a body
+    cut off here is cut off in every mission. The validator refuses such a scenario, and the
+    generator never makes one.
+
+    Returns:
+        ``("robots", i)`` or ``("parts", j)``, or None when every body can reach the goal.
+    """
+    from rescuebots.model.geometry import pack_obstacles
+
+    obs = pack_obstacles(s)
+    clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
+    cell = s.protocol.nav_cell
+    blocked = blocked_grid(obs, s.world.width, s.world.height, cell, clearance + 0.5 * cell)
+    ny, nx = blocked.shape
+    fieldv = np.empty(ny * nx, dtype=np.int32)
+    bfs_field(blocked, cell_of(s.goal.position[0], s.goal.position[1], cell, ny, nx), fieldv, np.empty(ny * nx, dtype=np.int64))
+    for group, bodies in (("robots", s.robots), ("parts", s.parts)):
+        for i, body in enumerate(bodies):
+            if fieldv[cell_of(body.position[0], body.position[1], cell, ny, nx)] < 0:
+                return group, i
+    return None

@@ -2,7 +2,11 @@
 
 Every failure is a :class:`~rescuebots.errors.RescueError` of one line:
 ``FILE: FIELD.PATH: what is wrong``. Duplicate keys are refused in both formats (YAML's loader
-and JSON's parser would otherwise keep the last one silently).
+and JSON's parser would otherwise keep the last one silently), and so are the structures no
+rescuebots file needs and that could exhaust the reader: files over :data:`MAX_BYTES`, nesting
+deeper than :data:`MAX_DEPTH`, more than :data:`MAX_NODES` values (aliases counted as often as
+they are used), integer literals beyond 64 bits, and keys that are not plain text (YAML complex
+keys). Scenario, weight and preset files all go through :func:`parse_text`.
 """
 
 from __future__ import annotations
@@ -26,6 +30,9 @@ class _StrictLoader(yaml.SafeLoader):
 def _mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
     seen: set[Any] = set()
     for key_node, _ in node.value:
+        if not isinstance(key_node, yaml.ScalarNode):
+            mark = key_node.start_mark
+            raise RescueError(f"a complex key (a list or mapping used as a key) at line {mark.line + 1}; keys are plain names")
         key = loader.construct_object(key_node, deep=deep)
         if key in seen:
             mark = key_node.start_mark
@@ -34,7 +41,15 @@ def _mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool = False) 
     return loader.construct_mapping(node, deep=deep)
 
 
+def _yaml_int(loader: _StrictLoader, node: yaml.ScalarNode) -> int:
+    text = str(node.value).replace("_", "")
+    if len(text.lstrip("+-")) > 40:  # MAX_DIGITS; checked before Python converts (it has a limit of its own)
+        raise RescueError(f"integer at line {node.start_mark.line + 1} is beyond 64 bits; use a smaller value")
+    return yaml.SafeLoader.construct_yaml_int(loader, node)
+
+
 _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+_StrictLoader.add_constructor("tag:yaml.org,2002:int", _yaml_int)
 
 
 def _json_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
@@ -50,6 +65,86 @@ def _reject_constant(name: str) -> float:
     raise RescueError(f"{name} is not a number; use a finite value")
 
 
+#: Largest file read (bytes).
+MAX_BYTES = 16 << 20
+#: Deepest nesting of lists and mappings.
+MAX_DEPTH = 32
+#: Most values in one file, each alias counted every time it is used.
+MAX_NODES = 500_000
+#: Integer literals must fit in 64 bits.
+MAX_INT = 2**63 - 1
+#: Longest integer literal read (digits): Python's own limit is 4300, and is an error, not a number.
+MAX_DIGITS = 40
+
+
+def _big_int(text: str) -> int:
+    digits = text.lstrip("+-")
+    if len(digits) > MAX_DIGITS or abs(int(text)) > MAX_INT:
+        raise RescueError(f"integer {text[:24]}{'...' if len(text) > 24 else ''} is beyond 64 bits; use a smaller value")
+    return int(text)
+
+
+def _check_structure(data: Any) -> None:
+    """Refuse deep nesting, too many values, non-text keys and integers beyond 64 bits."""
+    count = 0
+    stack: list[tuple[Any, int, tuple[object, ...]]] = [(data, 0, ())]
+    while stack:
+        node, depth, loc = stack.pop()
+        count += 1
+        if count > MAX_NODES:
+            raise RescueError(f"holds more than {MAX_NODES:,} values (aliases counted each time they are used); a rescuebots file is far smaller")
+        if depth > MAX_DEPTH:
+            raise RescueError(f"nesting deeper than {MAX_DEPTH} levels at {field_path(loc[:8])}...; a rescuebots file is far shallower")
+        if isinstance(node, dict):
+            for k, v in node.items():
+                if not isinstance(k, str):
+                    raise RescueError(f"key {str(k)[:40]!r} at {field_path(loc)} is not text; keys are plain names")
+                stack.append((v, depth + 1, (*loc, k)))
+        elif isinstance(node, list):
+            for i, v in enumerate(node):
+                stack.append((v, depth + 1, (*loc, i)))
+        elif isinstance(node, int) and not isinstance(node, bool) and abs(node) > MAX_INT:
+            raise RescueError(f"integer at {field_path(loc)} is beyond 64 bits; use a smaller value")
+        elif isinstance(node, (bytes, tuple, set)) or (node is not None and not isinstance(node, (str, int, float, bool, list, dict))):
+            raise RescueError(f"value at {field_path(loc)} is a {type(node).__name__}; use numbers, text, lists and mappings")
+
+
+class _DepthLimitedLoader(_StrictLoader):
+    """Stops composing at :data:`MAX_DEPTH` (PyYAML recurses, and would hit Python's own limit)."""
+
+    def compose_node(self, parent, index):  # noqa: ANN001, ANN201
+        self._depth = getattr(self, "_depth", 0) + 1
+        try:
+            if self._depth > MAX_DEPTH + 2:
+                mark = self.peek_event().start_mark
+                raise RescueError(f"nesting deeper than {MAX_DEPTH} levels at line {mark.line + 1}; a rescuebots file is far shallower")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def _json_depth(text: str) -> None:
+    """Refuse JSON nested deeper than :data:`MAX_DEPTH` before parsing (the parser recurses)."""
+    depth = 0
+    in_str = esc = False
+    for ch in text:
+        if in_str:
+            if esc:
+                esc = False
+            elif ch == "\\":
+                esc = True
+            elif ch == '"':
+                in_str = False
+        elif ch == '"':
+            in_str = True
+        elif ch in "[{":
+            depth += 1
+            if depth > MAX_DEPTH + 2:
+                raise RescueError(f"nesting deeper than {MAX_DEPTH} levels; a rescuebots file is far shallower")
+        elif ch in "]}":
+            depth -= 1
+
+
 def parse_text(text: str, source: str, fmt: str | None = None) -> Any:
     """Parse YAML or JSON text into plain data.
 
@@ -63,11 +158,21 @@ def parse_text(text: str, source: str, fmt: str | None = None) -> Any:
     """
     fmt = fmt or ("json" if source.lower().endswith(".json") else "yaml")
     try:
+        if len(text) > MAX_BYTES:
+            raise RescueError(f"is larger than {MAX_BYTES >> 20} MiB; a rescuebots file is far smaller")
         if fmt == "json":
-            return json.loads(text, object_pairs_hook=_json_pairs, parse_constant=_reject_constant)
-        return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+            _json_depth(text)
+            data = json.loads(text, object_pairs_hook=_json_pairs, parse_constant=_reject_constant, parse_int=_big_int)
+        else:
+            data = yaml.load(text, Loader=_DepthLimitedLoader)  # noqa: S506 - a SafeLoader subclass
+        _check_structure(data)
+        return data
     except RescueError as e:
         raise RescueError(e.detail, source=source) from None
+    except RecursionError:
+        raise RescueError(f"nesting deeper than {MAX_DEPTH} levels; a rescuebots file is far shallower", source=source) from None
+    except ValueError as e:  # Python's own limit on integer digits, and the like
+        raise RescueError(f"not a readable value ({' '.join(str(e).split())[:80]})", source=source) from None
     except json.JSONDecodeError as e:
         raise RescueError(f"not valid JSON: {e.msg} at line {e.lineno} column {e.colno}", source=source) from None
     except yaml.YAMLError as e:
@@ -81,6 +186,8 @@ def read_text(path: str | Path) -> str:
     """Read a text file, turning I/O problems into a one-line :class:`RescueError`."""
     p = Path(path)
     try:
+        if p.is_file() and p.stat().st_size > MAX_BYTES:
+            raise RescueError(f"is larger than {MAX_BYTES >> 20} MiB; a rescuebots file is far smaller", source=str(p))
         return p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise RescueError("no such file; check the path", source=str(p)) from None

@@ -34,6 +34,21 @@ Capability = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_-]{0,31}$")]
 
 #: Robots per mission at most (the engine keeps message recipients in a 64-bit mask).
 MAX_ROBOTS = 63
+#: Parts, static obstacles and moving obstacles per mission at most.
+MAX_PARTS, MAX_OBSTACLES, MAX_DYNAMIC = 5000, 2000, 1000
+#: Distinct capabilities in one mission (and in one suite) at most (the engine keeps them as bits).
+MAX_CAPABILITIES = 62
+#: Cells of the navigation grid at most, and cells times (parts + 1): the engine keeps a distance
+#: field per part and one for the goal (4 bytes a cell), so this caps its memory (256 MiB a thread).
+MAX_NAV_CELLS, MAX_FIELD_CELLS = 4_000_000, 1 << 26
+#: Cells of the exploration map at most (each robot keeps its own).
+MAX_EXPLORE_CELLS = 1_000_000
+#: Largest step count, interval or penalty: sums over many missions stay exact in 64 bits.
+MAX_STEPS_VALUE = 10**9
+#: Largest length in the world (units): the world is at most 10000 a side.
+MAX_LENGTH = 20_000.0
+#: Largest weight, capacity, effort, operating cost or priority.
+MAX_AMOUNT = 1e6
 
 
 class _Strict(BaseModel):
@@ -51,7 +66,7 @@ class Goal(_Strict):
     """The assembly area: a circle. A part is delivered when its centre is inside it."""
 
     position: Vec2 = Field(description="Centre [x, y] (units).")
-    radius: float = Field(6.0, gt=0, description="Radius (units).")
+    radius: float = Field(6.0, gt=0, le=MAX_LENGTH, description="Radius (units).")
 
 
 class CircleObstacle(_Strict):
@@ -60,7 +75,7 @@ class CircleObstacle(_Strict):
     id: Ident
     shape: Literal["circle"]
     position: Vec2 = Field(description="Centre [x, y] (units).")
-    radius: float = Field(gt=0, description="Radius (units).")
+    radius: float = Field(gt=0, le=MAX_LENGTH, description="Radius (units).")
 
 
 class RectObstacle(_Strict):
@@ -91,8 +106,8 @@ class DynamicObstacle(_Strict):
 
     id: Ident
     position: Vec2 = Field(description="Centre [x, y] at step 0 (units).")
-    radius: float = Field(gt=0, description="Radius (units).")
-    speed: float = Field(0.5, ge=0, description="Speed (units per step).")
+    radius: float = Field(gt=0, le=MAX_LENGTH, description="Radius (units).")
+    speed: float = Field(0.5, ge=0, le=100, description="Speed (units per step).")
     heading: float = Field(0.0, ge=-10, le=10, description="Heading at step 0 (radians).")
     motion: Literal["bounce", "random_walk"] = "bounce"
     turn_sd: float = Field(0.3, ge=0, le=math.pi, description="Random walk: heading noise per step (radians).")
@@ -106,13 +121,13 @@ class Robot(_Strict):
     heading: float = Field(0.0, ge=-10, le=10, description="Start heading (radians).")
     speed: float = Field(1.0, gt=0, le=100, description="Maximum speed (units per step).")
     turn_rate: float = Field(0.5, gt=0, le=math.pi, description="Maximum turn per step (radians).")
-    radius: float = Field(0.5, gt=0, description="Body radius (units).")
-    capabilities: list[Capability] = Field(min_length=1, description="Transport types, e.g. push, grip, lift.")
-    capacity: float = Field(gt=0, description="Weight it moves alone at full speed.")
+    radius: float = Field(0.5, gt=0, le=MAX_LENGTH, description="Body radius (units).")
+    capabilities: list[Capability] = Field(min_length=1, max_length=MAX_CAPABILITIES, description="Transport types, e.g. push, grip, lift.")
+    capacity: float = Field(gt=0, le=MAX_AMOUNT, description="Weight it moves alone at full speed.")
     operating_cost: float | None = Field(
-        None, ge=0, description="Operating cost; default: the number of capabilities (more capabilities cost more)."
+        None, ge=0, le=MAX_AMOUNT, description="Operating cost; default: the number of capabilities (more capabilities cost more)."
     )
-    detection_range: float = Field(10.0, ge=0, description="Range within which it senses parts and obstacles (units).")
+    detection_range: float = Field(10.0, ge=0, le=MAX_LENGTH, description="Range within which it senses parts and obstacles (units).")
 
     @property
     def cost(self) -> float:
@@ -125,9 +140,9 @@ class Part(_Strict):
 
     id: Ident
     position: Vec2 = Field(description="Position [x, y] at step 0 (units).")
-    radius: float = Field(1.0, gt=0, description="Radius (units).")
-    weight: float = Field(1.0, gt=0, description="Weight; pushers' capacities must add up to it for it to move.")
-    effort: float = Field(1.0, gt=0, description="Effort factor (shape, softness): speed scales with capacity / (weight * effort).")
+    radius: float = Field(1.0, gt=0, le=MAX_LENGTH, description="Radius (units).")
+    weight: float = Field(1.0, gt=0, le=MAX_AMOUNT, description="Weight; pushers' capacities must add up to it for it to move.")
+    effort: float = Field(1.0, gt=0, le=MAX_AMOUNT, description="Effort factor (shape, softness): speed scales with capacity / (weight * effort).")
     capability: Capability = Field(description="The transport type a robot needs to move it.")
 
 
@@ -135,7 +150,7 @@ class Communication(_Strict):
     """Broadcast messaging (the paper: global, each message lost with probability 1%)."""
 
     loss: float = Field(0.01, ge=0, le=1, description="Probability that a message misses a given recipient.")
-    range: float | None = Field(None, gt=0, description="Ours: a message reaches only robots within this range (None: global).")
+    range: float | None = Field(None, gt=0, le=MAX_LENGTH, description="Ours: a message reaches only robots within this range (None: global).")
     relay: bool = Field(False, description="Ours: with a range, robots in range pass messages on (multi-hop, same step).")
 
 
@@ -143,7 +158,7 @@ class Limits(_Strict):
     """Mission limits and the push-with-difficulty threshold (MODEL.md sections 4 and 10)."""
 
     step_limit: int = Field(5000, ge=1, le=1_000_000, description="A mission not done by this step scores the penalty.")
-    penalty: int = Field(50000, ge=1, description="Score of a mission that did not end in time (the paper's 50000).")
+    penalty: int = Field(50000, ge=1, le=MAX_STEPS_VALUE, description="Score of a mission that did not end in time (the paper's 50000).")
     difficulty_threshold: float = Field(
         0.5, gt=0, le=1, description="A push slower than this fraction of the pusher's own speed is a push with difficulty."
     )
@@ -152,10 +167,13 @@ class Limits(_Strict):
 class Protocol(_Strict):
     """Constants of the cooperation protocol and navigation (ours; the paper is silent)."""
 
-    recall_interval: int = Field(100, ge=1, description="A robot waiting for helpers repeats its call this often (steps).")
-    aid_interval: int = Field(50, ge=1, description="A pusher with difficulty calls for aid at most this often (steps).")
-    nav_cell: float = Field(2.0, gt=0, description="Cell size of the navigation grid over sensed debris (units).")
-    explore_cell: float = Field(10.0, gt=0, description="Cell size of the team's exploration map (units).")
+    recall_interval: int = Field(100, ge=1, le=MAX_STEPS_VALUE, description="A robot waiting for helpers repeats its call this often (steps).")
+    aid_interval: int = Field(50, ge=1, le=MAX_STEPS_VALUE, description="A pusher with difficulty calls for aid at most this often (steps).")
+    nav_cell: float = Field(2.0, gt=0, le=MAX_LENGTH, description=(
+        "Cell size of the navigation grid over sensed debris (units); at most 4,000,000 cells over the world, "
+        "and 2**26 cells times (parts + 1)."))
+    explore_cell: float = Field(10.0, gt=0, le=MAX_LENGTH, description=(
+        "Cell size of the team's exploration map (units); at most 1,000,000 cells over the world."))
 
 
 class Faults(_Strict):
@@ -166,8 +184,9 @@ class Faults(_Strict):
     """
 
     probability: float = Field(0.0, ge=0, le=1)
-    window: Annotated[list[int], Field(min_length=2, max_length=2)] = Field(default_factory=lambda: [0, 5000])
-    duration: int | None = Field(None, ge=1)
+    window: Annotated[list[Annotated[int, Field(ge=0, le=MAX_STEPS_VALUE)]], Field(min_length=2, max_length=2)] = Field(
+        default_factory=lambda: [0, 5000])
+    duration: int | None = Field(None, ge=1, le=MAX_STEPS_VALUE)
 
     @model_validator(mode="after")
     def _window(self) -> "Faults":
@@ -180,17 +199,17 @@ class Scenario(_Strict):
     """One mission's setting. See the module docstring for units and defaults."""
 
     name: Ident
-    description: str = ""
+    description: str = Field("", max_length=10_000)
     world: World = Field(default_factory=World)
     goal: Goal
-    obstacles: list[Obstacle] = Field(default_factory=list)
-    dynamic_obstacles: list[DynamicObstacle] = Field(default_factory=list)
+    obstacles: list[Obstacle] = Field(default_factory=list, max_length=MAX_OBSTACLES)
+    dynamic_obstacles: list[DynamicObstacle] = Field(default_factory=list, max_length=MAX_DYNAMIC)
     robots: list[Robot] = Field(min_length=1, max_length=MAX_ROBOTS)
-    parts: list[Part] = Field(min_length=1)
+    parts: list[Part] = Field(min_length=1, max_length=MAX_PARTS)
     edges: list[Annotated[list[Ident], Field(min_length=2, max_length=2)]] = Field(
-        default_factory=list, description="Task graph: pairs of part ids that connect."
+        default_factory=list, max_length=100_000, description="Task graph: pairs of part ids that connect."
     )
-    priority: float = Field(1.0, gt=0, description="Initial priority P of every node of the task graph.")
+    priority: float = Field(1.0, gt=0, le=MAX_AMOUNT, description="Initial priority P of every node of the task graph.")
     communication: Communication = Field(default_factory=Communication)
     limits: Limits = Field(default_factory=Limits)
     protocol: Protocol = Field(default_factory=Protocol)
@@ -228,8 +247,52 @@ class Scenario(_Strict):
                     ("parts", j, "weight"),
                     f"weight {part.weight:g} exceeds the capacity of all robots with {part.capability!r} together ({total:g})",
                 )
+        capabilities = {c for r in self.robots for c in r.capabilities}
+        if len(capabilities) > MAX_CAPABILITIES:
+            raise _at(("robots",), f"{len(capabilities)} distinct capabilities; the engine takes at most {MAX_CAPABILITIES} in one mission")
+        self._check_grids()
         check_scenario_geometry(self, _at)
+        self._check_reachable()
         return self
+
+    def _check_reachable(self) -> None:
+        """Refuse a scenario no mission can complete: the goal in debris, a body cut off from it."""
+        from rescuebots.model.geometry import pack_obstacles, point_obstacle_distance
+        from rescuebots.model.grid import unreachable
+
+        obs = pack_obstacles(self)
+        gx, gy = self.goal.position
+        for k in range(obs.shape[0]):
+            if point_obstacle_distance(gx, gy, obs[k]) <= 0.0:
+                raise _at(("goal", "position"), f"the goal centre lies inside obstacle {self.obstacles[k].id!r}; no part can be delivered")
+        bad = unreachable(self)
+        if bad is not None:
+            group, i = bad
+            body = getattr(self, group)[i]
+            what = "robot" if group == "robots" else "part"
+            raise _at((group, i, "position"), f"{what} {body.id!r} cannot reach the goal through the debris (on the navigation grid "
+                      f"of cell {self.protocol.nav_cell:g}); open a way, move it, or make the goal larger")
+
+    def _check_grids(self) -> None:
+        """The engine's grids must fit in memory (see :data:`MAX_NAV_CELLS` and the others)."""
+        W, H = self.world.width, self.world.height
+
+        def cells(cell: float) -> float:  # in floats first: a tiny cell overflows an integer
+            n = (W / cell) * (H / cell)
+            return float(math.ceil(W / cell) * math.ceil(H / cell)) if n < 1e15 else n
+
+        nav = cells(self.protocol.nav_cell)
+        if nav > MAX_NAV_CELLS:
+            raise _at(("protocol", "nav_cell"), f"gives {nav:,.0f} navigation cells over a {W:g} x {H:g} world (at most {MAX_NAV_CELLS:,}); "
+                      f"use a cell of at least {math.sqrt(W * H / MAX_NAV_CELLS):.3g}")
+        if nav * (len(self.parts) + 1) > MAX_FIELD_CELLS:
+            least = math.sqrt(W * H * (len(self.parts) + 1) / MAX_FIELD_CELLS)
+            raise _at(("protocol", "nav_cell"), f"gives {nav:,.0f} navigation cells for {len(self.parts)} parts: the distance fields "
+                      f"would need {nav * (len(self.parts) + 1) * 4 / 2**20:,.0f} MiB (at most 256); use a cell of at least {least:.3g}")
+        ex = cells(self.protocol.explore_cell)
+        if ex > MAX_EXPLORE_CELLS:
+            raise _at(("protocol", "explore_cell"), f"gives {ex:,.0f} exploration cells over a {W:g} x {H:g} world (at most "
+                      f"{MAX_EXPLORE_CELLS:,}); use a cell of at least {math.sqrt(W * H / MAX_EXPLORE_CELLS):.3g}")
 
 
 class _LocatedError(ValueError):

@@ -1,7 +1,7 @@
 """The optimisation driver: ask, score with an injected runner, tell, checkpoint; resumable.
 
 ``optimize`` runs ``runs`` independent optimiser runs of one experiment into a
-:class:`~rescuebots.experiment.store.Store`. Run ``k`` has seed ``SeedSequence([seed, k])``; its
+:class:`~rescuebots.store.Store`. Run ``k`` has seed ``SeedSequence([seed, k])``; its
 generation ``g`` is scored on trials ``g * trials .. (g + 1) * trials - 1`` under the engine seed
 of the run, the same trials for every weight set of the generation (common random numbers), fresh
 ones for the next. After each generation the optimiser's full state is committed, so a killed run
@@ -19,7 +19,7 @@ from typing import Any, Callable
 import numpy as np
 
 from rescuebots.errors import RescueError
-from rescuebots.experiment.store import Store
+from rescuebots.store import Store
 from rescuebots.optim.base import Termination
 
 OPTIMIZERS = ("ga", "cma", "random")

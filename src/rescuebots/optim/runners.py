@@ -1,7 +1,8 @@
 """Where evaluation runs: this machine's cores, or a Dask cluster. Same inputs, same scores.
 
 A runner is called as ``runner(weights, trials=..., seed=..., trial_offset=...)`` with weights of
-shape (n, 7) and returns the suite scores ``S``, int64 (n, trials). Each mission's result depends
+shape (n, 7) and returns the suite scores ``S``, int64 (n, trials); ``runner.missions(...)`` gives
+every mission's score, steps and completion, each of shape (n, trials, scenarios). Each mission's result depends
 on (seed, scenario, trial) and its weights alone, so splitting the work changes nothing.
 """
 
@@ -27,6 +28,11 @@ class LocalRunner:
 
     def scores(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray]:
         """Suite scores and missions completed, both int64 (n, trials)."""
+        sc, _, done = self.missions(weights, trials=trials, seed=seed, trial_offset=trial_offset)
+        return sc.sum(axis=-1), done.sum(axis=-1)
+
+    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each mission's score (int64), steps (int64) and completion (bool), all (n, trials, scenarios)."""
         return _score_chunk(self.packed, weights, self.conflicts, trials, seed, trial_offset, None)
 
     def close(self) -> None:
@@ -34,13 +40,13 @@ class LocalRunner:
 
 
 def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int,
-                 threads: int | None = 1) -> tuple[np.ndarray, np.ndarray]:
+                 threads: int | None = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if threads is not None:
         import numba
 
         numba.set_num_threads(threads)  # on a worker: one task per worker thread
     ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset)
-    return ev.suite_scores, ev.completed.sum(axis=-1)
+    return ev.scores, ev.steps, ev.completed
 
 
 class DaskRunner:
@@ -81,8 +87,13 @@ class DaskRunner:
         return self.scores(weights, trials=trials, seed=seed, trial_offset=trial_offset)[0]
 
     def scores(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray]:
-        """Suite scores and missions completed, both int64 (n, trials); tasks split weight sets
-        in chunks and, for a single weight set, its trials."""
+        """Suite scores and missions completed, both int64 (n, trials)."""
+        sc, _, done = self.missions(weights, trials=trials, seed=seed, trial_offset=trial_offset)
+        return sc.sum(axis=-1), done.sum(axis=-1)
+
+    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each mission's score, steps and completion, all (n, trials, scenarios); tasks split
+        weight sets in chunks and, for a single weight set, its trials."""
         if weights.shape[0] == 1 and trials > 1:
             step = max(1, trials // (4 * max(1, len(self.client.scheduler_info()["workers"]))))
             parts = [(weights, min(step, trials - a), trial_offset + a) for a in range(0, trials, step)]
@@ -92,7 +103,7 @@ class DaskRunner:
             axis = 0
         futures = [self.client.submit(_score_chunk, self.packed, w, self.conflicts, n, seed, off, pure=False) for w, n, off in parts]
         got = self.client.gather(futures)
-        return np.concatenate([g[0] for g in got], axis=axis), np.concatenate([g[1] for g in got], axis=axis)
+        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(3))  # type: ignore[return-value]
 
     def close(self) -> None:
         """Close the client (and the local cluster, if we started it)."""

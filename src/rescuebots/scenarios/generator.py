@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from rescuebots.model.geometry import pack_obstacles, point_obstacle_distance
-from rescuebots.model.grid import bfs_field, blocked_grid, cell_of
+from rescuebots.model.geometry import point_obstacle_distance
+from rescuebots.errors import RescueError
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.scenario import Scenario
 
@@ -138,17 +138,11 @@ def _graph(shape: str, ids: list[str], rng: np.random.Generator) -> list[list[st
 
 
 def _solvable(data: dict[str, Any]) -> bool:
-    s = scenario_from_data(data, "<generated>")
-    obs = pack_obstacles(s)
-    clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
-    cell = s.protocol.nav_cell
-    blocked = blocked_grid(obs, s.world.width, s.world.height, cell, clearance + 0.5 * cell)
-    ny, nx = blocked.shape
-    fieldv = np.empty(ny * nx, dtype=np.int32)
-    bfs_field(blocked, cell_of(s.goal.position[0], s.goal.position[1], cell, ny, nx), fieldv, np.empty(ny * nx, dtype=np.int64))
-    for body in [*s.robots, *s.parts]:
-        if fieldv[cell_of(body.position[0], body.position[1], cell, ny, nx)] < 0:
-            return False
+    """Whether a draft is a valid scenario (validation refuses any body cut off from the goal)."""
+    try:
+        scenario_from_data(data, "<generated>")
+    except RescueError:
+        return False
     return True
 
 

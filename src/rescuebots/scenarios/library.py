@@ -65,8 +65,20 @@ def load_suite(spec: str | Path) -> Suite:
     """A suite by shipped name (``paper50``, ``smoke``, ``cart``), folder of scenario files, or one file.
 
     Raises:
-        RescueError: when ``spec`` is neither a shipped suite nor a readable file or folder.
+        RescueError: when ``spec`` is neither a shipped suite nor a readable file or folder, or
+            when its scenarios together cannot run in one batch (too many capabilities).
     """
+    suite = _load_suite(spec)
+    from rescuebots.model.scenario import MAX_CAPABILITIES
+
+    caps = {c for s in suite.scenarios for r in s.robots for c in r.capabilities}
+    if len(caps) > MAX_CAPABILITIES:
+        raise RescueError(f"its scenarios use {len(caps)} distinct capabilities together; the engine takes at most "
+                          f"{MAX_CAPABILITIES} in one suite (split it)", source=str(spec))
+    return suite
+
+
+def _load_suite(spec: str | Path) -> Suite:
     name = str(spec)
     if name == "cart":
         return Suite("cart", (load_scenario(DATA / "cart.yaml"),))

@@ -8,6 +8,7 @@ from typing import Sequence
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "rescuebots"  # stable ids in SVG files: the same data, the same bytes
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -15,7 +16,7 @@ import numpy as np  # noqa: E402
 def _save(fig: "plt.Figure", stem: Path) -> Path:
     fig.tight_layout()
     fig.savefig(stem.with_suffix(".png"), dpi=110)
-    fig.savefig(stem.with_suffix(".svg"))
+    fig.savefig(stem.with_suffix(".svg"), metadata={"Date": None})  # no date: a rebuilt report is byte-identical
     plt.close(fig)
     return stem.with_suffix(".png")
 

@@ -96,6 +96,9 @@ def render_frames(sc: dict[str, Any], progress: Callable[[int, int], None] | Non
     return images
 
 
+from rescuebots.fileio import atomic_write, signature  # noqa: E402
+
+
 def write_animation(sc: dict[str, Any], out: Path, progress: Callable[[int, int], None] | None = None, fps: int = 12) -> Path:
     """Write a scene as ``.gif`` or ``.mp4`` (atomically)."""
     suffix = out.suffix.lower()
@@ -106,12 +109,13 @@ def write_animation(sc: dict[str, Any], out: Path, progress: Callable[[int, int]
 
     def write(tmp: Path) -> None:
         if suffix == ".gif":
-            frames[0].save(tmp, save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0, format="GIF")
+            frames[0].save(tmp, save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0, format="GIF",
+                           comment=signature().encode())
         else:
             w, h = frames[0].size
             w2, h2 = w - w % 2, h - h % 2
             cmd = ["ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{w2}x{h2}", "-r", str(fps),
-                   "-i", "-", "-pix_fmt", "yuv420p", "-vcodec", "libx264", "-f", "mp4", str(tmp)]
+                   "-i", "-", "-pix_fmt", "yuv420p", "-vcodec", "libx264", "-metadata", f"comment={signature()}", "-f", "mp4", str(tmp)]
             p = subprocess.Popen(cmd, stdin=subprocess.PIPE)
             assert p.stdin is not None
             for f in frames:
@@ -120,6 +124,4 @@ def write_animation(sc: dict[str, Any], out: Path, progress: Callable[[int, int]
             if p.wait() != 0:
                 raise OSError("ffmpeg failed to write the video")
 
-    from rescuebots.fileio import atomic_write
-
-    return atomic_write(out, write, suffix=suffix)
+    return atomic_write(out, write, suffix=suffix, option="--out")

@@ -15,7 +15,6 @@ from matplotlib.patches import Patch  # noqa: E402
 
 from rescuebots.engine import kernel as K  # noqa: E402
 from rescuebots.engine.api import MissionResult  # noqa: E402
-from rescuebots.errors import RescueError  # noqa: E402
 from rescuebots.model.scenario import Scenario  # noqa: E402
 from rescuebots.viz.scene import STATE_COLOURS  # noqa: E402
 
@@ -55,10 +54,10 @@ def draw_timeline(result: MissionResult, s: Scenario, out: Path) -> Path:
     a2.legend(fontsize=6, ncol=6)
     a2.grid(alpha=0.3)
     fig.tight_layout()
+    from rescuebots.fileio import atomic_write, signature
+
     try:
-        fig.savefig(out, dpi=110)
-    except OSError as e:
-        raise RescueError(f"cannot be written ({e.strerror})", source=str(out)) from None
+        atomic_write(out, lambda tmp: fig.savefig(tmp, dpi=110, format="png", metadata={"Software": signature()}), option="--timeline")
     finally:
         plt.close(fig)
     return out

@@ -16,7 +16,7 @@ from typing import Any
 MAX_FRAMES = 2000
 
 TEMPLATE = r"""<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>rescuebots: __TITLE__</title>
+<html lang="en"><head><meta charset="utf-8"><meta name="generator" content="__GENERATOR__"><title>rescuebots: __TITLE__</title>
 <style>
 body { font: 13px sans-serif; margin: 10px; color: #222; }
 #bar { display: flex; gap: 8px; align-items: center; margin-bottom: 6px; flex-wrap: wrap; }
@@ -151,7 +151,9 @@ draw();
 def viewer_html(sc: dict[str, Any]) -> str:
     """The viewer page for a scene (see :func:`rescuebots.viz.scene.scene`)."""
     data = json.dumps(sc, separators=(",", ":")).replace("</", "<\\/")
-    return TEMPLATE.replace("__TITLE__", sc["scenario"]).replace("__DATA__", data)
+    from rescuebots.fileio import signature
+
+    return TEMPLATE.replace("__TITLE__", sc["scenario"]).replace("__DATA__", data).replace("__GENERATOR__", signature())
 
 
 def write_viewer(sc: dict[str, Any], out: Path) -> Path:
@@ -159,4 +161,4 @@ def write_viewer(sc: dict[str, Any], out: Path) -> Path:
     from rescuebots.fileio import atomic_write
 
     html = viewer_html(sc)
-    return atomic_write(out, lambda tmp: tmp.write_text(html, encoding="utf-8"))
+    return atomic_write(out, lambda tmp: tmp.write_text(html, encoding="utf-8"), option="--out")

@@ -1,0 +1,44 @@
+"""A newcomer's first run: the compilation is announced before it starts and timed after it."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+
+def test_the_first_run_says_it_compiles_and_a_later_run_does_not(tmp_path):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))  # an empty cache: a fresh install
+    cmd = [sys.executable, "-m", "rescuebots.cli.main", "run", "cart"]
+    first = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
+    assert first.returncode == 0, first.stderr
+    assert "compiling the mission engine (first run only" in first.stderr
+    assert "compiled in" in first.stderr
+    assert first.stderr.index("compiling") < first.stderr.index("compiled in")
+    again = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
+    assert again.returncode == 0 and "compiling" not in again.stderr, again.stderr
+
+
+def test_json_output_stays_machine_readable_on_a_cold_cache(monkeypatch, capsys):
+    import json
+
+    from rescuebots.cli.main import main
+    from rescuebots.engine import api
+
+    monkeypatch.setattr(api, "engine_compiled", lambda: False)  # as on a fresh install
+    assert main(["run", "cart", "--json"]) == 0
+    out = capsys.readouterr()
+    assert out.err == "" and json.loads(out.out)["scenario"] == "cart"
+    assert main(["run", "cart"]) == 0
+    assert "compiling the mission engine" in capsys.readouterr().err
+
+
+def test_engine_compiled_tells_a_cold_cache_from_a_warm_one(tmp_path):
+    code = "from rescuebots.engine.api import engine_compiled; print(engine_compiled())"
+    cold = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env=dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "empty")))
+    assert cold.stdout.strip() == "False"
+    from rescuebots.engine.api import engine_compiled, warm_up
+
+    warm_up()
+    assert engine_compiled()

@@ -1,0 +1,117 @@
+"""The store: read-only opening, files that are not stores, one writer at a time, a self-contained file."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from rescuebots.cli.main import main
+from rescuebots.errors import RescueError
+from rescuebots.store import Store
+
+OPT = ["optimize", "--suite", "smoke", "--population", "4", "--max-generations", "2", "--optimizer", "random"]
+
+
+def fingerprint(path):
+    return hashlib.sha256(path.read_bytes()).hexdigest(), path.stat().st_mtime_ns
+
+
+@pytest.fixture(scope="module")
+def db(tmp_path_factory):
+    d = tmp_path_factory.mktemp("st")
+    assert main([*OPT, "--store", str(d / "s.db")]) == 0
+    return d / "s.db"
+
+
+def test_a_closed_store_is_one_self_contained_file(db):
+    assert not db.with_name(db.name + "-wal").exists() and not db.with_name(db.name + "-shm").exists()
+
+
+def test_reading_commands_never_change_the_store(db, tmp_path, capsys):
+    before = fingerprint(db)
+    assert main(["runs", "list", "--store", str(db)]) == 0
+    assert main(["runs", "show", "1", "--store", str(db)]) == 0
+    assert main(["runs", "export", "--store", str(db), "--out", str(tmp_path / "csv")]) == 0
+    assert fingerprint(db) == before
+    assert sorted(p.name for p in db.parent.iterdir()) == ["s.db"]
+
+
+@pytest.mark.parametrize("content", [b"", b"not a database at all", b"SQLite format 3\x00" + b"\x00" * 200])
+def test_files_that_are_not_stores_are_never_written(tmp_path, capsys, content):
+    f = tmp_path / "x.db"
+    f.write_bytes(content)
+    for argv in (["runs", "list", "--store", str(f)], [*OPT, "--store", str(f)],
+                 ["report", "--store", str(f), "--out", str(tmp_path / "r")]):
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "Traceback" not in err
+    assert f.read_bytes() == content
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.db"]
+
+
+def test_a_second_writer_stops_with_a_line_naming_the_first(tmp_path, capsys):
+    db = tmp_path / "s.db"
+    holder = subprocess.Popen([sys.executable, "-c", "import sys, time; from rescuebots.store import Store; "
+                               f"s = Store({str(db)!r}, command='rescuebots optimize (the first)'); print('ready', flush=True); time.sleep(60)"],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "ready"
+        t0 = time.perf_counter()
+        assert main([*OPT, "--store", str(db)]) == 2
+        err = capsys.readouterr().err
+        assert time.perf_counter() - t0 < 20
+        assert f"process {holder.pid}" in err and "the first" in err and "being written by" in err
+        assert err.count("\n") == 1 and "locked" not in err
+        # a reader is not blocked by the writer
+        assert main(["runs", "list", "--store", str(db)]) == 0
+    finally:
+        holder.send_signal(signal.SIGKILL)
+        holder.wait()
+    # the lock dies with its process: the store is writable again at once
+    assert main([*OPT, "--store", str(db)]) == 0
+
+
+def test_the_store_api_refuses_writes_when_read_only(db):
+    with Store(db, readonly=True) as st:
+        assert st.runs()
+        with pytest.raises(RescueError, match="reading only"):
+            st.add_experiment("k", "optimize", {})
+
+
+@pytest.fixture
+def ro_disk(tmpfs):
+    return tmpfs("8m", "media", "reading a store on read-only media is")
+
+
+def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys):
+    from tests.cli.test_outputs import TINY_PRESET
+
+    preset = tmp_path / "tiny.yaml"
+    preset.write_text(TINY_PRESET)
+    assert main(["reproduce", "--preset", str(preset), "--out", str(tmp_path / "report"), "--store", str(ro_disk / "r.db")]) == 0
+    # and a store whose writer was killed (its write-ahead log still beside it)
+    killed = ro_disk / "killed.db"
+    proc = subprocess.Popen([sys.executable, "-m", "rescuebots.cli.main", *OPT[:-2], "--max-generations", "500", "--store", str(killed)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and not killed.with_name("killed.db-wal").exists():
+        time.sleep(0.05)
+    time.sleep(1.0)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert killed.with_name("killed.db-wal").exists(), "the killed writer left no log: the case is not tested"
+    subprocess.run(["mount", "-o", "remount,ro", str(ro_disk)], check=True)
+    capsys.readouterr()
+    assert main(["runs", "list", "--store", str(ro_disk / "r.db")]) == 0
+    assert "reproduce" in capsys.readouterr().out
+    assert main(["report", "--store", str(ro_disk / "r.db"), "--out", str(tmp_path / "again")]) == 0
+    assert (tmp_path / "again" / "tables" / "table3.csv").read_text() == (tmp_path / "report" / "tables" / "table3.csv").read_text()
+    assert main(["runs", "list", "--store", str(killed)]) == 0
+    assert " running " in capsys.readouterr().out
+    assert main(["runs", "export", "--store", str(killed), "--out", str(tmp_path / "csv")]) == 0
