@@ -16,9 +16,12 @@ import os
 import subprocess
 import sys
 from dataclasses import dataclass
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from rescuebots.engine.api import Evaluation, MissionResult
 
 
 @dataclass
@@ -31,8 +34,24 @@ class CheckResult:
     detail: str
 
 
+def result_digest(r: "MissionResult") -> str:
+    """SHA-256 of a traced mission's result and every array of its trace (the unit of identity)."""
+    h = hashlib.sha256(json.dumps(r.to_dict(), sort_keys=True).encode())
+    for a in (r.trace.robots, r.trace.parts, r.trace.dynamic, r.trace.events):
+        h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()
+
+
+def evaluation_digest(ev: "Evaluation") -> str:
+    """SHA-256 of a batch evaluation: every mission's score, steps, completion and counters."""
+    h = hashlib.sha256()
+    for a in (ev.scores, ev.steps, ev.completed, ev.counters):
+        h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()
+
+
 def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool) -> str:
-    """SHA-256 of a traced mission's result and every array of its trace."""
+    """:func:`result_digest` of one traced mission of the scenario ``name``."""
     import warnings
 
     from rescuebots.engine.api import run_mission
@@ -42,10 +61,7 @@ def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts
         warnings.simplefilter("ignore", RuntimeWarning)  # plain-Python uint64 arithmetic wraps, with a warning
         r = run_mission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
                         trial=trial, trace=True)
-    h = hashlib.sha256(json.dumps(r.to_dict(), sort_keys=True).encode())
-    for a in (r.trace.robots, r.trace.parts, r.trace.dynamic, r.trace.events):
-        h.update(np.ascontiguousarray(a).tobytes())
-    return h.hexdigest()
+    return result_digest(r)
 
 
 def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker process
