@@ -95,14 +95,18 @@ def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys)
     preset = tmp_path / "tiny.yaml"
     preset.write_text(TINY_PRESET)
     assert main(["reproduce", "--preset", str(preset), "--out", str(tmp_path / "report"), "--store", str(ro_disk / "r.db")]) == 0
-    # and a store whose writer was killed (its write-ahead log still beside it)
+    # and a store whose writer was killed (its write-ahead log still beside it): a reproduction
+    # whose evaluations would run for hours, killed once it has committed some of them
+    long = tmp_path / "long.yaml"
+    long.write_text("base: quick\nga_runs: 1\npopulation: 4\nmax_generations: 2\nfinal_trials: 1000000\nchunk_trials: 20\n")
     killed = ro_disk / "killed.db"
-    proc = subprocess.Popen([sys.executable, "-m", "rescuebots.cli.main", *OPT[:-2], "--max-generations", "500", "--store", str(killed)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline and not killed.with_name("killed.db-wal").exists():
+    proc = subprocess.Popen([sys.executable, "-m", "rescuebots.cli.main", "reproduce", "--preset", str(long), "--store", str(killed),
+                             "--out", str(tmp_path / "never")], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    while time.time() < deadline and proc.poll() is None and not killed.with_name("killed.db-wal").exists():
         time.sleep(0.05)
-    time.sleep(1.0)
+    time.sleep(2.0)
+    assert proc.poll() is None, "the long reproduction ended before it could be killed"
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     assert killed.with_name("killed.db-wal").exists(), "the killed writer left no log: the case is not tested"
@@ -113,5 +117,5 @@ def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys)
     assert main(["report", "--store", str(ro_disk / "r.db"), "--out", str(tmp_path / "again")]) == 0
     assert (tmp_path / "again" / "tables" / "table3.csv").read_text() == (tmp_path / "report" / "tables" / "table3.csv").read_text()
     assert main(["runs", "list", "--store", str(killed)]) == 0
-    assert " running " in capsys.readouterr().out
+    assert "reproduce" in capsys.readouterr().out
     assert main(["runs", "export", "--store", str(killed), "--out", str(tmp_path / "csv")]) == 0

@@ -107,15 +107,20 @@ def test_a_part_the_finder_cannot_move_goes_to_the_robot_the_cost_function_picks
     assert delivered_by == winner
 
 
-def test_with_every_message_lost_help_never_comes_and_the_mission_scores_the_penalty():
+def test_with_every_message_lost_help_never_comes():
+    # The finder cannot move the part and calls; with every message lost no one hears it: no bid,
+    # no claim, no robot ever on its way to help. (A gripper may still stumble on the part while
+    # searching: whether it does is the mission's luck, so it is not asserted either way.)
     s = incapable_finder(False, loss=1.0, step_limit=600)
-    res = run_mission(s, INTUITIVE)
-    assert not res.completed and res.score == s.limits.penalty
-    assert res.delivered == {"p": None}
-    assert res.counters["calls"] > 0 and res.counters["messages_lost"] == res.counters["messages_sent"] > 0
-    assert res.counters["bids"] == 0
-    # the same mission with messages delivered succeeds
-    assert run_mission(incapable_finder(False, loss=0.0, step_limit=600), INTUITIVE).completed
+    for seed in range(4):
+        res = run_mission(s, INTUITIVE, seed=seed)
+        assert res.counters["calls"] > 0 and res.counters["messages_lost"] == res.counters["messages_sent"] > 0
+        assert res.counters["bids"] == 0 and res.counters["claims"] == 0
+        assert all(v["help"] == 0 for v in res.state_steps.values())
+        assert res.score == (res.steps if res.completed else s.limits.penalty)
+    # the same mission with messages delivered: a gripper wins the call, goes to help, and it completes
+    ok = run_mission(incapable_finder(False, loss=0.0, step_limit=600), INTUITIVE)
+    assert ok.completed and ok.counters["claims"] >= 1 and ok.state_steps["near"]["help"] + ok.state_steps["far"]["help"] > 0
 
 
 def inbound_scenario():

@@ -83,6 +83,9 @@ class Trace:
                 rec["dropped"] = scenario.parts[int(v2)].id
             elif k in (K.EV_JOIN, K.EV_PUSH, K.EV_DELIVER):
                 rec["capacity"] = round(float(v1), 6)
+            elif k == K.EV_LOST:  # robot: the recipient; part: what the message was about
+                rec["from"] = scenario.robots[int(v1)].id
+                rec["message"] = ("call", "bid", "claim")[int(v2)]
             elif k == K.EV_LEAVE:
                 rec["reason"] = "gave up" if v1 > 0 else "not needed"
             out.append(rec)

@@ -65,7 +65,7 @@ from rescuebots.engine.pack import (
     I_NR, I_OOFF, I_PENALTY, I_POFF, I_RECALL, I_RELAY, I_ROFF, I_STEPS, P_EFF, P_RAD, P_W, P_X, P_Y, R_CAP,
     R_COST, R_H, R_RAD, R_RANGE, R_SPEED, R_TURN, R_X, R_Y,
 )
-from rescuebots.engine.rng import mission_key, next_u64, normal, uniform
+from rescuebots.engine.rng import FAULTS, MOVING, SEARCH, link_draw, mission_key, normal, stream, uniform, uniform_at
 from rescuebots.model.cost import cost
 from rescuebots.model.geometry import point_obstacle_distance, point_segment_distance, segment_obstacle_distance
 from rescuebots.model.grid import EXACT, bfs_field, cell_of, mark_obstacle
@@ -82,8 +82,10 @@ MSG_CALL, MSG_BID, MSG_CLAIM = 0, 1, 2
 CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
 CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
 # Event kinds (trace): columns step, kind, robot, part, value, value2.
-EV_FOUND, EV_CALL, EV_BID, EV_CLAIM, EV_DROP, EV_JOIN, EV_PUSH, EV_DELIVER, EV_PRIORITY, EV_CONFLICT, EV_FAIL, EV_RECOVER, EV_SUPPRESS, EV_LEAVE = range(14)
-EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver", "priority", "conflict", "fail", "recover", "suppress", "leave")
+(EV_FOUND, EV_CALL, EV_BID, EV_CLAIM, EV_DROP, EV_JOIN, EV_PUSH, EV_DELIVER, EV_PRIORITY, EV_CONFLICT, EV_FAIL, EV_RECOVER, EV_SUPPRESS,
+ EV_LEAVE, EV_LOST) = range(15)
+EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver", "priority", "conflict", "fail", "recover", "suppress",
+               "leave", "lost")
 # Conflict kinds (value of EV_CONFLICT).
 CONF_INPROCESS, CONF_INBOUND, CONF_AID = 0, 1, 2
 CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
@@ -300,11 +302,15 @@ def simulate(
     ptr = aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1]
 
     # ---- random streams -------------------------------------------------------------------------
+    # one stream per purpose (MODEL.md 16); message loss is a counter-based draw (rng.link_draw)
     root = mission_key(seed, skey[s], np.uint64(trial))
     env = np.empty(1, dtype=np.uint64)
-    env[0] = root ^ np.uint64(0x5DEECE66D)
-    team = np.empty(1, dtype=np.uint64)
-    team[0] = next_u64(env) ^ root
+    env[0] = stream(root, MOVING, 0)
+    fstream = np.empty(1, dtype=np.uint64)
+    fstream[0] = stream(root, FAULTS, 0)
+    search = np.empty(R, dtype=np.uint64)
+    for r in range(R):
+        search[r] = stream(root, SEARCH, r)
 
     # ---- robots ---------------------------------------------------------------------------------
     x = rf[ro:ro + R, R_X].copy()
@@ -337,10 +343,10 @@ def simulate(
     recover_at = -np.ones(R, dtype=np.int64)
     if fprob > 0.0:
         for r in range(R):
-            if uniform(env) < fprob:
+            if uniform(fstream) < fprob:
                 a = si[s, I_FW0]
                 b = si[s, I_FW1]
-                fail_at[r] = max(1, a + int(uniform(env) * (b - a + 1)))
+                fail_at[r] = max(1, a + int(uniform(fstream) * (b - a + 1)))
                 if si[s, I_FDUR] > 0:
                     recover_at[r] = fail_at[r] + si[s, I_FDUR]
     # Exploration (each robot's own coverage map).
@@ -749,7 +755,7 @@ def simulate(
                         bestv = 1 << 30
                         bestdd = np.inf
                         for attempt in range(8):
-                            c = int(uniform(team) * enx * eny)
+                            c = int(uniform_at(search, r) * enx * eny)
                             ci = c // enx
                             cj = c - ci * enx
                             ccx = (cj + 0.5) * ecell
@@ -765,8 +771,8 @@ def simulate(
                         ci = bestc // enx
                         cj = bestc - ci * enx
                         for attempt in range(4):  # a point of that cell not in known debris
-                            wx[r] = min(max((cj + uniform(team)) * ecell, 1.0), W - 1.0)
-                            wy[r] = min(max((ci + uniform(team)) * ecell, 1.0), H - 1.0)
+                            wx[r] = min(max((cj + uniform_at(search, r)) * ecell, 1.0), W - 1.0)
+                            wy[r] = min(max((ci + uniform_at(search, r)) * ecell, 1.0), H - 1.0)
                             gc = cell_of(wx[r], wy[r], ncell, gny, gnx)
                             if not blocked[gc // gnx, gc - (gc // gnx) * gnx]:
                                 break
@@ -1069,9 +1075,12 @@ def simulate(
                 for r in range(R):
                     if ((mask >> r) & 1) != 0:
                         out_count[C_SENT] += 1
-                        if loss >= 1.0 or uniform(team) < loss:
+                        if loss >= 1.0 or link_draw(root, t, sender, r) < loss:
                             mask &= ~(np.int64(1) << r)
                             out_count[C_LOST] += 1
+                            if trace:
+                                ev = _ev(ev, nev, t, EV_LOST, r, int(msg[nb, m, M_PART]), float(sender), msg[nb, m, M_KIND])
+                                nev += 1
             else:
                 for r in range(R):
                     if ((mask >> r) & 1) != 0:

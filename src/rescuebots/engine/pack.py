@@ -43,7 +43,7 @@ NDF = 7
 
 
 def canonical(s: Scenario) -> str:
-    """The scenario's canonical text (sorted JSON of its data): what its random key hashes."""
+    """The scenario's canonical text (sorted JSON of its data): what a suite's identity hashes."""
     return json.dumps(to_data(s) | {"name": s.name}, sort_keys=True, separators=(",", ":"))
 
 
@@ -123,7 +123,7 @@ def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
             f.window[0], f.window[1], -1 if f.duration is None else f.duration,
             r_off, len(s.robots), p_off, len(s.parts), o_off, len(s.obstacles), d_off, len(s.dynamic_obstacles), p_off + k,
         )
-        skey[k] = scenario_key(canonical(s))
+        skey[k] = scenario_key(s.name)  # the name only: settings a study varies leave the luck alone
         for r in s.robots:
             rf.append((r.position[0], r.position[1], r.heading, r.speed, r.turn_rate, r.radius, r.capacity, r.cost, r.detection_range))
             rcap.append(sum(1 << bit[cap] for cap in set(r.capabilities)))

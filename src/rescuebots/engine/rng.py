@@ -2,12 +2,21 @@
 
 A mission's streams are derived from ``(seed, scenario key, trial)`` alone (:func:`mission_key`),
 never from numba's global generator, so a mission's result does not depend on the thread that
-runs it, on what else is in its batch, or on the process. Each mission has two streams: the
-environment's (dynamic obstacles, faults) and the team's (search waypoints, message loss); the
-weights do not enter the seed, so weight sets are compared under common random numbers.
+runs it, on what else is in its batch, or on the process. The scenario key is a hash of the
+scenario's *name* (:func:`scenario_key`): not of its text, so a description, a step limit, a loss
+rate, a range or any other setting a study varies leaves the mission's luck as it was
+(MODEL.md 16: common random numbers across settings). Nor do the weights enter it.
 
-SplitMix64 (Steele, Lea and Flood 2014) passes BigCrush; a state is one uint64 in an array of
-shape (1,).
+One stream per purpose (:func:`stream`), so that a draw for one purpose never shifts another's:
+the moving obstacles (:data:`MOVING`), the faults (:data:`FAULTS`) and each robot's search
+(:data:`SEARCH`, one stream per robot). Message loss draws from no stream at all: whether the
+message sent at step ``t`` by robot ``a`` reaches robot ``b`` is decided by a counter-based hash
+of ``(root, t, a, b)`` compared with the loss rate (:func:`link_draw`). So missions at 10% loss
+lose every message they lose at 1% (as long as they have not diverged), and a range or relay
+setting changes who receives without moving anyone's draws.
+
+SplitMix64 (Steele, Lea and Flood 2014) passes BigCrush; a stream's state is one uint64 in an
+array (shape (1,), or one row per robot for the search streams).
 """
 
 from __future__ import annotations
@@ -49,6 +58,33 @@ def uniform(state: np.ndarray) -> float:
     return float(next_u64(state) >> _S11) * _INV53
 
 
+@njit(cache=True, inline="always")
+def uniform_at(states: np.ndarray, i: int) -> float:
+    """A float64 uniform on [0, 1) from stream ``i`` of ``states`` (uint64, shape (n,))."""
+    states[i] += _GOLDEN
+    return float(mix(states[i]) >> _S11) * _INV53
+
+
+#: Purposes of the streams (MODEL.md 16).
+MOVING, FAULTS, SEARCH, LOSS = 1, 2, 3, 4
+
+
+@njit(cache=True)
+def stream(root: np.uint64, purpose: int, index: int) -> np.uint64:
+    """The starting state of the stream of ``purpose`` (and ``index``: a robot) of the mission ``root``."""
+    return mix(root ^ mix(np.uint64(purpose) * _GOLDEN + np.uint64(index) * _M1 + np.uint64(1)))
+
+
+@njit(cache=True, inline="always")
+def link_draw(root: np.uint64, step: int, sender: int, recipient: int) -> float:
+    """Uniform on [0, 1) for the link from ``sender`` to ``recipient`` at ``step``: the message is
+    lost when this is below the loss rate. A pure function of its arguments (counter-based)."""
+    z = mix(root ^ (np.uint64(LOSS) * _GOLDEN))
+    z = mix(z ^ (np.uint64(step) * _M2 + np.uint64(1)))
+    z = mix(z ^ (np.uint64(sender) * np.uint64(0x100000001B3) + np.uint64(recipient) + np.uint64(1)))
+    return float(z >> _S11) * _INV53
+
+
 @njit(cache=True)
 def normal(state: np.ndarray) -> float:
     """A standard normal draw (Box-Muller) from ``state``."""
@@ -65,6 +101,6 @@ def mission_key(seed: np.uint64, scenario_key: np.uint64, trial: np.uint64) -> n
     return mix(z ^ (trial * _GOLDEN + np.uint64(1)))
 
 
-def scenario_key(canonical: str) -> np.uint64:
-    """A stable 64-bit key of a scenario from its canonical text (same content, same key)."""
-    return np.uint64(int.from_bytes(hashlib.blake2b(canonical.encode(), digest_size=8).digest(), "little"))
+def scenario_key(name: str) -> np.uint64:
+    """A stable 64-bit key of a scenario from its name (the same name, the same luck)."""
+    return np.uint64(int.from_bytes(hashlib.blake2b(name.encode(), digest_size=8).digest(), "little"))
