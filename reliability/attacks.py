@@ -83,6 +83,11 @@ def place(d, path, value):
     return True
 
 
+def _first_dict(items, default):
+    """The first item of a list when it is a mapping, else ``default`` (an earlier attack may have emptied it)."""
+    return items[0] if isinstance(items, list) and items and isinstance(items[0], dict) else default
+
+
 def beyond(d, path, kw, limit, kind, at=False):
     """Put the value one step beyond the bound at ``path`` (with ``at``, on the bound itself);
     False when the data has no place for it here."""
@@ -103,9 +108,11 @@ def beyond(d, path, kw, limit, kind, at=False):
             return False
         proto = (cur or [None])[0] if cur else None
         if path == ("robots",):
-            items = [dict(d["robots"][0], id=f"r{i}", position=[5.0 + (i % 20) * 4.0, 5.0 + (i // 20) * 4.0]) for i in range(n)]
+            robot = _first_dict(d.get("robots"), BASE["robots"][0])
+            items = [dict(copy.deepcopy(robot), id=f"r{i}", position=[5.0 + (i % 20) * 4.0, 5.0 + (i // 20) * 4.0]) for i in range(n)]
         elif path == ("parts",):
-            items = [dict(d["parts"][0], id=f"p{i}", position=[3.0 + (i % 70) * 1.3, 3.0 + (i // 70) * 1.3]) for i in range(n)]
+            part = _first_dict(d.get("parts"), BASE["parts"][0])
+            items = [dict(copy.deepcopy(part), id=f"p{i}", position=[3.0 + (i % 70) * 1.3, 3.0 + (i // 70) * 1.3]) for i in range(n)]
         elif path[-1] == "capabilities":
             items = [f"c{i}" for i in range(n)]
         elif path[-1] == "window":

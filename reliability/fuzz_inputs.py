@@ -65,11 +65,11 @@ def mutate(rng, d, all_paths, times=(1, 4)):
             if op < 0.3:
                 del node[path[-1]]
             elif op < 0.8:
-                node[path[-1]] = rng.choice(ATOMS) if rng.random() < 0.7 else rng.uniform(-1e3, 1e3)
+                node[path[-1]] = copy.deepcopy(rng.choice(ATOMS)) if rng.random() < 0.7 else rng.uniform(-1e3, 1e3)
             elif isinstance(node, list):
                 node.append(copy.deepcopy(node[path[-1]]))
             elif isinstance(node, dict):
-                node["extra" + str(rng.randint(0, 9))] = rng.choice(ATOMS)
+                node["extra" + str(rng.randint(0, 9))] = copy.deepcopy(rng.choice(ATOMS))
         except (KeyError, IndexError, TypeError):
             pass
     return d

@@ -65,7 +65,7 @@ from rescuebots.engine.pack import (
     I_NR, I_OOFF, I_PENALTY, I_POFF, I_RECALL, I_RELAY, I_ROFF, I_STEPS, P_EFF, P_RAD, P_W, P_X, P_Y, R_CAP,
     R_COST, R_H, R_RAD, R_RANGE, R_SPEED, R_TURN, R_X, R_Y,
 )
-from rescuebots.engine.rng import FAULTS, MOVING, SEARCH, link_draw, mission_key, normal, stream, uniform, uniform_at
+from rescuebots.engine.rng import STREAM_FAULTS, STREAM_MOVING, STREAM_SEARCH, link_draw, mission_key, normal, stream, uniform, uniform_at
 from rescuebots.model.cost import cost
 from rescuebots.model.geometry import point_obstacle_distance, point_segment_distance, segment_obstacle_distance
 from rescuebots.model.grid import EXACT, bfs_field, cell_of, mark_obstacle
@@ -305,12 +305,12 @@ def simulate(
     # one stream per purpose (MODEL.md 16); message loss is a counter-based draw (rng.link_draw)
     root = mission_key(seed, skey[s], np.uint64(trial))
     env = np.empty(1, dtype=np.uint64)
-    env[0] = stream(root, MOVING, 0)
+    env[0] = stream(root, STREAM_MOVING, 0)
     fstream = np.empty(1, dtype=np.uint64)
-    fstream[0] = stream(root, FAULTS, 0)
+    fstream[0] = stream(root, STREAM_FAULTS, 0)
     search = np.empty(R, dtype=np.uint64)
     for r in range(R):
-        search[r] = stream(root, SEARCH, r)
+        search[r] = stream(root, STREAM_SEARCH, r)
 
     # ---- robots ---------------------------------------------------------------------------------
     x = rf[ro:ro + R, R_X].copy()

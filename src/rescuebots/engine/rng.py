@@ -8,8 +8,8 @@ rate, a range or any other setting a study varies leaves the mission's luck as i
 (MODEL.md 16: common random numbers across settings). Nor do the weights enter it.
 
 One stream per purpose (:func:`stream`), so that a draw for one purpose never shifts another's:
-the moving obstacles (:data:`MOVING`), the faults (:data:`FAULTS`) and each robot's search
-(:data:`SEARCH`, one stream per robot). Message loss draws from no stream at all: whether the
+the moving obstacles (:data:`STREAM_MOVING`), the faults (:data:`STREAM_FAULTS`) and each robot's
+search (:data:`STREAM_SEARCH`, one stream per robot). Message loss draws from no stream at all: whether the
 message sent at step ``t`` by robot ``a`` reaches robot ``b`` is decided by a counter-based hash
 of ``(root, t, a, b)`` compared with the loss rate (:func:`link_draw`). So missions at 10% loss
 lose every message they lose at 1% (as long as they have not diverged), and a range or relay
@@ -65,8 +65,9 @@ def uniform_at(states: np.ndarray, i: int) -> float:
     return float(mix(states[i]) >> _S11) * _INV53
 
 
-#: Purposes of the streams (MODEL.md 16).
-MOVING, FAULTS, SEARCH, LOSS = 1, 2, 3, 4
+#: Purposes of the streams (MODEL.md 16). Distinct numbers; named apart from the robot states and
+#: part statuses (``SEARCH``, ``MOVING``) that they would otherwise shadow.
+STREAM_SEARCH, STREAM_MOVING, STREAM_FAULTS, STREAM_LOSS = 0, 1, 2, 4
 
 
 @njit(cache=True)
@@ -79,7 +80,7 @@ def stream(root: np.uint64, purpose: int, index: int) -> np.uint64:
 def link_draw(root: np.uint64, step: int, sender: int, recipient: int) -> float:
     """Uniform on [0, 1) for the link from ``sender`` to ``recipient`` at ``step``: the message is
     lost when this is below the loss rate. A pure function of its arguments (counter-based)."""
-    z = mix(root ^ (np.uint64(LOSS) * _GOLDEN))
+    z = mix(root ^ (np.uint64(STREAM_LOSS) * _GOLDEN))
     z = mix(z ^ (np.uint64(step) * _M2 + np.uint64(1)))
     z = mix(z ^ (np.uint64(sender) * np.uint64(0x100000001B3) + np.uint64(recipient) + np.uint64(1)))
     return float(z >> _S11) * _INV53

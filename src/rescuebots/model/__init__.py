@@ -1,5 +1,7 @@
 """The model: scenarios, the task graph and its priorities, the cost function and weight sets."""
 
+import rescuebots._jitcache  # noqa: F401 - before anything compiled is imported: the cache folder
+
 from rescuebots.model.cost import TERMS, cost, eq2, eq3, normalisation
 from rescuebots.model.io import dump_scenario, load_scenario, save_scenario, scenario_from_data, scenario_schema
 from rescuebots.model.scenario import Part, Robot, Scenario
