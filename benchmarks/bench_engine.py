@@ -19,10 +19,20 @@ from pathlib import Path
 
 def limit_kernel_rate(path: Path) -> float:
     """robot-steps/s of the shared limit kernel, as its own __main__ measures it."""
+    import numba
+
     spec = importlib.util.spec_from_file_location("limit_kernel", path)
     mod = importlib.util.module_from_spec(spec)
     assert spec.loader is not None
-    spec.loader.exec_module(mod)
+    # numba cannot reload the cached code of a module loaded from a path ("No module named
+    # '<dynamic>'"): give it an empty cache folder of its own, so it compiles afresh each run
+    import tempfile
+
+    saved, numba.config.CACHE_DIR = numba.config.CACHE_DIR, tempfile.mkdtemp(prefix="limit-kernel-")
+    try:
+        spec.loader.exec_module(mod)
+    finally:
+        numba.config.CACHE_DIR = saved
     mod.set_num_threads(os.cpu_count() or 1)
     mod.batch(4, 10, 20, 10)
     n, steps = 2000, 1000

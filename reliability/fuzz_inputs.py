@@ -2,7 +2,7 @@
 (hand-run; RELIABILITY.md). Anything but the package's own one-line error is a finding, and so is
 an input that validates and then fails to run.
 
-    python reliability/fuzz_inputs.py [--inputs 100000] [--cli 3000] [--seed 0] [--kinds bounds,structure,run]
+    python -m reliability.fuzz_inputs [--inputs 100000] [--cli 3000] [--seed 0] [--kinds bounds,structure,run]
 
 Kinds (round-robin over ``--kinds``): ``text`` (random YAML/JSON text), ``mutated`` (the cart
 scenario with random mutations), ``weights`` (random weight data), ``bounds`` (a scenario with one

@@ -65,7 +65,7 @@ from rescuebots.engine.pack import (
     I_NR, I_OOFF, I_PENALTY, I_POFF, I_RECALL, I_RELAY, I_ROFF, I_STEPS, P_EFF, P_RAD, P_W, P_X, P_Y, R_CAP,
     R_COST, R_H, R_RAD, R_RANGE, R_SPEED, R_TURN, R_X, R_Y,
 )
-from rescuebots.engine.rng import STREAM_FAULTS, STREAM_MOVING, STREAM_SEARCH, link_draw, mission_key, normal, stream, uniform, uniform_at
+from rescuebots.engine.rng import STREAM_FAULTS, STREAM_MOVING, STREAM_SEARCH, link_draw_at, link_key, mission_key, normal, stream, uniform, uniform_at
 from rescuebots.model.cost import cost
 from rescuebots.model.geometry import point_obstacle_distance, point_segment_distance, segment_obstacle_distance
 from rescuebots.model.grid import EXACT, bfs_field, cell_of, mark_obstacle
@@ -1046,6 +1046,7 @@ def simulate(
         for r in range(R):
             st_time[r, state[r]] += 1
         # send: decide each message's recipients (loss, range, relay)
+        lkey = link_key(root, t)
         for m in range(nmsg[nb]):
             sender = int(msg[nb, m, M_FROM])
             mask = np.int64(0)
@@ -1075,7 +1076,7 @@ def simulate(
                 for r in range(R):
                     if ((mask >> r) & 1) != 0:
                         out_count[C_SENT] += 1
-                        if loss >= 1.0 or link_draw(root, t, sender, r) < loss:
+                        if loss >= 1.0 or link_draw_at(lkey, sender, r) < loss:
                             mask &= ~(np.int64(1) << r)
                             out_count[C_LOST] += 1
                             if trace:

@@ -77,13 +77,24 @@ def stream(root: np.uint64, purpose: int, index: int) -> np.uint64:
 
 
 @njit(cache=True, inline="always")
+def link_key(root: np.uint64, step: int) -> np.uint64:
+    """The part of :func:`link_draw` shared by every link of one step (computed once a step)."""
+    z = mix(root ^ (np.uint64(STREAM_LOSS) * _GOLDEN))
+    return mix(z ^ (np.uint64(step) * _M2 + np.uint64(1)))
+
+
+@njit(cache=True, inline="always")
+def link_draw_at(key: np.uint64, sender: int, recipient: int) -> float:
+    """:func:`link_draw` for the step whose :func:`link_key` is ``key``."""
+    z = mix(key ^ (np.uint64(sender) * np.uint64(0x100000001B3) + np.uint64(recipient) + np.uint64(1)))
+    return float(z >> _S11) * _INV53
+
+
+@njit(cache=True, inline="always")
 def link_draw(root: np.uint64, step: int, sender: int, recipient: int) -> float:
     """Uniform on [0, 1) for the link from ``sender`` to ``recipient`` at ``step``: the message is
     lost when this is below the loss rate. A pure function of its arguments (counter-based)."""
-    z = mix(root ^ (np.uint64(STREAM_LOSS) * _GOLDEN))
-    z = mix(z ^ (np.uint64(step) * _M2 + np.uint64(1)))
-    z = mix(z ^ (np.uint64(sender) * np.uint64(0x100000001B3) + np.uint64(recipient) + np.uint64(1)))
-    return float(z >> _S11) * _INV53
+    return link_draw_at(link_key(root, step), sender, recipient)
 
 
 @njit(cache=True)
