@@ -10,14 +10,9 @@ import numpy as np
 import typer
 
 from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine, print_json, progress_columns
+from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
-
-
-def _check_out(path: Path, option: str) -> None:
-    from rescuebots.fileio import check_output_file
-
-    check_output_file(path, option)
 
 
 def run(
@@ -38,9 +33,9 @@ def run(
     sc = load_named_scenario(scenario)
     w = load_weights(weights)
     if trace is not None:
-        _check_out(trace, "--trace")
+        check_output_file(trace, "--trace")
     if timeline is not None:
-        _check_out(timeline, "--timeline")
+        check_output_file(timeline, "--timeline")
         if timeline.suffix.lower() != ".png":
             raise fail("must end in .png", source=str(timeline), field="--timeline")
     prepare_engine(quiet=as_json)

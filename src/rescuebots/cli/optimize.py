@@ -139,10 +139,9 @@ def runs_export(
     out: Path = typer.Option(..., "--out", help="Folder for the CSV files: new, empty, or an earlier export (replaced)."),
 ) -> None:
     """Write the store's tables as CSV files."""
-    from rescuebots.fileio import check_output_folder, write_folder
+    from rescuebots.fileio import write_folder
     from rescuebots.store import Store
 
-    check_output_folder(out)
     with Store(store, readonly=True) as st:
         names: list[str] = []
         write_folder(out, lambda tmp: names.extend(f.name for f in st.export_csv(tmp)), kind="tables")

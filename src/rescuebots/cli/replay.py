@@ -7,7 +7,8 @@ from pathlib import Path
 import typer
 
 from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine
-from rescuebots.cli.engine import WEIGHTS_HELP, _check_out
+from rescuebots.cli.engine import WEIGHTS_HELP
+from rescuebots.fileio import check_output_file
 
 
 def replay(
@@ -28,7 +29,7 @@ def replay(
     suffix = out.suffix.lower()
     if suffix not in (".gif", ".mp4", ".html"):
         raise fail("must end in .gif, .mp4 or .html", source=str(out), field="--out")
-    _check_out(out, "--out")
+    check_output_file(out, "--out")
     sc = load_named_scenario(scenario)
     prepare_engine()
     res = run_mission(sc, load_weights(weights), conflicts=not no_conflicts, seed=seed, trial=trial, trace=True)

@@ -32,7 +32,8 @@ def reproduce(
     check_dask(dask)
     check_output_folder(out)
     store = store or out.with_name(out.name + ".db")
-    st = Store(store, command=f"rescuebots reproduce --preset {preset} --out {out}")
+    command = f"rescuebots reproduce --preset {preset} --out {out}" + (" --resume" if resume else "")
+    st = Store(store, command=command)
     t0 = time.perf_counter()
     try:
         prepare_engine()
@@ -45,8 +46,7 @@ def reproduce(
             def advance(label: str, n: int) -> None:
                 bar.advance(tasks[label], n)
 
-            key = run_reproduce(settings, st, resume=resume, dask=dask, progress=Hooks(step, advance),
-                                command=f"rescuebots reproduce --preset {preset}" + (" --resume" if resume else ""))
+            key = run_reproduce(settings, st, resume=resume, dask=dask, progress=Hooks(step, advance), command=command)
         path = build_report(st, out, key)
     finally:
         st.close()

@@ -87,13 +87,12 @@ def generate(
     """Generate varied, solvable scenarios from a seed, and write them with a manifest."""
     import yaml
 
-    from rescuebots.fileio import check_output_folder, write_folder
+    from rescuebots.fileio import write_folder
     from rescuebots.model.io import save_scenario
     from rescuebots.scenarios.generator import generate_suite
     from rescuebots.scenarios.library import SUITES
 
     cfg = SUITES["smoke"][2] if small else SUITES["paper50"][2]
-    check_output_folder(out)
 
     def fill(tmp: Path) -> None:
         (tmp / "suite.yaml").write_text(yaml.safe_dump({"name": out.name, "seed": seed, "count": count, "generator": cfg.to_dict()},

@@ -90,13 +90,10 @@ def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
         RescueError: when the scenarios use more distinct capabilities together than the engine
             keeps as bits (:data:`~rescuebots.model.scenario.MAX_CAPABILITIES`).
     """
-    from rescuebots.errors import RescueError
-    from rescuebots.model.scenario import MAX_CAPABILITIES
+    from rescuebots.model.scenario import check_suite_capabilities
 
+    check_suite_capabilities(scenarios, scenarios[0].name if scenarios else None)
     caps = sorted({c for s in scenarios for r in s.robots for c in r.capabilities})
-    if len(caps) > MAX_CAPABILITIES:
-        raise RescueError(f"these {len(scenarios)} scenarios use {len(caps)} distinct capabilities together; the engine takes at "
-                          f"most {MAX_CAPABILITIES} in one suite (split the suite)", source=scenarios[0].name if scenarios else None)
     bit = {c: i for i, c in enumerate(caps)}
     S = len(scenarios)
     sf = np.zeros((S, NF))

@@ -172,9 +172,8 @@ def build_report(store: Store, out: Path, key: str | None = None) -> Path:
             refused, untouched.
         key: The experiment's id or a prefix of it; None when the store holds only one.
     """
-    from rescuebots.fileio import check_output_folder, write_folder
+    from rescuebots.fileio import write_folder
 
-    check_output_folder(out)
     data = load_report_data(store, key)
     write_folder(out, lambda tmp: _write_report(data, tmp), kind="report")
     return out / "report.md"

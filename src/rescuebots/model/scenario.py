@@ -295,6 +295,20 @@ class Scenario(_Strict):
                       f"{MAX_EXPLORE_CELLS:,}); use a cell of at least {math.sqrt(W * H / MAX_EXPLORE_CELLS):.3g}")
 
 
+def check_suite_capabilities(scenarios: "list[Scenario] | tuple[Scenario, ...]", source: str | None) -> None:
+    """Refuse scenarios that together use more distinct capabilities than the engine keeps as bits.
+
+    Raises:
+        RescueError: naming ``source`` (the suite).
+    """
+    from rescuebots.errors import RescueError
+
+    caps = {c for s in scenarios for r in s.robots for c in r.capabilities}
+    if len(caps) > MAX_CAPABILITIES:
+        raise RescueError(f"its {len(scenarios)} scenarios use {len(caps)} distinct capabilities together; the engine takes at most "
+                          f"{MAX_CAPABILITIES} in one suite (split it)", source=source)
+
+
 class _LocatedError(ValueError):
     """A validation error that carries its own field path (see :mod:`rescuebots.model.io`)."""
 

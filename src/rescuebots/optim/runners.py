@@ -17,11 +17,8 @@ from rescuebots.engine.pack import PackedSuite
 from rescuebots.errors import RescueError
 
 
-class LocalRunner:
-    """The engine's batch call on this machine's cores."""
-
-    def __init__(self, packed: PackedSuite, conflicts: bool) -> None:
-        self.packed, self.conflicts = packed, conflicts
+class _Runner:
+    """What every runner offers, given its :meth:`missions`."""
 
     def __call__(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> np.ndarray:
         return self.scores(weights, trials=trials, seed=seed, trial_offset=trial_offset)[0]
@@ -30,6 +27,16 @@ class LocalRunner:
         """Suite scores and missions completed, both int64 (n, trials)."""
         sc, _, done = self.missions(weights, trials=trials, seed=seed, trial_offset=trial_offset)
         return sc.sum(axis=-1), done.sum(axis=-1)
+
+    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        raise NotImplementedError
+
+
+class LocalRunner(_Runner):
+    """The engine's batch call on this machine's cores."""
+
+    def __init__(self, packed: PackedSuite, conflicts: bool) -> None:
+        self.packed, self.conflicts = packed, conflicts
 
     def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Each mission's score (int64), steps (int64) and completion (bool), all (n, trials, scenarios)."""
@@ -49,7 +56,7 @@ def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, tria
     return ev.scores, ev.steps, ev.completed
 
 
-class DaskRunner:
+class DaskRunner(_Runner):
     """Evaluation in chunks of weight sets on a Dask cluster.
 
     Args:
@@ -82,14 +89,6 @@ class DaskRunner:
         # The suite travels with each task (it is small) rather than scattered: a scattered copy
         # is lost with a worker that dies, and the tasks that need it are then cancelled.
         self.packed = packed
-
-    def __call__(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> np.ndarray:
-        return self.scores(weights, trials=trials, seed=seed, trial_offset=trial_offset)[0]
-
-    def scores(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray]:
-        """Suite scores and missions completed, both int64 (n, trials)."""
-        sc, _, done = self.missions(weights, trials=trials, seed=seed, trial_offset=trial_offset)
-        return sc.sum(axis=-1), done.sum(axis=-1)
 
     def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Each mission's score, steps and completion, all (n, trials, scenarios); tasks split

@@ -68,13 +68,10 @@ def load_suite(spec: str | Path) -> Suite:
         RescueError: when ``spec`` is neither a shipped suite nor a readable file or folder, or
             when its scenarios together cannot run in one batch (too many capabilities).
     """
-    suite = _load_suite(spec)
-    from rescuebots.model.scenario import MAX_CAPABILITIES
+    from rescuebots.model.scenario import check_suite_capabilities
 
-    caps = {c for s in suite.scenarios for r in s.robots for c in r.capabilities}
-    if len(caps) > MAX_CAPABILITIES:
-        raise RescueError(f"its scenarios use {len(caps)} distinct capabilities together; the engine takes at most "
-                          f"{MAX_CAPABILITIES} in one suite (split it)", source=str(spec))
+    suite = _load_suite(spec)
+    check_suite_capabilities(suite.scenarios, str(spec))
     return suite
 
 
