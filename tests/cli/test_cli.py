@@ -39,6 +39,18 @@ def test_evaluate_repeats_exactly_and_reports_the_distribution(capsys):
     assert code == 0 and "suite score S: mean" in text and "conflicts off" in text
 
 
+def test_the_allocation_policy_is_a_setting_of_run_and_evaluate(capsys):
+    code, a, _ = run(capsys, "evaluate", "--suite", "paper50", "--trials", "2", "--allocator", "greedy", "--json")
+    assert code == 0
+    g = json.loads(a)
+    _, b, _ = run(capsys, "evaluate", "--suite", "paper50", "--trials", "2", "--json")
+    i = json.loads(b)
+    assert g["allocator"] == "greedy" and i["allocator"] == "immune" and g["scores"] != i["scores"]
+    code, a, _ = run(capsys, "run", "paper50-03", "--allocator", "greedy", "--json")
+    r = json.loads(a)
+    assert code == 0 and r["allocator"] == "greedy" and r["counters"]["bids"] == 0
+
+
 def test_run_writes_a_trace(tmp_path, capsys):
     out = tmp_path / "cart.jsonl"
     code, text, _ = run(capsys, "run", "cart", "--trace", str(out))
@@ -72,6 +84,8 @@ def test_scenario_commands(tmp_path, capsys):
         (["run", "cart", "--weights", "nope"], "unknown weight set"),
         (["evaluate", "--suite", "nope"], "nope: unknown suite"),
         (["evaluate", "--suite", "smoke", "--trials", "0"], "--trials"),
+        (["evaluate", "--suite", "smoke", "--allocator", "cbba"], "--allocator: unknown allocation policy 'cbba'; choose one of immune, greedy"),
+        (["run", "cart", "--allocator", "auction"], "--allocator: unknown allocation policy"),
         (["scenarios", "generate", "--count", "-1", "--out", "x"], "--count"),
         (["no-such-command"], "No such command"),
     ],

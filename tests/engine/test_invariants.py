@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from rescuebots.engine import kernel as K
-from tests.helpers import check_invariants
 from rescuebots.engine.api import run_mission
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario, load_suite
+from tests.helpers import check_invariants
 
 CASES = ["cart", "smoke-00", "smoke-01", "smoke-02", "smoke-03", "paper50-00", "paper50-03", "paper50-08", "paper50-12"]
 

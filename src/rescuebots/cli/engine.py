@@ -13,12 +13,28 @@ from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_en
 from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
+ALLOCATOR_HELP = ("The allocation policy: immune (the paper's protocol) or greedy (each free robot takes the known part it "
+                  "reaches soonest; ignores the weights and --no-conflicts).")
+
+
+def allocator_option() -> typer.models.OptionInfo:
+    """The ``--allocator`` option every mission command shares."""
+    return typer.Option("immune", "--allocator", help=ALLOCATOR_HELP, callback=_check_allocator)
+
+
+def _check_allocator(value: str) -> str:
+    from rescuebots.engine.api import ALLOCATORS
+
+    if value not in ALLOCATORS:
+        raise fail(f"unknown allocation policy {value!r}; choose one of {', '.join(ALLOCATORS)}", field="--allocator")
+    return value
 
 
 def run(
     scenario: str = typer.Argument(..., help="A scenario file, 'cart', or a shipped scenario's name (e.g. paper50-07)."),
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
+    allocator: str = allocator_option(),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed; with the trial it fixes every random draw."),
     trial: int = typer.Option(0, "--trial", min=0, max=MAX_TRIAL, help="The trial number."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
@@ -39,7 +55,8 @@ def run(
         if timeline.suffix.lower() != ".png":
             raise fail("must end in .png", source=str(timeline), field="--timeline")
     prepare_engine(quiet=as_json)
-    res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None)
+    res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None,
+                      allocator=allocator)
     if trace is not None:
         from rescuebots.engine.tracefile import write_trace
 
@@ -53,7 +70,7 @@ def run(
         return
     status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red] (penalty {sc.limits.penalty})"
     console.print(f"[bold]{sc.name}[/bold]: {status} in {res.steps} steps; score {res.score}  "
-                  f"(seed {seed}, trial {trial}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
+                  f"(seed {seed}, trial {trial}, allocator {allocator}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
     done = sorted((d, pid) for pid, d in res.delivered.items() if d is not None)
     console.print("delivered: " + (", ".join(f"{pid}@{d}" for d, pid in done) or "none"))
     missing = [pid for pid, d in res.delivered.items() if d is None]
@@ -85,6 +102,7 @@ def evaluate(
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     trials: int = typer.Option(10, "--trials", min=1, max=1_000_000, help="Trials (whole runs of the suite)."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
+    allocator: str = allocator_option(),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON, with every trial's score."),
 ) -> None:
@@ -104,16 +122,17 @@ def evaluate(
     with Progress(*progress_columns("evaluating missions"), console=console if not as_json else None, transient=as_json,
                   disable=as_json) as bar:
         task = bar.add_task("missions", total=trials * len(s))
-        ev = evaluate_packed(packed, w, conflicts=not no_conflicts, trials=trials, seed=seed,
+        ev = evaluate_packed(packed, w, conflicts=not no_conflicts, trials=trials, seed=seed, allocator=allocator,
                              chunk=max(len(s), 512), progress=lambda done, total: bar.update(task, completed=done))
     dt = time.perf_counter() - t0
     S = ev.suite_scores[0]
     stats = summary(S, ev.completed[0])
     if as_json:
-        print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "seed": seed,
+        print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "allocator": allocator, "seed": seed,
                     "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
         return
-    console.print(f"[bold]{s.name}[/bold] ({len(s)} scenarios), weights {weights}, conflicts {'on' if not no_conflicts else 'off'}, "
+    console.print(f"[bold]{s.name}[/bold] ({len(s)} scenarios), allocator {allocator}, weights {weights}, "
+                  f"conflicts {'on' if not no_conflicts else 'off'}, "
                   f"seed {seed}, {trials} trials in {dt:.1f} s")
     console.print(f"suite score S: mean {stats['mean']:.1f}, median {stats['median']:.1f}, std {stats['std']:.1f}, "
                   f"min {stats['min']:.0f}, max {stats['max']:.0f}")

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine
-from rescuebots.cli.engine import WEIGHTS_HELP
+from rescuebots.cli.engine import WEIGHTS_HELP, allocator_option
 from rescuebots.fileio import check_output_file
 
 
@@ -16,6 +16,7 @@ def replay(
     out: Path = typer.Option(..., "--out", help="OUT.gif, OUT.mp4 (needs ffmpeg) or OUT.html (a self-contained viewer)."),
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
+    allocator: str = allocator_option(),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     trial: int = typer.Option(0, "--trial", min=0, max=MAX_TRIAL, help="The trial number."),
 ) -> None:
@@ -32,7 +33,7 @@ def replay(
     check_output_file(out, "--out")
     sc = load_named_scenario(scenario)
     prepare_engine()
-    res = run_mission(sc, load_weights(weights), conflicts=not no_conflicts, seed=seed, trial=trial, trace=True)
+    res = run_mission(sc, load_weights(weights), conflicts=not no_conflicts, seed=seed, trial=trial, trace=True, allocator=allocator)
     from rescuebots.viz.scene import scene
 
     if suffix == ".html":

@@ -1,8 +1,14 @@
 """The mission engine: compiled (numba) over struct-of-arrays state, batches on all cores."""
 
 import rescuebots._jitcache  # noqa: F401 - before anything compiled is imported: the cache folder
-
-from rescuebots.engine.api import Evaluation, MissionResult, Trace, evaluate, evaluate_packed, run_mission
+from rescuebots.engine.api import (
+    Evaluation,
+    MissionResult,
+    Trace,
+    evaluate,
+    evaluate_packed,
+    run_mission,
+)
 from rescuebots.engine.kernel import COUNTER_NAMES, EVENT_NAMES, STATE_NAMES
 from rescuebots.engine.pack import PackedSuite, pack
 

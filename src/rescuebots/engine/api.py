@@ -4,8 +4,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
 
 import numpy as np
 
@@ -106,6 +106,7 @@ class MissionResult:
         counters: Message and decision counters (see :data:`~rescuebots.engine.kernel.COUNTER_NAMES`).
         seed, trial, conflicts, weights: The inputs.
         trace: With ``trace=True``, the :class:`Trace`.
+        allocator: The allocation policy's name (:data:`ALLOCATORS`).
     """
 
     scenario: str
@@ -120,6 +121,7 @@ class MissionResult:
     conflicts: bool
     weights: dict[str, float]
     trace: Trace | None = None
+    allocator: str = "immune"
 
     def to_dict(self) -> dict[str, object]:
         """Plain data (without the trace)."""
@@ -127,11 +129,24 @@ class MissionResult:
             "scenario": self.scenario, "steps": self.steps, "score": self.score, "completed": self.completed,
             "delivered": self.delivered, "state_steps": self.state_steps, "counters": self.counters,
             "seed": self.seed, "trial": self.trial, "conflicts": self.conflicts, "weights": self.weights,
+            "allocator": self.allocator,
         }
 
 
+#: The allocation policies, by name (MODEL.md 15).
+ALLOCATORS: tuple[str, ...] = K.ALLOCATOR_NAMES
+
+
+def allocator_index(name: str) -> int:
+    """The engine's number for allocation policy ``name``; ValueError naming the choices otherwise."""
+    if name not in ALLOCATORS:
+        raise ValueError(f"unknown allocator {name!r}: choose one of {', '.join(ALLOCATORS)}")
+    return ALLOCATORS.index(name)
+
+
 def run_mission(
-    scenario: Scenario, weights: WeightsLike, *, conflicts: bool = True, seed: int = 0, trial: int = 0, trace: bool = False
+    scenario: Scenario, weights: WeightsLike, *, conflicts: bool = True, seed: int = 0, trial: int = 0, trace: bool = False,
+    allocator: str = "immune",
 ) -> MissionResult:
     """Run one mission.
 
@@ -142,8 +157,11 @@ def run_mission(
         seed: The experiment's seed; with ``trial`` and the scenario, it fixes every random draw.
         trial: The trial number (a mission of :func:`evaluate` uses trials 0 .. trials - 1).
         trace: Record every step and event (returned as ``result.trace``).
+        allocator: The allocation policy (:data:`ALLOCATORS`): ``immune``, the paper's protocol, or
+            ``greedy`` (MODEL.md 15; it ignores ``conflicts`` and the weights).
     """
     w = _weights(weights)[0]
+    a = allocator_index(allocator)
     p = pack([scenario])
     R, P = len(scenario.robots), len(scenario.parts)
     if trace:
@@ -158,7 +176,7 @@ def run_mission(
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
     steps, score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
-        0, w, _seed(seed), np.int64(_trial(trial)), bool(conflicts), bool(trace), *p.arrays(), deliv, states, counts, work
+        0, w, _seed(seed), np.int64(_trial(trial)), bool(conflicts), a, bool(trace), *p.arrays(), deliv, states, counts, work
     )
     tr = None
     if trace:
@@ -169,6 +187,7 @@ def run_mission(
         state_steps={rb.id: {n: int(v) for n, v in zip(K.STATE_NAMES, row)} for rb, row in zip(scenario.robots, states)},
         counters={n: int(v) for n, v in zip(K.COUNTER_NAMES, counts)},
         seed=int(seed), trial=int(trial), conflicts=bool(conflicts), weights=as_mapping(w), trace=tr,
+        allocator=ALLOCATORS[a],
     )
 
 
@@ -182,7 +201,7 @@ class Evaluation:
         steps: int64 (n_sets, trials, n_scenarios): steps simulated per mission.
         completed: bool (n_sets, trials, n_scenarios).
         robot_steps: Robots x steps summed over all missions (the benchmark's unit of work).
-        seed, conflicts: The inputs.
+        seed, conflicts, allocator: The inputs.
     """
 
     scenarios: list[str]
@@ -193,6 +212,7 @@ class Evaluation:
     seed: int
     conflicts: bool
     counters: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    allocator: str = "immune"
 
     @property
     def suite_scores(self) -> np.ndarray:
@@ -210,9 +230,11 @@ def evaluate_packed(
     trial_offset: int = 0,
     chunk: int | None = None,
     progress: Callable[[int, int], None] | None = None,
+    allocator: str = "immune",
 ) -> Evaluation:
     """:func:`evaluate` on an already packed suite (see there)."""
     W = _weights(weights)
+    alloc = np.full(1, allocator_index(allocator), dtype=np.int64)
     if trials < 1:
         raise ValueError("trials must be at least 1")
     nS, nW = packed.n, W.shape[0]
@@ -233,12 +255,13 @@ def evaluate_packed(
     states = np.zeros((int(off_r[-1]), K.NSTATE), dtype=np.int32)
     counts = np.zeros((M, K.NCOUNT), dtype=np.int64)
     conf = np.full(M, bool(conflicts))
+    alloc = np.full(M, alloc[0], dtype=np.int64)
     sd = _seed(seed)
     step = M if chunk is None else max(1, int(chunk))
     for a in range(0, M, step):
         b = min(M, a + step)
         K.run_batch(
-            m_s[a:b], m_w[a:b], m_t[a:b], conf[a:b], W, sd, *packed.arrays(),
+            m_s[a:b], m_w[a:b], m_t[a:b], conf[a:b], alloc[a:b], W, sd, *packed.arrays(),
             steps[a:b], score[a:b], done[a:b], deliv, off_p[a:b] , states, off_r[a:b], counts[a:b],
         )
         if progress is not None:
@@ -247,6 +270,7 @@ def evaluate_packed(
     return Evaluation(
         scenarios=list(packed.names), scores=score.reshape(shape), steps=steps.reshape(shape), completed=done.reshape(shape),
         robot_steps=int((steps * nR).sum()), seed=int(seed), conflicts=bool(conflicts), counters=counts.reshape(*shape, K.NCOUNT),
+        allocator=allocator,
     )
 
 
@@ -259,6 +283,7 @@ def evaluate(
     seed: int = 0,
     progress: Callable[[int, int], None] | None = None,
     chunk: int | None = None,
+    allocator: str = "immune",
 ) -> Evaluation:
     """Score a suite: every scenario under every weight set for ``trials`` trials, in parallel.
 
@@ -273,19 +298,21 @@ def evaluate(
         seed: The experiment's seed.
         progress: Called as ``progress(done, total)`` after each chunk of missions.
         chunk: Missions per compiled call (default: all at once); smaller chunks report progress.
+        allocator: The allocation policy (:data:`ALLOCATORS`; see :func:`run_mission`).
 
     Returns:
         An :class:`Evaluation`; ``scores`` has shape (n_sets, trials, n_scenarios) and
         ``suite_scores`` (n_sets, trials). With a (7,) weight vector, index ``[0]``.
     """
     packed = suite if isinstance(suite, PackedSuite) else pack(list(getattr(suite, "scenarios", suite)))
-    return evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, progress=progress, chunk=chunk)
+    return evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, progress=progress, chunk=chunk,
+                           allocator=allocator)
 
 
 def engine_compiled() -> bool:
     """Whether the compiled engine is in numba's cache for this source (False when unsure)."""
     try:
-        for fn in (K.run_batch, K.simulate):
+        for fn in (K.run_chunk, K.simulate):
             if fn.signatures:  # compiled in this process already
                 continue
             if not fn._cache._cache_file._load_index():  # numba's on-disk index for this source

@@ -15,8 +15,9 @@ import multiprocessing as mp
 import os
 import subprocess
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -34,15 +35,21 @@ class CheckResult:
     detail: str
 
 
-def result_digest(r: "MissionResult") -> str:
-    """SHA-256 of a traced mission's result and every array of its trace (the unit of identity)."""
-    h = hashlib.sha256(json.dumps(r.to_dict(), sort_keys=True).encode())
+def result_digest(r: MissionResult) -> str:
+    """SHA-256 of a traced mission's result and every array of its trace (the unit of identity).
+
+    The default allocation policy (immune) is left out of the result's data, so digests taken before
+    policies were selectable still hold."""
+    d = r.to_dict()
+    if d.get("allocator") == "immune":
+        del d["allocator"]
+    h = hashlib.sha256(json.dumps(d, sort_keys=True).encode())
     for a in (r.trace.robots, r.trace.parts, r.trace.dynamic, r.trace.events):
         h.update(np.ascontiguousarray(a).tobytes())
     return h.hexdigest()
 
 
-def evaluation_digest(ev: "Evaluation") -> str:
+def evaluation_digest(ev: Evaluation) -> str:
     """SHA-256 of a batch evaluation: every mission's score, steps, completion and counters."""
     h = hashlib.sha256()
     for a in (ev.scores, ev.steps, ev.completed, ev.counters):

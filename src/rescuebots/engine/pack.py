@@ -9,17 +9,17 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 
+from rescuebots.engine.rng import scenario_key
 from rescuebots.model.cost import normalisation
 from rescuebots.model.geometry import pack_obstacles
 from rescuebots.model.io import to_data
 from rescuebots.model.scenario import Scenario
 from rescuebots.model.taskgraph import adjacency
-from rescuebots.engine.rng import scenario_key
 
 # Scenario float columns.
 F_W, F_H, F_GX, F_GY, F_GR, F_LOSS, F_RANGE, F_THR, F_NAVCELL, F_EXPCELL, F_P0, F_FPROB = range(12)

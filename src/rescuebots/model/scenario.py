@@ -32,8 +32,8 @@ Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
 Ident = Annotated[str, Field(pattern=r"^[A-Za-z0-9_.:-]{1,64}$")]
 Capability = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_-]{0,31}$")]
 
-#: Robots per mission at most (the engine keeps message recipients in a 64-bit mask).
-MAX_ROBOTS = 63
+#: Robots per mission at most (message recipients are bitsets of any length; memory grows with robots x parts).
+MAX_ROBOTS = 1000
 #: Parts, static obstacles and moving obstacles per mission at most.
 MAX_PARTS, MAX_OBSTACLES, MAX_DYNAMIC = 5000, 2000, 1000
 #: Distinct capabilities in one mission (and in one suite) at most (the engine keeps them as bits).

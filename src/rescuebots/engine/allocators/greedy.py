@@ -1,0 +1,60 @@
+"""A greedy allocation policy (MODEL.md 15): the simplest rule a rescue planner would try first.
+
+Each free robot takes the known part it can move that it can reach soonest (distance over its
+speed; a straight line, as the paper's own cost function measures distance). Known parts are those
+it senses and those it hears called for. Calls are answered without bids: a searching, capable
+robot that hears one or more calls in a step goes, that step, for the one it reaches soonest
+(ties to the earlier call). Nothing is claimed, so several robots may head for one part; at the
+part the first capable arrivals attach and the others, not needed, go back to searching (the
+rule every policy shares, :func:`rescuebots.engine.phases.transport.arrive`): heavy parts gather
+their helpers first-come. A busy robot never leaves its task, so the conflict switch (MODEL.md 9)
+does not apply and no aid is called for. The weights are not used.
+
+Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`hear_call`,
+:func:`settle` and :func:`travel_time`; it has no bids, no claims and no competitions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.phases.common import DELIVERED, EV_CLAIM, HELP, SEARCH, event, hyp
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def travel_time(r: int, dist: float, c) -> float:
+    """Steps robot ``r`` needs to cover ``dist`` in a straight line at full speed."""
+    return dist / c.spd[r]
+
+
+@njit(cache=True, error_model="numpy")
+def hear_call(r: int, j: int, t: int, c, rb, bd, pt) -> None:
+    """Robot ``r`` hears a call for part ``j``: if free and capable, it keeps the part it reaches soonest
+    of this step's calls (in ``bd.part``, ``bd.cost``), and remembers the part as free."""
+    if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and pt.status[j] != DELIVERED and rb.target[r] != j:
+        if rb.state[r] == SEARCH:
+            tt = travel_time(r, hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r]), c)
+            if bd.part[r] < 0 or tt < bd.cost[r]:
+                bd.part[r] = j
+                bd.cost[r] = tt
+                bd.round[r] = t
+        rb.heard_free[r, j] = True
+        rb.heard_any[r] = True
+
+
+@njit(cache=True, error_model="numpy")
+def settle(t: int, c, rb, bd, pt, log) -> None:
+    """Every robot that kept a called part this step goes for it (``help``), if still free and the part not delivered."""
+    for r in range(c.R):
+        j = bd.part[r]
+        if j >= 0:
+            bd.part[r] = -1
+            if rb.state[r] == SEARCH and pt.status[j] != DELIVERED:
+                rb.state[r] = HELP
+                rb.target[r] = j
+                rb.best_d[r] = np.inf
+                rb.best_t[r] = t
+                rb.heard_free[r, j] = False
+                if log.on:
+                    event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)

@@ -1,0 +1,259 @@
+"""The immune protocol (MODEL.md 8 and 9), the paper's method, as an allocation policy.
+
+A *call* (a part its finder cannot move, a robot waiting for helpers, a dropped part, an aid call,
+an in-bound competition) is answered by each capable, free robot with a *bid*: its equation-3
+cost. With conflicts on, a busy robot bids too when the called part costs it less than its own by
+equation 2 (in-process and aiding decisions), and a busy robot that senses a part cheaper than its
+own calls for it and bids (in-bound decision). Bids are resolved two steps after the call: a
+bidder wins when the capacity of the bids better than its own (lower cost, ties to the lower id)
+is below what the part needs, so the cheapest robots that together suffice win; the others are
+suppressed. A winner broadcasts a claim and goes (``help``); a busy winner first drops its part
+where it lies and announces it.
+
+Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): who answers a call
+(:func:`answer_call`, :func:`will_answer`), how bids are compared (:func:`hear_bid`), who wins
+(:func:`resolve_bids`), and when a busy robot may leave its task (:func:`will_answer` for calls,
+:func:`inbound` for a part it senses).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.phases.common import (
+    APPROACH,
+    C_BIDS,
+    C_CALLS,
+    C_CLAIMS,
+    C_DROPS,
+    C_INPROCESS,
+    C_OVERFLOW,
+    CALL_AID,
+    CALL_DROP,
+    CALL_INBOUND,
+    CALL_WAIT,
+    CONF_AID,
+    CONF_INBOUND,
+    CONF_INPROCESS,
+    DELIVERED,
+    EV_BID,
+    EV_CALL,
+    EV_CLAIM,
+    EV_CONFLICT,
+    EV_DROP,
+    EV_FOUND,
+    EV_SUPPRESS,
+    FAILED,
+    HELP,
+    LYING,
+    M_CAP,
+    M_COST,
+    M_ROUND,
+    M_SUB,
+    MOVING,
+    MSG_BID,
+    MSG_CALL,
+    MSG_CLAIM,
+    PUSH,
+    SC_LYINGVER,
+    SEARCH,
+    WAIT,
+    angle,
+    event,
+    hyp,
+    put,
+)
+from rescuebots.engine.phases.navigation import crossing
+from rescuebots.model.cost import cost
+
+#: Steps between a call and the resolution of its bids.
+BID_DELAY = 2
+
+
+@njit(cache=True, error_model="numpy")
+def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log):
+    """Robot ``r`` hears call ``m`` (about part ``j``) and bids, or keeps it in mind as a free part."""
+    if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and rb.target[r] != j and bd.part[r] < 0 and pt.status[j] != DELIVERED:
+        msg = cm.msg
+        ddx = pt.px[j] - rb.x[r]
+        ddy = pt.py[j] - rb.y[r]
+        dist = hyp(ddx, ddy)
+        theta = angle(rb.hx[r], rb.hy[r], ddx, ddy)
+        go, origin = will_answer(r, j, int(msg[cur, m, M_SUB]), dist, theta, c, rb, pt, dyn)
+        if go:
+            c3 = cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], 0.0, c.rcost[r], 0.0, False)
+            bd.part[r] = j
+            bd.cost[r] = c3
+            bd.round[r] = int(msg[cur, m, M_ROUND])
+            bd.need[r] = msg[cur, m, M_CAP]
+            bd.better[r] = 0.0
+            bd.origin[r] = origin
+            # broadcast the bid (into the buffer being filled)
+            if cm.nmsg[nb] < c.MCAP:
+                q = cm.nmsg[nb]
+                put(msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], bd.round[r])
+                cm.nmsg[nb] += 1
+                count[C_BIDS] += 1
+                if log.on:
+                    event(log, t, EV_BID, r, j, c3, msg[cur, m, M_ROUND])
+            else:
+                count[C_OVERFLOW] += 1
+        rb.heard_free[r, j] = True
+        rb.heard_any[r] = True
+
+
+@njit(cache=True, error_model="numpy")
+def will_answer(r: int, j: int, sub: int, dist: float, theta: float, c, rb, pt, dyn):
+    """Whether robot ``r`` answers a call (of subtype ``sub``) for part ``j`` at ``dist``, angle
+    ``theta``: a searching robot does; with conflicts on, a busy one does when the called part costs
+    it less than its own by equation 2 (the in-process decision, or the aiding one for an aid call).
+
+    Returns:
+        ``(go, origin)``: the answer and the decision it comes from (``CONF_*``).
+    """
+    go = False
+    origin = CONF_INPROCESS
+    if rb.state[r] == SEARCH:
+        go = True
+    elif c.conflicts and rb.state[r] != FAILED:
+        x = rb.x
+        y = rb.y
+        px = pt.px
+        py = pt.py
+        o1 = rb.target[r]
+        # equation 2 for the called part and for the current one
+        o1x = px[o1] - x[r]
+        o1y = py[o1] - y[r]
+        b2 = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+        b1 = crossing(x[r], y[r], px[o1], py[o1], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+        c2 = cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], pt.prio[j], c.rcost[r], b2, True)
+        c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
+                  c.peff[o1], pt.prio[o1], c.rcost[r], b1, True)
+        if c2 < c1:
+            go = True
+            origin = CONF_AID if sub == CALL_AID else CONF_INPROCESS
+    return go, origin
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_bid(r: int, m: int, j: int, sender: int, cur: int, bd, cm) -> None:
+    """Robot ``r`` hears another's bid for the part it bids on: a better one (lower cost, ties to the
+    lower id) adds its capacity to what ``r`` must stay under to win."""
+    if bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]) and sender != r:
+        cst = cm.msg[cur, m, M_COST]
+        if cst < bd.cost[r] or (cst == bd.cost[r] and sender < r):
+            bd.better[r] += cm.msg[cur, m, M_CAP]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_claim(r: int, j: int, t: int, c, rb) -> None:
+    """Robot ``r`` hears that part ``j`` is taken: it leaves it alone for a while."""
+    rb.taken_until[r, j] = t + c.recall
+    rb.heard_free[r, j] = False
+
+
+@njit(cache=True, error_model="numpy")
+def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log):
+    """A busy winner drops its part ``o1`` where it lies (a conflict decision) and announces it."""
+    if rb.state[r] == WAIT or rb.state[r] == PUSH:
+        pt.att_cap[o1] -= c.rcapy[r]
+        pt.att_n[o1] -= 1
+        if pt.att_n[o1] == 0:
+            pt.att_cap[o1] = 0.0
+    count[C_DROPS] += 1
+    count[C_INPROCESS + bd.origin[r]] += 1
+    if log.on:
+        event(log, t, EV_CONFLICT, r, j, float(bd.origin[r]), float(o1))
+        event(log, t, EV_DROP, r, o1, 0.0, 0.0)
+    if pt.att_n[o1] == 0 and pt.status[o1] != DELIVERED:
+        if pt.status[o1] == MOVING:
+            pt.status[o1] = LYING
+            sc[SC_LYINGVER] += 1
+        # announce the dropped part as free (a call)
+        if cm.nmsg[nb] < c.MCAP:
+            q = cm.nmsg[nb]
+            put(cm.msg[nb, q], MSG_CALL, CALL_DROP, r, o1, 0.0, c.pw[o1], t)
+            cm.nmsg[nb] += 1
+            count[C_CALLS] += 1
+            if log.on:
+                event(log, t, EV_CALL, r, o1, float(CALL_DROP), c.pw[o1])
+        else:
+            count[C_OVERFLOW] += 1
+
+
+@njit(cache=True, error_model="numpy")
+def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log):
+    """Step 1b: the bids due now are resolved; winners claim their part and go to help."""
+    for r in range(c.R):
+        j = bd.part[r]
+        if j < 0 or bd.round[r] + BID_DELAY > t:
+            continue
+        bd.part[r] = -1
+        if rb.state[r] == FAILED:
+            continue
+        won = bd.better[r] < bd.need[r] and pt.status[j] != DELIVERED
+        if not won:
+            if log.on:
+                event(log, t, EV_SUPPRESS, r, j, bd.cost[r], 0.0)
+            continue
+        if rb.state[r] != SEARCH:
+            if not c.conflicts or rb.target[r] == j:
+                continue
+            _drop(r, rb.target[r], j, nb, t, c, rb, bd, pt, cm, sc, count, log)
+        rb.state[r] = HELP
+        rb.target[r] = j
+        rb.best_d[r] = np.inf
+        rb.best_t[r] = t
+        rb.heard_free[r, j] = False
+        if cm.nmsg[nb] < c.MCAP:
+            q = cm.nmsg[nb]
+            put(cm.msg[nb, q], MSG_CLAIM, 0, r, j, bd.cost[r], c.rcapy[r], bd.round[r])
+            cm.nmsg[nb] += 1
+            count[C_CLAIMS] += 1
+            if log.on:
+                event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
+        else:
+            count[C_OVERFLOW] += 1
+
+
+@njit(cache=True, error_model="numpy")
+def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log):
+    """The in-bound decision: busy robot ``r`` sensed part ``best`` (equation-2 cost ``best_c``); if it is
+    cheaper than its own part, it calls for it and bids at once (a competition)."""
+    x = rb.x
+    y = rb.y
+    o1 = rb.target[r]
+    b1 = crossing(x[r], y[r], pt.px[o1], pt.py[o1], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+    o1x = pt.px[o1] - x[r]
+    o1y = pt.py[o1] - y[r]
+    c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.peff[o1], pt.prio[o1], c.rcost[r], b1, True)
+    rb.announced_at[r, best] = t
+    if best_c < c1 and cm.nmsg[nb] + 1 < c.MCAP:
+        j = best
+        ddx = pt.px[j] - x[r]
+        ddy = pt.py[j] - y[r]
+        c3 = cost(c.w, c.norm, hyp(ddx, ddy), c.spd[r], angle(rb.hx[r], rb.hy[r], ddx, ddy), c.peff[j], 0.0, c.rcost[r], 0.0, False)
+        q = cm.nmsg[nb]
+        need = c.pw[j] - pt.att_cap[j]
+        put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, 0.0, need, t)
+        q += 1
+        put(cm.msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], t)
+        cm.nmsg[nb] += 2
+        count[C_CALLS] += 1
+        count[C_BIDS] += 1
+        bd.part[r] = j
+        bd.cost[r] = c3
+        bd.round[r] = t
+        bd.need[r] = need
+        bd.better[r] = 0.0
+        bd.origin[r] = CONF_INBOUND
+        if log.on:
+            event(log, t, EV_CALL, r, j, float(CALL_INBOUND), need)
+            event(log, t, EV_BID, r, j, c3, float(t))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def found_cost(r: int, j: int, dist: float, theta: float, c) -> float:
+    """Equation 3: what a searching robot minimises over the parts it senses (rule 1)."""
+    return cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], 0.0, c.rcost[r], 0.0, False)

@@ -1,0 +1,67 @@
+"""The mission loop: one step calls the phases in the model's order (MODEL.md 2 to 10).
+
+    0. faults            robots fail and recover                         (.phases.faults)
+    1. deliver           last step's messages reach their recipients     (.phases.messages, .phases.allocation)
+    1b. settle           the allocation policy's winners go              (.phases.allocation)
+    2. robots act        sense, decide, head somewhere, move             (.phases.sensing, .phases.movement)
+    3. parts move        pushed to the goal; delivery, priorities flow   (.phases.transport)
+    4. moving obstacles                                                  (.phases.dynamic)
+    5. book-keeping      time per state; this step's recipients, loss    (.phases.messages)
+
+:func:`advance` runs ``k`` steps of a :class:`~rescuebots.engine.state.Mission` in one compiled
+call (the run to the end is ``advance(m, limit)``); the state holds everything, so a mission
+advanced 1, 37 or all steps at a time is the same mission.
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from rescuebots.engine.borrowed import borrow
+from rescuebots.engine.phases.allocation import settle
+from rescuebots.engine.phases.common import SC_CUR, SC_DONE, SC_T
+from rescuebots.engine.phases.dynamic import move_obstacles
+from rescuebots.engine.phases.faults import faults
+from rescuebots.engine.phases.messages import deliver, send
+from rescuebots.engine.phases.movement import robots_act
+from rescuebots.engine.phases.record import record
+from rescuebots.engine.phases.transport import parts_move
+
+
+@njit(cache=True, error_model="numpy")
+def advance(m, k: int) -> None:
+    """Run up to ``k`` steps of mission ``m`` (fewer if it ends: every part delivered, or the step limit).
+
+    A traced mission (``m.log.on``) records step ``t`` in row ``t`` of its log and appends its events.
+    """
+    b = borrow(m)  # the phases get handles, not counted references (see .borrowed)
+    c, rb, bd, pt, dyn, nav, cm, log, sc, count = b.c, b.rb, b.bd, b.pt, b.dyn, b.nav, b.cm, b.log, b.sc, b.count
+    t = sc[SC_T]
+    cur = sc[SC_CUR]
+    end = min(c.limit, t + k)
+    while t < end and sc[SC_DONE] < c.P:
+        t += 1
+        sc[SC_T] = t
+        nb = 1 - cur  # the buffer filled this step
+        cm.nmsg[nb] = 0
+        if c.fprob > 0.0:
+            faults(t, c, rb, bd, pt, log)
+        deliver(cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+        settle(nb, t, c, rb, bd, pt, cm, sc, count, log)
+        robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, sc, count, log)
+        parts_move(t, nb, c, rb, pt, dyn, nav, cm, sc, count, log)
+        move_obstacles(c, rb, pt, dyn)
+        for r in range(c.R):
+            rb.st_time[r, rb.state[r]] += 1
+        send(nb, t, c, rb, cm, count, log)
+        cur = nb
+        sc[SC_CUR] = cur
+        if log.on:
+            record(t, c, rb, pt, dyn, log)
+
+
+@njit(cache=True)
+def finished(m):
+    """``(steps, ended)`` of mission ``m``: ended when every part is delivered or the step limit is reached."""
+    t = m.sc[SC_T]
+    return t, m.sc[SC_DONE] == m.c.P or t >= m.c.limit

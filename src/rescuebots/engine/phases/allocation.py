@@ -1,0 +1,126 @@
+"""Allocation: the seam between the world and an allocation policy (MODEL.md 8, 9 and 15).
+
+The phases call these functions and nothing of a policy directly; each asks the mission's policy
+(``c.allocator``, one of :data:`ALLOCATOR_NAMES`) what it decides:
+
+- :func:`hear_call`: a robot hears a call for a part (who answers, and how: a bid, a move, or
+  only remembering the part as free);
+- :func:`hear_bid` and :func:`hear_claim`: a robot hears another's bid or claim (how bids are
+  compared);
+- :func:`settle`: once a step, after delivery, pending decisions are settled (who wins);
+- :func:`sensed_cost`: what a searching robot that senses parts minimises when it picks one;
+- :func:`compete`: a busy robot senses a part that costs it less than its own (when a busy robot
+  may leave its task).
+
+What every policy shares stays here: a searching robot goes for the part it picked
+(:func:`found_by_search`), and a robot waiting at a part too heavy for it calls for helpers
+(:func:`call_for_helpers`). A policy is a module of :mod:`rescuebots.engine.allocators` that
+implements its part of the five; another policy is a new module and one more branch in each.
+
+Policies (MODEL.md 15):
+
+- ``immune`` (:mod:`~rescuebots.engine.allocators.immune`): the paper's protocol, bids and
+  suppression, and with conflicts on the three conflict decisions;
+- ``greedy`` (:mod:`~rescuebots.engine.allocators.greedy`): each free robot takes the known part
+  it can reach soonest; heavy parts gather helpers first-come; a busy robot never leaves its task
+  (the conflict switch does not apply, and no aid is called for).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.allocators import greedy, immune
+from rescuebots.engine.phases.common import APPROACH, C_CALLS, C_OVERFLOW, CALL_WAIT, EV_CALL, EV_FOUND, MSG_CALL, WAIT, event, put
+
+#: Allocation policies, by number (``c.allocator``).
+IMMUNE, GREEDY = 0, 1
+ALLOCATOR_NAMES = ("immune", "greedy")
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
+    """Robot ``r`` hears call ``m`` (of buffer ``cur``) for part ``j``; replies go into buffer ``nb``."""
+    if c.allocator == GREEDY:
+        greedy.hear_call(r, j, t, c, rb, bd, pt)
+    else:
+        immune.answer_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_bid(r: int, m: int, j: int, sender: int, cur: int, c, bd, cm) -> None:
+    """Robot ``r`` hears bid ``m`` for part ``j`` from ``sender``."""
+    if c.allocator == IMMUNE:
+        immune.hear_bid(r, m, j, sender, cur, bd, cm)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_claim(r: int, j: int, t: int, c, rb) -> None:
+    """Robot ``r`` hears that another won part ``j``."""
+    if c.allocator == IMMUNE:
+        immune.hear_claim(r, j, t, c, rb)
+
+
+@njit(cache=True, error_model="numpy")
+def settle(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+    """Step 1b: pending decisions are settled; winners go (messages into buffer ``nb``)."""
+    if c.allocator == GREEDY:
+        greedy.settle(t, c, rb, bd, pt, log)
+    else:
+        immune.resolve_bids(nb, t, c, rb, bd, pt, cm, sc, count, log)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sensed_cost(r: int, j: int, dist: float, theta: float, c, pt) -> float:
+    """What searching robot ``r`` minimises over the parts it senses (``j`` at ``dist``, angle ``theta``)."""
+    if c.allocator == GREEDY:
+        v = greedy.travel_time(r, dist, c)
+    else:
+        v = immune.found_cost(r, j, dist, theta, c)
+    return v
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def compete(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
+    """Busy robot ``r`` sensed part ``best``, cheaper for it by ``best_c`` than its own: it may compete for it."""
+    if c.allocator == IMMUNE:
+        immune.inbound(r, best, best_c, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def found_by_search(r: int, best: int, best_c: float, t: int, rb, log):
+    """A searching robot goes for the part it sensed that costs it least (equation 3)."""
+    rb.state[r] = APPROACH
+    rb.target[r] = best
+    rb.best_d[r] = np.inf
+    rb.best_t[r] = t
+    rb.heard_free[r, best] = False
+    if log.on:
+        event(log, t, EV_FOUND, r, best, best_c, 0.0)
+
+
+
+
+@njit(cache=True, error_model="numpy")
+def call_for_helpers(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, log):
+    """Robot ``r`` waits at a part too heavy for the robots there: the lowest-id robot waiting calls
+    for helpers, and again every ``recall_interval`` steps."""
+    j = rb.target[r]
+    lowest = True
+    for q in range(r):
+        if rb.target[q] == j and rb.state[q] == WAIT:
+            lowest = False
+            break
+    if lowest and t - pt.last_call[j] >= c.recall:
+        pt.last_call[j] = t
+        if cm.nmsg[nb] < c.MCAP:
+            q = cm.nmsg[nb]
+            need = c.pw[j] - pt.att_cap[j]
+            put(cm.msg[nb, q], MSG_CALL, CALL_WAIT, r, j, 0.0, need, t)
+            cm.nmsg[nb] += 1
+            count[C_CALLS] += 1
+            if log.on:
+                event(log, t, EV_CALL, r, j, float(CALL_WAIT), need)
+        else:
+            count[C_OVERFLOW] += 1

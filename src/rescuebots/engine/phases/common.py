@@ -1,0 +1,107 @@
+"""Names shared by every phase: robot states, part statuses, messages, events, counters, and the
+two small writers every phase uses (a message record, a trace event).
+
+The meanings are the model's (MODEL.md 3, 4, 6, 8, 9); the numbers are the engine's encoding and
+the columns of the trace (:class:`rescuebots.engine.api.Trace`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# Robot states.
+SEARCH, APPROACH, HELP, WAIT, PUSH, FAILED = 0, 1, 2, 3, 4, 5
+NSTATE = 6
+STATE_NAMES = ("search", "approach", "help", "wait", "push", "failed")
+# Part status.
+LYING, MOVING, DELIVERED = 0, 1, 2
+# Message kinds and call subtypes.
+MSG_CALL, MSG_BID, MSG_CLAIM = 0, 1, 2
+CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
+CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
+# Event kinds (trace): columns step, kind, robot, part, value, value2.
+(EV_FOUND, EV_CALL, EV_BID, EV_CLAIM, EV_DROP, EV_JOIN, EV_PUSH, EV_DELIVER, EV_PRIORITY, EV_CONFLICT, EV_FAIL, EV_RECOVER, EV_SUPPRESS,
+ EV_LEAVE, EV_LOST) = range(15)
+EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver", "priority", "conflict", "fail", "recover", "suppress",
+               "leave", "lost")
+# Conflict kinds (value of EV_CONFLICT).
+CONF_INPROCESS, CONF_INBOUND, CONF_AID = 0, 1, 2
+CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
+# Counters.
+(C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
+ C_OVERFLOW, C_FIELDS) = range(13)
+NCOUNT = 13
+COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
+                 "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built")
+
+# Message record columns.
+M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND = 0, 1, 2, 3, 4, 5, 6
+NMF = 7
+
+# The mission's scalar variables, kept in one int64 array (``Mission.sc``) so that phases update them in place.
+SC_T, SC_DONE, SC_MAPVER, SC_LYINGVER, SC_CUR = range(5)
+NSC = 5
+
+
+@njit(cache=True, inline="always")
+def hyp(a: float, b: float) -> float:
+    """sqrt(a^2 + b^2) without hypot's overflow care (values here are world-sized): faster."""
+    return math.sqrt(a * a + b * b)
+
+
+@njit(cache=True, inline="always")
+def angle(hx: float, hy: float, dx: float, dy: float) -> float:
+    """Angle in [0, pi] between the unit heading (hx, hy) and the direction (dx, dy)."""
+    L = math.sqrt(dx * dx + dy * dy)
+    if L <= 0.0:
+        return 0.0
+    c = (hx * dx + hy * dy) / L
+    return math.acos(min(1.0, max(-1.0, c)))
+
+
+@njit(cache=True, inline="always")
+def wrap(a: float) -> float:
+    """An angle wrapped into [-pi, pi] (radians)."""
+    while a > math.pi:
+        a -= 2.0 * math.pi
+    while a < -math.pi:
+        a += 2.0 * math.pi
+    return a
+
+
+@njit(cache=True, inline="always")
+def put(row: np.ndarray, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int) -> None:
+    """Fill one message record (columns M_KIND .. M_ROUND)."""
+    row[M_KIND] = kind
+    row[M_SUB] = sub
+    row[M_FROM] = sender
+    row[M_PART] = part
+    row[M_COST] = cost
+    row[M_CAP] = cap
+    row[M_ROUND] = rnd
+
+
+@njit(cache=True)
+def event(log, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> None:
+    """Append an event (step, kind, robot, part, value, value2) to the mission's log, growing its buffer when full.
+
+    Args:
+        log: The mission's :class:`~rescuebots.engine.state.Log`; called only when ``log.on``.
+    """
+    n = log.n
+    ev = log.ev
+    if n >= ev.shape[0]:
+        bigger = np.empty((ev.shape[0] * 2, 6))
+        bigger[: ev.shape[0]] = ev
+        log.ev = bigger
+        ev = bigger
+    ev[n, 0] = step
+    ev[n, 1] = kind
+    ev[n, 2] = a
+    ev[n, 3] = b
+    ev[n, 4] = v1
+    ev[n, 5] = v2
+    log.n = n + 1

@@ -1,0 +1,269 @@
+"""Movement (MODEL.md 3 and 8; search and steering ours): where each robot heads, and its move.
+
+Search: each robot keeps its own coverage map of ``explore_cell`` cells; it heads straight for a
+random point (outside known debris) in the least visited of eight randomly drawn cells (a cell
+hidden behind known debris counts :data:`HIDDEN_PENALTY` visits more), sliding along debris in its
+way, and picks anew on arrival or timeout. A free robot that heard of a free part it can move
+searches there first. A robot on its way to a part arrives (:func:`.transport.arrive`) or, if it
+has not got closer for :data:`GIVE_UP` steps, gives it up. Robots turn at most ``turn_rate`` a
+step and move at ``speed`` times the cosine of the heading error; they do not collide with one
+another (ours).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.phases.allocation import call_for_helpers
+from rescuebots.engine.phases.common import (
+    APPROACH,
+    DELIVERED,
+    EV_LEAVE,
+    FAILED,
+    HELP,
+    LYING,
+    MOVING,
+    SC_MAPVER,
+    SEARCH,
+    WAIT,
+    event,
+    hyp,
+)
+from rescuebots.engine.phases.navigation import (
+    SLIDE_C,
+    SLIDE_S,
+    blocked_at,
+    los,
+    reveal,
+    steer,
+)
+from rescuebots.engine.phases.spatial import bin_points
+from rescuebots.engine.phases.sensing import sense_debris, sense_parts
+from rescuebots.engine.phases.transport import CONTACT, arrive
+from rescuebots.engine.rng import uniform_at
+from rescuebots.model.grid import cell_of
+
+#: A robot on its way that has not got closer for this many steps gives the part up.
+GIVE_UP = 300
+#: Extra visits counted for a search cell whose centre is hidden behind known debris.
+HIDDEN_PENALTY = 3
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def search_target(r: int, t: int, c, rb, pt, nav):
+    """Where searching robot ``r`` heads: a part it heard of, else its search waypoint.
+
+    Returns:
+        ``(tx, ty, fi)``: the point, and the distance-field row to steer by (-1: none).
+    """
+    x = rb.x
+    y = rb.y
+    # a part heard of and not taken: search there first
+    mem = -1
+    md = np.inf
+    for j in range(c.P if rb.heard_any[r] else 0):
+        if rb.heard_free[r, j]:
+            if pt.status[j] != LYING or rb.taken_until[r, j] > t:
+                rb.heard_free[r, j] = False
+                continue
+            dd = hyp(pt.px[j] - x[r], pt.py[j] - y[r])
+            if dd < md:
+                md = dd
+                mem = j
+    if mem < 0:
+        rb.heard_any[r] = False
+    if mem >= 0:
+        if md - c.prad[mem] <= c.rng[r]:
+            rb.heard_free[r, mem] = False  # it was sensed above and not taken: forget it
+        tx = pt.px[mem]
+        ty = pt.py[mem]
+    else:
+        tx, ty = waypoint(r, t, c, rb, nav)
+    return tx, ty, mem
+
+
+@njit(cache=True, error_model="numpy")
+def waypoint(r: int, t: int, c, rb, nav):
+    """Searching robot ``r``'s waypoint (x, y): kept, or drawn anew on arrival or timeout."""
+    x = rb.x
+    y = rb.y
+    ecell = c.ecell
+    enx = c.enx
+    eny = c.eny
+    ec = cell_of(x[r], y[r], ecell, eny, enx)
+    if ec != rb.ecur[r]:
+        rb.ecur[r] = ec
+        rb.visits[r, ec] += 1
+    wx = rb.wx
+    wy = rb.wy
+    if rb.wp_until[r] <= t or hyp(wx[r] - x[r], wy[r] - y[r]) < max(1.5, c.spd[r]):
+        bestc = -1
+        bestv = 1 << 30
+        bestdd = np.inf
+        for attempt in range(8):
+            cc = int(uniform_at(rb.search, r) * enx * eny)
+            ci = cc // enx
+            cj = cc - ci * enx
+            ccx = (cj + 0.5) * ecell
+            ccy = (ci + 0.5) * ecell
+            dd = hyp(ccx - x[r], ccy - y[r])
+            v = rb.visits[r, cc]
+            if not los(x[r], y[r], min(ccx, c.W - 1.0), min(ccy, c.H - 1.0), c.rrad[r], c, nav.known):
+                v += HIDDEN_PENALTY
+            if v < bestv or (v == bestv and dd < bestdd):
+                bestv = v
+                bestdd = dd
+                bestc = cc
+        ci = bestc // enx
+        cj = bestc - ci * enx
+        for attempt in range(4):  # a point of that cell not in known debris
+            wx[r] = min(max((cj + uniform_at(rb.search, r)) * ecell, 1.0), c.W - 1.0)
+            wy[r] = min(max((ci + uniform_at(rb.search, r)) * ecell, 1.0), c.H - 1.0)
+            gc = cell_of(wx[r], wy[r], c.ncell, c.gny, c.gnx)
+            if not nav.blocked[gc // c.gnx, gc - (gc // c.gnx) * c.gnx]:
+                break
+        rb.wp_until[r] = t + int(2.0 * hyp(wx[r] - x[r], wy[r] - y[r]) / c.spd[r]) + 20
+    return wx[r], wy[r]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
+    """Robot ``r`` leaves part ``j`` (not needed: ``why`` 0; gave up: 1) and searches again."""
+    rb.state[r] = SEARCH
+    rb.target[r] = -1
+    rb.wp_until[r] = 0
+    rb.taken_until[r, j] = t + c.recall
+    if log.on:
+        event(log, t, EV_LEAVE, r, j, why, 0.0)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def heading(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, log):
+    """Where robot ``r`` heads this step, after the arrivals and give-ups its state brings.
+
+    Returns:
+        ``(moves, tx, ty, fi)``: whether it moves, toward what, by which field row.
+    """
+    st = rb.state[r]
+    moves = False
+    tx = 0.0
+    ty = 0.0
+    fi = -1
+    if st == SEARCH:
+        moves = True
+        fi = -2  # the caller asks search_target
+    elif st == APPROACH or st == HELP:
+        j = rb.target[r]
+        dist = hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r])
+        if pt.status[j] == DELIVERED:
+            rb.state[r] = SEARCH
+            rb.target[r] = -1
+            rb.wp_until[r] = 0
+        elif dist <= c.rrad[r] + c.prad[j] + CONTACT:
+            need = c.pw[j] * c.peff[j] if pt.aid_open[j] else c.pw[j]
+            if pt.att_cap[j] >= need or (pt.status[j] == MOVING and not pt.aid_open[j]):
+                # not needed: the first capable arrivals have it
+                _give_up(r, j, t, 0.0, c, rb, log)
+            else:
+                arrive(r, j, t, c, rb, pt, log)
+        elif dist < rb.best_d[r] - 0.05:
+            rb.best_d[r] = dist
+            rb.best_t[r] = t
+            moves = True
+        elif t - rb.best_t[r] > GIVE_UP:
+            _give_up(r, j, t, 1.0, c, rb, log)
+        else:
+            moves = True
+        if moves:
+            tx = pt.px[j]
+            ty = pt.py[j]
+            fi = j
+    elif st == WAIT:
+        call_for_helpers(r, t, nb, c, rb, pt, cm, count, log)
+    # WAIT, or PUSH: the part moves them
+    return moves, tx, ty, fi
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc: np.ndarray, count: np.ndarray) -> None:
+    """Robot ``r`` steers toward (tx, ty), turns at most its turn rate and moves (sliding along debris)."""
+    x = rb.x
+    y = rb.y
+    hx = rb.hx
+    hy = rb.hy
+    # steer: straight while the line is clear of known debris, else down the field
+    ux = tx - x[r]
+    uy = ty - y[r]
+    if fi >= 0 and c.NO > 0:  # (only when a field can be needed)
+        ux, uy = steer(r, x[r], y[r], tx, ty, c.rrad[r], fi, sc[SC_MAPVER], t, c, nav, count)
+    # turn (at most turn_rate) and move forward at speed * cos(remaining error)
+    L = math.sqrt(ux * ux + uy * uy)
+    if L >= 1e-12:
+        ux /= L
+        uy /= L
+        cturn = c.cturn[r]
+        sturn = c.sturn[r]
+        cth = hx[r] * ux + hy[r] * uy
+        if cth >= cturn:
+            hx[r] = ux
+            hy[r] = uy
+        else:
+            sg = 1.0 if hx[r] * uy - hy[r] * ux >= 0.0 else -1.0
+            nhx = hx[r] * cturn - sg * hy[r] * sturn
+            nhy = sg * hx[r] * sturn + hy[r] * cturn
+            nl = math.sqrt(nhx * nhx + nhy * nhy)
+            hx[r] = nhx / nl
+            hy[r] = nhy / nl
+        ce = hx[r] * ux + hy[r] * uy
+        if ce > 0.0:
+            v = c.spd[r] * ce
+            if rb.state[r] != SEARCH:
+                ex = tx - x[r]
+                ey = ty - y[r]
+                v = min(v, max(math.sqrt(ex * ex + ey * ey) - c.rrad[r] - c.prad[rb.target[r]], 0.05))
+            forward(r, v, c, rb, dyn, nav, sc)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
+    """Robot ``r`` moves ``v`` along its heading, or slides up to 70 degrees either way when debris,
+    a wall or a moving obstacle is in the way (else it waits); debris it bumps into is revealed."""
+    x = rb.x
+    y = rb.y
+    hx = rb.hx
+    hy = rb.hy
+    for a in range(5):
+        mx = hx[r] * SLIDE_C[a] - hy[r] * SLIDE_S[a]
+        my = hx[r] * SLIDE_S[a] + hy[r] * SLIDE_C[a]
+        nx_ = x[r] + v * mx
+        ny_ = y[r] + v * my
+        hit = blocked_at(nx_, ny_, c.rrad[r], c, dyn)
+        if a > 0:
+            nav.nav_i[r, 1] = -1  # off the straight line: look again next step
+        if hit == -1:
+            x[r] = nx_
+            y[r] = ny_
+            break
+        if hit >= 0 and not nav.known[hit]:
+            reveal(hit, c, nav, sc)  # bumped into it
+
+
+@njit(cache=True, error_model="numpy")
+def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
+    """Step 2: robots act in id order: each senses, decides, then heads somewhere and moves."""
+    if c.pnx * c.pny > 1:
+        bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)  # parts lie still during this phase
+    for r in range(c.R):
+        if rb.state[r] == FAILED:
+            continue
+        sense_debris(r, c, rb, nav, sc)
+        sense_parts(r, t, nb, c, rb, bd, pt, dyn, cm, sc, count, log)
+        moves, tx, ty, fi = heading(r, t, nb, c, rb, pt, cm, count, log)
+        if not moves:
+            continue
+        if fi == -2:
+            tx, ty, fi = search_target(r, t, c, rb, pt, nav)
+        move(r, tx, ty, fi, t, c, rb, pt, dyn, nav, sc, count)

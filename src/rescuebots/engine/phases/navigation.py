@@ -1,0 +1,279 @@
+"""Navigation and the geometry of moving (MODEL.md 2 and 3; ours where the paper is silent).
+
+Straight at the target while the line is clear of known debris (inflated by the body's
+clearance); otherwise down a breadth-first distance field over the known debris on a grid of
+``nav_cell`` cells (inflated by the largest body radius plus half a cell), looking up to
+:data:`LOOKAHEAD` cells ahead. Fields are cached per target and rebuilt when the map or the
+target's cell changes. Moves never enter debris: a blocked move slides up to 70 degrees either way
+(:data:`SLIDE_C`, :data:`SLIDE_S`), else waits; bumping into debris reveals it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.phases.common import C_FIELDS, SC_MAPVER, hyp
+from rescuebots.model.geometry import (
+    point_obstacle_distance,
+    point_segment_distance,
+    segment_obstacle_distance,
+)
+from rescuebots.engine.phases.spatial import cell_index
+from rescuebots.model.grid import EXACT, bfs_field, cell_of, mark_obstacle
+
+#: Lookahead of field descent (cells).
+LOOKAHEAD = 5
+#: Slide directions tried when a move is blocked: 0, +-0.6 and +-1.2 rad off the heading.
+SLIDE_C = np.cos(np.array([0.0, 0.6, -0.6, 1.2, -1.2]))
+SLIDE_S = np.sin(np.array([0.0, 0.6, -0.6, 1.2, -1.2]))
+
+
+@njit(cache=True, error_model="numpy")
+def bboxes(obs: np.ndarray) -> np.ndarray:
+    """Bounding boxes (n, 4) [x0, y0, x1, y1] of packed obstacles, for quick rejection."""
+    bb = np.empty((obs.shape[0], 4))
+    for k in range(obs.shape[0]):
+        if obs[k, 0] == 0:
+            bb[k, 0] = obs[k, 1] - obs[k, 3]
+            bb[k, 1] = obs[k, 2] - obs[k, 3]
+            bb[k, 2] = obs[k, 1] + obs[k, 3]
+            bb[k, 3] = obs[k, 2] + obs[k, 3]
+        else:
+            bb[k, 0] = obs[k, 1]
+            bb[k, 1] = obs[k, 2]
+            bb[k, 2] = obs[k, 3]
+            bb[k, 3] = obs[k, 4]
+    return bb
+
+
+@njit(cache=True, inline="always")
+def far(x: float, y: float, margin: float, bb: np.ndarray, k: int) -> bool:
+    """True when (x, y) is farther than ``margin`` from obstacle k's bounding box (so from it)."""
+    return x < bb[k, 0] - margin or x > bb[k, 2] + margin or y < bb[k, 1] - margin or y > bb[k, 3] + margin
+
+
+@njit(cache=True, error_model="numpy")
+def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.ndarray) -> bool:
+    """Whether the segment keeps ``clear`` away from every known obstacle.
+
+    Only the obstacles binned in cells the segment's ``clear``-wide band crosses are looked at (row
+    by row of the obstacles' grid), so a long line costs its length, not the number of obstacles.
+    """
+    obs = c.obs
+    bb = c.bb
+    start = c.ostart
+    items = c.oitems
+    cell = c.ocell
+    nx = c.onx
+    ny = c.ony
+    lx = min(x0, x1) - clear
+    hx = max(x0, x1) + clear
+    ly = min(y0, y1) - clear
+    hy = max(y0, y1) + clear
+    dy = y1 - y0
+    clear_line = True
+    for gy in range(cell_index(ly, cell, ny), cell_index(hy, cell, ny) + 1):
+        # the part of the segment within clear of this row of cells
+        a = gy * cell - clear
+        b = (gy + 1) * cell + clear
+        tlo = 0.0
+        thi = 1.0
+        if abs(dy) > 1e-12:
+            ta = (a - y0) / dy
+            tb = (b - y0) / dy
+            tlo = max(0.0, min(ta, tb))
+            thi = min(1.0, max(ta, tb))
+        if tlo > thi:
+            continue
+        xa = x0 + tlo * (x1 - x0)
+        xb = x0 + thi * (x1 - x0)
+        for gx in range(cell_index(min(xa, xb) - clear, cell, nx), cell_index(max(xa, xb) + clear, cell, nx) + 1):
+            g = gy * nx + gx
+            for e in range(start[g], start[g + 1]):
+                k = items[e]
+                if not known[k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
+                    continue
+                if segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear:
+                    clear_line = False
+                    break
+            if not clear_line:
+                break
+        if not clear_line:
+            break
+    return clear_line
+
+
+@njit(cache=True, error_model="numpy")
+def crossing(x0: float, y0: float, x1: float, y1: float, rad: float, rng: float, obs: np.ndarray, bb: np.ndarray,
+              dx: np.ndarray, dy: np.ndarray, dr: np.ndarray) -> float:
+    """The cost function's ``b``: obstacles (static and moving) within range ``rng`` of (x0, y0)
+    that a body of radius ``rad`` would hit on the straight line to (x1, y1)."""
+    b = 0.0
+    for k in range(obs.shape[0]):
+        if far(x0, y0, rng, bb, k) or point_obstacle_distance(x0, y0, obs[k]) > rng:
+            continue
+        if segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < rad:
+            b += 1.0
+    for k in range(dx.shape[0]):
+        if hyp(dx[k] - x0, dy[k] - y0) - dr[k] <= rng and point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
+            b += 1.0
+    return b
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def blocked_at(x: float, y: float, rad: float, c, dyn) -> int:
+    """-1 if a disc of radius ``rad`` at (x, y) is free; k >= 0 the static obstacle hit (the lowest
+    index of those hit); -2 a wall or a moving obstacle. Static obstacles are looked up on their grid."""
+    hit = -1
+    if x < rad or x > c.W - rad or y < rad or y > c.H - rad:
+        hit = -2
+    else:
+        obs = c.obs
+        bb = c.bb
+        start = c.ostart
+        items = c.oitems
+        cell = c.ocell
+        nx = c.onx
+        ny = c.ony
+        for gy in range(cell_index(y - rad, cell, ny), cell_index(y + rad, cell, ny) + 1):
+            for gx in range(cell_index(x - rad, cell, nx), cell_index(x + rad, cell, nx) + 1):
+                g = gy * nx + gx
+                for e in range(start[g], start[g + 1]):
+                    k = items[e]
+                    if hit >= 0 and k > hit:
+                        break  # a cell's items are in index order
+                    if not far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad:
+                        hit = k
+    dx = dyn.dx
+    dy = dyn.dy
+    dr = c.dr
+    for k in range(dx.shape[0] if hit == -1 else 0):
+        ex = x - dx[k]
+        ey = y - dy[k]
+        rr = rad + dr[k]
+        if ex * ex + ey * ey < rr * rr:
+            hit = -2
+            break
+    return hit
+
+
+@njit(cache=True, error_model="numpy")
+def descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndarray, ny: int, nx: int, cell: float, c,
+             known: np.ndarray):
+    """The point to aim at down the distance field ``fv`` from (x, y), up to LOOKAHEAD cells ahead.
+
+    Returns:
+        ``(sub_x, sub_y)``: a cell centre, or the target itself when the field gives no way.
+    """
+    cc = cell_of(x, y, cell, ny, nx)
+    best = -1
+    for step in range(LOOKAHEAD):
+        ci = cc // nx
+        cj = cc - ci * nx
+        here = fv[cc]
+        nxt = -1
+        nval = 1 << 30
+        ndist = np.inf
+        for di in range(-1, 2):
+            i = ci + di
+            if i < 0 or i >= ny:
+                continue
+            for dj in range(-1, 2):
+                j = cj + dj
+                if j < 0 or j >= nx or (di == 0 and dj == 0):
+                    continue
+                n = i * nx + j
+                v = fv[n]
+                if v < 0:
+                    continue
+                dd = hyp((j + 0.5) * cell - tx, (i + 0.5) * cell - ty)
+                if v < nval or (v == nval and dd < ndist):
+                    nval = v
+                    ndist = dd
+                    nxt = n
+        if nxt < 0 or (here >= 0 and nval >= here):
+            break
+        cc = nxt
+        ci = cc // nx
+        cj = cc - ci * nx
+        if step == 0 or los(x, y, (cj + 0.5) * cell, (ci + 0.5) * cell, clear, c, known):
+            best = cc
+        else:
+            break
+    sx = tx
+    sy = ty
+    if best >= 0:
+        bi = best // nx
+        bj = best - bi * nx
+        sx = (bj + 0.5) * cell
+        sy = (bi + 0.5) * cell
+    return sx, sy
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: int, map_ver: int, t: int, c, nav, count: np.ndarray):
+    """The direction (dx, dy), not normalised, for body ``i`` (a robot, or R + part) at (x, y) toward (tx, ty) using field row ``fi``.
+
+    Straight while the line is clear of known debris; else down the field. The answer is cached
+    (``nav.nav_i``, ``nav.nav_f``): a clear line stays clear while the body follows it, the map is
+    unchanged and the target has not moved; a sub-goal from the field holds for a few steps.
+    """
+    obs = c.obs
+    nav_i = nav.nav_i
+    nav_f = nav.nav_f
+    ncell = c.ncell
+    # the straight line by default; a cached sub-goal; else look again
+    ux = tx - x
+    uy = ty - y
+    cached = obs.shape[0] == 0 or fi < 0
+    if not cached and nav_i[i, 0] == fi and nav_i[i, 1] == map_ver and abs(nav_f[i, 2] - tx) + abs(nav_f[i, 3] - ty) < 0.5:
+        if nav_i[i, 2] == 0:
+            cached = True
+        else:
+            ex = nav_f[i, 0] - x
+            ey = nav_f[i, 1] - y
+            if t < nav_i[i, 3] and ex * ex + ey * ey > 0.25 * ncell * ncell:
+                ux = ex
+                uy = ey
+                cached = True
+    if not cached:
+        nav_i[i, 0] = fi
+        nav_i[i, 1] = map_ver
+        nav_f[i, 2] = tx
+        nav_f[i, 3] = ty
+        if los(x, y, tx, ty, clear, c, nav.known):
+            nav_i[i, 2] = 0
+        else:
+            sx, sy = _down_field(x, y, tx, ty, clear, fi, c, nav, count)
+            nav_i[i, 2] = 1
+            nav_i[i, 3] = t + 4
+            nav_f[i, 0] = sx
+            nav_f[i, 1] = sy
+            ux = sx - x
+            uy = sy - y
+    return ux, uy
+
+
+@njit(cache=True, error_model="numpy")
+def _down_field(x: float, y: float, tx: float, ty: float, clear: float, fi: int, c, nav, count: np.ndarray):
+    """The sub-goal down distance field ``fi`` (rebuilt first when the map or its target cell changed)."""
+    ncell = c.ncell
+    tc = cell_of(tx, ty, ncell, c.gny, c.gnx)
+    fields = nav.fields
+    field_trust = nav.field_trust
+    here = fields[fi, cell_of(x, y, ncell, c.gny, c.gnx)]
+    if nav.field_tc[fi] != tc or field_trust[fi] < 0 or (field_trust[fi] < EXACT and (here < 0 or here > field_trust[fi])):
+        bfs_field(nav.blocked, tc, fields[fi], nav.queue)
+        field_trust[fi] = EXACT
+        nav.field_tc[fi] = tc
+        count[C_FIELDS] += 1
+    return descend(x, y, tx, ty, clear, fields[fi], c.gny, c.gnx, ncell, c, nav.known)
+
+
+@njit(cache=True, error_model="numpy")
+def reveal(k: int, c, nav, sc: np.ndarray) -> None:
+    """Obstacle ``k`` becomes known to the team (sensed or bumped into): it is marked on the map."""
+    nav.known[k] = True
+    mark_obstacle(nav.blocked, c.obs[k], c.ncell, c.inflate, nav.fields, nav.field_trust)
+    sc[SC_MAPVER] += 1

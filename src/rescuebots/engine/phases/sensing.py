@@ -1,0 +1,205 @@
+"""Sensing and the robots' own knowledge (MODEL.md 2, 3 and 14; the paper: robots do not know
+where the parts are).
+
+A robot senses debris and parts within its detection range. The team pools the debris it has
+sensed into one map (ours). A part a robot cannot move is broadcast as a call (at most once per
+``recall_interval``); a searching robot goes for the part it senses that costs it least (equation
+3); a busy one, with conflicts on, weighs a sensed part against its own (the in-bound decision,
+:func:`rescuebots.engine.phases.allocation.inbound`).
+
+Both looks are skipped, with the same outcome, while nothing sensable can have come into range:
+debris while the robot has moved less than the margin by which all unknown debris was out of range;
+parts likewise, unless a part has come to lie somewhere new (``SC_LYINGVER`` counts that).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.phases.allocation import compete, found_by_search, sensed_cost
+from rescuebots.engine.phases.common import (
+    C_CALLS,
+    C_OVERFLOW,
+    CALL_FOUND,
+    EV_CALL,
+    EV_FOUND,
+    LYING,
+    MSG_CALL,
+    SC_LYINGVER,
+    SEARCH,
+    WAIT,
+    angle,
+    event,
+    put,
+)
+from rescuebots.engine.phases.navigation import crossing, reveal
+from rescuebots.engine.phases.spatial import cell_index, sort_small
+from rescuebots.model.cost import cost
+from rescuebots.model.geometry import point_obstacle_distance
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
+    """Robot ``r`` adds the debris within its range to the team's map."""
+    so_f = rb.so_f
+    x = rb.x
+    y = rb.y
+    ex = x[r] - so_f[r, 0]
+    ey = y[r] - so_f[r, 1]
+    if ex * ex + ey * ey >= so_f[r, 2] * so_f[r, 2]:
+        # the obstacles binned in the cells within range plus one cell: any other is farther than
+        # the edge of that block, so out of range by at least the edge's distance less the range
+        cell = c.ocell
+        nx = c.onx
+        ny = c.ony
+        start = c.ostart
+        items = c.oitems
+        reach = c.rng[r] + cell
+        gx0 = cell_index(x[r] - reach, cell, nx)
+        gx1 = cell_index(x[r] + reach, cell, nx)
+        gy0 = cell_index(y[r] - reach, cell, ny)
+        gy1 = cell_index(y[r] + reach, cell, ny)
+        edge = np.inf
+        if gx0 > 0:
+            edge = min(edge, x[r] - gx0 * cell)
+        if gx1 < nx - 1:
+            edge = min(edge, (gx1 + 1) * cell - x[r])
+        if gy0 > 0:
+            edge = min(edge, y[r] - gy0 * cell)
+        if gy1 < ny - 1:
+            edge = min(edge, (gy1 + 1) * cell - y[r])
+        margin = max(0.0, edge - c.rng[r])
+        for gy in range(gy0, gy1 + 1):
+            for gx in range(gx0, gx1 + 1):
+                g = gy * nx + gx
+                for e in range(start[g], start[g + 1]):
+                    k = items[e]
+                    if nav.known[k]:
+                        continue
+                    dd = point_obstacle_distance(x[r], y[r], c.obs[k]) - c.rng[r]
+                    if dd <= 0.0:
+                        reveal(k, c, nav, sc)
+                    else:
+                        margin = min(margin, dd)
+        so_f[r, 0] = x[r]
+        so_f[r, 1] = y[r]
+        so_f[r, 2] = margin
+
+
+@njit(cache=True, error_model="numpy")
+def near_parts(r: int, x: float, y: float, c, pt):
+    """The parts that robot ``r`` at (x, y) could sense, in id order, into ``pt.cand``.
+
+    Returns:
+        ``(n, edge)``: their count, and how far the nearest part not among them can be at least.
+
+    They are the parts in its cell of the parts' grid and the eight next to it (cells are at least
+    the largest detection range plus the largest part radius wide). Every part farther out is at
+    least the distance to that block's edge away: the robot's sensing margin is bounded by it.
+    """
+    cell = c.pcell
+    nx = c.pnx
+    ny = c.pny
+    start = pt.gstart
+    items = pt.gitems
+    cand = pt.cand
+    cx = cell_index(x, cell, nx)
+    cy = cell_index(y, cell, ny)
+    n = 0
+    for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
+        for gx in range(max(cx - 1, 0), min(cx + 2, nx)):
+            g = gy * nx + gx
+            for e in range(start[g], start[g + 1]):
+                cand[n] = items[e]
+                n += 1
+    sort_small(cand, n)
+    edge = np.inf
+    if cx >= 2:
+        edge = min(edge, x - (cx - 1) * cell)
+    if cx + 2 < nx:
+        edge = min(edge, (cx + 2) * cell - x)
+    if cy >= 2:
+        edge = min(edge, y - (cy - 1) * cell)
+    if cy + 2 < ny:
+        edge = min(edge, (cy + 2) * cell - y)
+    return n, edge
+
+
+@njit(cache=True, error_model="numpy")
+def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray, count: np.ndarray, log):
+    """Robot ``r`` looks for lying parts within range; broadcasts those it cannot move, and decides
+    on the cheapest of the others (a searching robot goes for it; a busy one may compete)."""
+    st = rb.state[r]
+    x = rb.x
+    y = rb.y
+    sp_f = rb.sp_f
+    px = pt.px
+    py = pt.py
+    best = -1
+    best_c = np.inf
+    ex = x[r] - sp_f[r, 0]
+    ey = y[r] - sp_f[r, 1]
+    sense = rb.sp_ver[r] != sc[SC_LYINGVER] or ex * ex + ey * ey >= sp_f[r, 2] * sp_f[r, 2]
+    if sense:
+        sp_f[r, 0] = x[r]
+        sp_f[r, 1] = y[r]
+        sp_f[r, 2] = np.inf
+        rb.sp_ver[r] = sc[SC_LYINGVER]
+    n = 0
+    direct = c.pnx * c.pny == 1  # one cell: every part, in id order
+    if sense and direct:
+        n = c.P
+    elif sense:
+        n, edge = near_parts(r, x[r], y[r], c, pt)
+        sp_f[r, 2] = max(0.0, edge - c.rng[r] - c.prmax)  # a part beyond those looked at is out of range by this at least
+    cand = pt.cand
+    for q in range(n):
+        j = q if direct else cand[q]
+        if pt.status[j] != LYING:
+            continue
+        ddx = px[j] - x[r]
+        ddy = py[j] - y[r]
+        rch = c.rng[r] + c.prad[j]
+        d2 = ddx * ddx + ddy * ddy
+        if d2 > rch * rch:
+            sp_f[r, 2] = min(sp_f[r, 2], math.sqrt(d2) - rch)
+            continue
+        sp_f[r, 2] = 0.0
+        if j == rb.target[r]:
+            continue
+        dist = math.sqrt(d2)
+        if ((c.caps[r] >> c.pbit[j]) & 1) == 0:
+            # a part it cannot move: broadcast it (rule 2)
+            if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
+                rb.announced_at[r, j] = t
+                if cm.nmsg[nb] < c.MCAP:
+                    q = cm.nmsg[nb]
+                    put(cm.msg[nb, q], MSG_CALL, CALL_FOUND, r, j, 0.0, c.pw[j], t)
+                    cm.nmsg[nb] += 1
+                    count[C_CALLS] += 1
+                    if log.on:
+                        event(log, t, EV_FOUND, r, j, 0.0, 0.0)
+                        event(log, t, EV_CALL, r, j, float(CALL_FOUND), c.pw[j])
+                else:
+                    count[C_OVERFLOW] += 1
+            continue
+        if rb.taken_until[r, j] > t:
+            continue
+        theta = angle(rb.hx[r], rb.hy[r], ddx, ddy)
+        if st == SEARCH:
+            cst = sensed_cost(r, j, dist, theta, c, pt)
+        else:
+            if not c.conflicts or bd.part[r] >= 0 or st == WAIT or t - rb.announced_at[r, j] < c.recall:
+                continue
+            b = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+            cst = cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], pt.prio[j], c.rcost[r], b, True)
+        if cst < best_c:
+            best_c = cst
+            best = j
+    if best >= 0 and st == SEARCH:
+        found_by_search(r, best, best_c, t, rb, log)
+    elif best >= 0:
+        compete(r, best, best_c, nb, t, c, rb, bd, pt, dyn, cm, count, log)

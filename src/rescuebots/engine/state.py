@@ -1,0 +1,453 @@
+"""The mission state: everything one mission needs between two steps, as records of arrays.
+
+A :class:`Mission` groups: the mission's constants (:class:`Scen`: the packed scenario's numbers,
+the weights, the switches, the random root), the robots (:class:`Robots`), the allocation
+policy's state (:class:`Bids`, the immune protocol's bids), the parts (:class:`Parts`), the moving
+obstacles (:class:`Dynamic`), the team's navigation map and caches (:class:`Nav`), the two
+message buffers (:class:`Comms`), the scalars that change (``sc``: step, parts delivered, map and
+lying-part versions, current buffer; see ``SC_*`` in :mod:`.phases.common`) and the counters
+(``count``, ``COUNTER_NAMES``).
+
+Each group is a numba ``structref`` (one pointer; measured, a named tuple of the same arrays is
+passed by value, every array of it counted at every call, and the engine ran 23 times slower),
+and the phases receive them as borrowed handles (:mod:`.borrowed`; counted structrefs still cost
+3.5 times the single-function kernel). A :class:`Log` holds what a traced mission records. The
+arrays inside are mutable; a state is copied by copying
+its arrays (:func:`copy_mission`), and the random streams live in it, so a copy replays the same
+mission. From Python every field reads as an attribute (``m.pt.deliv``).
+
+Units: lengths in world units, time in steps, angles in radians, speeds in units per step.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numba.core import config as numba_config
+from numba.core import types
+from numba.experimental import structref
+
+from rescuebots.engine.pack import (
+    D_H,
+    D_RAD,
+    D_SD,
+    D_SPEED,
+    D_WALK,
+    D_X,
+    D_Y,
+    F_EXPCELL,
+    F_FPROB,
+    F_GR,
+    F_GX,
+    F_GY,
+    F_H,
+    F_INFLATE,
+    F_LOSS,
+    F_NAVCELL,
+    F_NORM,
+    F_P0,
+    F_RANGE,
+    F_THR,
+    F_W,
+    I_AID,
+    I_AOFF,
+    I_DOFF,
+    I_FDUR,
+    I_FW0,
+    I_FW1,
+    I_ND,
+    I_NO,
+    I_NP,
+    I_NR,
+    I_OOFF,
+    I_PENALTY,
+    I_POFF,
+    I_RECALL,
+    I_RELAY,
+    I_ROFF,
+    I_STEPS,
+    P_EFF,
+    P_RAD,
+    P_W,
+    P_X,
+    P_Y,
+    R_CAP,
+    R_COST,
+    R_H,
+    R_RAD,
+    R_RANGE,
+    R_SPEED,
+    R_TURN,
+    R_X,
+    R_Y,
+)
+from rescuebots.engine.phases.common import NMF, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
+from rescuebots.engine.phases.navigation import bboxes
+from rescuebots.engine.phases.record import record
+from rescuebots.engine.phases.spatial import bin_boxes, grid_shape
+from rescuebots.engine.rng import (
+    STREAM_FAULTS,
+    STREAM_MOVING,
+    STREAM_SEARCH,
+    mission_key,
+    stream,
+    uniform,
+)
+
+
+class _Record(types.StructRef):
+    """A group of the mission state: its fields keep the types they are built with."""
+
+    def preprocess_fields(self, fields):
+        return tuple((name, types.unliteral(typ)) for name, typ in fields)
+
+
+class Scen(structref.StructRefProxy):
+    """The mission's constants: the packed scenario's numbers, the weights, the switches, the random
+    root; robots' own numbers (R,), parts' (P,), moving obstacles' (D,); the grid of the static
+    obstacles (cells ``ocell`` wide, ``onx`` x ``ony``, each obstacle binned by its bounding box:
+    ``ostart``, ``oitems``), the shape of the parts' grid (``pcell``, ``pnx``, ``pny``; see
+    :mod:`.phases.spatial`) and the largest part radius ``prmax``."""
+
+    FIELDS = tuple([
+    "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "ncell", "ecell", "inflate", "fprob", "limit", "penalty", "recall",
+    "aid_every", "relay", "conflicts", "allocator", "R", "P", "D", "NO", "enx", "eny", "gny", "gnx", "MCAP", "root",
+    "w", "norm", "obs", "bb", "ptr", "aidx",
+    "spd", "cturn", "sturn", "rrad", "rcapy", "rcost", "rng", "caps",
+    "prad", "pw", "peff", "pbit",
+    "dr", "dwalk", "dsd", "dspeed",
+    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax",
+])
+
+
+@structref.register
+class ScenType(_Record):
+    """The numba type of :class:`Scen`."""
+
+
+structref.define_proxy(Scen, ScenType, list(Scen.FIELDS))
+
+
+class Robots(structref.StructRefProxy):
+    """The robots (R,): pose (x, y, unit heading hx, hy), state and target part, search waypoint,
+    progress toward a target, faults, own coverage map, sensing caches, what each heard of parts,
+    time per state, and each robot's search stream."""
+
+    FIELDS = tuple([
+    "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
+    "visits", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
+])
+
+
+@structref.register
+class RobotsType(_Record):
+    """The numba type of :class:`Robots`."""
+
+
+structref.define_proxy(Robots, RobotsType, list(Robots.FIELDS))
+
+
+class Bids(structref.StructRefProxy):
+    """The immune protocol's bids, one per robot: the part, its equation-3 cost, the call's round, the
+    capacity the call needs, the capacity of better bids heard, and the decision it comes from."""
+
+    FIELDS = tuple(["part", "cost", "round", "need", "better", "origin"])
+
+
+@structref.register
+class BidsType(_Record):
+    """The numba type of :class:`Bids`."""
+
+
+structref.define_proxy(Bids, BidsType, list(Bids.FIELDS))
+
+
+class Parts(structref.StructRefProxy):
+    """The parts (P,): position, status, capacity and count of robots attached, aid, last calls,
+    priority, whether still in the task graph, and each one's delivery step (-1: not delivered).; scratch rebuilt each step: the
+    parts binned on their grid (``gstart``, ``gitems``, ``gfill``; ``cand`` the candidates of one
+    look) and each part's pushers in id order (``pstart``, ``pitems``, ``pfill``)."""
+
+    FIELDS = tuple(["px", "py", "status", "att_cap", "att_n", "aid_open", "last_call", "last_aid", "prio", "remaining", "deliv",
+                    "gstart", "gitems", "gfill", "cand", "pstart", "pitems", "pfill"])
+
+
+@structref.register
+class PartsType(_Record):
+    """The numba type of :class:`Parts`."""
+
+
+structref.define_proxy(Parts, PartsType, list(Parts.FIELDS))
+
+
+class Dynamic(structref.StructRefProxy):
+    """The moving obstacles (D,): position, heading (radians), and their stream."""
+
+    FIELDS = tuple(["dx", "dy", "dh", "env"])
+
+
+@structref.register
+class DynamicType(_Record):
+    """The numba type of :class:`Dynamic`."""
+
+
+structref.define_proxy(Dynamic, DynamicType, list(Dynamic.FIELDS))
+
+
+class Nav(structref.StructRefProxy):
+    """The team's navigation: the debris map on the grid, the known obstacles, a distance field per
+    part (and the goal) with its trust and target cell, the BFS queue, and the steering caches."""
+
+    FIELDS = tuple(["blocked", "known", "fields", "field_trust", "field_tc", "queue", "nav_i", "nav_f"])
+
+
+@structref.register
+class NavType(_Record):
+    """The numba type of :class:`Nav`."""
+
+
+structref.define_proxy(Nav, NavType, list(Nav.FIELDS))
+
+
+class Comms(structref.StructRefProxy):
+    """Two message buffers (delivered this step / filled this step): records (2, MCAP, NMF), recipients
+    as bits (2, MCAP, ceil(R / 64)) and counts (2,); and the addressing grid (see
+    :func:`rescuebots.engine.phases.messages.neighbourhoods`): its shape ``grid`` (nx, ny), the cells' width
+    ``cellw`` (1,), the robots binned (``cell_start``, ``cell_items``, ``fill``)
+    and, with relay, each robot's component ``comp`` (BFS ``queue``)."""
+
+    FIELDS = tuple(["msg", "rec", "nmsg", "grid", "cellw", "cell_start", "cell_items", "fill", "comp", "queue"])
+
+
+@structref.register
+class CommsType(_Record):
+    """The numba type of :class:`Comms`."""
+
+
+structref.define_proxy(Comms, CommsType, list(Comms.FIELDS))
+
+
+class Log(structref.StructRefProxy):
+    """What a traced mission records: ``on`` (whether it traces), the events ``ev`` (rows, 6) and their
+    count ``n``, and each step's robots ``rob`` (steps + 1, R, 5), parts ``part`` (steps + 1, P, 4) and
+    moving obstacles ``dyn`` (steps + 1, D, 2) (see :class:`rescuebots.engine.api.Trace`)."""
+
+    FIELDS = tuple(["on", "ev", "n", "rob", "part", "dyn"])
+
+
+@structref.register
+class LogType(_Record):
+    """The numba type of :class:`Log`."""
+
+
+structref.define_proxy(Log, LogType, list(Log.FIELDS))
+
+
+class Mission(structref.StructRefProxy):
+    """One mission between two steps: the groups above, the scalars that change (``sc``, see ``SC_*`` in
+    :mod:`.phases.common`), the counters (``count``) and the fault stream."""
+
+    FIELDS = tuple(["c", "rb", "bd", "pt", "dyn", "nav", "cm", "log", "sc", "count", "fstream"])
+
+
+@structref.register
+class MissionType(_Record):
+    """The numba type of :class:`Mission`."""
+
+
+structref.define_proxy(Mission, MissionType, list(Mission.FIELDS))
+
+
+if numba_config.DISABLE_JIT:  # plain Python (the determinism checker's reference run): plain records
+
+    def _plain(proxy: type) -> type:
+        def __init__(self, *values) -> None:  # noqa: ANN001, N807
+            self.__dict__.update(zip(proxy.FIELDS, values))
+
+        return type(proxy.__name__, (), {"FIELDS": proxy.FIELDS, "__init__": __init__, "__doc__": proxy.__doc__,
+                                         "__module__": __name__})
+
+    Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission = (  # noqa: F811
+        _plain(p) for p in (Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission))
+
+
+@njit(cache=True, error_model="numpy")
+def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: bool, allocator: int, trace: bool,
+                sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
+                obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
+                out_count: np.ndarray, work: np.ndarray) -> Mission:
+    """The state at step 0 of scenario ``s`` of a packed suite, for one seed and trial.
+
+    Args:
+        s: Scenario index in the packed arrays (:mod:`rescuebots.engine.pack`).
+        w: The seven weights, shape (7,).
+        seed, trial: With the scenario's key, they fix every random draw (:mod:`rescuebots.engine.rng`).
+        conflicts: Whether busy robots make the three conflict decisions (MODEL.md 9; immune only).
+        allocator: The allocation policy, an index of
+            :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES` (0 is the immune protocol).
+        trace: Whether the mission records every step and event in its :class:`Log`.
+        out_count: int64 (NCOUNT,): only its length is read (the mission keeps its own counters).
+        work: int32 scratch of at least ``work_size`` elements: the distance fields live in it.
+    """
+    W = sf[s, F_W]
+    H = sf[s, F_H]
+    ncell = sf[s, F_NAVCELL]
+    ecell = sf[s, F_EXPCELL]
+    fprob = sf[s, F_FPROB]
+    R = si[s, I_NR]
+    P = si[s, I_NP]
+    ro = si[s, I_ROFF]
+    po = si[s, I_POFF]
+    obs = obs_all[si[s, I_OOFF]: si[s, I_OOFF] + si[s, I_NO]]
+    NO = obs.shape[0]
+    D = si[s, I_ND]
+    do = si[s, I_DOFF]
+    # random streams, one per purpose (MODEL.md 16)
+    root = mission_key(seed, skey[s], np.uint64(trial))
+    roots = np.empty(1, dtype=np.uint64)  # an array, not a scalar: it keeps its type through Python
+    roots[0] = root
+    env = np.empty(1, dtype=np.uint64)
+    env[0] = stream(root, STREAM_MOVING, 0)
+    fstream = np.empty(1, dtype=np.uint64)
+    fstream[0] = stream(root, STREAM_FAULTS, 0)
+    search = np.empty(R, dtype=np.uint64)
+    for r in range(R):
+        search[r] = stream(root, STREAM_SEARCH, r)
+    # robots
+    fail_at = -np.ones(R, dtype=np.int64)
+    recover_at = -np.ones(R, dtype=np.int64)
+    if fprob > 0.0:
+        for r in range(R):
+            if uniform(fstream) < fprob:
+                a = si[s, I_FW0]
+                b = si[s, I_FW1]
+                fail_at[r] = max(1, a + int(uniform(fstream) * (b - a + 1)))
+                if si[s, I_FDUR] > 0:
+                    recover_at[r] = fail_at[r] + si[s, I_FDUR]
+    enx = max(1, int(math.ceil(W / ecell)))
+    eny = max(1, int(math.ceil(H / ecell)))
+    x = rf[ro:ro + R, R_X].copy()
+    y = rf[ro:ro + R, R_Y].copy()
+    rb = Robots(
+        x, y, np.cos(rf[ro:ro + R, R_H]), np.sin(rf[ro:ro + R, R_H]), np.zeros(R, dtype=np.int64), -np.ones(R, dtype=np.int64),
+        x.copy(), y.copy(), np.zeros(R, dtype=np.int64), np.full(R, np.inf), np.zeros(R, dtype=np.int64), fail_at, recover_at,
+        np.zeros((R, enx * eny), dtype=np.int32), -np.ones(R, dtype=np.int64), np.zeros((R, 3)), np.zeros((R, 3)),
+        -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
+        np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
+    )
+    bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64))
+    # parts
+    deliv = np.full(P, -1, dtype=np.int32)
+    # the grids (see .phases.spatial): obstacles by their boxes; parts within any robot's sensing reach
+    bbs = bboxes(obs)
+    ocell, onx, ony = grid_shape(W, H, 0.0, NO)
+    ostart, oitems = bin_boxes(bbs, ocell, onx, ony)
+    reach = 0.0
+    for r in range(R):
+        reach = max(reach, rf[ro + r, R_RANGE])
+    prmax = 0.0
+    for j in range(P):
+        prmax = max(prmax, pf[po + j, P_RAD])
+    pcell, pnx, pny = grid_shape(W, H, reach + prmax, P)
+    pt = Parts(
+        pf[po:po + P, P_X].copy(), pf[po:po + P, P_Y].copy(), np.zeros(P, dtype=np.int64), np.zeros(P), np.zeros(P, dtype=np.int64),
+        np.zeros(P, dtype=np.bool_), np.full(P, -(1 << 40), dtype=np.int64), np.full(P, -(1 << 40), dtype=np.int64),
+        np.full(P, sf[s, F_P0]), np.ones(P, dtype=np.bool_), deliv,
+        np.zeros(pnx * pny + 1, dtype=np.int64), np.zeros(P, dtype=np.int64), np.zeros(pnx * pny + 1, dtype=np.int64),
+        np.zeros(P, dtype=np.int64), np.zeros(P + 1, dtype=np.int64), np.zeros(max(R, 1), dtype=np.int64),
+        np.zeros(P + 1, dtype=np.int64),
+    )
+    dyn = Dynamic(df[do:do + D, D_X].copy(), df[do:do + D, D_Y].copy(), df[do:do + D, D_H].copy(), env)
+    # navigation: field rows are part j, and the goal (row P)
+    gny = max(1, int(math.ceil(H / ncell)))
+    gnx = max(1, int(math.ceil(W / ncell)))
+    nav = Nav(
+        np.zeros((gny, gnx), dtype=np.bool_), np.zeros(NO, dtype=np.bool_), work[: (P + 1) * gny * gnx].reshape((P + 1, gny * gnx)),
+        -np.ones(P + 1, dtype=np.int64), -np.ones(P + 1, dtype=np.int64), np.empty(gny * gnx, dtype=np.int64),
+        np.full((R + P, 4), -1, dtype=np.int64), np.zeros((R + P, 4)),
+    )
+    MCAP = 4 * R + 2 * P + 16
+    cm = new_comms(sf[s, F_RANGE], W, H, R, MCAP)
+    count = np.zeros(out_count.shape[0], dtype=np.int64)
+    relay = si[s, I_RELAY] != 0
+    decide = conflicts and allocator == 0  # the conflict decisions are the immune protocol's (MODEL.md 9)
+    c = Scen(
+        W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], ncell, ecell, sf[s, F_INFLATE], fprob,
+        si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,
+        gnx, MCAP, roots, w.copy(), sf[s, F_NORM:F_NORM + 7].copy(), obs.copy(), bbs, aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
+        aidx.copy(), rf[ro:ro + R, R_SPEED].copy(), np.cos(rf[ro:ro + R, R_TURN]), np.sin(rf[ro:ro + R, R_TURN]),
+        rf[ro:ro + R, R_RAD].copy(), rf[ro:ro + R, R_CAP].copy(), rf[ro:ro + R, R_COST].copy(), rf[ro:ro + R, R_RANGE].copy(),
+        rcap[ro:ro + R].copy(), pf[po:po + P, P_RAD].copy(), pf[po:po + P, P_W].copy(), pf[po:po + P, P_EFF].copy(),
+        pcap[po:po + P].copy(), df[do:do + D, D_RAD].copy(), df[do:do + D, D_WALK].copy(), df[do:do + D, D_SD].copy(),
+        df[do:do + D, D_SPEED].copy(), ocell, onx, ony, ostart, oitems, pcell, pnx, pny, prmax,
+    )
+    rows = si[s, I_STEPS] + 1 if trace else 1
+    log = Log(trace, np.zeros((256 if trace else 1, 6)), 0, np.zeros((rows, R, 5)), np.zeros((rows, P, 4)), np.zeros((rows, D, 2)))
+    if trace:
+        record(0, c, rb, pt, dyn, log)
+    sc = np.zeros(NSC, dtype=np.int64)
+    sc[SC_CUR] = 0
+    return Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, count, fstream)
+
+
+@njit(cache=True, error_model="numpy")
+def new_comms(crange: float, W: float, H: float, R: int, MCAP: int) -> Comms:
+    """Empty message buffers for ``R`` robots, and the addressing grid for range ``crange`` in a
+    ``W`` x ``H`` world: cells at least the range wide, and no more than about 4 R of them."""
+    grid = np.zeros(2, dtype=np.int64)
+    cellw = np.zeros(1)
+    ncell = 1
+    if crange != np.inf:
+        cellw[0], grid[0], grid[1] = grid_shape(W, H, crange, R)
+        ncell = grid[0] * grid[1]
+    return Comms(np.zeros((2, MCAP, NMF)), np.zeros((2, MCAP, (R + 63) // 64), dtype=np.uint64), np.zeros(2, dtype=np.int64),
+                 grid, cellw, np.zeros(ncell + 1, dtype=np.int64), np.zeros(R, dtype=np.int64), np.zeros(ncell + 1, dtype=np.int64),
+                 np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64))
+
+
+@njit(cache=True)
+def copy_mission(m: Mission) -> Mission:
+    """An independent copy of mission ``m``: every array copied, the random streams with them, so the
+    copy, advanced alike, replays the same future."""
+    c, rb, bd, pt, dyn, nav, cm, log = m.c, m.rb, m.bd, m.pt, m.dyn, m.nav, m.cm, m.log
+    c2 = Scen(
+        c.W, c.H, c.gx, c.gy, c.gr, c.loss, c.crange, c.thr, c.ncell, c.ecell, c.inflate, c.fprob, c.limit, c.penalty, c.recall,
+        c.aid_every, c.relay, c.conflicts, c.allocator, c.R, c.P, c.D, c.NO, c.enx, c.eny, c.gny, c.gnx, c.MCAP, c.root.copy(),
+        c.w.copy(), c.norm.copy(), c.obs.copy(), c.bb.copy(), c.ptr.copy(), c.aidx.copy(),
+        c.spd.copy(), c.cturn.copy(), c.sturn.copy(), c.rrad.copy(), c.rcapy.copy(), c.rcost.copy(), c.rng.copy(), c.caps.copy(),
+        c.prad.copy(), c.pw.copy(), c.peff.copy(), c.pbit.copy(),
+        c.dr.copy(), c.dwalk.copy(), c.dsd.copy(), c.dspeed.copy(), c.ocell, c.onx, c.ony, c.ostart.copy(), c.oitems.copy(),
+        c.pcell, c.pnx, c.pny, c.prmax,
+    )
+    rb2 = Robots(
+        rb.x.copy(), rb.y.copy(), rb.hx.copy(), rb.hy.copy(), rb.state.copy(), rb.target.copy(), rb.wx.copy(), rb.wy.copy(),
+        rb.wp_until.copy(), rb.best_d.copy(), rb.best_t.copy(), rb.fail_at.copy(), rb.recover_at.copy(), rb.visits.copy(),
+        rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
+        rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
+    )
+    bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy())
+    pt2 = Parts(
+        pt.px.copy(), pt.py.copy(), pt.status.copy(), pt.att_cap.copy(), pt.att_n.copy(), pt.aid_open.copy(), pt.last_call.copy(),
+        pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.gstart.copy(), pt.gitems.copy(),
+        pt.gfill.copy(), pt.cand.copy(), pt.pstart.copy(), pt.pitems.copy(), pt.pfill.copy(),
+    )
+    dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.env.copy())
+    nav2 = Nav(
+        nav.blocked.copy(), nav.known.copy(), nav.fields.copy(), nav.field_trust.copy(), nav.field_tc.copy(), nav.queue.copy(),
+        nav.nav_i.copy(), nav.nav_f.copy(),
+    )
+    cm2 = Comms(cm.msg.copy(), cm.rec.copy(), cm.nmsg.copy(), cm.grid.copy(), cm.cellw.copy(), cm.cell_start.copy(),
+                cm.cell_items.copy(), cm.fill.copy(), cm.comp.copy(), cm.queue.copy())
+    log2 = Log(log.on, log.ev.copy(), log.n, log.rob.copy(), log.part.copy(), log.dyn.copy())
+    return Mission(c2, rb2, bd2, pt2, dyn2, nav2, cm2, log2, m.sc.copy(), m.count.copy(), m.fstream.copy())
+
+
+@njit(cache=True)
+def outputs(m: Mission):
+    """What Python reads of mission ``m``: ``(steps, delivered, deliv (P,), state_steps (R, NSTATE),
+    counters (NCOUNT,), rob, part, dyn, events, n_events)`` (the last five from its :class:`Log`)."""
+    log = m.log
+    return (m.sc[SC_T], m.sc[SC_DONE], m.pt.deliv.copy(), m.rb.st_time.copy(), m.count.copy(), log.rob, log.part, log.dyn,
+            log.ev, log.n)

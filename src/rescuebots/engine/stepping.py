@@ -1,0 +1,97 @@
+"""A mission advanced ``k`` steps at a time: the base of a stepping API (Gymnasium, PettingZoo).
+
+    m = SteppedMission(load_named_scenario("cart"), load_weights("intuitive"), seed=3)
+    while not m.done:
+        m.step(37)          # one compiled call runs 37 steps
+    m.result()              # the same MissionResult as run_mission(..., seed=3)
+
+The state (:class:`rescuebots.engine.state.Mission`) holds everything a mission needs between two
+steps, its random streams included, so a mission stepped 1 or 37 steps at a time equals the one run
+to its end in one call, and :meth:`SteppedMission.copy` gives a mission that replays the same
+future. Per step there is no Python: each :meth:`~SteppedMission.step` is one compiled call.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rescuebots.engine import kernel as K
+from rescuebots.engine.api import ALLOCATORS, MissionResult, Trace, _seed, _trial, _weights, allocator_index
+from rescuebots.engine.mission import advance, finished
+from rescuebots.engine.pack import pack
+from rescuebots.engine.state import copy_mission, new_mission, outputs
+from rescuebots.model.scenario import Scenario
+from rescuebots.model.weights import as_mapping
+
+
+class SteppedMission:
+    """One mission, advanced step by step.
+
+    Args:
+        scenario: The scenario.
+        weights: The seven weights, shape (7,).
+        conflicts: Whether busy robots make the conflict decisions (MODEL.md 9).
+        seed, trial: As for :func:`rescuebots.engine.api.run_mission`.
+        trace: Record every step and event (see :class:`rescuebots.engine.api.Trace`).
+        allocator: The allocation policy (see :func:`rescuebots.engine.api.run_mission`).
+
+    Attributes:
+        state: The :class:`~rescuebots.engine.state.Mission` (read it; the arrays are live).
+    """
+
+    def __init__(self, scenario: Scenario, weights, *, conflicts: bool = True, seed: int = 0, trial: int = 0,
+                 trace: bool = False, allocator: str = "immune") -> None:
+        self.scenario = scenario
+        self.seed, self.trial, self.conflicts, self.trace_on = int(seed), int(trial), bool(conflicts), bool(trace)
+        self.weights = _weights(weights)[0]
+        self.allocator = ALLOCATORS[allocator_index(allocator)]
+        p = pack([scenario])
+        work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
+        self.state = new_mission(0, self.weights, _seed(seed), np.int64(_trial(trial)), self.conflicts,
+                                 allocator_index(allocator), self.trace_on, *p.arrays(),
+                                 np.zeros(K.NCOUNT, dtype=np.int64), work)
+        self._t = 0
+        self._done = False
+
+    @property
+    def t(self) -> int:
+        """Steps simulated so far."""
+        return self._t
+
+    @property
+    def done(self) -> bool:
+        """Whether the mission has ended: every part delivered, or the step limit reached."""
+        return self._done or self._t >= self.scenario.limits.step_limit
+
+    def step(self, k: int = 1) -> int:
+        """Advance ``k`` steps (fewer if the mission ends); returns the steps taken."""
+        if k < 1:
+            raise ValueError("k must be at least 1")
+        before = self._t
+        advance(self.state, int(k))
+        self._t, self._done = finished(self.state)
+        return self._t - before
+
+    def copy(self) -> SteppedMission:
+        """An independent mission in the same state: stepped alike, it gives the same future."""
+        other = object.__new__(SteppedMission)
+        other.__dict__ = dict(self.__dict__)
+        other.state = copy_mission(self.state)
+        return other
+
+    def result(self) -> MissionResult:
+        """The mission's result so far (final once :attr:`done`), as :func:`run_mission` gives it."""
+        s = self.scenario
+        t, ndone, deliv, st_time, count, rob, part, dyn, ev, nev = outputs(self.state)
+        done = int(ndone) == len(s.parts)
+        tr = None
+        if self.trace_on:
+            tr = Trace(rob[: t + 1].copy(), part[: t + 1].copy(), dyn[: t + 1].copy(), ev[:nev].copy())
+        return MissionResult(
+            scenario=s.name, steps=int(t), score=int(t) if done else s.limits.penalty, completed=done,
+            delivered={pt.id: (int(d) if d >= 0 else None) for pt, d in zip(s.parts, deliv)},
+            state_steps={rb.id: {n: int(v) for n, v in zip(K.STATE_NAMES, row)} for rb, row in zip(s.robots, st_time)},
+            counters={n: int(v) for n, v in zip(K.COUNTER_NAMES, count)},
+            seed=self.seed, trial=self.trial, conflicts=self.conflicts, weights=as_mapping(self.weights), trace=tr,
+            allocator=self.allocator,
+        )
