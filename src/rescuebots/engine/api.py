@@ -175,19 +175,29 @@ def run_mission(
     states = np.zeros((R, K.NSTATE), dtype=np.int32)
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
-    steps, score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
+    steps, _score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
         0, w, _seed(seed), np.int64(_trial(trial)), bool(conflicts), a, bool(trace), *p.arrays(), deliv, states, counts, work
     )
+    trace_arrays = (tr_r, tr_p, tr_d, ev, nev) if trace else None
+    return mission_result(scenario, int(steps), bool(done), deliv, states, counts, trace_arrays,
+                          seed=int(seed), trial=int(trial), conflicts=bool(conflicts), weights=as_mapping(w), allocator=ALLOCATORS[a])
+
+
+def mission_result(scenario: Scenario, steps: int, done: bool, deliv: np.ndarray, states: np.ndarray, counts: np.ndarray,
+                   trace_arrays: tuple | None, **inputs: object) -> MissionResult:
+    """A :class:`MissionResult` from the engine's arrays: each part's delivery step (P,), steps per
+    state (R, NSTATE), the counters (NCOUNT,) and, for a traced mission, ``(robots, parts, dynamic,
+    events, n_events)`` (cut to ``steps + 1`` rows and ``n_events`` events here)."""
     tr = None
-    if trace:
+    if trace_arrays is not None:
+        tr_r, tr_p, tr_d, ev, nev = trace_arrays
         tr = Trace(tr_r[: steps + 1].copy(), tr_p[: steps + 1].copy(), tr_d[: steps + 1].copy(), ev[:nev].copy())
     return MissionResult(
-        scenario=scenario.name, steps=int(steps), score=int(score), completed=bool(done),
+        scenario=scenario.name, steps=steps, score=steps if done else scenario.limits.penalty, completed=done,
         delivered={pt.id: (int(d) if d >= 0 else None) for pt, d in zip(scenario.parts, deliv)},
         state_steps={rb.id: {n: int(v) for n, v in zip(K.STATE_NAMES, row)} for rb, row in zip(scenario.robots, states)},
         counters={n: int(v) for n, v in zip(K.COUNTER_NAMES, counts)},
-        seed=int(seed), trial=int(trial), conflicts=bool(conflicts), weights=as_mapping(w), trace=tr,
-        allocator=ALLOCATORS[a],
+        trace=tr, **inputs,
     )
 
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from rescuebots.engine import kernel as K
-from rescuebots.engine.api import ALLOCATORS, MissionResult, Trace, _seed, _trial, _weights, allocator_index
+from rescuebots.engine.api import ALLOCATORS, MissionResult, _seed, _trial, _weights, allocator_index, mission_result
 from rescuebots.engine.mission import advance, finished
 from rescuebots.engine.pack import pack
 from rescuebots.engine.state import copy_mission, new_mission, outputs
@@ -81,17 +81,7 @@ class SteppedMission:
 
     def result(self) -> MissionResult:
         """The mission's result so far (final once :attr:`done`), as :func:`run_mission` gives it."""
-        s = self.scenario
         t, ndone, deliv, st_time, count, rob, part, dyn, ev, nev = outputs(self.state)
-        done = int(ndone) == len(s.parts)
-        tr = None
-        if self.trace_on:
-            tr = Trace(rob[: t + 1].copy(), part[: t + 1].copy(), dyn[: t + 1].copy(), ev[:nev].copy())
-        return MissionResult(
-            scenario=s.name, steps=int(t), score=int(t) if done else s.limits.penalty, completed=done,
-            delivered={pt.id: (int(d) if d >= 0 else None) for pt, d in zip(s.parts, deliv)},
-            state_steps={rb.id: {n: int(v) for n, v in zip(K.STATE_NAMES, row)} for rb, row in zip(s.robots, st_time)},
-            counters={n: int(v) for n, v in zip(K.COUNTER_NAMES, count)},
-            seed=self.seed, trial=self.trial, conflicts=self.conflicts, weights=as_mapping(self.weights), trace=tr,
-            allocator=self.allocator,
-        )
+        return mission_result(self.scenario, int(t), int(ndone) == len(self.scenario.parts), deliv, st_time, count,
+                              (rob, part, dyn, ev, nev) if self.trace_on else None, seed=self.seed, trial=self.trial,
+                              conflicts=self.conflicts, weights=as_mapping(self.weights), allocator=self.allocator)

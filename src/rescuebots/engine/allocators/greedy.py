@@ -16,10 +16,9 @@ Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`hear_
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.common import DELIVERED, EV_CLAIM, HELP, SEARCH, event, hyp
+from rescuebots.engine.phases.common import DELIVERED, EV_CLAIM, HELP, SEARCH, event, go_for, hyp
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -51,10 +50,6 @@ def settle(t: int, c, rb, bd, pt, log) -> None:
         if j >= 0:
             bd.part[r] = -1
             if rb.state[r] == SEARCH and pt.status[j] != DELIVERED:
-                rb.state[r] = HELP
-                rb.target[r] = j
-                rb.best_d[r] = np.inf
-                rb.best_t[r] = t
-                rb.heard_free[r, j] = False
+                go_for(r, j, HELP, t, rb)
                 if log.on:
                     event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)

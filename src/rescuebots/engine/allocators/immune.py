@@ -22,46 +22,43 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.phases.common import (
-    APPROACH,
-    C_BIDS,
-    C_CALLS,
-    C_CLAIMS,
-    C_DROPS,
-    C_INPROCESS,
-    C_OVERFLOW,
     CALL_AID,
     CALL_DROP,
     CALL_INBOUND,
-    CALL_WAIT,
     CONF_AID,
     CONF_INBOUND,
     CONF_INPROCESS,
+    C_BIDS,
+    C_CALLS,
+    C_DROPS,
+    C_INPROCESS,
     DELIVERED,
     EV_BID,
     EV_CALL,
     EV_CLAIM,
     EV_CONFLICT,
     EV_DROP,
-    EV_FOUND,
     EV_SUPPRESS,
     FAILED,
     HELP,
     LYING,
-    M_CAP,
-    M_COST,
-    M_ROUND,
-    M_SUB,
     MOVING,
     MSG_BID,
     MSG_CALL,
     MSG_CLAIM,
+    M_CAP,
+    M_COST,
+    M_ROUND,
+    M_SUB,
     PUSH,
     SC_LYINGVER,
     SEARCH,
     WAIT,
     angle,
     event,
+    go_for,
     hyp,
+    post,
     put,
 )
 from rescuebots.engine.phases.navigation import crossing
@@ -90,15 +87,8 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
             bd.better[r] = 0.0
             bd.origin[r] = origin
             # broadcast the bid (into the buffer being filled)
-            if cm.nmsg[nb] < c.MCAP:
-                q = cm.nmsg[nb]
-                put(msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], bd.round[r])
-                cm.nmsg[nb] += 1
-                count[C_BIDS] += 1
-                if log.on:
-                    event(log, t, EV_BID, r, j, c3, msg[cur, m, M_ROUND])
-            else:
-                count[C_OVERFLOW] += 1
+            if post(nb, MSG_BID, 0, r, j, c3, c.rcapy[r], bd.round[r], c, cm, count) and log.on:
+                event(log, t, EV_BID, r, j, c3, msg[cur, m, M_ROUND])
         rb.heard_free[r, j] = True
         rb.heard_any[r] = True
 
@@ -171,15 +161,8 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
             pt.status[o1] = LYING
             sc[SC_LYINGVER] += 1
         # announce the dropped part as free (a call)
-        if cm.nmsg[nb] < c.MCAP:
-            q = cm.nmsg[nb]
-            put(cm.msg[nb, q], MSG_CALL, CALL_DROP, r, o1, 0.0, c.pw[o1], t)
-            cm.nmsg[nb] += 1
-            count[C_CALLS] += 1
-            if log.on:
-                event(log, t, EV_CALL, r, o1, float(CALL_DROP), c.pw[o1])
-        else:
-            count[C_OVERFLOW] += 1
+        if post(nb, MSG_CALL, CALL_DROP, r, o1, 0.0, c.pw[o1], t, c, cm, count) and log.on:
+            event(log, t, EV_CALL, r, o1, float(CALL_DROP), c.pw[o1])
 
 
 @njit(cache=True, error_model="numpy")
@@ -201,20 +184,9 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.n
             if not c.conflicts or rb.target[r] == j:
                 continue
             _drop(r, rb.target[r], j, nb, t, c, rb, bd, pt, cm, sc, count, log)
-        rb.state[r] = HELP
-        rb.target[r] = j
-        rb.best_d[r] = np.inf
-        rb.best_t[r] = t
-        rb.heard_free[r, j] = False
-        if cm.nmsg[nb] < c.MCAP:
-            q = cm.nmsg[nb]
-            put(cm.msg[nb, q], MSG_CLAIM, 0, r, j, bd.cost[r], c.rcapy[r], bd.round[r])
-            cm.nmsg[nb] += 1
-            count[C_CLAIMS] += 1
-            if log.on:
-                event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
-        else:
-            count[C_OVERFLOW] += 1
+        go_for(r, j, HELP, t, rb)
+        if post(nb, MSG_CLAIM, 0, r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count) and log.on:
+            event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
 
 
 @njit(cache=True, error_model="numpy")

@@ -32,7 +32,7 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.allocators import greedy, immune
-from rescuebots.engine.phases.common import APPROACH, C_CALLS, C_OVERFLOW, CALL_WAIT, EV_CALL, EV_FOUND, MSG_CALL, WAIT, event, put
+from rescuebots.engine.phases.common import APPROACH, CALL_WAIT, EV_CALL, EV_FOUND, MSG_CALL, WAIT, event, go_for, post
 
 #: Allocation policies, by number (``c.allocator``).
 IMMUNE, GREEDY = 0, 1
@@ -91,11 +91,7 @@ def compete(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
 @njit(cache=True, error_model="numpy", inline="always")
 def found_by_search(r: int, best: int, best_c: float, t: int, rb, log):
     """A searching robot goes for the part it sensed that costs it least (equation 3)."""
-    rb.state[r] = APPROACH
-    rb.target[r] = best
-    rb.best_d[r] = np.inf
-    rb.best_t[r] = t
-    rb.heard_free[r, best] = False
+    go_for(r, best, APPROACH, t, rb)
     if log.on:
         event(log, t, EV_FOUND, r, best, best_c, 0.0)
 
@@ -114,13 +110,6 @@ def call_for_helpers(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, 
             break
     if lowest and t - pt.last_call[j] >= c.recall:
         pt.last_call[j] = t
-        if cm.nmsg[nb] < c.MCAP:
-            q = cm.nmsg[nb]
-            need = c.pw[j] - pt.att_cap[j]
-            put(cm.msg[nb, q], MSG_CALL, CALL_WAIT, r, j, 0.0, need, t)
-            cm.nmsg[nb] += 1
-            count[C_CALLS] += 1
-            if log.on:
-                event(log, t, EV_CALL, r, j, float(CALL_WAIT), need)
-        else:
-            count[C_OVERFLOW] += 1
+        need = c.pw[j] - pt.att_cap[j]
+        if post(nb, MSG_CALL, CALL_WAIT, r, j, 0.0, need, t, c, cm, count) and log.on:
+            event(log, t, EV_CALL, r, j, float(CALL_WAIT), need)

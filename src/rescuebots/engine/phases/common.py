@@ -84,6 +84,30 @@ def put(row: np.ndarray, kind: int, sub: int, sender: int, part: int, cost: floa
     row[M_ROUND] = rnd
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, c, cm, count: np.ndarray) -> bool:
+    """Queue a message in buffer ``nb`` and count it by kind (a call, a bid or a claim); when the buffer
+    is full, count an overflow instead. Returns whether the message was queued."""
+    sent = cm.nmsg[nb] < c.MCAP
+    if sent:
+        put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd)
+        cm.nmsg[nb] += 1
+        count[C_CALLS if kind == MSG_CALL else (C_BIDS if kind == MSG_BID else C_CLAIMS)] += 1
+    else:
+        count[C_OVERFLOW] += 1
+    return sent
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def go_for(r: int, j: int, state: int, t: int, rb) -> None:
+    """Robot ``r`` heads for part ``j`` in ``state`` (approach or help), its progress toward it reset."""
+    rb.state[r] = state
+    rb.target[r] = j
+    rb.best_d[r] = np.inf
+    rb.best_t[r] = t
+    rb.heard_free[r, j] = False
+
+
 @njit(cache=True)
 def event(log, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> None:
     """Append an event (step, kind, robot, part, value, value2) to the mission's log, growing its buffer when full.

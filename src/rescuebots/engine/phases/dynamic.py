@@ -12,9 +12,8 @@ import math
 from numba import njit
 
 from rescuebots.engine.phases.common import DELIVERED, wrap
-from rescuebots.engine.phases.navigation import far
+from rescuebots.engine.phases.navigation import debris_hit
 from rescuebots.engine.rng import normal
-from rescuebots.model.geometry import point_obstacle_distance
 
 
 @njit(cache=True, error_model="numpy")
@@ -39,10 +38,7 @@ def move_obstacles(c, rb, pt, dyn) -> None:
             if ny_ < dr[k] or ny_ > H - dr[k]:
                 dh[k] = wrap(-dh[k])
             continue
-        for q in range(c.NO):
-            if not far(nx_, ny_, dr[k], c.bb, q) and point_obstacle_distance(nx_, ny_, c.obs[q]) < dr[k]:
-                ok = False
-                break
+        ok = debris_hit(nx_, ny_, dr[k], c) < 0
         if ok:
             for r in range(c.R):
                 ex = nx_ - rb.x[r]

@@ -122,29 +122,34 @@ def crossing(x0: float, y0: float, x1: float, y1: float, rad: float, rng: float,
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def debris_hit(x: float, y: float, rad: float, c) -> int:
+    """The lowest index of the static obstacles a disc of radius ``rad`` at (x, y) overlaps, or -1
+    (looked up on the obstacles' grid)."""
+    obs = c.obs
+    bb = c.bb
+    start = c.ostart
+    items = c.oitems
+    cell = c.ocell
+    nx = c.onx
+    ny = c.ony
+    hit = -1
+    for gy in range(cell_index(y - rad, cell, ny), cell_index(y + rad, cell, ny) + 1):
+        for gx in range(cell_index(x - rad, cell, nx), cell_index(x + rad, cell, nx) + 1):
+            g = gy * nx + gx
+            for e in range(start[g], start[g + 1]):
+                k = items[e]
+                if hit >= 0 and k > hit:
+                    break  # a cell's items are in index order
+                if not far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad:
+                    hit = k
+    return hit
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def blocked_at(x: float, y: float, rad: float, c, dyn) -> int:
     """-1 if a disc of radius ``rad`` at (x, y) is free; k >= 0 the static obstacle hit (the lowest
-    index of those hit); -2 a wall or a moving obstacle. Static obstacles are looked up on their grid."""
-    hit = -1
-    if x < rad or x > c.W - rad or y < rad or y > c.H - rad:
-        hit = -2
-    else:
-        obs = c.obs
-        bb = c.bb
-        start = c.ostart
-        items = c.oitems
-        cell = c.ocell
-        nx = c.onx
-        ny = c.ony
-        for gy in range(cell_index(y - rad, cell, ny), cell_index(y + rad, cell, ny) + 1):
-            for gx in range(cell_index(x - rad, cell, nx), cell_index(x + rad, cell, nx) + 1):
-                g = gy * nx + gx
-                for e in range(start[g], start[g + 1]):
-                    k = items[e]
-                    if hit >= 0 and k > hit:
-                        break  # a cell's items are in index order
-                    if not far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad:
-                        hit = k
+    index of those hit, :func:`debris_hit`); -2 a wall or a moving obstacle."""
+    hit = -2 if x < rad or x > c.W - rad or y < rad or y > c.H - rad else debris_hit(x, y, rad, c)
     dx = dyn.dx
     dy = dyn.dy
     dr = c.dr

@@ -21,8 +21,6 @@ from numba import njit
 
 from rescuebots.engine.phases.allocation import compete, found_by_search, sensed_cost
 from rescuebots.engine.phases.common import (
-    C_CALLS,
-    C_OVERFLOW,
     CALL_FOUND,
     EV_CALL,
     EV_FOUND,
@@ -33,10 +31,10 @@ from rescuebots.engine.phases.common import (
     WAIT,
     angle,
     event,
-    put,
+    post,
 )
 from rescuebots.engine.phases.navigation import crossing, reveal
-from rescuebots.engine.phases.spatial import cell_index, sort_small
+from rescuebots.engine.phases.spatial import block_edge, cell_index, sort_small
 from rescuebots.model.cost import cost
 from rescuebots.model.geometry import point_obstacle_distance
 
@@ -62,16 +60,7 @@ def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
         gx1 = cell_index(x[r] + reach, cell, nx)
         gy0 = cell_index(y[r] - reach, cell, ny)
         gy1 = cell_index(y[r] + reach, cell, ny)
-        edge = np.inf
-        if gx0 > 0:
-            edge = min(edge, x[r] - gx0 * cell)
-        if gx1 < nx - 1:
-            edge = min(edge, (gx1 + 1) * cell - x[r])
-        if gy0 > 0:
-            edge = min(edge, y[r] - gy0 * cell)
-        if gy1 < ny - 1:
-            edge = min(edge, (gy1 + 1) * cell - y[r])
-        margin = max(0.0, edge - c.rng[r])
+        margin = max(0.0, block_edge(x[r], y[r], gx0, gx1, gy0, gy1, cell, nx, ny) - c.rng[r])
         for gy in range(gy0, gy1 + 1):
             for gx in range(gx0, gx1 + 1):
                 g = gy * nx + gx
@@ -108,24 +97,17 @@ def near_parts(r: int, x: float, y: float, c, pt):
     cand = pt.cand
     cx = cell_index(x, cell, nx)
     cy = cell_index(y, cell, ny)
+    gx0, gx1 = max(cx - 1, 0), min(cx + 1, nx - 1)
+    gy0, gy1 = max(cy - 1, 0), min(cy + 1, ny - 1)
     n = 0
-    for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
-        for gx in range(max(cx - 1, 0), min(cx + 2, nx)):
+    for gy in range(gy0, gy1 + 1):
+        for gx in range(gx0, gx1 + 1):
             g = gy * nx + gx
             for e in range(start[g], start[g + 1]):
                 cand[n] = items[e]
                 n += 1
     sort_small(cand, n)
-    edge = np.inf
-    if cx >= 2:
-        edge = min(edge, x - (cx - 1) * cell)
-    if cx + 2 < nx:
-        edge = min(edge, (cx + 2) * cell - x)
-    if cy >= 2:
-        edge = min(edge, y - (cy - 1) * cell)
-    if cy + 2 < ny:
-        edge = min(edge, (cy + 2) * cell - y)
-    return n, edge
+    return n, block_edge(x, y, gx0, gx1, gy0, gy1, cell, nx, ny)
 
 
 @njit(cache=True, error_model="numpy")
@@ -175,16 +157,9 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
                 rb.announced_at[r, j] = t
-                if cm.nmsg[nb] < c.MCAP:
-                    q = cm.nmsg[nb]
-                    put(cm.msg[nb, q], MSG_CALL, CALL_FOUND, r, j, 0.0, c.pw[j], t)
-                    cm.nmsg[nb] += 1
-                    count[C_CALLS] += 1
-                    if log.on:
-                        event(log, t, EV_FOUND, r, j, 0.0, 0.0)
-                        event(log, t, EV_CALL, r, j, float(CALL_FOUND), c.pw[j])
-                else:
-                    count[C_OVERFLOW] += 1
+                if post(nb, MSG_CALL, CALL_FOUND, r, j, 0.0, c.pw[j], t, c, cm, count) and log.on:
+                    event(log, t, EV_FOUND, r, j, 0.0, 0.0)
+                    event(log, t, EV_CALL, r, j, float(CALL_FOUND), c.pw[j])
             continue
         if rb.taken_until[r, j] > t:
             continue

@@ -80,6 +80,22 @@ def bin_boxes(bb: np.ndarray, cell: float, nx: int, ny: int):
 
 
 @njit(cache=True, error_model="numpy")
+def block_edge(x: float, y: float, gx0: int, gx1: int, gy0: int, gy1: int, cell: float, nx: int, ny: int) -> float:
+    """How far (x, y) is from the edge of the block of cells ``gx0..gx1`` x ``gy0..gy1`` (inf where the
+    block reaches the world's border): every item outside the block is at least that far."""
+    edge = np.inf
+    if gx0 > 0:
+        edge = min(edge, x - gx0 * cell)
+    if gx1 < nx - 1:
+        edge = min(edge, (gx1 + 1) * cell - x)
+    if gy0 > 0:
+        edge = min(edge, y - gy0 * cell)
+    if gy1 < ny - 1:
+        edge = min(edge, (gy1 + 1) * cell - y)
+    return edge
+
+
+@njit(cache=True, error_model="numpy")
 def sort_small(a: np.ndarray, n: int) -> None:
     """Sort ``a[:n]`` in place (insertion sort: the candidate lists are short)."""
     for i in range(1, n):

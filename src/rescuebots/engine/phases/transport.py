@@ -17,11 +17,9 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.phases.common import (
-    C_AIDS,
-    C_CALLS,
-    C_DELIVERIES,
-    C_OVERFLOW,
     CALL_AID,
+    C_AIDS,
+    C_DELIVERIES,
     DELIVERED,
     EV_CALL,
     EV_DELIVER,
@@ -39,7 +37,7 @@ from rescuebots.engine.phases.common import (
     WAIT,
     event,
     hyp,
-    put,
+    post,
 )
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
@@ -81,16 +79,10 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, pt, cm, count: np
     """A push with difficulty: the lead pusher calls for aid."""
     pt.last_aid[j] = t
     pt.aid_open[j] = True
-    if cm.nmsg[nb] < c.MCAP:
-        q = cm.nmsg[nb]
-        put(cm.msg[nb, q], MSG_CALL, CALL_AID, lead, j, 0.0, c.pw[j] * c.peff[j] - capsum, t)
-        cm.nmsg[nb] += 1
-        count[C_CALLS] += 1
+    if post(nb, MSG_CALL, CALL_AID, lead, j, 0.0, c.pw[j] * c.peff[j] - capsum, t, c, cm, count):
         count[C_AIDS] += 1
         if log.on:
             event(log, t, EV_CALL, lead, j, float(CALL_AID), c.pw[j] * c.peff[j] - capsum)
-    else:
-        count[C_OVERFLOW] += 1
 
 
 @njit(cache=True, error_model="numpy")
