@@ -9,9 +9,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from numba import njit
 
 from rescuebots.engine import kernel as K
 from rescuebots.engine.api import run_mission
+from rescuebots.engine.phases.navigation import crossing
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.scenario import MAX_ROBOTS
 from rescuebots.model.weights import load_weights
@@ -103,3 +105,78 @@ def test_a_thousand_robots_and_two_thousand_parts_run_and_repeat():
     b = run_mission(s, W, seed=5)
     assert a.steps == 40 and a.to_dict() == b.to_dict()
     assert math.isfinite(a.score)
+
+
+@njit
+def _cells(m):
+    """Cells of the obstacles', the parts' and the addressing grid of mission state ``m``."""
+    return m.c.onx * m.c.ony, m.c.pnx * m.c.pny, m.cm.grid[0] * m.cm.grid[1]
+
+
+def test_the_grids_change_no_answer_a_look_at_everything_gives():
+    """200 robots, 400 parts, 100 debris boxes, range 25: every grid is in use (obstacles, parts,
+    addressing); the same mission with every grid one cell is, step for step, the same."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    from scaling import mission
+
+    from rescuebots.engine.check import result_digest
+    from rescuebots.engine.stepping import SteppedMission
+
+    s = mission(200, 250)
+    gridded = SteppedMission(s, W, seed=4, trace=True)
+    assert min(_cells(gridded.state)) > 1
+    flat = SteppedMission(s, W, seed=4, trace=True, grids=False)
+    assert _cells(flat.state) == (1, 1, 1)
+    for m in (gridded, flat):
+        while not m.done:
+            m.step(50)
+    a, b = gridded.result(), flat.result()
+    assert a.counters["messages_sent"] > 100 and a.counters["conflicts_in_bound"] + a.counters["calls"] > 0
+    assert result_digest(a) == result_digest(b)
+
+
+@njit
+def _obstacle_cell(m):
+    return m.c.ocell
+
+
+@njit
+def _crossings(m, q: np.ndarray) -> np.ndarray:
+    """``crossing`` for each row [x0, y0, x1, y1, rad, rng] of ``q`` in mission state ``m``."""
+    out = np.empty(q.shape[0])
+    for i in range(q.shape[0]):
+        out[i] = crossing(q[i, 0], q[i, 1], q[i, 2], q[i, 3], q[i, 4], q[i, 5], m.c, m.dyn)
+    return out
+
+
+def test_obstacles_in_the_way_counted_on_the_grid_are_those_a_look_at_everything_counts():
+    """The cost's b term (obstacles within range on the line to a part), with the obstacles' grid
+    and without, and by the definition, for lines and ranges that cross many cells."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    from scaling import mission
+
+    from rescuebots.engine.stepping import SteppedMission
+    from rescuebots.model.geometry import pack_obstacles, point_obstacle_distance, segment_obstacle_distance
+
+    s = mission(200, 10)
+    gridded = SteppedMission(s, W, seed=1)
+    flat = SteppedMission(s, W, seed=1, grids=False)
+    assert _cells(gridded.state)[0] > 1
+    obs = pack_obstacles(s)
+    side = s.world.width
+    g = np.random.default_rng(3)
+    q = np.column_stack([g.uniform(0, side, (400, 4)), g.uniform(0.3, 4.0, 400), g.uniform(5.0, 120.0, 400)])
+    # lines that start next to a box, so that most of them meet some
+    for i in range(0, 400, 2):
+        k = g.integers(len(obs))
+        q[i, 0], q[i, 1] = obs[k, 1] - 2.0, obs[k, 2] - 2.0
+        q[i, 2], q[i, 3] = obs[k, 3] + g.uniform(0, 60), obs[k, 4] + g.uniform(0, 60)
+    hits = [[k for k, ob in enumerate(obs) if point_obstacle_distance(x0, y0, ob) <= rng
+             and segment_obstacle_distance(x0, y0, x1, y1, ob) < rad] for x0, y0, x1, y1, rad, rng in q]
+    expected = np.array([float(len(h)) for h in hits])
+    # boxes binned in more than one cell must be counted once
+    cell = _obstacle_cell(gridded.state)
+    spans = {k for k, ob in enumerate(obs) if int(ob[1] / cell) != int(ob[3] / cell) or int(ob[2] / cell) != int(ob[4] / cell)}
+    assert (expected > 0).sum() > 100 and sum(1 for h in hits if spans & set(h)) >= 5
+    assert np.array_equal(_crossings(gridded.state, q), expected)
+    assert np.array_equal(_crossings(flat.state, q), expected)

@@ -86,6 +86,7 @@ from rescuebots.engine.pack import (
 from rescuebots.engine.phases.common import NMF, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.navigation import bboxes
 from rescuebots.engine.phases.record import record
+from rescuebots.engine.phases.coverage import TILE, tiles
 from rescuebots.engine.phases.spatial import bin_boxes, grid_shape
 from rescuebots.engine.rng import (
     STREAM_FAULTS,
@@ -133,11 +134,15 @@ structref.define_proxy(Scen, ScenType, list(Scen.FIELDS))
 class Robots(structref.StructRefProxy):
     """The robots (R,): pose (x, y, unit heading hx, hy), state and target part, search waypoint,
     progress toward a target, faults, own coverage map, sensing caches, what each heard of parts,
-    time per state, and each robot's search stream."""
+    time per state, and each robot's search stream.
+
+    The coverage maps are stored in tiles (see :mod:`rescuebots.engine.phases.coverage`): ``vtile``
+    (R, tiles) int32, each robot's tile in the pool or -1; ``vpool``, the tiles' counts; ``vused``
+    (1,), the tiles in use."""
 
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
-    "visits", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
+    "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
 ])
 
 
@@ -198,9 +203,12 @@ structref.define_proxy(Dynamic, DynamicType, list(Dynamic.FIELDS))
 
 class Nav(structref.StructRefProxy):
     """The team's navigation: the debris map on the grid, the known obstacles, a distance field per
-    part (and the goal) with its trust and target cell, the BFS queue, and the steering caches."""
+    part (and the goal) with its trust and target cell, built lazily (its last complete level,
+    whether it is whole, whether cells it has not reached were blocked: see
+    :func:`rescuebots.model.grid.field_ready`), the BFS queue, and the steering caches."""
 
-    FIELDS = tuple(["blocked", "known", "fields", "field_trust", "field_tc", "queue", "nav_i", "nav_f"])
+    FIELDS = tuple(["blocked", "known", "fields", "field_trust", "field_tc", "field_level", "field_done", "field_pending",
+                    "queue", "nav_i", "nav_f"])
 
 
 @structref.register
@@ -333,7 +341,8 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     rb = Robots(
         x, y, np.cos(rf[ro:ro + R, R_H]), np.sin(rf[ro:ro + R, R_H]), np.zeros(R, dtype=np.int64), -np.ones(R, dtype=np.int64),
         x.copy(), y.copy(), np.zeros(R, dtype=np.int64), np.full(R, np.inf), np.zeros(R, dtype=np.int64), fail_at, recover_at,
-        np.zeros((R, enx * eny), dtype=np.int32), -np.ones(R, dtype=np.int64), np.zeros((R, 3)), np.zeros((R, 3)),
+        -np.ones((R, tiles(enx * eny)), dtype=np.int32), np.zeros(4 * TILE * max(R, 1), dtype=np.int32), np.zeros(1, dtype=np.int64),
+        -np.ones(R, dtype=np.int64), np.zeros((R, 3)), np.zeros((R, 3)),
         -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
     )
@@ -365,7 +374,8 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     gnx = max(1, int(math.ceil(W / ncell)))
     nav = Nav(
         np.zeros((gny, gnx), dtype=np.bool_), np.zeros(NO, dtype=np.bool_), work[: (P + 1) * gny * gnx].reshape((P + 1, gny * gnx)),
-        -np.ones(P + 1, dtype=np.int64), -np.ones(P + 1, dtype=np.int64), np.empty(gny * gnx, dtype=np.int64),
+        -np.ones(P + 1, dtype=np.int64), -np.ones(P + 1, dtype=np.int64), np.zeros(P + 1, dtype=np.int64),
+        np.zeros(P + 1, dtype=np.bool_), np.zeros(P + 1, dtype=np.bool_), np.empty(gny * gnx, dtype=np.int64),
         np.full((R + P, 4), -1, dtype=np.int64), np.zeros((R + P, 4)),
     )
     MCAP = 4 * R + 2 * P + 16
@@ -423,7 +433,8 @@ def copy_mission(m: Mission) -> Mission:
     )
     rb2 = Robots(
         rb.x.copy(), rb.y.copy(), rb.hx.copy(), rb.hy.copy(), rb.state.copy(), rb.target.copy(), rb.wx.copy(), rb.wy.copy(),
-        rb.wp_until.copy(), rb.best_d.copy(), rb.best_t.copy(), rb.fail_at.copy(), rb.recover_at.copy(), rb.visits.copy(),
+        rb.wp_until.copy(), rb.best_d.copy(), rb.best_t.copy(), rb.fail_at.copy(), rb.recover_at.copy(), rb.vtile.copy(),
+        rb.vpool.copy(), rb.vused.copy(),
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
     )
@@ -435,13 +446,35 @@ def copy_mission(m: Mission) -> Mission:
     )
     dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.env.copy())
     nav2 = Nav(
-        nav.blocked.copy(), nav.known.copy(), nav.fields.copy(), nav.field_trust.copy(), nav.field_tc.copy(), nav.queue.copy(),
+        nav.blocked.copy(), nav.known.copy(), nav.fields.copy(), nav.field_trust.copy(), nav.field_tc.copy(), nav.field_level.copy(),
+        nav.field_done.copy(), nav.field_pending.copy(), nav.queue.copy(),
         nav.nav_i.copy(), nav.nav_f.copy(),
     )
     cm2 = Comms(cm.msg.copy(), cm.rec.copy(), cm.nmsg.copy(), cm.grid.copy(), cm.cellw.copy(), cm.cell_start.copy(),
                 cm.cell_items.copy(), cm.fill.copy(), cm.comp.copy(), cm.queue.copy())
     log2 = Log(log.on, log.ev.copy(), log.n, log.rob.copy(), log.part.copy(), log.dyn.copy())
     return Mission(c2, rb2, bd2, pt2, dyn2, nav2, cm2, log2, m.sc.copy(), m.count.copy(), m.fstream.copy())
+
+
+@njit(cache=True)
+def without_grids(m: Mission) -> None:
+    """Make every grid of mission ``m`` one cell (as for a small team), so that each question of
+    what is near looks at everything: the reference the grids must equal (MODEL.md is silent on
+    grids; they are ours, an optimisation that changes no answer)."""
+    c = m.c
+    big = max(c.W, c.H, 1e-9)
+    c.ocell = max(big, c.ocell)
+    c.onx = 1
+    c.ony = 1
+    c.ostart, c.oitems = bin_boxes(c.bb, c.ocell, 1, 1)
+    c.pcell = max(big, c.pcell)
+    c.pnx = 1
+    c.pny = 1
+    cm = m.cm
+    if cm.grid[0] * cm.grid[1] > 1:
+        cm.cellw[0] = max(big, cm.cellw[0])
+        cm.grid[0] = 1
+        cm.grid[1] = 1
 
 
 @njit(cache=True)

@@ -19,7 +19,7 @@ from rescuebots.engine import kernel as K
 from rescuebots.engine.api import ALLOCATORS, MissionResult, _seed, _trial, _weights, allocator_index, mission_result
 from rescuebots.engine.mission import advance, finished
 from rescuebots.engine.pack import pack
-from rescuebots.engine.state import copy_mission, new_mission, outputs
+from rescuebots.engine.state import copy_mission, new_mission, outputs, without_grids
 from rescuebots.model.scenario import Scenario
 from rescuebots.model.weights import as_mapping
 
@@ -34,13 +34,15 @@ class SteppedMission:
         seed, trial: As for :func:`rescuebots.engine.api.run_mission`.
         trace: Record every step and event (see :class:`rescuebots.engine.api.Trace`).
         allocator: The allocation policy (see :func:`rescuebots.engine.api.run_mission`).
+        grids: False makes every spatial grid one cell, so that each question of what is near looks
+            at everything (slower for large teams; the same mission: the reference for the grids).
 
     Attributes:
         state: The :class:`~rescuebots.engine.state.Mission` (read it; the arrays are live).
     """
 
     def __init__(self, scenario: Scenario, weights, *, conflicts: bool = True, seed: int = 0, trial: int = 0,
-                 trace: bool = False, allocator: str = "immune") -> None:
+                 trace: bool = False, allocator: str = "immune", grids: bool = True) -> None:
         self.scenario = scenario
         self.seed, self.trial, self.conflicts, self.trace_on = int(seed), int(trial), bool(conflicts), bool(trace)
         self.weights = _weights(weights)[0]
@@ -50,6 +52,8 @@ class SteppedMission:
         self.state = new_mission(0, self.weights, _seed(seed), np.int64(_trial(trial)), self.conflicts,
                                  allocator_index(allocator), self.trace_on, *p.arrays(),
                                  np.zeros(K.NCOUNT, dtype=np.int64), work)
+        if not grids:
+            without_grids(self.state)
         self._t = 0
         self._done = False
 

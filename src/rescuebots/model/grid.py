@@ -6,8 +6,12 @@ with square cells of side ``cell``; cell ``(i, j)`` (row ``i`` along y, column `
 its centre at ``((j + 0.5) * cell, (i + 0.5) * cell)``. A cell is blocked when its centre lies
 within ``inflate`` of an obstacle (``inflate`` = the body's clearance plus half a cell).
 
-Fields are 8-connected breadth-first step counts from a target cell (-1: unreachable), computed
-in O(cells). Steering descends them (see :mod:`rescuebots.engine.kernel`).
+Fields are 8-connected breadth-first step counts from a target cell (-1: unreachable). A whole
+one (:func:`bfs_field`) costs O(cells); the engine builds them lazily (:func:`field_ready`): only
+as far from the target as a robot asks, and, rebuilt after debris was sensed, only beyond the
+distances that debris cannot have changed. The distances it reads are, every time, those of whole
+fields built at the same moments. Steering descends them (see
+:mod:`rescuebots.engine.phases.navigation`).
 """
 
 from __future__ import annotations
@@ -42,13 +46,16 @@ EXACT = 1 << 40
 
 
 @njit(cache=True)
-def mark_obstacle(blocked: np.ndarray, ob: np.ndarray, cell: float, inflate: float, fields: np.ndarray, trust: np.ndarray) -> None:
+def mark_obstacle(blocked: np.ndarray, ob: np.ndarray, cell: float, inflate: float, fields: np.ndarray, trust: np.ndarray,
+                  pending: np.ndarray) -> None:
     """Block the cells of ``blocked`` (ny, nx) whose centres lie within ``inflate`` of obstacle ``ob``.
 
     Fields built before stay exact for every cell whose distance is at most the smallest distance
     of a newly blocked cell (a shortest path from such a cell runs through strictly smaller
     distances only, so it meets none of them). ``trust[f]`` is lowered to that bound for each
-    field row ``f`` of ``fields`` (nf, ny * nx); pass empty arrays when there are no fields.
+    field row ``f`` of ``fields`` (nf, ny * nx) over the cells the field has reached; a newly
+    blocked cell it has not reached yet sets ``pending[f]`` (see :func:`field_ready`). Pass empty
+    arrays when there are no fields.
     """
     ny, nx = blocked.shape
     if ob[0] == 0:
@@ -66,14 +73,112 @@ def mark_obstacle(blocked: np.ndarray, ob: np.ndarray, cell: float, inflate: flo
                 blocked[i, j] = True
                 c = i * nx + j
                 for f in range(trust.shape[0]):
+                    if trust[f] < 0:
+                        continue  # never built
                     v = fields[f, c]
                     if v >= 0 and v < trust[f]:
                         trust[f] = v
+                    elif v == UNREACHED:
+                        pending[f] = True
+
+
+#: Field values besides distances: a cell free when the field was built, not reached (yet), and a
+#: cell blocked when it was built (the field's own copy of the map it is built on).
+UNREACHED, WALL = -1, -2
+
+
+@njit(cache=True)
+def bfs_init(blocked: np.ndarray, target: int, field: np.ndarray) -> None:
+    """Start a field toward ``target`` on the map ``blocked`` (ny, nx): level 0 is the target (free
+    even if blocked); every other cell :data:`UNREACHED` or :data:`WALL`."""
+    ny, nx = blocked.shape
+    for i in range(ny):
+        for j in range(nx):
+            field[i * nx + j] = WALL if blocked[i, j] else UNREACHED
+    field[target] = 0
+
+
+@njit(cache=True)
+def bfs_keep(blocked: np.ndarray, target: int, field: np.ndarray, keep: int) -> int:
+    """Restart a field toward ``target`` on the map ``blocked`` (ny, nx) now, keeping the distances
+    up to ``keep`` (those no cell blocked since can have changed: below the trust); returns the
+    complete level, ``keep`` (at least 0: the target)."""
+    ny, nx = blocked.shape
+    for i in range(ny):
+        for j in range(nx):
+            k = i * nx + j
+            v = field[k]
+            if k == target:
+                continue
+            if blocked[i, j]:
+                field[k] = WALL
+            elif v < 0 or v > keep:
+                field[k] = UNREACHED
+    return max(keep, 0)
+
+
+@njit(cache=True)
+def bfs_grow(field: np.ndarray, ny: int, nx: int, target: int, level: int, stop: int, blocked: np.ndarray, trust: int,
+             queue: np.ndarray):
+    """Grow a field, level by level, from its complete level ``level``, on the map it was built on
+    (its own :data:`WALL` cells), until cell ``stop`` is reached (-1: never), the level reaches
+    ``trust``, or no cell is left to reach. 8-connected; a diagonal step may not cut the corner
+    between two cells of which one is a wall.
+
+    A cell reached that ``blocked`` (the map now) blocks was blocked after the field was built:
+    ``trust`` is lowered to its distance (see :func:`mark_obstacle`).
+
+    Returns:
+        ``(level, done, trust)``: the last complete level (every cell up to it reached, none
+        beyond), whether every reachable cell is reached, and the trust.
+    """
+    now = blocked.reshape(ny * nx)  # (a view)
+    # the frontier: the cells of the last complete level (within `level` cells of the target)
+    ti = target // nx
+    tj = target - ti * nx
+    n = 0
+    for i in range(max(0, ti - level), min(ny - 1, ti + level) + 1):
+        for j in range(max(0, tj - level), min(nx - 1, tj + level) + 1):
+            if field[i * nx + j] == level:
+                queue[n] = i * nx + j
+                n += 1
+    head = 0
+    tail = n
+    while head < tail:
+        if (stop >= 0 and field[stop] >= 0) or level >= trust:
+            return level, False, trust
+        end = tail
+        nd = level + 1
+        while head < end:
+            c = queue[head]
+            head += 1
+            i = c // nx
+            j = c - i * nx
+            right = j + 1 < nx
+            left = j > 0
+            up = i + 1 < ny
+            down = i > 0
+            # a diagonal step may not cut the corner of a wall
+            r_ = right and field[c + 1] != WALL
+            l_ = left and field[c - 1] != WALL
+            u_ = up and field[c + nx] != WALL
+            d_ = down and field[c - nx] != WALL
+            for e, ok in ((c + 1, right), (c - 1, left), (c + nx, up), (c - nx, down),
+                          (c + nx + 1, u_ and r_), (c + nx - 1, u_ and l_), (c - nx + 1, d_ and r_), (c - nx - 1, d_ and l_)):
+                if ok and field[e] == UNREACHED:
+                    field[e] = nd
+                    queue[tail] = e
+                    tail += 1
+                    if now[e] and nd < trust:
+                        trust = nd  # blocked since the field was built
+        if tail > end:
+            level = nd
+    return level, True, trust
 
 
 @njit(cache=True)
 def bfs_field(blocked: np.ndarray, target: int, field: np.ndarray, queue: np.ndarray) -> None:
-    """8-connected breadth-first distances (in steps) to ``target`` over free cells.
+    """8-connected breadth-first distances (in steps) to ``target`` over free cells, whole.
 
     Diagonal moves may not cut the corner between two cells of which one is blocked.
 
@@ -84,70 +189,82 @@ def bfs_field(blocked: np.ndarray, target: int, field: np.ndarray, queue: np.nda
         queue: int64 (ny * nx,), scratch space.
     """
     ny, nx = blocked.shape
-    w2 = nx + 2
-    # padded copy: -2 blocked or border, -1 free and not reached yet
-    d = np.full((ny + 2) * w2, -2, dtype=np.int32)
-    for i in range(ny):
-        row = (i + 1) * w2 + 1
-        for j in range(nx):
-            if not blocked[i, j]:
-                d[row + j] = -1
-    ti = target // nx
-    t0 = (ti + 1) * w2 + (target - ti * nx) + 1
-    d[t0] = 0
-    queue[0] = t0
-    head = 0
-    tail = 1
-    while head < tail:
-        c = queue[head]
-        head += 1
-        nd = d[c] + 1
-        e = c + 1
-        if d[e] == -1:
-            d[e] = nd
-            queue[tail] = e
-            tail += 1
-        e = c - 1
-        if d[e] == -1:
-            d[e] = nd
-            queue[tail] = e
-            tail += 1
-        e = c + w2
-        if d[e] == -1:
-            d[e] = nd
-            queue[tail] = e
-            tail += 1
-        e = c - w2
-        if d[e] == -1:
-            d[e] = nd
-            queue[tail] = e
-            tail += 1
-        # diagonals, without cutting a blocked corner
-        right = d[c + 1] != -2
-        left = d[c - 1] != -2
-        up = d[c + w2] != -2
-        down = d[c - w2] != -2
-        if up and right and d[c + w2 + 1] == -1:
-            d[c + w2 + 1] = nd
-            queue[tail] = c + w2 + 1
-            tail += 1
-        if up and left and d[c + w2 - 1] == -1:
-            d[c + w2 - 1] = nd
-            queue[tail] = c + w2 - 1
-            tail += 1
-        if down and right and d[c - w2 + 1] == -1:
-            d[c - w2 + 1] = nd
-            queue[tail] = c - w2 + 1
-            tail += 1
-        if down and left and d[c - w2 - 1] == -1:
-            d[c - w2 - 1] = nd
-            queue[tail] = c - w2 - 1
-            tail += 1
-    for i in range(ny):
-        row = (i + 1) * w2 + 1
-        for j in range(nx):
-            v = d[row + j]
-            field[i * nx + j] = v if v >= 0 else -1
+    bfs_init(blocked, target, field)
+    bfs_grow(field, ny, nx, target, 0, -1, blocked, EXACT, queue)
+    for k in range(ny * nx):
+        if field[k] == WALL:
+            field[k] = UNREACHED
+
+
+@njit(cache=True)
+def field_ready(blocked: np.ndarray, fields: np.ndarray, trust: np.ndarray, tcs: np.ndarray, levels: np.ndarray,
+                done: np.ndarray, pending: np.ndarray, f: int, tc: int, q: int, queue: np.ndarray) -> bool:
+    """Make field row ``f`` (toward cell ``tc``) ready to be descended from cell ``q``; True when it
+    was (re)built.
+
+    Fields are built lazily: only as far from the target as the cells asked about (a robot a few
+    cells from a part needs a few levels of the part's field, not the whole world's). The answers
+    are those of whole fields built at the same moments: a field is rebuilt when its target cell
+    changed, or when it may no longer be exact at ``q`` (``q``'s distance beyond the trust that
+    :func:`mark_obstacle` lowers, or ``q`` unreachable after cells were blocked); it is otherwise
+    grown, on the map it was built on, until ``q``'s level is complete. ``levels[f]`` is the last
+    complete level, ``done[f]`` whether the field is whole, ``pending[f]`` whether cells were blocked
+    that it had not reached (their distances, found as it grows, lower the trust then).
+    """
+    ny, nx = blocked.shape
+    field = fields[f]
+    rebuilt = True
+    if tcs[f] != tc or trust[f] < 0:
+        bfs_init(blocked, tc, field)
+        levels[f] = 0
+    elif _stale(blocked, field, trust, tcs, levels, done, pending, f, q, queue):
+        # rebuilt on the map now: the cells nearer than the trust keep their distances (a cell
+        # blocked at distance d can only cut a corner of a step out of a cell at d - 1 or farther),
+        # so only those beyond are searched again
+        levels[f] = bfs_keep(blocked, tc, field, min(trust[f], levels[f]) - 1)
+    else:
+        rebuilt = False
+    if rebuilt:
+        tcs[f] = tc
+        done[f] = False
+        pending[f] = False
+        trust[f] = EXACT
+    if field[q] == UNREACHED and not done[f]:
+        levels[f], done[f], trust[f] = bfs_grow(field, ny, nx, tcs[f], levels[f], q, blocked, EXACT, queue)
+    if field[q] == WALL:
+        # descending from a wall cell weighs all its neighbours: each must be reached, or unreachable
+        qi = q // nx
+        qj = q - qi * nx
+        for i in range(max(0, qi - 1), min(ny - 1, qi + 1) + 1):
+            for j in range(max(0, qj - 1), min(nx - 1, qj + 1) + 1):
+                if field[i * nx + j] == UNREACHED and not done[f]:
+                    levels[f], done[f], trust[f] = bfs_grow(field, ny, nx, tcs[f], levels[f], i * nx + j, blocked, EXACT, queue)
+    return rebuilt
+
+
+@njit(cache=True)
+def _stale(blocked: np.ndarray, field: np.ndarray, trust: np.ndarray, tcs: np.ndarray, levels: np.ndarray,
+           done: np.ndarray, pending: np.ndarray, f: int, q: int, queue: np.ndarray) -> bool:
+    """Whether a whole field built when row ``f`` was would be rebuilt for cell ``q`` now: trust
+    lowered (``< EXACT``) and ``q`` unreachable or farther than the trust. Grows the row as far as
+    that takes."""
+    ny, nx = blocked.shape
+    if field[q] == UNREACHED and not done[f]:
+        # q is beyond the complete levels (or unreachable): farther than a trust within them, else grow to know
+        if trust[f] <= levels[f]:
+            return True
+        levels[f], done[f], trust[f] = bfs_grow(field, ny, nx, tcs[f], levels[f], q, blocked, trust[f], queue)
+        if field[q] == UNREACHED:
+            return trust[f] < EXACT  # farther than the trust, or unreachable
+    if field[q] < 0:
+        # q unreachable (a wall, or not reached by a whole field): stale once any reachable cell was
+        # blocked; cells blocked beyond the complete levels are found by growing
+        if trust[f] == EXACT and pending[f] and not done[f]:
+            levels[f], done[f], trust[f] = bfs_grow(field, ny, nx, tcs[f], levels[f], -1, blocked, trust[f], queue)
+        return trust[f] < EXACT
+    # q reached: its distance is at most the complete level, and a trust above that level + 1 only
+    # rises once cells beyond it are reached, never below q's distance
+    return field[q] > trust[f]
 
 
 def blocked_grid(obs: np.ndarray, width: float, height: float, cell: float, inflate: float) -> np.ndarray:
@@ -157,7 +274,7 @@ def blocked_grid(obs: np.ndarray, width: float, height: float, cell: float, infl
     nofields = np.zeros((0, ny * nx), dtype=np.int32)
     notrust = np.zeros(0, dtype=np.int64)
     for k in range(obs.shape[0]):
-        mark_obstacle(blocked, obs[k], cell, inflate, nofields, notrust)
+        mark_obstacle(blocked, obs[k], cell, inflate, nofields, notrust, np.zeros(0, dtype=np.bool_))
     return blocked
 
 

@@ -115,8 +115,8 @@ def will_answer(r: int, j: int, sub: int, dist: float, theta: float, c, rb, pt, 
         # equation 2 for the called part and for the current one
         o1x = px[o1] - x[r]
         o1y = py[o1] - y[r]
-        b2 = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
-        b1 = crossing(x[r], y[r], px[o1], py[o1], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+        b2 = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c, dyn)
+        b1 = crossing(x[r], y[r], px[o1], py[o1], c.rrad[r], c.rng[r], c, dyn)
         c2 = cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], pt.prio[j], c.rcost[r], b2, True)
         c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
                   c.peff[o1], pt.prio[o1], c.rcost[r], b1, True)
@@ -196,7 +196,7 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
     x = rb.x
     y = rb.y
     o1 = rb.target[r]
-    b1 = crossing(x[r], y[r], pt.px[o1], pt.py[o1], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+    b1 = crossing(x[r], y[r], pt.px[o1], pt.py[o1], c.rrad[r], c.rng[r], c, dyn)
     o1x = pt.px[o1] - x[r]
     o1y = pt.py[o1] - y[r]
     c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.peff[o1], pt.prio[o1], c.rcost[r], b1, True)

@@ -42,8 +42,9 @@ M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND = 0, 1, 2, 3, 4, 5, 6
 NMF = 7
 
 # The mission's scalar variables, kept in one int64 array (``Mission.sc``) so that phases update them in place.
-SC_T, SC_DONE, SC_MAPVER, SC_LYINGVER, SC_CUR = range(5)
-NSC = 5
+# ``SC_BINNED``: 1 + the ``SC_LYINGVER`` at which the parts were last binned on their grid (0: never).
+SC_T, SC_DONE, SC_MAPVER, SC_LYINGVER, SC_CUR, SC_BINNED = range(6)
+NSC = 6
 
 
 @njit(cache=True, inline="always")

@@ -26,12 +26,15 @@ from rescuebots.engine.phases.common import (
     HELP,
     LYING,
     MOVING,
+    SC_BINNED,
+    SC_LYINGVER,
     SC_MAPVER,
     SEARCH,
     WAIT,
     event,
     hyp,
 )
+from rescuebots.engine.phases.coverage import enter, visits
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
@@ -96,7 +99,7 @@ def waypoint(r: int, t: int, c, rb, nav):
     ec = cell_of(x[r], y[r], ecell, eny, enx)
     if ec != rb.ecur[r]:
         rb.ecur[r] = ec
-        rb.visits[r, ec] += 1
+        enter(rb, r, ec)
     wx = rb.wx
     wy = rb.wy
     if rb.wp_until[r] <= t or hyp(wx[r] - x[r], wy[r] - y[r]) < max(1.5, c.spd[r]):
@@ -110,7 +113,7 @@ def waypoint(r: int, t: int, c, rb, nav):
             ccx = (cj + 0.5) * ecell
             ccy = (ci + 0.5) * ecell
             dd = hyp(ccx - x[r], ccy - y[r])
-            v = rb.visits[r, cc]
+            v = visits(rb, r, cc)
             if not los(x[r], y[r], min(ccx, c.W - 1.0), min(ccy, c.H - 1.0), c.rrad[r], c, nav.known):
                 v += HIDDEN_PENALTY
             if v < bestv or (v == bestv and dd < bestdd):
@@ -254,8 +257,12 @@ def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
 @njit(cache=True, error_model="numpy")
 def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
     """Step 2: robots act in id order: each senses, decides, then heads somewhere and moves."""
-    if c.pnx * c.pny > 1:
-        bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)  # parts lie still during this phase
+    if c.pnx * c.pny > 1 and sc[SC_BINNED] != sc[SC_LYINGVER] + 1:
+        # only lying parts are sensed, and a part comes to lie somewhere new only with a new
+        # SC_LYINGVER: binned then, the grid holds every lying part where it lies (the others,
+        # wherever they were, are passed over as not lying)
+        bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)
+        sc[SC_BINNED] = sc[SC_LYINGVER] + 1
     for r in range(c.R):
         if rb.state[r] == FAILED:
             continue

@@ -4,7 +4,9 @@ Straight at the target while the line is clear of known debris (inflated by the 
 clearance); otherwise down a breadth-first distance field over the known debris on a grid of
 ``nav_cell`` cells (inflated by the largest body radius plus half a cell), looking up to
 :data:`LOOKAHEAD` cells ahead. Fields are cached per target and rebuilt when the map or the
-target's cell changes. Moves never enter debris: a blocked move slides up to 70 degrees either way
+target's cell changes (built lazily, as far as the robots ask: :func:`rescuebots.model.grid.field_ready`).
+On a grid of one cell (few obstacles) the debris is looked at directly, without the obstacles'
+grid (:mod:`.spatial`). Moves never enter debris: a blocked move slides up to 70 degrees either way
 (:data:`SLIDE_C`, :data:`SLIDE_S`), else waits; bumping into debris reveals it.
 """
 
@@ -19,8 +21,8 @@ from rescuebots.model.geometry import (
     point_segment_distance,
     segment_obstacle_distance,
 )
-from rescuebots.engine.phases.spatial import cell_index
-from rescuebots.model.grid import EXACT, bfs_field, cell_of, mark_obstacle
+from rescuebots.engine.phases.spatial import block, cell_index
+from rescuebots.model.grid import cell_of, field_ready, mark_obstacle
 
 #: Lookahead of field descent (cells).
 LOOKAHEAD = 5
@@ -73,6 +75,11 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.n
     hy = max(y0, y1) + clear
     dy = y1 - y0
     clear_line = True
+    if nx * ny == 1:  # one cell (few obstacles): all of them, without the grid's indirection
+        for k in range(obs.shape[0]):
+            if _blocks_line(k, x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known):
+                return False
+        return True
     for gy in range(cell_index(ly, cell, ny), cell_index(hy, cell, ny) + 1):
         # the part of the segment within clear of this row of cells
         a = gy * cell - clear
@@ -91,10 +98,7 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.n
         for gx in range(cell_index(min(xa, xb) - clear, cell, nx), cell_index(max(xa, xb) + clear, cell, nx) + 1):
             g = gy * nx + gx
             for e in range(start[g], start[g + 1]):
-                k = items[e]
-                if not known[k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
-                    continue
-                if segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear:
+                if _blocks_line(items[e], x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known):
                     clear_line = False
                     break
             if not clear_line:
@@ -104,21 +108,66 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.n
     return clear_line
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _blocks_line(k: int, x0: float, y0: float, x1: float, y1: float, clear: float, lx: float, hx: float, ly: float, hy: float,
+                 obs: np.ndarray, bb: np.ndarray, known: np.ndarray) -> bool:
+    """Whether known obstacle ``k`` comes within ``clear`` of the segment (its box [lx, hx] x [ly, hy] first)."""
+    if not known[k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
+        return False
+    return segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _overlaps(k: int, x: float, y: float, rad: float, obs: np.ndarray, bb: np.ndarray) -> bool:
+    """Whether a disc of radius ``rad`` at (x, y) overlaps static obstacle ``k``."""
+    return not far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad
+
+
 @njit(cache=True, error_model="numpy")
-def crossing(x0: float, y0: float, x1: float, y1: float, rad: float, rng: float, obs: np.ndarray, bb: np.ndarray,
-              dx: np.ndarray, dy: np.ndarray, dr: np.ndarray) -> float:
+def crossing(x0: float, y0: float, x1: float, y1: float, rad: float, rng: float, c, dyn) -> float:
     """The cost function's ``b``: obstacles (static and moving) within range ``rng`` of (x0, y0)
-    that a body of radius ``rad`` would hit on the straight line to (x1, y1)."""
+    that a body of radius ``rad`` would hit on the straight line to (x1, y1).
+
+    The static ones are looked up on the obstacles' grid, in the cells within ``rng``; an obstacle
+    binned in several of them is counted in the first (lowest row, then column) only.
+    """
+    obs = c.obs
+    bb = c.bb
     b = 0.0
-    for k in range(obs.shape[0]):
-        if far(x0, y0, rng, bb, k) or point_obstacle_distance(x0, y0, obs[k]) > rng:
-            continue
-        if segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < rad:
-            b += 1.0
+    if c.onx * c.ony == 1:  # one cell (few obstacles): all of them
+        for k in range(obs.shape[0]):
+            if _in_the_way(k, x0, y0, x1, y1, rad, rng, obs, bb):
+                b += 1.0
+    else:
+        cell = c.ocell
+        nx = c.onx
+        ny = c.ony
+        start = c.ostart
+        items = c.oitems
+        gx0, gx1, gy0, gy1 = block(x0, y0, rng, cell, nx, ny)
+        for gy in range(gy0, gy1 + 1):
+            for gx in range(gx0, gx1 + 1):
+                g = gy * nx + gx
+                for e in range(start[g], start[g + 1]):
+                    k = items[e]
+                    first = gx == max(gx0, cell_index(bb[k, 0], cell, nx)) and gy == max(gy0, cell_index(bb[k, 1], cell, ny))
+                    if first and _in_the_way(k, x0, y0, x1, y1, rad, rng, obs, bb):
+                        b += 1.0
+    dx = dyn.dx
+    dy = dyn.dy
+    dr = c.dr
     for k in range(dx.shape[0]):
         if hyp(dx[k] - x0, dy[k] - y0) - dr[k] <= rng and point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
             b += 1.0
     return b
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _in_the_way(k: int, x0: float, y0: float, x1: float, y1: float, rad: float, rng: float, obs: np.ndarray, bb: np.ndarray) -> bool:
+    """Whether static obstacle ``k`` is within ``rng`` of (x0, y0) and a body of radius ``rad`` would hit it on the line to (x1, y1)."""
+    if far(x0, y0, rng, bb, k) or point_obstacle_distance(x0, y0, obs[k]) > rng:
+        return False
+    return segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < rad
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -133,6 +182,11 @@ def debris_hit(x: float, y: float, rad: float, c) -> int:
     nx = c.onx
     ny = c.ony
     hit = -1
+    if nx * ny == 1:  # one cell (few obstacles): all of them, in index order
+        for k in range(obs.shape[0]):
+            if _overlaps(k, x, y, rad, obs, bb):
+                return k
+        return hit
     for gy in range(cell_index(y - rad, cell, ny), cell_index(y + rad, cell, ny) + 1):
         for gx in range(cell_index(x - rad, cell, nx), cell_index(x + rad, cell, nx) + 1):
             g = gy * nx + gx
@@ -140,7 +194,7 @@ def debris_hit(x: float, y: float, rad: float, c) -> int:
                 k = items[e]
                 if hit >= 0 and k > hit:
                     break  # a cell's items are in index order
-                if not far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad:
+                if _overlaps(k, x, y, rad, obs, bb):
                     hit = k
     return hit
 
@@ -262,23 +316,20 @@ def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: in
 
 @njit(cache=True, error_model="numpy")
 def _down_field(x: float, y: float, tx: float, ty: float, clear: float, fi: int, c, nav, count: np.ndarray):
-    """The sub-goal down distance field ``fi`` (rebuilt first when the map or its target cell changed)."""
+    """The sub-goal down distance field ``fi`` (rebuilt first when the map or its target cell changed;
+    built lazily, as far as this descent needs: :func:`rescuebots.model.grid.field_ready`)."""
     ncell = c.ncell
     tc = cell_of(tx, ty, ncell, c.gny, c.gnx)
-    fields = nav.fields
-    field_trust = nav.field_trust
-    here = fields[fi, cell_of(x, y, ncell, c.gny, c.gnx)]
-    if nav.field_tc[fi] != tc or field_trust[fi] < 0 or (field_trust[fi] < EXACT and (here < 0 or here > field_trust[fi])):
-        bfs_field(nav.blocked, tc, fields[fi], nav.queue)
-        field_trust[fi] = EXACT
-        nav.field_tc[fi] = tc
+    q = cell_of(x, y, ncell, c.gny, c.gnx)
+    if field_ready(nav.blocked, nav.fields, nav.field_trust, nav.field_tc, nav.field_level, nav.field_done, nav.field_pending,
+                   fi, tc, q, nav.queue):
         count[C_FIELDS] += 1
-    return descend(x, y, tx, ty, clear, fields[fi], c.gny, c.gnx, ncell, c, nav.known)
+    return descend(x, y, tx, ty, clear, nav.fields[fi], c.gny, c.gnx, ncell, c, nav.known)
 
 
 @njit(cache=True, error_model="numpy")
 def reveal(k: int, c, nav, sc: np.ndarray) -> None:
     """Obstacle ``k`` becomes known to the team (sensed or bumped into): it is marked on the map."""
     nav.known[k] = True
-    mark_obstacle(nav.blocked, c.obs[k], c.ncell, c.inflate, nav.fields, nav.field_trust)
+    mark_obstacle(nav.blocked, c.obs[k], c.ncell, c.inflate, nav.fields, nav.field_trust, nav.field_pending)
     sc[SC_MAPVER] += 1

@@ -34,7 +34,7 @@ from rescuebots.engine.phases.common import (
     post,
 )
 from rescuebots.engine.phases.navigation import crossing, reveal
-from rescuebots.engine.phases.spatial import block_edge, cell_index, sort_small
+from rescuebots.engine.phases.spatial import block, block_edge, cell_index, sort_small
 from rescuebots.model.cost import cost
 from rescuebots.model.geometry import point_obstacle_distance
 
@@ -47,7 +47,15 @@ def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
     y = rb.y
     ex = x[r] - so_f[r, 0]
     ey = y[r] - so_f[r, 1]
-    if ex * ex + ey * ey >= so_f[r, 2] * so_f[r, 2]:
+    if ex * ex + ey * ey < so_f[r, 2] * so_f[r, 2]:
+        return
+    margin = np.inf
+    if c.onx * c.ony == 1:
+        # one cell (few obstacles): all of them, without the grid's indirection
+        for k in range(c.NO):
+            if not nav.known[k]:
+                margin = _sense_obstacle(r, k, margin, c, rb, nav, sc)
+    else:
         # the obstacles binned in the cells within range plus one cell: any other is farther than
         # the edge of that block, so out of range by at least the edge's distance less the range
         cell = c.ocell
@@ -55,27 +63,28 @@ def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
         ny = c.ony
         start = c.ostart
         items = c.oitems
-        reach = c.rng[r] + cell
-        gx0 = cell_index(x[r] - reach, cell, nx)
-        gx1 = cell_index(x[r] + reach, cell, nx)
-        gy0 = cell_index(y[r] - reach, cell, ny)
-        gy1 = cell_index(y[r] + reach, cell, ny)
+        gx0, gx1, gy0, gy1 = block(x[r], y[r], c.rng[r] + cell, cell, nx, ny)
         margin = max(0.0, block_edge(x[r], y[r], gx0, gx1, gy0, gy1, cell, nx, ny) - c.rng[r])
         for gy in range(gy0, gy1 + 1):
             for gx in range(gx0, gx1 + 1):
                 g = gy * nx + gx
                 for e in range(start[g], start[g + 1]):
                     k = items[e]
-                    if nav.known[k]:
-                        continue
-                    dd = point_obstacle_distance(x[r], y[r], c.obs[k]) - c.rng[r]
-                    if dd <= 0.0:
-                        reveal(k, c, nav, sc)
-                    else:
-                        margin = min(margin, dd)
-        so_f[r, 0] = x[r]
-        so_f[r, 1] = y[r]
-        so_f[r, 2] = margin
+                    if not nav.known[k]:
+                        margin = _sense_obstacle(r, k, margin, c, rb, nav, sc)
+    so_f[r, 0] = x[r]
+    so_f[r, 1] = y[r]
+    so_f[r, 2] = margin
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _sense_obstacle(r: int, k: int, margin: float, c, rb, nav, sc: np.ndarray) -> float:
+    """Robot ``r`` looks at unknown obstacle ``k``: within range it is revealed; the sensing margin, updated."""
+    dd = point_obstacle_distance(rb.x[r], rb.y[r], c.obs[k]) - c.rng[r]
+    if dd <= 0.0:
+        reveal(k, c, nav, sc)
+        return margin
+    return min(margin, dd)
 
 
 @njit(cache=True, error_model="numpy")
@@ -169,7 +178,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         else:
             if not c.conflicts or bd.part[r] >= 0 or st == WAIT or t - rb.announced_at[r, j] < c.recall:
                 continue
-            b = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c.obs, c.bb, dyn.dx, dyn.dy, c.dr)
+            b = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c, dyn)
             cst = cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], pt.prio[j], c.rcost[r], b, True)
         if cst < best_c:
             best_c = cst

@@ -34,7 +34,16 @@ def grid_shape(W: float, H: float, reach: float, n: int):
 @njit(cache=True, error_model="numpy")
 def cell_index(v: float, cell: float, n: int) -> int:
     """The cell of coordinate ``v`` along an axis of ``n`` cells (clamped to the grid)."""
+    if n == 1:
+        return 0  # a one-cell grid (small counts): no division on the hot path
     return min(max(int(v / cell), 0), n - 1)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def block(x: float, y: float, reach: float, cell: float, nx: int, ny: int):
+    """``(gx0, gx1, gy0, gy1)``: the block of cells within ``reach`` of (x, y), on each axis."""
+    return (cell_index(x - reach, cell, nx), cell_index(x + reach, cell, nx),
+            cell_index(y - reach, cell, ny), cell_index(y + reach, cell, ny))
 
 
 @njit(cache=True, error_model="numpy")
