@@ -105,15 +105,18 @@ def test_termination_by_the_paper_rule_and_by_the_cap():
 def test_other_optimisers_speak_ask_tell_in_the_box(cls):
     opt = cls(seed=1, population=10)
     f = lambda W: ((W - 0.3) ** 2).sum(axis=1)  # noqa: E731
-    first = None
+    told = []
     for _ in range(15):
         W = opt.ask()
         assert W.shape == (10, 7) and W.min() >= -1 and W.max() <= 1
         s = f(W)
-        first = s.min() if first is None else first
+        told.append(s)
         opt.tell(s)
     w, best = opt.best()
-    assert best <= first
+    # best() is the best point told, with its score
+    assert best == min(t.min() for t in told) and np.isclose(f(np.asarray(w)[None, :])[0], best)
+    # and later generations found better points than the first did (CMA-ES: by far, as it converges)
+    assert best < told[0].min() * (0.25 if cls is CMAES else 1.0)
     st = opt.state()
     again = cls(seed=2, population=10)
     again.load(st)
