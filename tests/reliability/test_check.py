@@ -10,7 +10,7 @@ from rescuebots.model.weights import load_weights
 def test_every_determinism_check_passes_on_smoke():
     res = check(["smoke-01"], load_weights("paper-ga"), seed=9, dask=True)
     names = {r.check for r in res}
-    assert {"repeat", "batch composition", "one vs two threads", "worker process (fork)", "worker process (spawn)",
+    assert {"repeat", "stepped, 37 steps at a time", "every spatial grid one cell", "batch composition", "one vs two threads", "worker process (fork)", "worker process (spawn)",
             "PYTHONHASHSEED=0", "PYTHONHASHSEED=12345", "plain Python (NUMBA_DISABLE_JIT=1)", "local Dask cluster"} <= names
     failed = [r for r in res if not r.passed]
     assert not failed, failed

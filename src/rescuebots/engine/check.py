@@ -1,10 +1,12 @@
 """The determinism checker (``rescuebots check``), in the spirit of Gymnasium's env checker.
 
 For each scenario it runs one traced mission and compares a digest of its result and its whole
-trace across: a repeat; the same mission inside a larger batch; one against two threads; a worker
-process started with ``fork`` and one with ``spawn``; interpreters with other ``PYTHONHASHSEED``
-values; the same code run as plain Python (``NUMBA_DISABLE_JIT=1``); and, optionally, a local Dask
-cluster. Every check must give the identical digest.
+trace across: a repeat; the mission stepped 37 steps at a time; the mission with every spatial
+grid one cell (a look at everything where the grids look near); the same mission inside a larger
+batch; one against two threads; a worker process started with ``fork`` and one with ``spawn``;
+interpreters with other ``PYTHONHASHSEED`` values; the same code run as plain Python
+(``NUMBA_DISABLE_JIT=1``); and, optionally, a local Dask cluster. Every check must give the
+identical digest.
 """
 
 from __future__ import annotations
@@ -71,6 +73,20 @@ def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts
     return result_digest(r)
 
 
+def stepped_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, k: int = 37,
+                   grids: bool = True) -> str:
+    """:func:`digest` of the same mission run as a :class:`~rescuebots.engine.stepping.SteppedMission`,
+    ``k`` steps at a time, with or without the spatial grids."""
+    from rescuebots.engine.stepping import SteppedMission
+    from rescuebots.scenarios.library import load_named_scenario
+
+    m = SteppedMission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
+                       trial=trial, trace=True, grids=grids)
+    while not m.done:
+        m.step(k)
+    return result_digest(m.result())
+
+
 def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker process
     return digest(*args)
 
@@ -114,6 +130,8 @@ def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: 
             out.append(CheckResult(name, check_name, got == expect, got[:16] if got == expect else f"{got[:60]} != {expect[:16]}"))
 
         add("repeat", digest(*args))
+        add("stepped, 37 steps at a time", stepped_digest(*args))
+        add("every spatial grid one cell", stepped_digest(*args, k=1_000_000, grids=False))
         alone = _score_digest(name, w, seed, trial, conflicts, batch=False, threads=1)
         add("batch composition", _score_digest(name, w, seed, trial, conflicts, batch=True, threads=1), alone)
         add("one vs two threads", _score_digest(name, w, seed, trial, conflicts, batch=True, threads=2), alone)
