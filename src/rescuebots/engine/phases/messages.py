@@ -30,7 +30,7 @@ from rescuebots.engine.phases.common import (
     event,
     hyp,
 )
-from rescuebots.engine.phases.spatial import bin_points, cell_index
+from rescuebots.engine.phases.spatial import around, bin_points
 from rescuebots.engine.rng import link_draw_at, link_key
 
 
@@ -95,10 +95,9 @@ def neighbourhoods(c, rb, cm) -> None:
             while head < tail:
                 q = queue[head]
                 head += 1
-                cx = cell_index(x[q], cell, nx)
-                cy = cell_index(y[q], cell, ny)
-                for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
-                    for gx in range(max(cx - 1, 0), min(cx + 2, nx)):
+                gx0, gx1, gy0, gy1 = around(x[q], y[q], cell, nx, ny)
+                for gy in range(gy0, gy1 + 1):
+                    for gx in range(gx0, gx1 + 1):
                         k = gy * nx + gx
                         for e in range(start[k], start[k + 1]):
                             r = items[e]
@@ -133,10 +132,9 @@ def address(sender: int, row: np.ndarray, c, rb, cm) -> None:
         nx = cm.grid[0]
         ny = cm.grid[1]
         cell = cm.cellw[0]
-        cx = cell_index(x[sender], cell, nx)
-        cy = cell_index(y[sender], cell, ny)
-        for gy in range(max(cy - 1, 0), min(cy + 2, ny)):
-            for gx in range(max(cx - 1, 0), min(cx + 2, nx)):
+        gx0, gx1, gy0, gy1 = around(x[sender], y[sender], cell, nx, ny)
+        for gy in range(gy0, gy1 + 1):
+            for gx in range(gx0, gx1 + 1):
                 k = gy * nx + gx
                 for e in range(start[k], start[k + 1]):
                     r = items[e]

@@ -187,8 +187,9 @@ def debris_hit(x: float, y: float, rad: float, c) -> int:
             if _overlaps(k, x, y, rad, obs, bb):
                 return k
         return hit
-    for gy in range(cell_index(y - rad, cell, ny), cell_index(y + rad, cell, ny) + 1):
-        for gx in range(cell_index(x - rad, cell, nx), cell_index(x + rad, cell, nx) + 1):
+    gx0, gx1, gy0, gy1 = block(x, y, rad, cell, nx, ny)
+    for gy in range(gy0, gy1 + 1):
+        for gx in range(gx0, gx1 + 1):
             g = gy * nx + gx
             for e in range(start[g], start[g + 1]):
                 k = items[e]

@@ -34,7 +34,7 @@ from rescuebots.engine.phases.common import (
     post,
 )
 from rescuebots.engine.phases.navigation import crossing, reveal
-from rescuebots.engine.phases.spatial import block, block_edge, cell_index, sort_small
+from rescuebots.engine.phases.spatial import around, block, block_edge, sort_small
 from rescuebots.model.cost import cost
 from rescuebots.model.geometry import point_obstacle_distance
 
@@ -104,10 +104,7 @@ def near_parts(r: int, x: float, y: float, c, pt):
     start = pt.gstart
     items = pt.gitems
     cand = pt.cand
-    cx = cell_index(x, cell, nx)
-    cy = cell_index(y, cell, ny)
-    gx0, gx1 = max(cx - 1, 0), min(cx + 1, nx - 1)
-    gy0, gy1 = max(cy - 1, 0), min(cy + 1, ny - 1)
+    gx0, gx1, gy0, gy1 = around(x, y, cell, nx, ny)
     n = 0
     for gy in range(gy0, gy1 + 1):
         for gx in range(gx0, gx1 + 1):

@@ -46,6 +46,15 @@ def block(x: float, y: float, reach: float, cell: float, nx: int, ny: int):
             cell_index(y - reach, cell, ny), cell_index(y + reach, cell, ny))
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def around(x: float, y: float, cell: float, nx: int, ny: int):
+    """``(gx0, gx1, gy0, gy1)``: the cell of (x, y) and the eight next to it (clamped to the grid),
+    inclusive on each axis; with cells at least as wide as the distance asked about, all that can be near."""
+    cx = cell_index(x, cell, nx)
+    cy = cell_index(y, cell, ny)
+    return max(cx - 1, 0), min(cx + 1, nx - 1), max(cy - 1, 0), min(cy + 1, ny - 1)
+
+
 @njit(cache=True, error_model="numpy")
 def bin_points(x: np.ndarray, y: np.ndarray, n: int, cell: float, nx: int, ny: int, start: np.ndarray, items: np.ndarray,
                fill: np.ndarray) -> None:
