@@ -40,7 +40,7 @@ from typing import Any, Sequence
 
 from rescuebots.errors import RescueError
 
-FORMAT = "rescuebots-store-2"
+FORMAT = "rescuebots-store-3"
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS experiments(key TEXT PRIMARY KEY, kind TEXT NOT NULL, settings TEXT NOT NULL, created REAL NOT NULL);
@@ -57,7 +57,7 @@ CREATE TABLE IF NOT EXISTS evaluations(
     experiment TEXT NOT NULL, label TEXT NOT NULL, chunk INTEGER NOT NULL, weights TEXT NOT NULL, conflicts INTEGER NOT NULL,
     seed INTEGER NOT NULL, trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, suite_scores TEXT NOT NULL,
     completed TEXT NOT NULL, mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL, mission_done TEXT NOT NULL,
-    wall_s REAL NOT NULL, PRIMARY KEY(experiment, label, chunk));
+    mission_failures TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, label, chunk));
 CREATE TABLE IF NOT EXISTS individuals(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, idx INTEGER NOT NULL, weights TEXT NOT NULL,
     score REAL NOT NULL, trial_scores TEXT NOT NULL, PRIMARY KEY(run_id, gen, idx));
@@ -445,23 +445,26 @@ class Store:
 
     @_writes
     def add_evaluation(self, experiment: str, label: str, chunk: int, weights: list[float], conflicts: bool, seed: int,
-                       trial_offset: int, scores: Any, steps: Any, done: Any, wall_s: float) -> None:
+                       trial_offset: int, scores: Any, steps: Any, done: Any, failures: Any, wall_s: float) -> None:
         """Store one chunk of trials of a weight set.
 
         Args:
-            scores, steps, done: Each mission's score, steps and completion, shape (trials, scenarios).
+            scores, steps, done, failures: Each mission's score, steps, completion and failure cause
+                (-1 completed, else an index of :data:`rescuebots.engine.api.FAILURE_CAUSES`),
+                shape (trials, scenarios).
         """
         import numpy as np
 
         sc = np.asarray(scores, dtype=np.int64)
         st = np.asarray(steps, dtype=np.int64)
         dn = np.asarray(done, dtype=bool)
+        fl = np.asarray(failures, dtype=np.int64)
         self.db.execute("BEGIN IMMEDIATE")
         try:
-            self.db.execute("INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            self.db.execute("INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                             (experiment, label, chunk, json.dumps(weights), int(conflicts), seed, trial_offset, int(sc.shape[0]),
                              _dumps(sc.sum(axis=1).tolist()), _dumps(dn.sum(axis=1).tolist()), _dumps(sc.tolist()),
-                             _dumps(st.tolist()), _dumps(dn.astype(int).tolist()), wall_s))
+                             _dumps(st.tolist()), _dumps(dn.astype(int).tolist()), _dumps(fl.tolist()), wall_s))
             self._tick()
             self.db.execute("COMMIT")
         except BaseException:
@@ -471,11 +474,12 @@ class Store:
     def evaluation_chunks(self, experiment: str, label: str) -> list[dict[str, Any]]:
         """The stored chunks of one evaluation, in order (per-mission arrays as nested lists)."""
         cur = self.db.execute("SELECT chunk, weights, conflicts, seed, trial_offset, trials, suite_scores, completed, mission_scores, "
-                              "mission_steps, mission_done, wall_s FROM evaluations WHERE experiment=? AND label=? ORDER BY chunk",
+                              "mission_steps, mission_done, mission_failures, wall_s FROM evaluations WHERE experiment=? AND label=? ORDER BY chunk",
                               (experiment, label))
         return [{"chunk": c, "weights": json.loads(w), "conflicts": bool(cf), "seed": sd, "trial_offset": to, "trials": n,
                  "suite_scores": json.loads(ss), "completed": json.loads(cp), "scores": json.loads(ms), "steps": json.loads(mt),
-                 "done": json.loads(md), "wall_s": ws} for c, w, cf, sd, to, n, ss, cp, ms, mt, md, ws in cur]
+                 "done": json.loads(md), "failures": json.loads(mf), "wall_s": ws}
+                for c, w, cf, sd, to, n, ss, cp, ms, mt, md, mf, ws in cur]
 
     def integrity(self) -> str:
         """``PRAGMA integrity_check``'s answer (``ok`` when sound)."""

@@ -23,7 +23,7 @@ TINY = {"suite": "smoke", "ga_runs": 2, "population": 4, "max_generations": 3, "
 
 FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6_angle", "fig7_distance", "fig8_velocity", "fig9_priority",
            "fig10_cost", "fig11_effort", "fig12_obstacles"]
-TABLES = ["table2", "table3", "table4", "comparisons", "paper_vs_run", "settings"]
+TABLES = ["table2", "table3", "table4", "comparisons", "failures", "paper_vs_run", "settings"]
 
 
 def read_csv(path):
@@ -84,6 +84,26 @@ def test_evaluations_are_what_the_engine_gives(tiny):
     e = data.evals["intuitive-cr"]
     again = evaluate(load_suite("smoke"), e["weights"], conflicts=True, trials=TINY["final_trials"], seed=e["seed"])
     assert np.array_equal(again.suite_scores[0], e["S"])
+    assert np.array_equal(again.failures[0], e["failures"])  # each mission's failure cause, stored
+
+
+def test_the_failure_table_counts_each_stored_cause(tmp_path):
+    """The report's failure table counts the causes stored for every mission, and the failed missions
+    it counts are those the completion counts leave."""
+    from rescuebots.engine.api import FAILURE_CAUSES
+
+    st = Store(tmp_path / "f.db")
+    run_reproduce(dict(TINY, final_trials=3, chunk_trials=3), st)
+    data = load_report_data(st)
+    rows = {r[0]: r for r in read_csv(build_report(st, tmp_path / "rep").parent / "tables" / "failures.csv")[1:]}
+    for label, e in data.evals.items():
+        f = e["failures"]
+        from rescuebots.experiment.report import LABELS
+
+        row = rows[LABELS[label]]
+        assert int(row[1]) == f.size and int(row[2]) == int((f >= 0).sum())
+        assert [int(v) for v in row[3:]] == [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))]
+        assert int((f >= 0).sum()) == f.size - int(np.asarray(e["completed"]).sum())
 
 
 def test_running_a_finished_reproduction_again_only_rebuilds_its_report(tiny):

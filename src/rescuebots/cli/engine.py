@@ -68,7 +68,7 @@ def run(
     if as_json:
         print_json(res.to_dict())
         return
-    status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red] (penalty {sc.limits.penalty})"
+    status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red]: {res.failure} (penalty {sc.limits.penalty})"
     console.print(f"[bold]{sc.name}[/bold]: {status} in {res.steps} steps; score {res.score}  "
                   f"(seed {seed}, trial {trial}, allocator {allocator}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
     done = sorted((d, pid) for pid, d in res.delivered.items() if d is not None)
@@ -82,18 +82,22 @@ def run(
     c = res.counters
     console.print(f"messages: {c['messages_sent']} sent, {c['messages_lost']} lost; calls {c['calls']}, bids {c['bids']}, "
                   f"claims {c['claims']}, aid calls {c['aid_calls']}; conflicts: in-process {c['conflicts_in_process']}, "
-                  f"in-bound {c['conflicts_in_bound']}, aiding {c['conflicts_aiding']}")
+                  f"in-bound {c['conflicts_in_bound']}, aiding {c['conflicts_aiding']}; waits abandoned {c['waits_abandoned']}")
     if trace is not None:
         console.print(f"trace written to {trace}")
     if timeline is not None:
         console.print(f"timeline drawn to {timeline}")
 
 
-def summary(S: np.ndarray, completed: np.ndarray) -> dict[str, float]:
-    """Distribution of suite scores ``S`` (trials,) and the share of missions completed."""
+def summary(S: np.ndarray, completed: np.ndarray, failures: np.ndarray) -> dict[str, float]:
+    """Distribution of suite scores ``S`` (trials,), the share of missions completed and the failed
+    missions by cause (``failures``: codes of :func:`rescuebots.engine.api.failure_codes`)."""
+    from rescuebots.engine.api import FAILURE_CAUSES
+
     return {
         "mean": float(np.mean(S)), "median": float(np.median(S)), "std": float(np.std(S, ddof=1)) if S.size > 1 else 0.0,
         "min": float(np.min(S)), "max": float(np.max(S)), "completed_share": float(np.mean(completed)),
+        "failures": {name: int((failures == k).sum()) for k, name in enumerate(FAILURE_CAUSES)},
     }
 
 
@@ -126,7 +130,7 @@ def evaluate(
                              chunk=max(len(s), 512), progress=lambda done, total: bar.update(task, completed=done))
     dt = time.perf_counter() - t0
     S = ev.suite_scores[0]
-    stats = summary(S, ev.completed[0])
+    stats = summary(S, ev.completed[0], ev.failures[0])
     if as_json:
         print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "allocator": allocator, "seed": seed,
                     "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
@@ -136,7 +140,9 @@ def evaluate(
                   f"seed {seed}, {trials} trials in {dt:.1f} s")
     console.print(f"suite score S: mean {stats['mean']:.1f}, median {stats['median']:.1f}, std {stats['std']:.1f}, "
                   f"min {stats['min']:.0f}, max {stats['max']:.0f}")
-    console.print(f"missions completed within the step limit: {100 * stats['completed_share']:.1f}%")
+    console.print(f"missions completed within the step limit: {100 * stats['completed_share']:.1f}%"
+                  + ("" if stats["completed_share"] == 1.0 else
+                     "; failed: " + ", ".join(f"{n} {k}" for k, n in stats["failures"].items() if n)))
 
 
 def bench(

@@ -11,6 +11,7 @@ import numpy as np
 
 from rescuebots.engine import kernel as K
 from rescuebots.engine.pack import I_NP, I_NR, PackedSuite, pack
+from rescuebots.engine.phases.outcome import CAUSES
 from rescuebots.model.scenario import Scenario
 from rescuebots.model.weights import as_mapping
 
@@ -87,7 +88,7 @@ class Trace:
                 rec["from"] = scenario.robots[int(v1)].id
                 rec["message"] = ("call", "bid", "claim")[int(v2)]
             elif k == K.EV_LEAVE:
-                rec["reason"] = "gave up" if v1 > 0 else "not needed"
+                rec["reason"] = ("not needed", "gave up", "out of patience")[int(v1)]
             out.append(rec)
         return out
 
@@ -123,14 +124,43 @@ class MissionResult:
     trace: Trace | None = None
     allocator: str = "immune"
 
+    @property
+    def failure(self) -> str | None:
+        """Why the mission failed (:func:`failure_cause`); None when it completed."""
+        return failure_cause(self.completed, self.counters["ended_deadlocked"], self.counters["parts_never_found"])
+
     def to_dict(self) -> dict[str, object]:
         """Plain data (without the trace)."""
         return {
-            "scenario": self.scenario, "steps": self.steps, "score": self.score, "completed": self.completed,
+            "scenario": self.scenario, "steps": self.steps, "score": self.score, "completed": self.completed, "failure": self.failure,
             "delivered": self.delivered, "state_steps": self.state_steps, "counters": self.counters,
             "seed": self.seed, "trial": self.trial, "conflicts": self.conflicts, "weights": self.weights,
             "allocator": self.allocator,
         }
+
+
+#: Why a mission failed, in the order of :func:`failure_codes` (MODEL.md 8.4; see :mod:`.phases.outcome`).
+FAILURE_CAUSES: tuple[str, ...] = CAUSES
+
+
+def failure_cause(completed: bool, deadlocked: int, never_found: int) -> str | None:
+    """Why a mission failed: None (it completed), ``deadlock`` (every robot able to help waits),
+    ``lost in the search`` (a part was never sensed) or ``other``."""
+    if completed:
+        return None
+    return CAUSES[0] if deadlocked else (CAUSES[1] if never_found else CAUSES[2])
+
+
+def failure_codes(completed: np.ndarray, counters: np.ndarray) -> np.ndarray:
+    """Each mission's failure as a number: -1 completed, else an index of :data:`FAILURE_CAUSES`.
+
+    Args:
+        completed: bool (...,).
+        counters: int64 (..., NCOUNT), as :class:`Evaluation` holds them.
+    """
+    dl = counters[..., K.COUNTER_NAMES.index("ended_deadlocked")] > 0
+    nf = counters[..., K.COUNTER_NAMES.index("parts_never_found")] > 0
+    return np.where(completed, -1, np.where(dl, 0, np.where(nf, 1, 2))).astype(np.int64)
 
 
 #: The allocation policies, by name (MODEL.md 15).
@@ -223,6 +253,11 @@ class Evaluation:
     conflicts: bool
     counters: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
     allocator: str = "immune"
+
+    @property
+    def failures(self) -> np.ndarray:
+        """Each mission's failure (:func:`failure_codes`): int64 (n_sets, trials, n_scenarios)."""
+        return failure_codes(self.completed, self.counters)
 
     @property
     def suite_scores(self) -> np.ndarray:

@@ -7,6 +7,7 @@
     3. parts move        pushed to the goal; delivery, priorities flow   (.phases.transport)
     4. moving obstacles                                                  (.phases.dynamic)
     5. book-keeping      time per state; this step's recipients, loss    (.phases.messages)
+    at the step limit    how a failed mission ended                      (.phases.outcome)
 
 :func:`advance` runs ``k`` steps of a :class:`~rescuebots.engine.state.Mission` in one compiled
 call (the run to the end is ``advance(m, limit)``); the state holds everything, so a mission
@@ -24,6 +25,7 @@ from rescuebots.engine.phases.dynamic import move_obstacles
 from rescuebots.engine.phases.faults import faults
 from rescuebots.engine.phases.messages import deliver, send
 from rescuebots.engine.phases.movement import robots_act
+from rescuebots.engine.phases.outcome import outcome
 from rescuebots.engine.phases.record import record
 from rescuebots.engine.phases.transport import parts_move
 
@@ -58,6 +60,8 @@ def advance(m, k: int) -> None:
         sc[SC_CUR] = cur
         if log.on:
             record(t, c, rb, pt, dyn, log)
+    if t >= c.limit and sc[SC_DONE] < c.P:
+        outcome(c, rb, pt, count)
 
 
 @njit(cache=True)

@@ -26,11 +26,12 @@ F_W, F_H, F_GX, F_GY, F_GR, F_LOSS, F_RANGE, F_THR, F_NAVCELL, F_EXPCELL, F_P0, 
 F_NORM = 12  # seven columns: the cost terms' divisors
 F_NORM_END = F_NORM + 7
 F_INFLATE = F_NORM_END  # navigation grid inflation: largest body radius plus half a cell
-NF = F_INFLATE + 1
+F_INBOUND = F_INFLATE + 1  # cosine of the in-bound angle
+NF = F_INBOUND + 1
 # Scenario int columns.
 (I_STEPS, I_PENALTY, I_RECALL, I_AID, I_RELAY, I_FW0, I_FW1, I_FDUR, I_ROFF, I_NR, I_POFF, I_NP, I_OOFF, I_NO,
- I_DOFF, I_ND, I_AOFF) = range(17)
-NI = 17
+ I_DOFF, I_ND, I_AOFF, I_PATIENCE) = range(18)
+NI = 18
 # Robot columns.
 R_X, R_Y, R_H, R_SPEED, R_TURN, R_RAD, R_CAP, R_COST, R_RANGE = range(9)
 NRF = 9
@@ -111,6 +112,7 @@ def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
         sf[k, F_NORM:F_NORM_END] = normalisation(s)
         clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
         sf[k, F_INFLATE] = clearance + 0.5 * s.protocol.nav_cell
+        sf[k, F_INBOUND] = math.cos(s.protocol.inbound_angle)
         f = s.faults
         index = {p.id: j for j, p in enumerate(s.parts)}
         edges = [(index[a], index[b]) for a, b in s.edges]
@@ -119,6 +121,7 @@ def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
             s.limits.step_limit, s.limits.penalty, s.protocol.recall_interval, s.protocol.aid_interval, int(c.relay),
             f.window[0], f.window[1], -1 if f.duration is None else f.duration,
             r_off, len(s.robots), p_off, len(s.parts), o_off, len(s.obstacles), d_off, len(s.dynamic_obstacles), p_off + k,
+            -1 if s.protocol.wait_patience is None else s.protocol.wait_patience,
         )
         skey[k] = scenario_key(s.name)  # the name only: settings a study varies leave the luck alone
         for r in s.robots:

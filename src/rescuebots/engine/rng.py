@@ -8,8 +8,10 @@ rate, a range or any other setting a study varies leaves the mission's luck as i
 (MODEL.md 16: common random numbers across settings). Nor do the weights enter it.
 
 One stream per purpose (:func:`stream`), so that a draw for one purpose never shifts another's:
-the moving obstacles (:data:`STREAM_MOVING`), the faults (:data:`STREAM_FAULTS`) and each robot's
-search (:data:`STREAM_SEARCH`, one stream per robot). Message loss draws from no stream at all: whether the
+the moving obstacles (:data:`STREAM_MOVING`), the faults (:data:`STREAM_FAULTS`), each robot's
+search (:data:`STREAM_SEARCH`, one stream per robot) and the order in which the robots act each
+step (:data:`STREAM_ORDER`). A waiting robot's patience is a counter-based draw of (robot, the step
+its wait began) (:func:`draw`, :data:`STREAM_PATIENCE`). Message loss draws from no stream at all: whether the
 message sent at step ``t`` by robot ``a`` reaches robot ``b`` is decided by a counter-based hash
 of ``(root, t, a, b)`` compared with the loss rate (:func:`link_draw`). So missions at 10% loss
 lose every message they lose at 1% (as long as they have not diverged), and a range or relay
@@ -67,7 +69,7 @@ def uniform_at(states: np.ndarray, i: int) -> float:
 
 #: Purposes of the streams (MODEL.md 16). Distinct numbers; named apart from the robot states and
 #: part statuses (``SEARCH``, ``MOVING``) that they would otherwise shadow.
-STREAM_SEARCH, STREAM_MOVING, STREAM_FAULTS, STREAM_LOSS = 0, 1, 2, 4
+STREAM_SEARCH, STREAM_MOVING, STREAM_FAULTS, STREAM_LOSS, STREAM_ORDER, STREAM_PATIENCE = 0, 1, 2, 4, 5, 6
 
 
 @njit(cache=True)
@@ -95,6 +97,15 @@ def link_draw(root: np.uint64, step: int, sender: int, recipient: int) -> float:
     """Uniform on [0, 1) for the link from ``sender`` to ``recipient`` at ``step``: the message is
     lost when this is below the loss rate. A pure function of its arguments (counter-based)."""
     return link_draw_at(link_key(root, step), sender, recipient)
+
+
+@njit(cache=True)
+def draw(root: np.uint64, purpose: int, a: int, b: int) -> float:
+    """Uniform on [0, 1), a pure function of the mission ``root``, a ``purpose`` and two counters
+    (counter-based, like :func:`link_draw`: no stream advances)."""
+    z = mix(root ^ mix(np.uint64(purpose) * _GOLDEN + np.uint64(a) * _M1 + np.uint64(1)))
+    z = mix(z ^ (np.uint64(b) * _M2 + np.uint64(1)))
+    return float(z >> _S11) * _INV53
 
 
 @njit(cache=True)

@@ -43,6 +43,7 @@ from rescuebots.engine.pack import (
     F_GX,
     F_GY,
     F_H,
+    F_INBOUND,
     F_INFLATE,
     F_LOSS,
     F_NAVCELL,
@@ -62,6 +63,7 @@ from rescuebots.engine.pack import (
     I_NP,
     I_NR,
     I_OOFF,
+    I_PATIENCE,
     I_PENALTY,
     I_POFF,
     I_RECALL,
@@ -91,6 +93,7 @@ from rescuebots.engine.phases.spatial import bin_boxes, grid_shape
 from rescuebots.engine.rng import (
     STREAM_FAULTS,
     STREAM_MOVING,
+    STREAM_ORDER,
     STREAM_SEARCH,
     mission_key,
     stream,
@@ -113,11 +116,11 @@ class Scen(structref.StructRefProxy):
     :mod:`.phases.spatial`) and the largest part radius ``prmax``."""
 
     FIELDS = tuple([
-    "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "ncell", "ecell", "inflate", "fprob", "limit", "penalty", "recall",
+    "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "cinbound", "ncell", "ecell", "inflate", "fprob", "limit", "penalty", "recall",
     "aid_every", "relay", "conflicts", "allocator", "R", "P", "D", "NO", "enx", "eny", "gny", "gnx", "MCAP", "root",
     "w", "norm", "obs", "bb", "ptr", "aidx",
     "spd", "cturn", "sturn", "rrad", "rcapy", "rcost", "rng", "caps",
-    "prad", "pw", "peff", "pbit",
+    "prad", "pw", "peff", "pload", "pbit", "patience",
     "dr", "dwalk", "dsd", "dspeed",
     "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax",
 ])
@@ -134,7 +137,9 @@ structref.define_proxy(Scen, ScenType, list(Scen.FIELDS))
 class Robots(structref.StructRefProxy):
     """The robots (R,): pose (x, y, unit heading hx, hy), state and target part, search waypoint,
     progress toward a target, faults, own coverage map, sensing caches, what each heard of parts,
-    time per state, and each robot's search stream.
+    time per state, each robot's search stream, the step its current wait began (``wait_since``), and
+    the stream ``ostream`` from which each step's order of the robots is drawn (MODEL.md 14: no
+    robot wins by its id).
 
     The coverage maps are stored in tiles (see :mod:`rescuebots.engine.phases.coverage`): ``vtile``
     (R, tiles) int32, each robot's tile in the pool or -1; ``vpool``, the tiles' counts; ``vused``
@@ -143,6 +148,7 @@ class Robots(structref.StructRefProxy):
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
     "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
+    "wait_since", "ostream",
 ])
 
 
@@ -170,12 +176,13 @@ structref.define_proxy(Bids, BidsType, list(Bids.FIELDS))
 
 
 class Parts(structref.StructRefProxy):
-    """The parts (P,): position, status, capacity and count of robots attached, aid, last calls,
-    priority, whether still in the task graph, and each one's delivery step (-1: not delivered).; scratch rebuilt each step: the
+    """The parts (P,): position, unit heading of a pushed part (``phx``, ``phy``), status, capacity and count of robots attached, aid, last calls,
+    priority, whether still in the task graph, each one's delivery step (-1: not delivered) and whether
+    any robot has sensed it (``seen``); scratch rebuilt each step: the
     parts binned on their grid (``gstart``, ``gitems``, ``gfill``; ``cand`` the candidates of one
     look) and each part's pushers in id order (``pstart``, ``pitems``, ``pfill``)."""
 
-    FIELDS = tuple(["px", "py", "status", "att_cap", "att_n", "aid_open", "last_call", "last_aid", "prio", "remaining", "deliv",
+    FIELDS = tuple(["px", "py", "phx", "phy", "status", "att_cap", "att_n", "aid_open", "last_call", "last_aid", "prio", "remaining", "deliv", "seen",
                     "gstart", "gitems", "gfill", "cand", "pstart", "pitems", "pfill"])
 
 
@@ -345,6 +352,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         -np.ones(R, dtype=np.int64), np.zeros((R, 3)), np.zeros((R, 3)),
         -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
+        np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
     )
     bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64))
     # parts
@@ -361,9 +369,9 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         prmax = max(prmax, pf[po + j, P_RAD])
     pcell, pnx, pny = grid_shape(W, H, reach + prmax, P)
     pt = Parts(
-        pf[po:po + P, P_X].copy(), pf[po:po + P, P_Y].copy(), np.zeros(P, dtype=np.int64), np.zeros(P), np.zeros(P, dtype=np.int64),
+        pf[po:po + P, P_X].copy(), pf[po:po + P, P_Y].copy(), np.ones(P), np.zeros(P), np.zeros(P, dtype=np.int64), np.zeros(P), np.zeros(P, dtype=np.int64),
         np.zeros(P, dtype=np.bool_), np.full(P, -(1 << 40), dtype=np.int64), np.full(P, -(1 << 40), dtype=np.int64),
-        np.full(P, sf[s, F_P0]), np.ones(P, dtype=np.bool_), deliv,
+        np.full(P, sf[s, F_P0]), np.ones(P, dtype=np.bool_), deliv, np.zeros(P, dtype=np.bool_),
         np.zeros(pnx * pny + 1, dtype=np.int64), np.zeros(P, dtype=np.int64), np.zeros(pnx * pny + 1, dtype=np.int64),
         np.zeros(P, dtype=np.int64), np.zeros(P + 1, dtype=np.int64), np.zeros(max(R, 1), dtype=np.int64),
         np.zeros(P + 1, dtype=np.int64),
@@ -384,13 +392,13 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     relay = si[s, I_RELAY] != 0
     decide = conflicts and allocator == 0  # the conflict decisions are the immune protocol's (MODEL.md 9)
     c = Scen(
-        W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], ncell, ecell, sf[s, F_INFLATE], fprob,
+        W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], sf[s, F_INBOUND], ncell, ecell, sf[s, F_INFLATE], fprob,
         si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,
         gnx, MCAP, roots, w.copy(), sf[s, F_NORM:F_NORM + 7].copy(), obs.copy(), bbs, aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
         aidx.copy(), rf[ro:ro + R, R_SPEED].copy(), np.cos(rf[ro:ro + R, R_TURN]), np.sin(rf[ro:ro + R, R_TURN]),
         rf[ro:ro + R, R_RAD].copy(), rf[ro:ro + R, R_CAP].copy(), rf[ro:ro + R, R_COST].copy(), rf[ro:ro + R, R_RANGE].copy(),
         rcap[ro:ro + R].copy(), pf[po:po + P, P_RAD].copy(), pf[po:po + P, P_W].copy(), pf[po:po + P, P_EFF].copy(),
-        pcap[po:po + P].copy(), df[do:do + D, D_RAD].copy(), df[do:do + D, D_WALK].copy(), df[do:do + D, D_SD].copy(),
+        pf[po:po + P, P_W] * pf[po:po + P, P_EFF], pcap[po:po + P].copy(), si[s, I_PATIENCE], df[do:do + D, D_RAD].copy(), df[do:do + D, D_WALK].copy(), df[do:do + D, D_SD].copy(),
         df[do:do + D, D_SPEED].copy(), ocell, onx, ony, ostart, oitems, pcell, pnx, pny, prmax,
     )
     rows = si[s, I_STEPS] + 1 if trace else 1
@@ -423,11 +431,11 @@ def copy_mission(m: Mission) -> Mission:
     copy, advanced alike, replays the same future."""
     c, rb, bd, pt, dyn, nav, cm, log = m.c, m.rb, m.bd, m.pt, m.dyn, m.nav, m.cm, m.log
     c2 = Scen(
-        c.W, c.H, c.gx, c.gy, c.gr, c.loss, c.crange, c.thr, c.ncell, c.ecell, c.inflate, c.fprob, c.limit, c.penalty, c.recall,
+        c.W, c.H, c.gx, c.gy, c.gr, c.loss, c.crange, c.thr, c.cinbound, c.ncell, c.ecell, c.inflate, c.fprob, c.limit, c.penalty, c.recall,
         c.aid_every, c.relay, c.conflicts, c.allocator, c.R, c.P, c.D, c.NO, c.enx, c.eny, c.gny, c.gnx, c.MCAP, c.root.copy(),
         c.w.copy(), c.norm.copy(), c.obs.copy(), c.bb.copy(), c.ptr.copy(), c.aidx.copy(),
         c.spd.copy(), c.cturn.copy(), c.sturn.copy(), c.rrad.copy(), c.rcapy.copy(), c.rcost.copy(), c.rng.copy(), c.caps.copy(),
-        c.prad.copy(), c.pw.copy(), c.peff.copy(), c.pbit.copy(),
+        c.prad.copy(), c.pw.copy(), c.peff.copy(), c.pload.copy(), c.pbit.copy(), c.patience,
         c.dr.copy(), c.dwalk.copy(), c.dsd.copy(), c.dspeed.copy(), c.ocell, c.onx, c.ony, c.ostart.copy(), c.oitems.copy(),
         c.pcell, c.pnx, c.pny, c.prmax,
     )
@@ -437,11 +445,12 @@ def copy_mission(m: Mission) -> Mission:
         rb.vpool.copy(), rb.vused.copy(),
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
+        rb.wait_since.copy(), rb.ostream.copy(),
     )
     bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy())
     pt2 = Parts(
-        pt.px.copy(), pt.py.copy(), pt.status.copy(), pt.att_cap.copy(), pt.att_n.copy(), pt.aid_open.copy(), pt.last_call.copy(),
-        pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.gstart.copy(), pt.gitems.copy(),
+        pt.px.copy(), pt.py.copy(), pt.phx.copy(), pt.phy.copy(), pt.status.copy(), pt.att_cap.copy(), pt.att_n.copy(), pt.aid_open.copy(), pt.last_call.copy(),
+        pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.seen.copy(), pt.gstart.copy(), pt.gitems.copy(),
         pt.gfill.copy(), pt.cand.copy(), pt.pstart.copy(), pt.pitems.copy(), pt.pfill.copy(),
     )
     dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.env.copy())

@@ -53,6 +53,7 @@ class ReportData:
     wall_s: float = 0.0
     sessions: int = 0
     scenarios: list[str] = field(default_factory=list)
+    patience: list[int] = field(default_factory=list)  # the suite's wait_patience values (0: none, wait for ever)
     versions: dict[str, str] = field(default_factory=dict)
 
 
@@ -65,7 +66,9 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
     key = store.find_experiment("reproduce", key)
     settings = store.experiments("reproduce")[key]
     data = ReportData(key=key, settings=settings)
-    data.scenarios = [sc.name for sc in store.suite(settings["suite_hash"])]
+    suite = store.suite(settings["suite_hash"])
+    data.scenarios = [sc.name for sc in suite]
+    data.patience = sorted({sc.protocol.wait_patience or 0 for sc in suite})
     for label in ("ga-cr", "ga-nocr"):
         runs = []
         for exp_key, exp in store.experiments(f"reproduce-{label}").items():
@@ -87,7 +90,8 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
         if len(S) != settings["final_trials"]:
             raise RescueError(f"its reproduction is not finished (evaluation {label}); add --resume to finish it", source=str(store.path))
         data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
-                             "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"]}
+                             "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"],
+                             "failures": np.array([v for c in chunks for v in c["failures"]], dtype=np.int64)}
     sessions = store.sessions(key)
     data.wall_s = sum(x["elapsed"] for x in sessions)
     data.sessions = len(sessions)
@@ -148,6 +152,13 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
     verdict += [["Table 3", "median of the best GA scores (CR)", f"paper {PAPER_TABLE3['median']:,.0f}", f"this run {np.median(bests):,.0f}"],
                 ["Table 3", "mean of the best GA scores (CR)", f"paper {PAPER_TABLE3['mean']:,.2f}", f"this run {np.mean(bests):,.2f}"],
                 ["Table 3", "standard deviation (CR)", f"paper {PAPER_TABLE3['std']:,.1f}", f"this run {t3[0][1]:,.1f}"]]
+    from rescuebots.engine.api import FAILURE_CAUSES
+
+    causes = []
+    for label in ("intuitive-nocr", "intuitive-cr", "ga-nocr", "ga-cr"):
+        f = data.evals[label]["failures"]
+        causes.append([LABELS[label], int(f.size), int((f >= 0).sum())] + [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))])
+    out["failures"] = _table(folder / "failures", ["weights and setting", "missions", "failed"] + list(FAILURE_CAUSES), causes)
     out["paper"] = _table(folder / "paper_vs_run", ["where", "the paper's finding or figure", "holds here / paper", "this run"], verdict)
     s = data.settings
     out["settings"] = _table(folder / "settings", ["setting", "value"],
@@ -155,6 +166,12 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
                              + [["experiment id", data.key], ["versions", json.dumps(data.versions)],
                                 ["wall time (s), all sessions", round(data.wall_s, 1)], ["sessions (1: never resumed)", data.sessions]])
     return out
+
+
+def _patience(data: ReportData) -> str:
+    """The suite's waiting patience, in words."""
+    words = ["never (the paper's protocol)" if p == 0 else f"{p} steps, or up to half as long again" for p in data.patience]
+    return " or ".join(words)
 
 
 def _wall(data: ReportData) -> str:
@@ -208,7 +225,12 @@ def _write_report(data: ReportData, tmp: Path) -> None:
             "## The comparisons, with the statistics the paper lacks", "",
             "Median suite score S with a 95% bootstrap interval, the two-sided Mann-Whitney U test, Cliff's delta "
             "(negative: the first scores lower, i.e. better) and the share of missions that finished within the step limit.", "",
-            md["stats"], "", "## Figures", ""]
+            md["stats"], "",
+            "## Why missions failed", "",
+            "A mission that did not finish within the step limit ended in a *deadlock* (every robot able to help "
+            "was waiting at a part for helpers), was *lost in the search* (a part was never sensed by any robot), "
+            f"or failed for another reason (parts found but not brought in time). Waiting robots give up after "
+            f"{_patience(data)}.", "", md["failures"], "", "## Figures", ""]
     captions = {"fig2": "Figure 2: best score by generation (the run of Table 2 in bold)",
                 "fig3": "Figure 3", "fig4": "Figure 4", "fig5": "Figure 5"}
     for name, path in files.items():

@@ -185,8 +185,8 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
                 off = c * step
                 n = min(step, total - off)
                 t0 = time.perf_counter()
-                sc, steps, done = runner(conflicts).missions(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
-                store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0],
+                sc, steps, done, fail = runner(conflicts).missions(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
+                store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0], fail[0],
                                      time.perf_counter() - t0)
                 progress.advance(f"eval {label}", n)
     finally:

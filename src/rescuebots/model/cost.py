@@ -13,7 +13,7 @@ term         raw value                                  divided by
 distance     straight distance robot centre to part     the world's diagonal
 velocity     the robot's maximum speed                  the fastest robot's speed
 angle        angle between heading and the part, [0,pi]  pi
-effort       the part's effort                          the largest effort in the scenario
+effort       the part's weight times its effort factor  the largest such product in the scenario
 priority     the part's current priority                the initial priority P (1 at start)
 cost         the robot's operating cost                 the largest operating cost (or 1)
 obstacles    obstacles crossing the line robot-part     :data:`OBSTACLE_REF` (4)
@@ -49,7 +49,7 @@ def normalisation(s: "Scenario") -> np.ndarray:
     """
     diag = math.hypot(s.world.width, s.world.height)
     vmax = max(r.speed for r in s.robots)
-    emax = max(p.effort for p in s.parts)
+    emax = max(p.weight * p.effort for p in s.parts)
     cmax = max(r.cost for r in s.robots)
     return np.array([diag, vmax, math.pi, emax, s.priority, cmax if cmax > 0 else 1.0, OBSTACLE_REF])
 
@@ -75,7 +75,7 @@ def cost(
         d: Distance robot to part (units).
         v: The robot's maximum speed (units per step).
         theta: Angle between the robot's heading and the direction of the part (radians, [0, pi]).
-        e: The part's effort.
+        e: The part's effort: its weight times its effort factor (MODEL.md 7: shapes, weights and softness).
         p: The part's current priority.
         r: The robot's operating cost.
         b: Number of obstacles between robot and part within detection range.

@@ -17,8 +17,9 @@ Defaults that are ours (the paper is silent), each documented on its field:
 * part radius 1.0, weight 1.0, effort 1.0;
 * communication loss 0.01 (the paper's 1%), no range limit, no relay;
 * step limit 5000 and penalty 50000 (the paper's), difficulty threshold 0.5;
-* protocol constants (``protocol``): re-call interval, aid interval, grid cell of the navigation
-  map, cell of the exploration map.
+* protocol constants (``protocol``): re-call interval, aid interval, patience of a waiting robot
+  (300 steps; ``None`` for the paper's wait without end), grid cell of the navigation map, cell of
+  the exploration map.
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
 Ident = Annotated[str, Field(pattern=r"^[A-Za-z0-9_.:-]{1,64}$")]
 Capability = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_-]{0,31}$")]
 
+#: Default of ``protocol.wait_patience`` (steps): three calls at the default re-call interval.
+WAIT_PATIENCE = 300
 #: Robots per mission at most (message recipients are bitsets of any length; memory grows with robots x parts).
 MAX_ROBOTS = 1000
 #: Parts, static obstacles and moving obstacles per mission at most.
@@ -169,6 +172,13 @@ class Protocol(_Strict):
 
     recall_interval: int = Field(100, ge=1, le=MAX_STEPS_VALUE, description="A robot waiting for helpers repeats its call this often (steps).")
     aid_interval: int = Field(50, ge=1, le=MAX_STEPS_VALUE, description="A pusher with difficulty calls for aid at most this often (steps).")
+    wait_patience: int | None = Field(WAIT_PATIENCE, ge=1, le=MAX_STEPS_VALUE, description=(
+        "A robot that has waited this long at a part without enough helpers leaves it, announces it as free and searches "
+        "(steps; each robot's patience is drawn anew for each wait, up to half as long again, so that two robots do not "
+        "leave in step). None: the paper's literal protocol, wait for ever repeating the call (MODEL.md 8.4)."))
+    inbound_angle: float = Field(math.pi / 4, ge=0, le=math.pi, description=(
+        "The in-bound decision weighs a part sensed on a busy robot's way only: within this angle (radians) of its "
+        "heading to the goal while it pushes or waits, or to its part while on its way (MODEL.md 9)."))
     nav_cell: float = Field(2.0, gt=0, le=MAX_LENGTH, description=(
         "Cell size of the navigation grid over sensed debris (units); at most 4,000,000 cells over the world, "
         "and 2**26 cells times (parts + 1)."))

@@ -2,7 +2,8 @@
 
 A runner is called as ``runner(weights, trials=..., seed=..., trial_offset=...)`` with weights of
 shape (n, 7) and returns the suite scores ``S``, int64 (n, trials); ``runner.missions(...)`` gives
-every mission's score, steps and completion, each of shape (n, trials, scenarios). Each mission's result depends
+every mission's score, steps, completion and failure cause (-1 completed, else an index of
+:data:`rescuebots.engine.api.FAILURE_CAUSES`), each of shape (n, trials, scenarios). Each mission's result depends
 on (seed, scenario, trial) and its weights alone, so splitting the work changes nothing.
 """
 
@@ -25,10 +26,10 @@ class _Runner:
 
     def scores(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray]:
         """Suite scores and missions completed, both int64 (n, trials)."""
-        sc, _, done = self.missions(weights, trials=trials, seed=seed, trial_offset=trial_offset)
+        sc, _, done, _ = self.missions(weights, trials=trials, seed=seed, trial_offset=trial_offset)
         return sc.sum(axis=-1), done.sum(axis=-1)
 
-    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         raise NotImplementedError
 
 
@@ -38,8 +39,8 @@ class LocalRunner(_Runner):
     def __init__(self, packed: PackedSuite, conflicts: bool) -> None:
         self.packed, self.conflicts = packed, conflicts
 
-    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Each mission's score (int64), steps (int64) and completion (bool), all (n, trials, scenarios)."""
+    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Each mission's score (int64), steps (int64), completion (bool) and failure (int64), all (n, trials, scenarios)."""
         return _score_chunk(self.packed, weights, self.conflicts, trials, seed, trial_offset, None)
 
     def close(self) -> None:
@@ -47,13 +48,13 @@ class LocalRunner(_Runner):
 
 
 def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int,
-                 threads: int | None = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 threads: int | None = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     if threads is not None:
         import numba
 
         numba.set_num_threads(threads)  # on a worker: one task per worker thread
     ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset)
-    return ev.scores, ev.steps, ev.completed
+    return ev.scores, ev.steps, ev.completed, ev.failures
 
 
 class DaskRunner(_Runner):
@@ -90,8 +91,8 @@ class DaskRunner(_Runner):
         # is lost with a worker that dies, and the tasks that need it are then cancelled.
         self.packed = packed
 
-    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Each mission's score, steps and completion, all (n, trials, scenarios); tasks split
+    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Each mission's score, steps, completion and failure, all (n, trials, scenarios); tasks split
         weight sets in chunks and, for a single weight set, its trials."""
         if weights.shape[0] == 1 and trials > 1:
             step = max(1, trials // (4 * max(1, len(self.client.scheduler_info()["workers"]))))
@@ -102,7 +103,7 @@ class DaskRunner(_Runner):
             axis = 0
         futures = [self.client.submit(_score_chunk, self.packed, w, self.conflicts, n, seed, off, pure=False) for w, n, off in parts]
         got = self.client.gather(futures)
-        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(3))  # type: ignore[return-value]
+        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(4))  # type: ignore[return-value]
 
     def close(self) -> None:
         """Close the client (and the local cluster, if we started it)."""

@@ -6,7 +6,7 @@ rounded to two decimals so that the files are readable and round-trip exactly.
 
 What varies (see :class:`GeneratorConfig`): the team (size and robot types: pushers, grippers,
 lifters, all-rounders), the parts (count, weight, effort, capability; a share too heavy for one
-robot), the debris (circles and rectangles, sometimes a U-shaped wall between parts and the goal),
+robot, a share hard to push: weight times effort far above a robot's capacity), the debris (circles and rectangles, sometimes a U-shaped wall between parts and the goal),
 dynamic obstacles, detection ranges, and the task graph's shape (the cart of the paper's section
 3.2, chain, tree, star, random, none; a suite cycles through them). Each scenario is checked to be
 valid and solvable: every robot and part can reach the goal on the navigation grid.
@@ -63,6 +63,7 @@ class GeneratorConfig:
     obstacles: tuple[int, int] = (0, 12)
     dynamic: tuple[int, int] = (0, 3)
     heavy_share: float = 0.25
+    hard_share: float = 0.2
     concave_share: float = 0.2
     world: tuple[float, float] = (100.0, 100.0)
     detection: tuple[float, float] = (6.0, 14.0)
@@ -243,7 +244,13 @@ def _draw(rng: np.random.Generator, cfg: GeneratorConfig, shape: str, name: str)
                 w = _r(rng.uniform(capable[0] + 0.1, capable[0] + capable[1]))
             else:
                 w = _r(rng.uniform(0.3, capable[0]))
-            specs.append((f"p{j}", cap, w, _r(rng.uniform(0.5, 2.0)), _r(rng.uniform(0.5, 2.0))))
+            e = _r(rng.uniform(0.5, 2.0))
+            if rng.random() < cfg.hard_share:
+                # hard to push (MODEL.md 4): weight x effort 2.5 to 4 times a typical capable robot's
+                # capacity, so that it moves alone below the difficulty threshold and aid speeds it up
+                typical = float(np.median(capable))
+                e = _r(max(e, rng.uniform(2.5, 4.0) * typical / w))
+            specs.append((f"p{j}", cap, w, e, _r(rng.uniform(0.5, 2.0))))
     parts = []
     for pid, cap, w, e, rad in specs:
         capable = sum(r["capacity"] for r in robots if cap in r["capabilities"])

@@ -31,11 +31,13 @@ EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver
 CONF_INPROCESS, CONF_INBOUND, CONF_AID = 0, 1, 2
 CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
 # Counters.
+# ``C_DEADLOCK`` and ``C_UNFOUND`` describe how a mission that did not complete ended (see .phases.outcome).
 (C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
- C_OVERFLOW, C_FIELDS) = range(13)
-NCOUNT = 13
+ C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND) = range(16)
+NCOUNT = 16
 COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
-                 "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built")
+                 "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built",
+                 "waits_abandoned", "ended_deadlocked", "parts_never_found")
 
 # Message record columns.
 M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND = 0, 1, 2, 3, 4, 5, 6

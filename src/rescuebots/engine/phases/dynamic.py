@@ -38,7 +38,7 @@ def move_obstacles(c, rb, pt, dyn) -> None:
             if ny_ < dr[k] or ny_ > H - dr[k]:
                 dh[k] = wrap(-dh[k])
             continue
-        ok = debris_hit(nx_, ny_, dr[k], c) < 0
+        ok = debris_hit(nx_, ny_, nx_, ny_, dr[k], c) < 0
         if ok:
             for r in range(c.R):
                 ex = nx_ - rb.x[r]

@@ -5,9 +5,12 @@ random point (outside known debris) in the least visited of eight randomly drawn
 hidden behind known debris counts :data:`HIDDEN_PENALTY` visits more), sliding along debris in its
 way, and picks anew on arrival or timeout. A free robot that heard of a free part it can move
 searches there first. A robot on its way to a part arrives (:func:`.transport.arrive`) or, if it
-has not got closer for :data:`GIVE_UP` steps, gives it up. Robots turn at most ``turn_rate`` a
-step and move at ``speed`` times the cosine of the heading error; they do not collide with one
-another (ours).
+has not got closer for :data:`GIVE_UP` steps, gives it up. A robot waiting at a part for helpers
+repeats its call, and with ``wait_patience`` set leaves the part when its patience runs out
+(:func:`patience`, :func:`leave_wait`; MODEL.md 8.4). Robots turn at most ``turn_rate`` a step and
+move at ``speed`` times the cosine of the heading error, never beyond the rim of the part they go
+for; every move is swept against the debris (:func:`.navigation.blocked_move`). Robots act in an
+order drawn each step (MODEL.md 14); they do not yet collide with one another.
 """
 
 from __future__ import annotations
@@ -20,6 +23,11 @@ from numba import njit
 from rescuebots.engine.phases.allocation import call_for_helpers
 from rescuebots.engine.phases.common import (
     APPROACH,
+    CALL_DROP,
+    C_ABANDONED,
+    EV_CALL,
+    MSG_CALL,
+    post,
     DELIVERED,
     EV_LEAVE,
     FAILED,
@@ -38,15 +46,16 @@ from rescuebots.engine.phases.coverage import enter, visits
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
-    blocked_at,
+    blocked_move,
     los,
     reveal,
     steer,
+    turn_toward,
 )
 from rescuebots.engine.phases.spatial import bin_points
 from rescuebots.engine.phases.sensing import sense_debris, sense_parts
 from rescuebots.engine.phases.transport import CONTACT, arrive
-from rescuebots.engine.rng import uniform_at
+from rescuebots.engine.rng import STREAM_PATIENCE, draw, uniform, uniform_at
 from rescuebots.model.grid import cell_of
 
 #: A robot on its way that has not got closer for this many steps gives the part up.
@@ -134,7 +143,8 @@ def waypoint(r: int, t: int, c, rb, nav):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
-    """Robot ``r`` leaves part ``j`` (not needed: ``why`` 0; gave up: 1) and searches again."""
+    """Robot ``r`` leaves part ``j`` (not needed: ``why`` 0; gave up on the way: 1; out of patience
+    while waiting: 2) and searches again."""
     rb.state[r] = SEARCH
     rb.target[r] = -1
     rb.wp_until[r] = 0
@@ -144,7 +154,31 @@ def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def heading(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, log):
+def patience(r: int, c, rb) -> int:
+    """How long robot ``r`` waits this time (steps): ``wait_patience`` plus a draw of up to half of it,
+    counter-based on (robot, the step its wait began), so that two robots at two heavy parts do not
+    leave in the same step and swap parts for ever (MODEL.md 8.4: the symmetry broken)."""
+    return c.patience + int(draw(c.root[0], STREAM_PATIENCE, r, rb.wait_since[r]) * (c.patience // 2 + 1))
+
+
+@njit(cache=True, error_model="numpy")
+def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+    """Robot ``r`` has waited at its part longer than its patience: it leaves the part and searches;
+    the last to leave announces the part as free (a call, MODEL.md 8.4)."""
+    j = rb.target[r]
+    pt.att_cap[j] -= c.rcapy[r]
+    pt.att_n[j] -= 1
+    if pt.att_n[j] == 0:
+        pt.att_cap[j] = 0.0
+    count[C_ABANDONED] += 1
+    _give_up(r, j, t, 2.0, c, rb, log)
+    if pt.att_n[j] == 0 and pt.status[j] != DELIVERED:
+        if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count) and log.on:
+            event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.ndarray, log):
     """Where robot ``r`` heads this step, after the arrivals and give-ups its state brings.
 
     Returns:
@@ -166,7 +200,7 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, log):
             rb.target[r] = -1
             rb.wp_until[r] = 0
         elif dist <= c.rrad[r] + c.prad[j] + CONTACT:
-            need = c.pw[j] * c.peff[j] if pt.aid_open[j] else c.pw[j]
+            need = c.pload[j] if pt.aid_open[j] else c.pw[j]
             if pt.att_cap[j] >= need or (pt.status[j] == MOVING and not pt.aid_open[j]):
                 # not needed: the first capable arrivals have it
                 _give_up(r, j, t, 0.0, c, rb, log)
@@ -185,7 +219,12 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, log):
             ty = pt.py[j]
             fi = j
     elif st == WAIT:
-        call_for_helpers(r, t, nb, c, rb, pt, cm, count, log)
+        if c.patience >= 0 and t - rb.wait_since[r] >= patience(r, c, rb):
+            leave_wait(r, t, nb, c, rb, pt, cm, sc, count, log)
+            moves = True
+            fi = -2  # it searches at once
+        else:
+            call_for_helpers(r, t, nb, c, rb, pt, cm, count, log)
     # WAIT, or PUSH: the part moves them
     return moves, tx, ty, fi
 
@@ -207,19 +246,7 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc:
     if L >= 1e-12:
         ux /= L
         uy /= L
-        cturn = c.cturn[r]
-        sturn = c.sturn[r]
-        cth = hx[r] * ux + hy[r] * uy
-        if cth >= cturn:
-            hx[r] = ux
-            hy[r] = uy
-        else:
-            sg = 1.0 if hx[r] * uy - hy[r] * ux >= 0.0 else -1.0
-            nhx = hx[r] * cturn - sg * hy[r] * sturn
-            nhy = sg * hx[r] * sturn + hy[r] * cturn
-            nl = math.sqrt(nhx * nhx + nhy * nhy)
-            hx[r] = nhx / nl
-            hy[r] = nhy / nl
+        hx[r], hy[r] = turn_toward(hx[r], hy[r], ux, uy, c.cturn[r], c.sturn[r])
         ce = hx[r] * ux + hy[r] * uy
         if ce > 0.0:
             v = c.spd[r] * ce
@@ -233,7 +260,8 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc:
 @njit(cache=True, error_model="numpy", inline="always")
 def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
     """Robot ``r`` moves ``v`` along its heading, or slides up to 70 degrees either way when debris,
-    a wall or a moving obstacle is in the way (else it waits); debris it bumps into is revealed."""
+    a wall or a moving obstacle is in the way at any point of the move (else it waits); debris it
+    bumps into is revealed."""
     x = rb.x
     y = rb.y
     hx = rb.hx
@@ -243,7 +271,7 @@ def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
         my = hx[r] * SLIDE_S[a] + hy[r] * SLIDE_C[a]
         nx_ = x[r] + v * mx
         ny_ = y[r] + v * my
-        hit = blocked_at(nx_, ny_, c.rrad[r], c, dyn)
+        hit = blocked_move(x[r], y[r], nx_, ny_, c.rrad[r], c, dyn)
         if a > 0:
             nav.nav_i[r, 1] = -1  # off the straight line: look again next step
         if hit == -1:
@@ -256,19 +284,28 @@ def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
 
 @njit(cache=True, error_model="numpy")
 def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
-    """Step 2: robots act in id order: each senses, decides, then heads somewhere and moves."""
+    """Step 2: robots act one after another, in an order drawn anew each step from the mission's
+    order stream (MODEL.md 14: no robot wins a race by its id): the ids in turn from a random first
+    robot, upward or downward. Each senses, decides, then heads somewhere and moves."""
     if c.pnx * c.pny > 1 and sc[SC_BINNED] != sc[SC_LYINGVER] + 1:
         # only lying parts are sensed, and a part comes to lie somewhere new only with a new
         # SC_LYINGVER: binned then, the grid holds every lying part where it lies (the others,
         # wherever they were, are passed over as not lying)
         bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)
         sc[SC_BINNED] = sc[SC_LYINGVER] + 1
-    for r in range(c.R):
+    # this step's order: the ids from a random first one, up or down (one draw a step): each robot is
+    # first as often as any other, and of any two robots each acts first in half the steps
+    u = uniform(rb.ostream) * 2 * c.R
+    first = int(u) % c.R
+    down = u >= c.R
+    for i in range(c.R):
+        r = first + i if not down else first - i
+        r = r - c.R if r >= c.R else (r + c.R if r < 0 else r)
         if rb.state[r] == FAILED:
             continue
         sense_debris(r, c, rb, nav, sc)
         sense_parts(r, t, nb, c, rb, bd, pt, dyn, cm, sc, count, log)
-        moves, tx, ty, fi = heading(r, t, nb, c, rb, pt, cm, count, log)
+        moves, tx, ty, fi = heading(r, t, nb, c, rb, pt, cm, sc, count, log)
         if not moves:
             continue
         if fi == -2:

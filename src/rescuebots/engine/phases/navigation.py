@@ -6,7 +6,7 @@ clearance); otherwise down a breadth-first distance field over the known debris 
 :data:`LOOKAHEAD` cells ahead. Fields are cached per target and rebuilt when the map or the
 target's cell changes (built lazily, as far as the robots ask: :func:`rescuebots.model.grid.field_ready`).
 On a grid of one cell (few obstacles) the debris is looked at directly, without the obstacles'
-grid (:mod:`.spatial`). Moves never enter debris: a blocked move slides up to 70 degrees either way
+grid (:mod:`.spatial`). Moves never touch debris at any point (swept: :func:`blocked_move`): a blocked move slides up to 70 degrees either way
 (:data:`SLIDE_C`, :data:`SLIDE_S`), else waits; bumping into debris reveals it.
 """
 
@@ -117,12 +117,6 @@ def _blocks_line(k: int, x0: float, y0: float, x1: float, y1: float, clear: floa
     return segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _overlaps(k: int, x: float, y: float, rad: float, obs: np.ndarray, bb: np.ndarray) -> bool:
-    """Whether a disc of radius ``rad`` at (x, y) overlaps static obstacle ``k``."""
-    return not far(x, y, rad, bb, k) and point_obstacle_distance(x, y, obs[k]) < rad
-
-
 @njit(cache=True, error_model="numpy")
 def crossing(x0: float, y0: float, x1: float, y1: float, rad: float, rng: float, c, dyn) -> float:
     """The cost function's ``b``: obstacles (static and moving) within range ``rng`` of (x0, y0)
@@ -171,23 +165,34 @@ def _in_the_way(k: int, x0: float, y0: float, x1: float, y1: float, rad: float, 
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def debris_hit(x: float, y: float, rad: float, c) -> int:
-    """The lowest index of the static obstacles a disc of radius ``rad`` at (x, y) overlaps, or -1
-    (looked up on the obstacles' grid)."""
+def _swept(k: int, x0: float, y0: float, x1: float, y1: float, rad: float, obs: np.ndarray, bb: np.ndarray) -> bool:
+    """Whether a disc of radius ``rad`` moving from (x0, y0) to (x1, y1) touches static obstacle ``k``
+    at any point of the move (its bounding box first)."""
+    if max(x0, x1) < bb[k, 0] - rad or min(x0, x1) > bb[k, 2] + rad or max(y0, y1) < bb[k, 1] - rad or min(y0, y1) > bb[k, 3] + rad:
+        return False
+    if point_obstacle_distance(x1, y1, obs[k]) < rad:
+        return True
+    return (x0 != x1 or y0 != y1) and segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < rad
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def debris_hit(x0: float, y0: float, x1: float, y1: float, rad: float, c) -> int:
+    """The lowest index of the static obstacles a disc of radius ``rad`` touches on its way from
+    (x0, y0) to (x1, y1) (a point when they are equal), or -1 (looked up on the obstacles' grid)."""
     obs = c.obs
     bb = c.bb
+    hit = -1
+    if c.onx * c.ony == 1:  # one cell (few obstacles): all of them, in index order
+        for k in range(obs.shape[0]):
+            if _swept(k, x0, y0, x1, y1, rad, obs, bb):
+                return k
+        return hit
     start = c.ostart
     items = c.oitems
     cell = c.ocell
     nx = c.onx
     ny = c.ony
-    hit = -1
-    if nx * ny == 1:  # one cell (few obstacles): all of them, in index order
-        for k in range(obs.shape[0]):
-            if _overlaps(k, x, y, rad, obs, bb):
-                return k
-        return hit
-    gx0, gx1, gy0, gy1 = block(x, y, rad, cell, nx, ny)
+    gx0, gx1, gy0, gy1 = block(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * hyp(x1 - x0, y1 - y0) + rad, cell, nx, ny)
     for gy in range(gy0, gy1 + 1):
         for gx in range(gx0, gx1 + 1):
             g = gy * nx + gx
@@ -195,27 +200,42 @@ def debris_hit(x: float, y: float, rad: float, c) -> int:
                 k = items[e]
                 if hit >= 0 and k > hit:
                     break  # a cell's items are in index order
-                if _overlaps(k, x, y, rad, obs, bb):
+                if _swept(k, x0, y0, x1, y1, rad, obs, bb):
                     hit = k
     return hit
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def blocked_at(x: float, y: float, rad: float, c, dyn) -> int:
-    """-1 if a disc of radius ``rad`` at (x, y) is free; k >= 0 the static obstacle hit (the lowest
-    index of those hit, :func:`debris_hit`); -2 a wall or a moving obstacle."""
-    hit = -2 if x < rad or x > c.W - rad or y < rad or y > c.H - rad else debris_hit(x, y, rad, c)
-    dx = dyn.dx
-    dy = dyn.dy
-    dr = c.dr
-    for k in range(dx.shape[0] if hit == -1 else 0):
-        ex = x - dx[k]
-        ey = y - dy[k]
-        rr = rad + dr[k]
-        if ex * ex + ey * ey < rr * rr:
-            hit = -2
-            break
+def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, c, dyn) -> int:
+    """Whether a disc of radius ``rad`` can move from (x0, y0) to (x1, y1): swept, not only its end
+    checked (MODEL.md 2: nothing passes through debris at any point of a move, at any speed).
+    Returns -1 (free), the lowest index of the static obstacles it touches (:func:`debris_hit`), or
+    -2 (a wall or a moving obstacle). The world is convex, so the walls are checked at the end point."""
+    if x1 < rad or x1 > c.W - rad or y1 < rad or y1 > c.H - rad:
+        return -2
+    hit = debris_hit(x0, y0, x1, y1, rad, c)
+    if hit == -1:
+        dx = dyn.dx
+        dy = dyn.dy
+        dr = c.dr
+        for k in range(dx.shape[0]):
+            if point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
+                hit = -2
+                break
     return hit
+
+
+@njit(cache=True)
+def turn_toward(hx: float, hy: float, ux: float, uy: float, cturn: float, sturn: float):
+    """The unit heading (hx, hy) turned toward the unit direction (ux, uy) by at most the turn rate
+    whose cosine and sine are ``cturn``, ``sturn`` (MODEL.md 3: the turn-rate limit, in every state)."""
+    if hx * ux + hy * uy >= cturn:
+        return ux, uy
+    sg = 1.0 if hx * uy - hy * ux >= 0.0 else -1.0
+    nhx = hx * cturn - sg * hy * sturn
+    nhy = sg * hx * sturn + hy * cturn
+    nl = np.sqrt(nhx * nhx + nhy * nhy)
+    return nhx / nl, nhy / nl
 
 
 @njit(cache=True, error_model="numpy")

@@ -4,8 +4,8 @@ where the parts are).
 A robot senses debris and parts within its detection range. The team pools the debris it has
 sensed into one map (ours). A part a robot cannot move is broadcast as a call (at most once per
 ``recall_interval``); a searching robot goes for the part it senses that costs it least (equation
-3); a busy one, with conflicts on, weighs a sensed part against its own (the in-bound decision,
-:func:`rescuebots.engine.phases.allocation.inbound`).
+3); a busy one, with conflicts on, weighs a sensed part on its way against its own (the in-bound
+decision, :func:`rescuebots.engine.phases.allocation.inbound`; on its way: :func:`on_the_way`).
 
 Both looks are skipped, with the same outcome, while nothing sensable can have come into range:
 debris while the robot has moved less than the margin by which all unknown debris was out of range;
@@ -26,6 +26,7 @@ from rescuebots.engine.phases.common import (
     EV_FOUND,
     LYING,
     MSG_CALL,
+    PUSH,
     SC_LYINGVER,
     SEARCH,
     WAIT,
@@ -116,6 +117,22 @@ def near_parts(r: int, x: float, y: float, c, pt):
     return n, block_edge(x, y, gx0, gx1, gy0, gy1, cell, nx, ny)
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def on_the_way(r: int, ddx: float, ddy: float, dist: float, c, rb, pt) -> bool:
+    """Whether a part at (ddx, ddy) from busy robot ``r`` (``dist`` away) lies on its way (MODEL.md 9,
+    the in-bound decision): within ``inbound_angle`` of its heading to the goal while it pushes,
+    or to its own part while it is on its way there."""
+    if rb.state[r] == PUSH:
+        wx = c.gx - rb.x[r]
+        wy = c.gy - rb.y[r]
+    else:
+        o1 = rb.target[r]
+        wx = pt.px[o1] - rb.x[r]
+        wy = pt.py[o1] - rb.y[r]
+    L = math.sqrt(wx * wx + wy * wy) * dist
+    return L <= 0.0 or (wx * ddx + wy * ddy) >= c.cinbound * L
+
+
 @njit(cache=True, error_model="numpy")
 def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray, count: np.ndarray, log):
     """Robot ``r`` looks for lying parts within range; broadcasts those it cannot move, and decides
@@ -156,6 +173,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             sp_f[r, 2] = min(sp_f[r, 2], math.sqrt(d2) - rch)
             continue
         sp_f[r, 2] = 0.0
+        pt.seen[j] = True
         if j == rb.target[r]:
             continue
         dist = math.sqrt(d2)
@@ -175,8 +193,10 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         else:
             if not c.conflicts or bd.part[r] >= 0 or st == WAIT or t - rb.announced_at[r, j] < c.recall:
                 continue
+            if not on_the_way(r, ddx, ddy, dist, c, rb, pt):
+                continue
             b = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c, dyn)
-            cst = cost(c.w, c.norm, dist, c.spd[r], theta, c.peff[j], pt.prio[j], c.rcost[r], b, True)
+            cst = cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b, True)
         if cst < best_c:
             best_c = cst
             best = j

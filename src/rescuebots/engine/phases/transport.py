@@ -2,9 +2,16 @@
 
 The first capable robots to arrive attach; a part moves once the capacity attached reaches its
 weight, at the slowest pusher's speed times ``min(1, capacity / (weight * effort))``, steered to
-the goal like a body of the cluster's clearance (the larger of the part's and the pushers' radii);
-the pushers ride at its centre. Below ``difficulty_threshold`` of that ratio, with conflicts on,
-the lowest-id pusher calls for aid at most every ``aid_interval`` steps. A part whose centre enters
+the goal like a body of the cluster's clearance (the larger of the part's and the pushers' radii),
+turning no faster than its slowest-turning pusher; the pushers stay where they touched the part
+(they attach at its rim and never jump), move with it and turn (at their own rates) to face its heading. A pusher whose body
+would hit debris where the part could go walks round the rim toward the part's back while the part
+waits (:func:`_reseat`). A pusher whose own speed is then below ``difficulty_threshold``
+of its maximum pushes with difficulty (MODEL.md 4: a fast robot held back by a slow partner, or a
+part too heavy or awkward for the team's capacity); with conflicts on, when more capacity would
+speed the part up (capacity below weight x effort), the lowest-id pusher calls for aid, at most
+every ``aid_interval`` steps, for the capacity missing to full speed. Helpers that come attach
+while the aid call is open and the capacity is short of weight x effort. A part whose centre enters
 the goal is delivered and the task graph's priorities flow (equation 1,
 :func:`rescuebots.model.taskgraph.deliver`).
 """
@@ -42,9 +49,10 @@ from rescuebots.engine.phases.common import (
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
-    blocked_at,
+    blocked_move,
     reveal,
     steer,
+    turn_toward,
 )
 from rescuebots.model.taskgraph import deliver
 
@@ -63,6 +71,9 @@ def arrive(r: int, j: int, t: int, c, rb, pt, log):
         rb.state[r] = PUSH
     elif pt.att_cap[j] >= c.pw[j]:
         pt.status[j] = MOVING
+        # it sets off the way the robot that completed the team faces
+        pt.phx[j] = rb.hx[r]
+        pt.phy[j] = rb.hy[r]
         for q in range(c.R):
             if rb.target[q] == j and (rb.state[q] == WAIT or q == r):
                 rb.state[q] = PUSH
@@ -70,6 +81,7 @@ def arrive(r: int, j: int, t: int, c, rb, pt, log):
             event(log, t, EV_PUSH, r, j, pt.att_cap[j], 0.0)
     else:
         rb.state[r] = WAIT
+        rb.wait_since[r] = t
         if pt.att_n[j] == 1:
             pt.last_call[j] = -(1 << 40)  # the first to wait calls at once
 
@@ -79,44 +91,98 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, pt, cm, count: np
     """A push with difficulty: the lead pusher calls for aid."""
     pt.last_aid[j] = t
     pt.aid_open[j] = True
-    if post(nb, MSG_CALL, CALL_AID, lead, j, 0.0, c.pw[j] * c.peff[j] - capsum, t, c, cm, count):
+    if post(nb, MSG_CALL, CALL_AID, lead, j, 0.0, c.pload[j] - capsum, t, c, cm, count):
         count[C_AIDS] += 1
         if log.on:
-            event(log, t, EV_CALL, lead, j, float(CALL_AID), c.pw[j] * c.peff[j] - capsum)
+            event(log, t, EV_CALL, lead, j, float(CALL_AID), c.pload[j] - capsum)
 
 
 @njit(cache=True, error_model="numpy")
-def _push(j: int, v: float, clear: float, t: int, c, pt, dyn, nav, sc: np.ndarray, count: np.ndarray):
-    """Part ``j`` moves toward the goal by ``v``; returns (moved, direction x, direction y)."""
+def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav, sc: np.ndarray, count: np.ndarray):
+    """Part ``j`` and its pushers move toward the goal by up to ``v``: the part's heading turns at
+    most the turn rate of its slowest-turning pusher ``slow``, the move is ``v`` times the cosine of
+    the heading error and never beyond the goal's centre, and it slides along debris like a robot.
+    The part (a disc of clearance ``clear``) and every pusher are swept against the debris, the
+    walls and the moving obstacles; the pushers keep their places at the part (a rigid translation)."""
     px = pt.px
     py = pt.py
     ux = c.gx - px[j]
     uy = c.gy - py[j]
+    to_goal = hyp(ux, uy)
     if c.NO > 0:
         ux, uy = steer(c.R + j, px[j], py[j], c.gx, c.gy, clear, c.P, sc[SC_MAPVER], t, c, nav, count)
     L = math.sqrt(ux * ux + uy * uy)
-    mx = 0.0
-    my = 0.0
-    moved = False
-    if L > 1e-12:
-        ux /= L
-        uy /= L
-        for a in range(5):
-            mx = ux * SLIDE_C[a] - uy * SLIDE_S[a]
-            my = ux * SLIDE_S[a] + uy * SLIDE_C[a]
-            nx_ = px[j] + v * mx
-            ny_ = py[j] + v * my
-            hit = blocked_at(nx_, ny_, clear, c, dyn)
-            if a > 0:
-                nav.nav_i[c.R + j, 1] = -1
-            if hit == -1:
-                px[j] = nx_
-                py[j] = ny_
-                moved = True
+    if L <= 1e-12:
+        return
+    ux /= L
+    uy /= L
+    hx, hy = turn_toward(pt.phx[j], pt.phy[j], ux, uy, c.cturn[slow], c.sturn[slow])
+    pt.phx[j] = hx
+    pt.phy[j] = hy
+    ce = hx * ux + hy * uy
+    if ce <= 0.0:
+        return  # turning on the spot
+    v = min(v * ce, to_goal)
+    start = pt.pstart
+    items = pt.pitems
+    stuck = -1  # the first pusher in the way of a move the part itself could make
+    for a in range(5):
+        mx = hx * SLIDE_C[a] - hy * SLIDE_S[a]
+        my = hx * SLIDE_S[a] + hy * SLIDE_C[a]
+        hit = blocked_move(px[j], py[j], px[j] + v * mx, py[j] + v * my, clear, c, dyn)
+        for e in range(start[j], start[j + 1]):
+            if hit != -1:
                 break
-            if hit >= 0 and not nav.known[hit]:
-                reveal(hit, c, nav, sc)
-    return moved, mx, my
+            r = items[e]
+            hit = blocked_move(rb.x[r], rb.y[r], rb.x[r] + v * mx, rb.y[r] + v * my, c.rrad[r], c, dyn)
+            if hit != -1 and stuck < 0:
+                stuck = r
+        if a > 0:
+            nav.nav_i[c.R + j, 1] = -1
+        if hit == -1:
+            px[j] += v * mx
+            py[j] += v * my
+            for e in range(start[j], start[j + 1]):
+                r = items[e]
+                rb.x[r] += v * mx
+                rb.y[r] += v * my
+            return
+        if hit >= 0 and not nav.known[hit]:
+            reveal(hit, c, nav, sc)
+    if stuck >= 0:
+        _reseat(stuck, j, hx, hy, c, rb, pt, dyn)
+
+
+#: A pusher in its part's way moves round the part's rim by at most this angle a step (radians).
+RESEAT = 0.3
+
+
+@njit(cache=True, error_model="numpy")
+def _reseat(r: int, j: int, hx: float, hy: float, c, rb, pt, dyn) -> None:
+    """Pusher ``r`` is in the way of its part ``j`` (its body would hit debris where the part could go):
+    it walks round the part's rim toward the part's back (opposite the heading ``hx``, ``hy``), by at
+    most :data:`RESEAT` a step, where the way round is free; the part waits for it."""
+    ox = rb.x[r] - pt.px[j]
+    oy = rb.y[r] - pt.py[j]
+    rad = hyp(ox, oy)
+    if rad <= 1e-12:
+        return
+    # the side to turn: toward the back, the shorter way
+    cross = ox * -hy - oy * -hx
+    sg = 1.0 if cross >= 0.0 else -1.0
+    back = math.acos(min(1.0, max(-1.0, -(ox * hx + oy * hy) / rad)))
+    for k in range(2):
+        a = sg * min(RESEAT, back) if k == 0 else -sg * RESEAT
+        if a == 0.0:
+            continue
+        ca = math.cos(a)
+        sa = math.sin(a)
+        nx_ = pt.px[j] + ox * ca - oy * sa
+        ny_ = pt.py[j] + ox * sa + oy * ca
+        if blocked_move(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], c, dyn) == -1:
+            rb.x[r] = nx_
+            rb.y[r] = ny_
+            return
 
 
 @njit(cache=True, error_model="numpy")
@@ -166,8 +232,6 @@ def pushers(c, rb, pt) -> None:
 @njit(cache=True, error_model="numpy")
 def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
     """Step 3: every moving part moves with its pushers; a part in the goal is delivered."""
-    x = rb.x
-    y = rb.y
     pushers(c, rb, pt)
     start = pt.pstart
     items = pt.pitems
@@ -176,12 +240,17 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: 
             continue
         capsum = 0.0
         vmin = np.inf
+        vmax = 0.0
         clear = c.prad[j]
         lead = -1
+        slow = -1
         for e in range(start[j], start[j + 1]):
             r = items[e]
+            if slow < 0 or c.cturn[r] > c.cturn[slow]:
+                slow = r
             capsum += c.rcapy[r]
             vmin = min(vmin, c.spd[r])
+            vmax = max(vmax, c.spd[r])
             clear = max(clear, c.rrad[r])
             if lead < 0:
                 lead = r
@@ -190,21 +259,19 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: 
             sc[SC_LYINGVER] += 1
             for e in range(start[j], start[j + 1]):
                 rb.state[items[e]] = WAIT
+                rb.wait_since[items[e]] = t
             continue
-        ratio = capsum / (c.pw[j] * c.peff[j])
+        ratio = capsum / c.pload[j]
         v = vmin * min(1.0, ratio)
         if ratio >= 1.0:
             pt.aid_open[j] = False
-        elif ratio < c.thr and c.conflicts and t - pt.last_aid[j] >= c.aid_every:
+        elif v < c.thr * vmax and c.conflicts and t - pt.last_aid[j] >= c.aid_every:
+            # a pusher pushes with difficulty (its speed below the threshold of its own maximum: the
+            # fastest pusher's first) and more capacity would speed the part up: the lead calls for aid
             _aid(j, lead, capsum, t, nb, c, pt, cm, count, log)
-        moved, mx, my = _push(j, v, clear, t, c, pt, dyn, nav, sc, count)
-        for e in range(start[j], start[j + 1]):
+        _push(j, v, clear, slow, t, c, rb, pt, dyn, nav, sc, count)
+        for e in range(start[j], start[j + 1]):  # the pushers turn, at their own rates, to face its way
             r = items[e]
-            if rb.state[r] == PUSH:
-                x[r] = pt.px[j]
-                y[r] = pt.py[j]
-                if moved:
-                    rb.hx[r] = mx
-                    rb.hy[r] = my
+            rb.hx[r], rb.hy[r] = turn_toward(rb.hx[r], rb.hy[r], pt.phx[j], pt.phy[j], c.cturn[r], c.sturn[r])
         if hyp(pt.px[j] - c.gx, pt.py[j] - c.gy) < c.gr:
             _delivered(j, lead, capsum, t, c, rb, pt, sc, count, log)

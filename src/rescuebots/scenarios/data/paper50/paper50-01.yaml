@@ -30,15 +30,15 @@ obstacles:
   max: [52.56, 23.18]
 dynamic_obstacles:
 - id: d0
-  position: [40.94, 63.61]
-  radius: 2.17
-  speed: 0.46
-  heading: -2.89
-  motion: random_walk
+  position: [74.28, 58.15]
+  radius: 1.8
+  heading: -1.36
 - id: d1
-  position: [54.86, 74.3]
-  radius: 1.76
-  speed: 0.55
+  position: [82.5, 56.09]
+  radius: 1.04
+  speed: 0.47
+  heading: 2.52
+  motion: random_walk
 robots:
 - id: gripper-0
   position: [37.36, 79.46]
@@ -78,29 +78,29 @@ robots:
   detection_range: 9.69
 parts:
 - id: p0
-  position: [76.11, 48.02]
-  radius: 1.9
+  position: [75.26, 29.82]
+  radius: 0.56
   weight: 2.63
   effort: 1.82
   capability: grip
 - id: p1
-  position: [11.5, 17.02]
-  radius: 1.57
-  weight: 6.33
-  effort: 1.42
+  position: [11.28, 73.77]
+  radius: 1.42
+  weight: 3.23
+  effort: 1.57
   capability: push
 - id: p2
-  position: [24.13, 74.89]
-  radius: 1.27
-  weight: 0.35
-  effort: 1.85
-  capability: lift
+  position: [76.79, 40.65]
+  radius: 0.66
+  weight: 1.19
+  effort: 1.01
+  capability: grip
 - id: p3
-  position: [30.18, 11.28]
-  radius: 1.42
-  weight: 1.42
-  effort: 0.66
-  capability: lift
+  position: [64.0, 43.01]
+  radius: 0.84
+  weight: 3.99
+  effort: 1.45
+  capability: push
 edges:
 - [p0, p1]
 - [p1, p2]

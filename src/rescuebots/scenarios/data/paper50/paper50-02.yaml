@@ -107,86 +107,86 @@ robots:
   detection_range: 6.38
 parts:
 - id: p0
-  position: [37.87, 29.88]
-  radius: 1.65
+  position: [51.27, 21.85]
+  radius: 1.69
   weight: 2.64
   effort: 1.19
   capability: push
 - id: p1
-  position: [79.0, 80.66]
-  radius: 1.02
-  weight: 4.61
-  effort: 1.82
+  position: [80.51, 11.78]
+  radius: 0.9
+  weight: 5.25
+  effort: 2.03
   capability: push
 - id: p2
-  position: [10.45, 75.28]
-  radius: 0.93
-  weight: 1.04
-  effort: 1.39
-  capability: grip
+  position: [21.37, 72.05]
+  radius: 0.69
+  weight: 0.61
+  effort: 12.86
+  capability: lift
 - id: p3
-  position: [90.63, 41.21]
-  radius: 0.76
-  weight: 8.52
-  effort: 0.73
-  capability: push
-- id: p4
-  position: [86.78, 80.8]
-  radius: 1.62
-  weight: 3.78
+  position: [72.08, 79.8]
+  radius: 1.04
+  weight: 2.02
   effort: 1.53
+  capability: grip
+- id: p4
+  position: [47.95, 29.7]
+  radius: 0.5
+  weight: 0.65
+  effort: 1.74
   capability: push
 - id: p5
-  position: [66.95, 83.27]
-  radius: 0.59
-  weight: 5.13
-  effort: 1.16
-  capability: push
+  position: [32.45, 27.83]
+  radius: 0.62
+  weight: 8.39
+  effort: 1.22
+  capability: lift
 - id: p6
-  position: [51.27, 21.85]
-  radius: 1.7
-  weight: 0.31
-  effort: 0.76
-  capability: grip
-- id: p7
-  position: [80.21, 12.15]
-  radius: 1.37
-  weight: 2.26
-  effort: 0.62
-  capability: lift
-- id: p8
-  position: [21.72, 71.78]
+  position: [25.26, 14.89]
   radius: 1.28
-  weight: 2.41
-  effort: 1.81
+  weight: 1.82
+  effort: 1.06
   capability: lift
-- id: p9
-  position: [71.89, 79.54]
-  radius: 1.45
-  weight: 5.56
+- id: p7
+  position: [66.38, 37.63]
+  radius: 1.48
+  weight: 2.9
   effort: 1.64
+  capability: grip
+- id: p8
+  position: [70.66, 84.24]
+  radius: 1.6
+  weight: 8.49
+  effort: 0.7
+  capability: push
+- id: p9
+  position: [93.34, 37.54]
+  radius: 1.7
+  weight: 4.54
+  effort: 1.06
   capability: push
 - id: p10
-  position: [47.96, 29.78]
-  radius: 0.7
-  weight: 6.63
-  effort: 1.65
+  position: [28.2, 8.09]
+  radius: 1.83
+  weight: 8.49
+  effort: 1.88
   capability: push
 - id: p11
-  position: [32.82, 28.29]
-  radius: 1.63
-  weight: 2.32
-  effort: 1.81
-  capability: grip
+  position: [83.62, 16.09]
+  radius: 1.6
+  weight: 4.09
+  effort: 1.77
+  capability: lift
 edges:
 - [p0, p1]
-- [p0, p2]
-- [p0, p3]
-- [p0, p4]
+- [p1, p2]
+- [p2, p3]
+- [p2, p4]
 - [p0, p5]
 - [p1, p6]
-- [p4, p7]
-- [p5, p8]
-- [p3, p9]
-- [p9, p10]
-- [p7, p11]
+- [p3, p7]
+- [p7, p8]
+- [p7, p9]
+- [p8, p10]
+- [p8, p11]

@@ -1,5 +1,5 @@
 name: paper50-03
-description: 'generated: graph star, 9 robots, 6 parts, 8 obstacles, 2 moving'
+description: 'generated: graph star, 9 robots, 6 parts, 8 obstacles, 1 moving'
 goal:
   position: [63.8, 35.98]
   radius: 7.6
@@ -38,11 +38,6 @@ obstacles:
   radius: 3.09
 dynamic_obstacles:
 - id: d0
-  position: [20.76, 66.77]
-  radius: 2.38
-  speed: 0.48
-  heading: -1.17
-- id: d1
   position: [3.3, 56.82]
   radius: 2.29
   speed: 0.38
@@ -131,40 +126,40 @@ robots:
   detection_range: 13.61
 parts:
 - id: p0
-  position: [84.21, 23.43]
-  radius: 0.67
+  position: [87.46, 61.31]
+  radius: 1.73
   weight: 3.79
-  effort: 1.39
+  effort: 3.98
   capability: push
 - id: p1
-  position: [79.83, 17.22]
-  radius: 1.11
-  weight: 3.98
-  effort: 1.52
+  position: [96.6, 77.76]
+  radius: 1.16
+  weight: 2.12
+  effort: 1.17
   capability: push
 - id: p2
-  position: [89.03, 11.94]
-  radius: 0.88
-  weight: 6.73
-  effort: 1.34
-  capability: lift
-- id: p3
-  position: [4.88, 96.7]
+  position: [6.74, 90.61]
   radius: 0.9
-  weight: 2.57
-  effort: 1.6
+  weight: 2.16
+  effort: 1.91
+  capability: grip
+- id: p3
+  position: [19.9, 9.78]
+  radius: 1.02
+  weight: 3.41
+  effort: 1.95
   capability: grip
 - id: p4
-  position: [88.02, 61.48]
-  radius: 1.02
-  weight: 2.63
-  effort: 0.85
-  capability: grip
+  position: [19.79, 67.32]
+  radius: 0.84
+  weight: 7.71
+  effort: 1.85
+  capability: push
 - id: p5
-  position: [95.93, 77.36]
-  radius: 1.85
-  weight: 5.23
-  effort: 1.51
+  position: [46.54, 32.51]
+  radius: 1.98
+  weight: 1.01
+  effort: 9.58
   capability: push
 edges:
 - [p0, p1]

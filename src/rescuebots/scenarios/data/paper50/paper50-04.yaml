@@ -1,5 +1,5 @@
 name: paper50-04
-description: 'generated: graph random, 8 robots, 6 parts, 6 obstacles, 0 moving'
+description: 'generated: graph random, 8 robots, 6 parts, 6 obstacles, 1 moving'
 goal:
   position: [54.34, 67.0]
   radius: 5.67
@@ -28,6 +28,13 @@ obstacles:
   shape: rect
   min: [85.25, 15.18]
   max: [88.02, 18.2]
+dynamic_obstacles:
+- id: d0
+  position: [61.52, 75.17]
+  radius: 1.34
+  speed: 0.46
+  heading: 1.96
+  motion: random_walk
 robots:
 - id: pusher-0
   position: [65.33, 8.77]
@@ -103,47 +110,47 @@ robots:
   detection_range: 11.65
 parts:
 - id: p0
-  position: [3.58, 27.74]
-  radius: 0.82
+  position: [5.94, 85.36]
+  radius: 1.29
   weight: 8.34
   effort: 1.78
   capability: push
 - id: p1
-  position: [4.47, 51.7]
-  radius: 0.89
-  weight: 3.97
-  effort: 1.38
+  position: [84.5, 34.22]
+  radius: 1.69
+  weight: 3.42
+  effort: 0.89
   capability: push
 - id: p2
-  position: [58.75, 5.94]
-  radius: 1.29
-  weight: 0.88
-  effort: 0.88
-  capability: push
+  position: [16.99, 25.2]
+  radius: 0.78
+  weight: 1.63
+  effort: 1.88
+  capability: grip
 - id: p3
-  position: [85.8, 85.23]
-  radius: 0.69
-  weight: 3.03
-  effort: 0.78
-  capability: lift
-- id: p4
-  position: [34.09, 17.34]
-  radius: 1.29
-  weight: 4.56
-  effort: 1.7
+  position: [74.62, 94.84]
+  radius: 1.7
+  weight: 6.09
+  effort: 0.89
   capability: push
-- id: p5
-  position: [25.69, 77.87]
-  radius: 1.72
+- id: p4
+  position: [42.43, 94.09]
+  radius: 0.6
   weight: 5.24
   effort: 1.98
   capability: push
+- id: p5
+  position: [81.41, 15.11]
+  radius: 1.39
+  weight: 0.35
+  effort: 20.22
+  capability: grip
 edges:
 - [p0, p1]
 - [p0, p2]
 - [p1, p3]
-- [p2, p4]
-- [p3, p5]
-- [p4, p5]
-- [p2, p1]
+- [p1, p4]
+- [p0, p5]
+- [p5, p3]
+- [p5, p2]
 - [p4, p0]

@@ -1,5 +1,5 @@
 name: paper50-05
-description: 'generated: graph none, 8 robots, 10 parts, 8 obstacles, 1 moving'
+description: 'generated: graph none, 8 robots, 10 parts, 8 obstacles, 0 moving'
 goal:
   position: [45.37, 30.34]
   radius: 7.91
@@ -36,12 +36,6 @@ obstacles:
   shape: rect
   min: [17.8, 42.67]
   max: [28.8, 53.63]
-dynamic_obstacles:
-- id: d0
-  position: [61.63, 18.53]
-  radius: 2.45
-  speed: 0.39
-  heading: -0.04
 robots:
 - id: gripper-0
   position: [68.65, 67.46]
@@ -116,62 +110,62 @@ robots:
   detection_range: 9.17
 parts:
 - id: p0
-  position: [82.53, 52.85]
-  radius: 0.8
+  position: [88.3, 65.1]
+  radius: 0.63
   weight: 0.69
-  effort: 1.12
+  effort: 14.33
   capability: lift
 - id: p1
-  position: [70.17, 61.0]
-  radius: 0.58
-  weight: 0.58
-  effort: 1.99
+  position: [97.31, 88.44]
+  radius: 1.66
+  weight: 0.48
+  effort: 17.96
   capability: push
 - id: p2
-  position: [78.09, 65.23]
-  radius: 1.14
-  weight: 4.23
-  effort: 1.66
-  capability: push
-- id: p3
-  position: [68.08, 85.43]
-  radius: 1.53
+  position: [66.52, 14.86]
+  radius: 1.51
   weight: 2.34
   effort: 1.01
-  capability: push
-- id: p4
-  position: [15.2, 82.49]
-  radius: 0.88
-  weight: 3.38
+  capability: lift
+- id: p3
+  position: [94.38, 61.91]
+  radius: 1.3
+  weight: 3.19
   effort: 1.13
+  capability: grip
+- id: p4
+  position: [18.09, 32.07]
+  radius: 1.8
+  weight: 0.52
+  effort: 1.7
   capability: push
 - id: p5
-  position: [12.2, 88.33]
-  radius: 0.6
-  weight: 0.81
-  effort: 1.98
-  capability: lift
+  position: [7.28, 3.26]
+  radius: 1.48
+  weight: 0.82
+  effort: 1.63
+  capability: push
 - id: p6
-  position: [65.06, 98.22]
-  radius: 0.75
-  weight: 2.88
-  effort: 1.8
+  position: [36.59, 61.53]
+  radius: 1.37
+  weight: 1.16
+  effort: 1.52
   capability: grip
 - id: p7
-  position: [88.88, 88.67]
-  radius: 1.12
-  weight: 0.97
-  effort: 1.48
-  capability: lift
-- id: p8
-  position: [95.1, 66.56]
-  radius: 1.37
-  weight: 2.46
-  effort: 1.41
-  capability: lift
-- id: p9
-  position: [14.43, 11.28]
-  radius: 0.92
-  weight: 2.77
+  position: [81.82, 23.5]
+  radius: 1.76
+  weight: 2.62
   effort: 1.44
-  capability: lift
+  capability: grip
+- id: p8
+  position: [21.37, 82.95]
+  radius: 1.54
+  weight: 2.24
+  effort: 1.69
+  capability: push
+- id: p9
+  position: [49.46, 61.66]
+  radius: 0.66
+  weight: 0.71
+  effort: 16.16
+  capability: grip

@@ -10,16 +10,16 @@ obstacles:
   max: [54.29, 23.4]
 dynamic_obstacles:
 - id: d0
-  position: [21.07, 78.6]
-  radius: 2.0
-  speed: 0.25
-  heading: -2.0
-  motion: random_walk
+  position: [92.88, 17.09]
+  radius: 2.2
+  speed: 0.36
+  heading: 1.27
 - id: d1
-  position: [17.26, 27.63]
-  radius: 2.44
-  speed: 0.62
-  heading: -2.21
+  position: [30.18, 27.74]
+  radius: 1.35
+  speed: 0.75
+  heading: -1.9
+  motion: random_walk
 robots:
 - id: pusher-0
   position: [77.71, 25.3]
@@ -50,41 +50,41 @@ robots:
   detection_range: 12.86
 parts:
 - id: p0
-  position: [22.18, 10.66]
-  radius: 1.8
+  position: [23.09, 42.89]
+  radius: 0.51
   weight: 2.99
   effort: 0.56
   capability: lift
 - id: p1
-  position: [39.27, 68.02]
-  radius: 1.66
-  weight: 0.39
-  effort: 0.52
+  position: [24.14, 38.82]
+  radius: 1.16
+  weight: 0.31
+  effort: 1.66
   capability: grip
 - id: p2
-  position: [8.79, 90.17]
-  radius: 1.32
-  weight: 1.69
-  effort: 1.3
+  position: [55.74, 9.46]
+  radius: 1.06
+  weight: 2.02
+  effort: 5.78
   capability: push
 - id: p3
-  position: [29.49, 23.4]
-  radius: 1.06
-  weight: 0.48
-  effort: 1.43
+  position: [56.89, 66.11]
+  radius: 0.88
+  weight: 0.92
+  effort: 1.46
   capability: grip
 - id: p4
-  position: [38.89, 55.69]
-  radius: 1.46
-  weight: 1.07
-  effort: 1.35
-  capability: grip
+  position: [20.22, 79.44]
+  radius: 0.62
+  weight: 2.55
+  effort: 1.22
+  capability: lift
 - id: p5
-  position: [9.6, 56.84]
-  radius: 1.22
-  weight: 0.58
-  effort: 1.6
-  capability: grip
+  position: [9.68, 19.43]
+  radius: 0.93
+  weight: 1.51
+  effort: 8.75
+  capability: push
 edges:
 - [p0, p1]
 - [p1, p2]

@@ -1,5 +1,5 @@
 name: paper50-08
-description: 'generated: graph tree, 6 robots, 10 parts, 8 obstacles, 1 moving'
+description: 'generated: graph tree, 6 robots, 10 parts, 8 obstacles, 3 moving'
 goal:
   position: [41.01, 56.95]
   radius: 6.39
@@ -38,10 +38,22 @@ obstacles:
   max: [17.88, 73.0]
 dynamic_obstacles:
 - id: d0
-  position: [23.2, 73.63]
-  radius: 1.92
-  speed: 0.54
-  heading: 2.51
+  position: [56.42, 45.56]
+  radius: 2.26
+  speed: 0.23
+  heading: -0.94
+  motion: random_walk
+- id: d1
+  position: [46.56, 48.54]
+  radius: 2.15
+  speed: 0.47
+  heading: -2.05
+- id: d2
+  position: [91.02, 90.2]
+  radius: 2.37
+  speed: 0.38
+  heading: -1.75
+  motion: random_walk
 robots:
 - id: pusher-0
   position: [24.85, 82.62]
@@ -99,72 +111,72 @@ robots:
   detection_range: 7.87
 parts:
 - id: p0
-  position: [37.86, 88.98]
-  radius: 1.12
+  position: [75.91, 95.35]
+  radius: 1.31
   weight: 1.11
   effort: 0.99
   capability: grip
 - id: p1
-  position: [69.71, 71.49]
-  radius: 0.75
-  weight: 4.18
-  effort: 1.55
-  capability: lift
+  position: [86.02, 75.31]
+  radius: 0.9
+  weight: 1.64
+  effort: 0.75
+  capability: grip
 - id: p2
-  position: [66.49, 94.34]
-  radius: 1.03
-  weight: 0.81
-  effort: 1.54
+  position: [79.24, 15.28]
+  radius: 1.4
+  weight: 0.97
+  effort: 6.22
   capability: grip
 - id: p3
-  position: [54.45, 92.86]
-  radius: 1.46
-  weight: 6.42
-  effort: 1.4
-  capability: lift
-- id: p4
-  position: [66.91, 7.73]
-  radius: 1.64
+  position: [42.49, 26.2]
+  radius: 1.55
   weight: 7.88
   effort: 1.84
   capability: lift
-- id: p5
-  position: [61.52, 76.01]
-  radius: 1.12
-  weight: 4.07
+- id: p4
+  position: [22.97, 73.83]
+  radius: 1.51
+  weight: 2.02
   effort: 0.68
-  capability: lift
+  capability: grip
+- id: p5
+  position: [56.09, 87.73]
+  radius: 1.85
+  weight: 2.89
+  effort: 1.81
+  capability: push
 - id: p6
-  position: [95.24, 85.62]
-  radius: 1.43
-  weight: 0.72
-  effort: 1.59
-  capability: lift
+  position: [32.75, 67.63]
+  radius: 1.91
+  weight: 1.76
+  effort: 0.62
+  capability: push
 - id: p7
-  position: [15.0, 47.93]
-  radius: 1.02
-  weight: 4.09
-  effort: 1.01
-  capability: push
-- id: p8
-  position: [53.63, 29.74]
-  radius: 1.21
-  weight: 6.99
-  effort: 1.91
-  capability: lift
-- id: p9
-  position: [53.44, 42.41]
+  position: [91.22, 55.3]
   radius: 1.03
-  weight: 0.33
-  effort: 1.7
-  capability: push
+  weight: 2.32
+  effort: 0.51
+  capability: lift
+- id: p8
+  position: [54.15, 55.08]
+  radius: 1.56
+  weight: 1.89
+  effort: 1.06
+  capability: grip
+- id: p9
+  position: [54.53, 3.49]
+  radius: 1.52
+  weight: 2.15
+  effort: 1.32
+  capability: grip
 edges:
 - [p0, p1]
 - [p1, p2]
 - [p1, p3]
 - [p0, p4]
-- [p4, p5]
-- [p5, p6]
-- [p1, p7]
-- [p6, p8]
+- [p1, p5]
+- [p0, p6]
+- [p0, p7]
+- [p4, p8]
 - [p2, p9]

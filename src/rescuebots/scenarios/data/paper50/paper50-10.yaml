@@ -1,5 +1,5 @@
 name: paper50-10
-description: 'generated: graph random, 8 robots, 11 parts, 6 obstacles, 0 moving'
+description: 'generated: graph random, 8 robots, 11 parts, 6 obstacles, 3 moving'
 goal:
   position: [37.93, 64.99]
   radius: 5.88
@@ -28,6 +28,25 @@ obstacles:
   shape: rect
   min: [25.09, 21.8]
   max: [27.13, 25.86]
+dynamic_obstacles:
+- id: d0
+  position: [30.69, 59.46]
+  radius: 2.29
+  speed: 0.77
+  heading: -1.87
+  motion: random_walk
+- id: d1
+  position: [12.05, 22.94]
+  radius: 1.9
+  speed: 0.59
+  heading: 2.24
+  motion: random_walk
+- id: d2
+  position: [21.56, 37.45]
+  radius: 1.94
+  speed: 0.3
+  heading: 2.11
+  motion: random_walk
 robots:
 - id: pusher-0
   position: [55.91, 96.77]
@@ -100,70 +119,70 @@ robots:
   detection_range: 6.12
 parts:
 - id: p0
-  position: [33.96, 38.98]
-  radius: 1.84
+  position: [25.79, 37.9]
+  radius: 0.82
   weight: 4.78
   effort: 1.67
   capability: lift
 - id: p1
-  position: [9.72, 29.1]
-  radius: 1.67
-  weight: 6.87
-  effort: 1.42
+  position: [55.05, 26.13]
+  radius: 1.46
+  weight: 3.3
+  effort: 1.67
   capability: lift
 - id: p2
-  position: [58.41, 17.11]
-  radius: 1.21
-  weight: 1.67
-  effort: 1.59
-  capability: grip
-- id: p3
-  position: [75.99, 19.19]
+  position: [87.38, 38.46]
   radius: 0.51
-  weight: 5.95
-  effort: 1.9
+  weight: 2.63
+  effort: 5.4
   capability: lift
+- id: p3
+  position: [47.48, 49.47]
+  radius: 0.67
+  weight: 3.89
+  effort: 1.3
+  capability: grip
 - id: p4
-  position: [68.81, 48.3]
-  radius: 0.72
-  weight: 1.95
-  effort: 0.74
-  capability: lift
-- id: p5
-  position: [46.81, 74.36]
-  radius: 0.96
-  weight: 7.07
-  effort: 0.66
-  capability: push
-- id: p6
-  position: [26.29, 38.15]
-  radius: 1.82
-  weight: 5.96
-  effort: 0.79
-  capability: lift
-- id: p7
-  position: [55.08, 25.99]
-  radius: 1.18
-  weight: 1.75
+  position: [56.23, 45.14]
+  radius: 0.79
+  weight: 6.81
   effort: 1.88
-  capability: lift
-- id: p8
-  position: [86.54, 38.72]
-  radius: 1.6
+  capability: push
+- id: p5
+  position: [68.05, 87.83]
+  radius: 1.18
+  weight: 1.26
+  effort: 0.94
+  capability: grip
+- id: p6
+  position: [77.99, 51.29]
+  radius: 1.77
   weight: 1.42
   effort: 0.94
   capability: grip
-- id: p9
-  position: [47.5, 49.48]
-  radius: 1.04
-  weight: 1.63
-  effort: 1.54
+- id: p7
+  position: [87.14, 86.3]
+  radius: 1.31
+  weight: 3.7
+  effort: 1.04
   capability: lift
+- id: p8
+  position: [15.52, 62.59]
+  radius: 1.08
+  weight: 3.45
+  effort: 0.99
+  capability: push
+- id: p9
+  position: [45.64, 15.15]
+  radius: 0.73
+  weight: 5.66
+  effort: 0.92
+  capability: push
 - id: p10
-  position: [56.15, 45.2]
-  radius: 1.46
-  weight: 0.56
-  effort: 1.91
+  position: [68.34, 21.89]
+  radius: 1.63
+  weight: 8.69
+  effort: 1.22
   capability: push
 edges:
 - [p0, p1]
@@ -171,13 +190,12 @@ edges:
 - [p0, p3]
 - [p2, p4]
 - [p4, p5]
-- [p5, p6]
-- [p4, p7]
-- [p6, p8]
-- [p1, p9]
-- [p5, p10]
-- [p9, p4]
-- [p4, p8]
 - [p4, p6]
-- [p10, p4]
-- [p10, p7]
+- [p0, p7]
+- [p3, p8]
+- [p8, p9]
+- [p0, p10]
+- [p5, p8]
+- [p7, p1]
+- [p7, p4]
+- [p7, p6]

@@ -1,5 +1,5 @@
 name: paper50-11
-description: 'generated: graph none, 4 robots, 12 parts, 5 obstacles, 0 moving'
+description: 'generated: graph none, 4 robots, 12 parts, 5 obstacles, 3 moving'
 goal:
   position: [36.42, 53.72]
   radius: 5.97
@@ -24,6 +24,22 @@ obstacles:
   shape: circle
   position: [66.67, 40.45]
   radius: 5.56
+dynamic_obstacles:
+- id: d0
+  position: [76.43, 63.93]
+  radius: 1.89
+  speed: 0.51
+  heading: 2.46
+- id: d1
+  position: [25.57, 68.65]
+  radius: 1.87
+  speed: 0.49
+  heading: -0.52
+- id: d2
+  position: [94.59, 16.89]
+  radius: 1.61
+  speed: 0.76
+  heading: -0.88
 robots:
 - id: pusher-0
   position: [73.81, 83.92]
@@ -63,74 +79,74 @@ robots:
   detection_range: 13.91
 parts:
 - id: p0
-  position: [85.9, 86.28]
-  radius: 1.39
+  position: [88.19, 57.11]
+  radius: 1.21
   weight: 1.93
   effort: 0.64
   capability: push
 - id: p1
-  position: [25.11, 29.03]
-  radius: 1.04
-  weight: 2.09
-  effort: 0.61
+  position: [15.85, 84.41]
+  radius: 0.52
+  weight: 0.5
+  effort: 1.04
   capability: grip
 - id: p2
-  position: [79.15, 31.26]
-  radius: 1.53
-  weight: 6.1
-  effort: 0.55
-  capability: push
+  position: [73.74, 35.61]
+  radius: 0.83
+  weight: 6.51
+  effort: 1.08
+  capability: lift
 - id: p3
-  position: [63.39, 96.59]
-  radius: 1.71
-  weight: 3.89
-  effort: 0.83
-  capability: lift
-- id: p4
-  position: [11.87, 41.95]
+  position: [47.7, 15.57]
   radius: 1.44
-  weight: 1.08
-  effort: 0.84
-  capability: push
-- id: p5
-  position: [40.02, 80.67]
-  radius: 0.86
-  weight: 3.84
-  effort: 1.07
-  capability: push
-- id: p6
-  position: [21.72, 4.12]
-  radius: 1.42
-  weight: 0.32
-  effort: 1.21
+  weight: 1.15
+  effort: 5.76
   capability: grip
-- id: p7
-  position: [88.57, 57.18]
-  radius: 0.74
-  weight: 2.4
-  effort: 1.9
-  capability: push
-- id: p8
-  position: [16.64, 83.62]
-  radius: 1.64
-  weight: 2.39
-  effort: 0.69
+- id: p4
+  position: [56.39, 52.63]
+  radius: 1.76
+  weight: 1.84
+  effort: 0.86
   capability: lift
-- id: p9
-  position: [73.76, 35.59]
+- id: p5
+  position: [78.96, 59.08]
+  radius: 1.27
+  weight: 5.88
+  effort: 1.42
+  capability: lift
+- id: p6
+  position: [39.42, 90.17]
+  radius: 0.69
+  weight: 6.77
+  effort: 1.75
+  capability: lift
+- id: p7
+  position: [4.56, 36.4]
   radius: 0.77
-  weight: 7.02
-  effort: 1.71
+  weight: 1.3
+  effort: 1.78
+  capability: lift
+- id: p8
+  position: [53.69, 61.8]
+  radius: 0.78
+  weight: 2.33
+  effort: 2.51
+  capability: grip
+- id: p9
+  position: [87.43, 31.3]
+  radius: 0.86
+  weight: 2.66
+  effort: 1.82
   capability: lift
 - id: p10
-  position: [47.66, 14.96]
-  radius: 0.6
-  weight: 2.33
-  effort: 1.38
+  position: [8.16, 47.14]
+  radius: 0.65
+  weight: 1.14
+  effort: 1.46
   capability: grip
 - id: p11
-  position: [56.45, 52.65]
-  radius: 1.37
-  weight: 5.03
-  effort: 1.26
-  capability: lift
+  position: [57.05, 61.78]
+  radius: 0.53
+  weight: 1.92
+  effort: 1.73
+  capability: push

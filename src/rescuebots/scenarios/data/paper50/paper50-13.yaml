@@ -1,5 +1,5 @@
 name: paper50-13
-description: 'generated: graph chain, 6 robots, 6 parts, 3 obstacles, 3 moving'
+description: 'generated: graph chain, 6 robots, 6 parts, 3 obstacles, 0 moving'
 goal:
   position: [42.05, 64.16]
   radius: 5.35
@@ -16,23 +16,6 @@ obstacles:
   shape: rect
   min: [62.71, 23.0]
   max: [64.21, 52.44]
-dynamic_obstacles:
-- id: d0
-  position: [21.03, 55.0]
-  radius: 2.26
-  speed: 0.66
-  heading: 0.62
-- id: d1
-  position: [29.53, 90.16]
-  radius: 1.77
-  speed: 0.51
-  heading: 2.04
-- id: d2
-  position: [12.11, 64.86]
-  radius: 2.26
-  speed: 0.29
-  heading: 0.23
-  motion: random_walk
 robots:
 - id: pusher-0
   position: [62.89, 83.5]
@@ -90,41 +73,41 @@ robots:
   detection_range: 6.02
 parts:
 - id: p0
-  position: [12.55, 31.07]
-  radius: 1.73
+  position: [52.1, 75.92]
+  radius: 0.5
   weight: 1.28
   effort: 0.68
   capability: lift
 - id: p1
-  position: [72.06, 15.59]
-  radius: 0.96
-  weight: 2.22
-  effort: 1.82
-  capability: push
+  position: [89.99, 65.91]
+  radius: 0.95
+  weight: 3.06
+  effort: 0.96
+  capability: lift
 - id: p2
-  position: [90.08, 65.95]
-  radius: 0.85
-  weight: 1.41
-  effort: 1.15
-  capability: push
+  position: [26.99, 8.64]
+  radius: 1.19
+  weight: 1.02
+  effort: 1.54
+  capability: lift
 - id: p3
-  position: [27.26, 9.12]
-  radius: 1.74
-  weight: 1.75
-  effort: 1.98
-  capability: grip
-- id: p4
   position: [95.06, 56.19]
   radius: 0.51
-  weight: 2.31
-  effort: 1.58
-  capability: lift
-- id: p5
+  weight: 2.47
+  effort: 1.46
+  capability: push
+- id: p4
   position: [91.71, 49.11]
   radius: 1.91
-  weight: 1.89
-  effort: 1.34
-  capability: grip
+  weight: 2.08
+  effort: 1.26
+  capability: lift
+- id: p5
+  position: [82.9, 20.07]
+  radius: 0.71
+  weight: 1.17
+  effort: 1.64
+  capability: lift
 edges:
 - [p0, p1]
 - [p1, p2]

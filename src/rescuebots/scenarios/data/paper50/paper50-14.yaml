@@ -1,5 +1,5 @@
 name: paper50-14
-description: 'generated: graph tree, 7 robots, 7 parts, 2 obstacles, 3 moving'
+description: 'generated: graph tree, 7 robots, 7 parts, 2 obstacles, 0 moving'
 goal:
   position: [38.73, 64.68]
   radius: 6.97
@@ -12,24 +12,6 @@ obstacles:
   shape: rect
   min: [82.75, 15.25]
   max: [85.04, 17.37]
-dynamic_obstacles:
-- id: d0
-  position: [12.64, 76.14]
-  radius: 1.55
-  speed: 0.52
-  heading: 0.08
-- id: d1
-  position: [20.09, 16.11]
-  radius: 1.24
-  speed: 0.39
-  heading: -0.74
-  motion: random_walk
-- id: d2
-  position: [4.55, 68.77]
-  radius: 1.43
-  speed: 0.44
-  heading: -0.63
-  motion: random_walk
 robots:
 - id: allround-0
   position: [29.36, 47.71]
@@ -95,51 +77,51 @@ robots:
   detection_range: 11.37
 parts:
 - id: p0
-  position: [96.94, 84.64]
-  radius: 0.64
+  position: [44.44, 43.54]
+  radius: 1.25
   weight: 0.93
-  effort: 1.75
+  effort: 13.36
   capability: lift
 - id: p1
-  position: [2.21, 41.28]
-  radius: 1.15
-  weight: 3.29
-  effort: 1.11
-  capability: push
+  position: [90.64, 24.42]
+  radius: 1.32
+  weight: 2.03
+  effort: 1.67
+  capability: lift
 - id: p2
-  position: [72.26, 6.06]
-  radius: 1.02
-  weight: 2.47
-  effort: 1.32
+  position: [46.42, 81.07]
+  radius: 1.38
+  weight: 2.08
+  effort: 1.42
   capability: lift
 - id: p3
-  position: [92.28, 48.42]
-  radius: 0.78
-  weight: 4.26
-  effort: 1.38
-  capability: lift
-- id: p4
-  position: [44.51, 43.63]
-  radius: 1.92
-  weight: 2.92
+  position: [85.4, 10.43]
+  radius: 1.88
+  weight: 3.61
   effort: 1.69
-  capability: grip
-- id: p5
-  position: [90.32, 24.63]
-  radius: 1.7
-  weight: 2.61
+  capability: push
+- id: p4
+  position: [75.66, 37.09]
+  radius: 0.97
+  weight: 3.22
   effort: 0.7
-  capability: grip
+  capability: push
+- id: p5
+  position: [11.82, 76.72]
+  radius: 0.5
+  weight: 2.96
+  effort: 1.98
+  capability: lift
 - id: p6
-  position: [46.43, 81.0]
-  radius: 1.5
-  weight: 3.57
-  effort: 1.18
+  position: [53.69, 51.16]
+  radius: 1.23
+  weight: 3.24
+  effort: 0.56
   capability: lift
 edges:
 - [p0, p1]
 - [p0, p2]
-- [p2, p3]
-- [p0, p4]
+- [p0, p3]
+- [p1, p4]
 - [p0, p5]
-- [p4, p6]
+- [p3, p6]

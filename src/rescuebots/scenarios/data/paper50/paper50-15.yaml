@@ -1,19 +1,25 @@
 name: paper50-15
-description: 'generated: graph star, 7 robots, 11 parts, 0 obstacles, 2 moving'
+description: 'generated: graph star, 7 robots, 11 parts, 0 obstacles, 3 moving'
 goal:
   position: [31.23, 37.11]
   radius: 5.72
 dynamic_obstacles:
 - id: d0
-  position: [24.8, 34.86]
-  radius: 1.97
-  speed: 0.47
-  heading: 1.82
+  position: [95.78, 92.49]
+  radius: 1.12
+  speed: 0.78
+  heading: 0.74
+  motion: random_walk
 - id: d1
-  position: [73.57, 37.88]
-  radius: 2.48
-  speed: 0.64
-  heading: -1.86
+  position: [51.28, 88.46]
+  radius: 2.45
+  speed: 0.52
+  heading: 1.11
+- id: d2
+  position: [30.87, 23.28]
+  radius: 1.94
+  speed: 0.33
+  heading: -1.82
 robots:
 - id: pusher-0
   position: [30.46, 92.7]
@@ -80,71 +86,71 @@ robots:
   detection_range: 7.31
 parts:
 - id: p0
-  position: [11.49, 38.23]
-  radius: 0.65
+  position: [65.5, 38.64]
+  radius: 1.05
   weight: 0.98
-  effort: 0.89
+  effort: 4.85
   capability: grip
 - id: p1
-  position: [44.04, 39.31]
-  radius: 0.9
-  weight: 6.35
-  effort: 0.9
+  position: [49.44, 72.39]
+  radius: 1.7
+  weight: 1.51
+  effort: 0.89
   capability: push
 - id: p2
-  position: [4.3, 11.94]
-  radius: 1.12
-  weight: 3.94
-  effort: 1.11
-  capability: lift
-- id: p3
-  position: [39.21, 49.48]
+  position: [6.66, 64.42]
   radius: 1.77
-  weight: 2.24
-  effort: 1.4
-  capability: push
-- id: p4
-  position: [94.04, 89.53]
+  weight: 2.61
+  effort: 1.14
+  capability: grip
+- id: p3
+  position: [56.89, 25.53]
   radius: 1.02
-  weight: 3.83
-  effort: 1.55
+  weight: 4.36
+  effort: 1.67
+  capability: grip
+- id: p4
+  position: [63.64, 24.53]
+  radius: 1.47
+  weight: 2.66
+  effort: 1.75
   capability: lift
 - id: p5
-  position: [46.34, 32.96]
-  radius: 1.75
-  weight: 3.8
-  effort: 1.28
-  capability: push
+  position: [77.31, 38.21]
+  radius: 1.91
+  weight: 1.37
+  effort: 0.83
+  capability: grip
 - id: p6
-  position: [56.25, 94.64]
-  radius: 0.83
-  weight: 2.23
-  effort: 1.14
-  capability: push
-- id: p7
-  position: [65.56, 38.59]
-  radius: 0.86
-  weight: 4.55
-  effort: 1.18
-  capability: lift
-- id: p8
-  position: [49.44, 72.41]
+  position: [95.86, 73.98]
   radius: 1.66
-  weight: 0.73
-  effort: 1.85
+  weight: 4.6
+  effort: 1.98
+  capability: grip
+- id: p7
+  position: [37.64, 72.17]
+  radius: 1.56
+  weight: 2.55
+  effort: 0.64
+  capability: grip
+- id: p8
+  position: [21.68, 28.17]
+  radius: 1.16
+  weight: 4.15
+  effort: 1.75
   capability: grip
 - id: p9
-  position: [6.52, 64.47]
-  radius: 1.62
-  weight: 4.37
-  effort: 0.64
+  position: [4.63, 54.42]
+  radius: 1.24
+  weight: 0.4
+  effort: 0.65
   capability: lift
 - id: p10
-  position: [56.78, 25.9]
-  radius: 1.75
-  weight: 1.15
-  effort: 1.6
-  capability: lift
+  position: [91.27, 3.73]
+  radius: 1.95
+  weight: 1.46
+  effort: 0.98
+  capability: grip
 edges:
 - [p0, p1]
 - [p0, p2]

@@ -1,14 +1,24 @@
 name: paper50-16
-description: 'generated: graph random, 5 robots, 3 parts, 0 obstacles, 1 moving'
+description: 'generated: graph random, 5 robots, 3 parts, 0 obstacles, 3 moving'
 goal:
   position: [31.6, 67.59]
   radius: 7.1
 dynamic_obstacles:
 - id: d0
-  position: [50.69, 14.19]
-  radius: 1.21
-  speed: 0.75
-  heading: 0.45
+  position: [90.7, 22.25]
+  radius: 1.86
+  speed: 0.77
+  heading: 0.86
+- id: d1
+  position: [48.99, 44.04]
+  radius: 1.89
+  heading: 2.87
+  motion: random_walk
+- id: d2
+  position: [4.64, 38.21]
+  radius: 1.42
+  speed: 0.66
+  heading: 0.12
   motion: random_walk
 robots:
 - id: allround-0
@@ -58,23 +68,23 @@ robots:
   detection_range: 13.52
 parts:
 - id: p0
-  position: [89.33, 42.93]
-  radius: 0.51
+  position: [54.29, 74.26]
+  radius: 1.2
   weight: 2.76
-  effort: 0.77
+  effort: 2.28
   capability: grip
 - id: p1
-  position: [46.25, 44.02]
-  radius: 0.92
-  weight: 6.93
-  effort: 1.37
+  position: [34.1, 27.39]
+  radius: 1.53
+  weight: 1.64
+  effort: 0.54
   capability: push
 - id: p2
-  position: [54.36, 74.6]
-  radius: 0.52
-  weight: 3.63
-  effort: 1.44
-  capability: push
+  position: [15.82, 50.69]
+  radius: 1.16
+  weight: 5.43
+  effort: 1.14
+  capability: grip
 edges:
 - [p0, p1]
-- [p0, p2]
+- [p1, p2]

@@ -1,5 +1,5 @@
 name: paper50-17
-description: 'generated: graph none, 5 robots, 9 parts, 6 obstacles, 2 moving'
+description: 'generated: graph none, 5 robots, 9 parts, 6 obstacles, 3 moving'
 goal:
   position: [68.02, 67.94]
   radius: 7.73
@@ -30,15 +30,23 @@ obstacles:
   radius: 4.49
 dynamic_obstacles:
 - id: d0
-  position: [13.65, 63.53]
-  radius: 1.86
-  speed: 0.51
-  heading: 1.3
+  position: [69.58, 46.83]
+  radius: 1.78
+  speed: 0.34
+  heading: -1.49
+  motion: random_walk
 - id: d1
-  position: [27.47, 94.49]
-  radius: 1.36
-  speed: 0.58
-  heading: -2.22
+  position: [16.72, 31.33]
+  radius: 1.95
+  speed: 0.47
+  heading: -2.14
+  motion: random_walk
+- id: d2
+  position: [55.3, 29.44]
+  radius: 2.19
+  speed: 0.33
+  heading: 2.41
+  motion: random_walk
 robots:
 - id: gripper-0
   position: [48.41, 26.31]
@@ -87,56 +95,56 @@ robots:
   detection_range: 8.93
 parts:
 - id: p0
-  position: [45.52, 47.11]
-  radius: 0.94
+  position: [96.23, 34.56]
+  radius: 0.92
   weight: 3.4
   effort: 1.85
   capability: grip
 - id: p1
-  position: [51.13, 95.42]
-  radius: 1.76
-  weight: 0.96
-  effort: 1.41
-  capability: lift
+  position: [6.53, 62.56]
+  radius: 0.9
+  weight: 4.43
+  effort: 1.76
+  capability: grip
 - id: p2
-  position: [34.89, 7.47]
-  radius: 1.94
-  weight: 4.39
-  effort: 1.2
-  capability: push
+  position: [5.29, 77.02]
+  radius: 0.9
+  weight: 2.63
+  effort: 1.29
+  capability: grip
 - id: p3
-  position: [62.52, 5.43]
-  radius: 1.05
-  weight: 1.15
-  effort: 1.86
+  position: [21.92, 65.13]
+  radius: 1.09
+  weight: 0.82
+  effort: 1.64
   capability: push
 - id: p4
-  position: [76.91, 21.92]
-  radius: 1.09
-  weight: 4.84
-  effort: 1.81
-  capability: grip
-- id: p5
-  position: [65.04, 88.75]
+  position: [88.75, 59.75]
   radius: 1.39
-  weight: 0.37
-  effort: 1.77
+  weight: 1.24
+  effort: 0.54
   capability: lift
-- id: p6
-  position: [30.58, 97.55]
-  radius: 0.7
-  weight: 0.3
-  effort: 1.58
-  capability: lift
-- id: p7
-  position: [47.09, 8.46]
-  radius: 1.66
-  weight: 1.89
-  effort: 1.86
+- id: p5
+  position: [90.73, 30.95]
+  radius: 1.62
+  weight: 4.72
+  effort: 0.7
   capability: grip
+- id: p6
+  position: [96.97, 47.07]
+  radius: 1.29
+  weight: 2.5
+  effort: 1.66
+  capability: grip
+- id: p7
+  position: [8.11, 28.39]
+  radius: 1.27
+  weight: 4.99
+  effort: 1.2
+  capability: push
 - id: p8
-  position: [28.15, 53.13]
-  radius: 0.74
-  weight: 1.86
-  effort: 1.92
+  position: [57.0, 13.2]
+  radius: 1.27
+  weight: 2.05
+  effort: 1.61
   capability: lift

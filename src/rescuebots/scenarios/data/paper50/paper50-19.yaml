@@ -1,5 +1,5 @@
 name: paper50-19
-description: 'generated: graph chain, 10 robots, 11 parts, 1 obstacles, 0 moving'
+description: 'generated: graph chain, 10 robots, 11 parts, 1 obstacles, 1 moving'
 goal:
   position: [65.43, 64.29]
   radius: 6.25
@@ -8,6 +8,13 @@ obstacles:
   shape: rect
   min: [55.13, 87.47]
   max: [69.1, 97.05]
+dynamic_obstacles:
+- id: d0
+  position: [95.5, 95.34]
+  radius: 1.9
+  speed: 0.66
+  heading: 0.68
+  motion: random_walk
 robots:
 - id: allround-0
   position: [63.82, 1.56]
@@ -100,71 +107,71 @@ robots:
   detection_range: 13.87
 parts:
 - id: p0
-  position: [79.64, 56.37]
-  radius: 1.77
+  position: [58.71, 34.94]
+  radius: 1.3
   weight: 3.42
   effort: 1.79
   capability: lift
 - id: p1
-  position: [9.57, 21.35]
-  radius: 1.48
-  weight: 2.56
-  effort: 1.45
-  capability: push
+  position: [59.53, 45.57]
+  radius: 1.15
+  weight: 2.24
+  effort: 1.48
+  capability: grip
 - id: p2
-  position: [68.98, 4.48]
-  radius: 1.47
-  weight: 1.64
-  effort: 1.49
+  position: [10.13, 3.86]
+  radius: 1.79
+  weight: 2.28
+  effort: 2.8
   capability: grip
 - id: p3
-  position: [16.76, 65.87]
-  radius: 1.06
-  weight: 3.99
-  effort: 1.79
-  capability: grip
-- id: p4
-  position: [26.97, 78.26]
-  radius: 0.98
+  position: [79.32, 26.47]
+  radius: 1.38
   weight: 0.59
   effort: 0.96
   capability: push
-- id: p5
-  position: [5.39, 81.48]
-  radius: 0.63
-  weight: 6.55
-  effort: 0.83
-  capability: lift
-- id: p6
-  position: [7.48, 11.57]
-  radius: 0.61
-  weight: 1.93
-  effort: 0.82
+- id: p4
+  position: [60.09, 41.95]
+  radius: 1.3
+  weight: 4.46
+  effort: 2.01
   capability: grip
-- id: p7
-  position: [88.92, 58.63]
-  radius: 1.75
-  weight: 2.85
-  effort: 1.05
-  capability: lift
-- id: p8
-  position: [34.8, 59.59]
+- id: p5
+  position: [62.95, 48.66]
+  radius: 1.05
+  weight: 5.79
+  effort: 1.27
+  capability: grip
+- id: p6
+  position: [16.97, 22.1]
   radius: 0.85
-  weight: 4.97
-  effort: 1.43
-  capability: lift
-- id: p9
-  position: [45.61, 9.96]
+  weight: 2.83
+  effort: 1.88
+  capability: push
+- id: p7
+  position: [95.21, 46.47]
   radius: 1.58
   weight: 5.05
   effort: 0.58
   capability: lift
-- id: p10
-  position: [2.98, 79.63]
-  radius: 0.89
-  weight: 5.26
-  effort: 1.34
+- id: p8
+  position: [56.14, 50.66]
+  radius: 1.35
+  weight: 3.13
+  effort: 0.89
   capability: lift
+- id: p9
+  position: [77.63, 17.39]
+  radius: 0.89
+  weight: 7.75
+  effort: 1.35
+  capability: lift
+- id: p10
+  position: [65.39, 26.99]
+  radius: 1.87
+  weight: 0.5
+  effort: 15.87
+  capability: push
 edges:
 - [p0, p1]
 - [p1, p2]

@@ -1,5 +1,5 @@
 name: paper50-20
-description: 'generated: graph tree, 5 robots, 4 parts, 7 obstacles, 1 moving'
+description: 'generated: graph tree, 5 robots, 4 parts, 7 obstacles, 2 moving'
 goal:
   position: [67.63, 38.65]
   radius: 7.67
@@ -34,10 +34,15 @@ obstacles:
   radius: 3.78
 dynamic_obstacles:
 - id: d0
-  position: [87.28, 45.3]
-  radius: 2.34
-  speed: 0.21
-  heading: -0.9
+  position: [55.96, 52.43]
+  radius: 1.53
+  speed: 0.39
+  heading: 1.53
+- id: d1
+  position: [47.11, 65.7]
+  radius: 1.16
+  speed: 0.74
+  heading: 2.27
   motion: random_walk
 robots:
 - id: pusher-0
@@ -87,30 +92,29 @@ robots:
   detection_range: 10.39
 parts:
 - id: p0
-  position: [12.11, 35.99]
-  radius: 0.86
+  position: [50.03, 22.69]
+  radius: 1.17
   weight: 4.67
   effort: 1.11
   capability: push
 - id: p1
-  position: [52.61, 30.11]
-  radius: 1.75
-  weight: 1.07
-  effort: 0.96
+  position: [68.65, 67.25]
+  radius: 1.92
+  effort: 1.75
   capability: grip
 - id: p2
-  position: [50.03, 22.76]
-  radius: 1.29
-  weight: 3.84
-  effort: 1.99
+  position: [33.87, 32.68]
+  radius: 0.77
+  weight: 2.8
+  effort: 0.8
   capability: push
 - id: p3
-  position: [69.2, 67.75]
-  radius: 0.55
-  weight: 7.05
-  effort: 0.77
+  position: [87.97, 88.4]
+  radius: 0.93
+  weight: 5.4
+  effort: 1.03
   capability: lift
 edges:
 - [p0, p1]
-- [p0, p2]
-- [p0, p3]
+- [p1, p2]
+- [p1, p3]

@@ -1,5 +1,5 @@
 name: paper50-21
-description: 'generated: graph star, 7 robots, 6 parts, 10 obstacles, 2 moving'
+description: 'generated: graph star, 7 robots, 6 parts, 10 obstacles, 3 moving'
 goal:
   position: [54.82, 51.78]
   radius: 7.3
@@ -46,16 +46,22 @@ obstacles:
   max: [88.43, 48.61]
 dynamic_obstacles:
 - id: d0
-  position: [44.38, 46.19]
-  radius: 1.64
-  speed: 0.68
+  position: [67.86, 51.16]
+  radius: 2.33
+  speed: 0.72
   heading: -1.0
   motion: random_walk
 - id: d1
-  position: [47.94, 63.97]
-  radius: 1.24
-  speed: 0.23
-  heading: 0.88
+  position: [70.46, 82.47]
+  radius: 1.64
+  speed: 0.69
+  heading: 2.37
+  motion: random_walk
+- id: d2
+  position: [80.92, 26.53]
+  radius: 1.49
+  speed: 0.52
+  heading: 1.17
   motion: random_walk
 robots:
 - id: gripper-0
@@ -123,41 +129,41 @@ robots:
   detection_range: 13.8
 parts:
 - id: p0
-  position: [76.98, 18.33]
-  radius: 0.76
+  position: [88.01, 75.04]
+  radius: 0.99
   weight: 2.25
-  effort: 0.59
+  effort: 2.84
   capability: grip
 - id: p1
-  position: [4.25, 27.57]
-  radius: 1.89
-  weight: 2.03
-  effort: 1.56
+  position: [77.66, 34.97]
+  radius: 1.79
+  weight: 5.57
+  effort: 1.78
   capability: lift
 - id: p2
-  position: [13.61, 53.49]
-  radius: 1.79
-  weight: 0.31
-  effort: 1.02
-  capability: lift
-- id: p3
-  position: [75.18, 87.55]
+  position: [72.92, 17.74]
   radius: 1.57
-  weight: 3.36
-  effort: 1.7
+  weight: 3.31
+  effort: 1.31
+  capability: push
+- id: p3
+  position: [47.95, 63.93]
+  radius: 1.38
+  weight: 0.45
+  effort: 1.93
   capability: lift
 - id: p4
-  position: [74.55, 25.45]
-  radius: 1.93
-  weight: 4.07
-  effort: 0.54
+  position: [6.14, 63.45]
+  radius: 0.99
+  weight: 3.85
+  effort: 1.59
   capability: lift
 - id: p5
-  position: [31.83, 45.15]
-  radius: 1.59
-  weight: 2.31
-  effort: 1.43
-  capability: grip
+  position: [96.43, 30.95]
+  radius: 1.65
+  weight: 6.14
+  effort: 1.77
+  capability: push
 edges:
 - [p0, p1]
 - [p0, p2]

@@ -22,16 +22,16 @@ obstacles:
   radius: 5.55
 dynamic_obstacles:
 - id: d0
-  position: [66.96, 36.85]
-  radius: 1.28
-  speed: 0.64
-  heading: 2.13
-- id: d1
-  position: [43.84, 8.69]
-  radius: 1.57
+  position: [43.93, 9.29]
+  radius: 2.26
   speed: 0.52
   heading: -0.67
   motion: random_walk
+- id: d1
+  position: [61.75, 42.86]
+  radius: 1.5
+  speed: 0.39
+  heading: 2.39
 robots:
 - id: pusher-0
   position: [49.89, 17.05]
@@ -88,37 +88,38 @@ robots:
   detection_range: 11.0
 parts:
 - id: p0
-  position: [79.21, 96.15]
-  radius: 1.14
+  position: [68.26, 11.01]
+  radius: 1.63
   weight: 1.82
   effort: 0.88
   capability: push
 - id: p1
-  position: [38.43, 51.02]
-  radius: 1.98
-  weight: 1.25
-  effort: 1.68
-  capability: grip
+  position: [94.12, 43.68]
+  radius: 1.33
+  weight: 4.75
+  effort: 3.88
+  capability: lift
 - id: p2
-  position: [68.39, 10.72]
-  radius: 1.28
-  weight: 10.55
-  effort: 1.33
+  position: [83.01, 5.18]
+  radius: 0.65
+  weight: 2.33
+  effort: 1.94
   capability: lift
 - id: p3
-  position: [94.72, 43.59]
-  radius: 0.68
-  weight: 1.65
-  effort: 0.65
-  capability: grip
-- id: p4
-  position: [82.75, 5.54]
-  radius: 1.03
+  position: [15.05, 87.97]
+  radius: 1.27
   weight: 1.66
   effort: 1.34
   capability: grip
+- id: p4
+  position: [48.12, 21.54]
+  radius: 1.27
+  weight: 4.84
+  effort: 1.97
+  capability: push
 edges:
 - [p0, p1]
-- [p1, p2]
-- [p0, p3]
+- [p0, p2]
+- [p1, p3]
 - [p1, p4]
+- [p0, p4]

@@ -50,21 +50,23 @@ obstacles:
   radius: 3.37
 dynamic_obstacles:
 - id: d0
-  position: [71.63, 49.86]
-  radius: 2.08
-  speed: 0.57
-  heading: 1.34
+  position: [19.22, 91.68]
+  radius: 2.4
+  speed: 0.4
+  heading: -1.83
+  motion: random_walk
 - id: d1
-  position: [40.83, 78.57]
-  radius: 1.03
-  speed: 0.68
-  heading: 1.17
+  position: [64.23, 35.66]
+  radius: 2.05
+  speed: 0.47
+  heading: 2.47
   motion: random_walk
 - id: d2
-  position: [96.98, 29.71]
-  radius: 1.94
-  speed: 0.73
-  heading: -2.18
+  position: [51.14, 35.92]
+  radius: 1.43
+  speed: 0.74
+  heading: -1.26
+  motion: random_walk
 robots:
 - id: lifter-0
   position: [33.28, 19.35]
@@ -95,74 +97,74 @@ robots:
   detection_range: 11.11
 parts:
 - id: p0
-  position: [29.73, 27.91]
-  radius: 1.55
+  position: [74.68, 85.8]
+  radius: 1.54
   weight: 1.77
   effort: 1.33
   capability: grip
 - id: p1
-  position: [23.96, 42.03]
-  radius: 0.64
-  weight: 0.92
-  effort: 1.23
-  capability: grip
-- id: p2
-  position: [56.51, 16.8]
+  position: [70.71, 47.63]
   radius: 0.65
-  weight: 0.36
-  effort: 0.69
+  weight: 1.84
+  effort: 5.04
   capability: lift
+- id: p2
+  position: [53.83, 76.27]
+  radius: 0.62
+  weight: 0.82
+  effort: 1.03
+  capability: grip
 - id: p3
-  position: [86.13, 7.54]
-  radius: 1.14
-  weight: 3.44
-  effort: 0.62
+  position: [76.07, 71.19]
+  radius: 1.04
+  weight: 2.68
+  effort: 1.2
   capability: push
 - id: p4
-  position: [83.69, 39.36]
-  radius: 1.2
-  weight: 1.75
-  effort: 1.63
+  position: [72.03, 49.86]
+  radius: 1.21
+  weight: 1.04
+  effort: 0.87
   capability: grip
 - id: p5
-  position: [2.72, 71.33]
-  radius: 0.87
-  weight: 0.86
-  effort: 1.21
-  capability: grip
-- id: p6
-  position: [2.99, 74.76]
-  radius: 1.39
-  weight: 2.11
-  effort: 1.21
-  capability: lift
-- id: p7
-  position: [85.69, 52.67]
-  radius: 1.69
-  weight: 0.87
+  position: [47.57, 3.58]
+  radius: 0.62
+  weight: 1.44
   effort: 1.92
+  capability: push
+- id: p6
+  position: [41.0, 78.04]
+  radius: 1.92
+  weight: 0.91
+  effort: 1.18
   capability: grip
+- id: p7
+  position: [78.79, 67.93]
+  radius: 0.72
+  weight: 4.59
+  effort: 2.72
+  capability: push
 - id: p8
-  position: [54.34, 70.48]
-  radius: 1.18
-  weight: 0.43
-  effort: 1.08
-  capability: grip
-- id: p9
-  position: [47.63, 43.21]
-  radius: 0.69
-  weight: 1.77
-  effort: 1.77
-  capability: grip
-- id: p10
-  position: [26.13, 53.84]
-  radius: 0.51
-  weight: 1.4
-  effort: 1.03
+  position: [98.36, 29.12]
+  radius: 0.56
+  weight: 2.9
+  effort: 1.53
   capability: lift
+- id: p9
+  position: [86.8, 16.88]
+  radius: 1.35
+  weight: 1.14
+  effort: 0.85
+  capability: lift
+- id: p10
+  position: [3.98, 53.21]
+  radius: 1.74
+  weight: 6.17
+  effort: 0.58
+  capability: push
 - id: p11
-  position: [75.78, 75.8]
-  radius: 1.53
-  weight: 0.75
-  effort: 1.74
+  position: [45.17, 23.87]
+  radius: 0.51
+  weight: 1.52
+  effort: 0.51
   capability: lift

@@ -1,5 +1,5 @@
 name: paper50-25
-description: 'generated: graph chain, 8 robots, 8 parts, 10 obstacles, 2 moving'
+description: 'generated: graph chain, 8 robots, 8 parts, 10 obstacles, 0 moving'
 goal:
   position: [41.91, 45.08]
   radius: 7.06
@@ -44,17 +44,6 @@ obstacles:
   shape: circle
   position: [20.02, 50.04]
   radius: 4.8
-dynamic_obstacles:
-- id: d0
-  position: [48.28, 79.64]
-  radius: 1.34
-  speed: 0.73
-  heading: -1.38
-- id: d1
-  position: [65.33, 9.03]
-  radius: 1.05
-  speed: 0.69
-  heading: 0.94
 robots:
 - id: lifter-0
   position: [45.07, 71.63]
@@ -129,53 +118,53 @@ robots:
   detection_range: 11.46
 parts:
 - id: p0
-  position: [16.71, 89.72]
-  radius: 1.06
+  position: [57.39, 51.35]
+  radius: 0.75
   weight: 3.68
   effort: 1.47
   capability: lift
 - id: p1
-  position: [83.47, 87.76]
-  radius: 1.75
-  weight: 8.24
-  effort: 1.46
+  position: [42.63, 58.19]
+  radius: 0.87
+  weight: 3.87
+  effort: 1.75
   capability: push
 - id: p2
-  position: [57.27, 51.33]
-  radius: 1.52
-  weight: 7.19
-  effort: 1.34
-  capability: push
-- id: p3
-  position: [42.61, 58.21]
-  radius: 0.73
+  position: [88.79, 95.16]
+  radius: 1.76
   weight: 4.07
-  effort: 1.76
+  effort: 1.32
   capability: lift
-- id: p4
-  position: [89.38, 95.85]
-  radius: 1.04
-  weight: 3.02
-  effort: 1.93
+- id: p3
+  position: [93.26, 36.74]
+  radius: 1.93
+  weight: 5.24
+  effort: 1.71
   capability: grip
-- id: p5
-  position: [93.45, 36.69]
-  radius: 1.73
+- id: p4
+  position: [97.63, 71.61]
+  radius: 1.28
   weight: 8.25
   effort: 1.01
   capability: lift
-- id: p6
-  position: [98.0, 71.78]
-  radius: 0.91
+- id: p5
+  position: [86.48, 89.39]
+  radius: 1.96
   weight: 1.5
   effort: 1.97
   capability: grip
-- id: p7
-  position: [87.11, 90.07]
-  radius: 1.14
-  weight: 1.36
-  effort: 1.77
+- id: p6
+  position: [48.29, 79.4]
+  radius: 1.72
+  weight: 1.65
+  effort: 0.73
   capability: grip
+- id: p7
+  position: [86.74, 29.22]
+  radius: 1.85
+  weight: 7.1
+  effort: 1.07
+  capability: push
 edges:
 - [p0, p1]
 - [p1, p2]

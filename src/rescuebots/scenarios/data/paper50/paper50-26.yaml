@@ -1,5 +1,5 @@
 name: paper50-26
-description: 'generated: graph tree, 9 robots, 5 parts, 10 obstacles, 0 moving'
+description: 'generated: graph tree, 9 robots, 5 parts, 10 obstacles, 1 moving'
 goal:
   position: [65.05, 50.22]
   radius: 6.28
@@ -44,6 +44,12 @@ obstacles:
   shape: rect
   min: [42.83, 69.74]
   max: [48.34, 77.94]
+dynamic_obstacles:
+- id: d0
+  position: [41.88, 17.11]
+  radius: 2.5
+  speed: 0.34
+  heading: -0.35
 robots:
 - id: allround-0
   position: [23.21, 17.43]
@@ -128,37 +134,37 @@ robots:
   detection_range: 9.19
 parts:
 - id: p0
-  position: [41.14, 82.46]
-  radius: 1.45
+  position: [46.85, 45.93]
+  radius: 1.17
   weight: 4.9
   effort: 1.26
   capability: grip
 - id: p1
-  position: [74.66, 18.57]
-  radius: 0.62
-  weight: 2.42
-  effort: 1.53
+  position: [73.56, 11.93]
+  radius: 1.29
+  weight: 4.07
+  effort: 0.62
   capability: lift
 - id: p2
-  position: [39.19, 14.45]
-  radius: 1.19
-  weight: 4.36
-  effort: 0.9
-  capability: lift
+  position: [78.41, 91.53]
+  radius: 0.94
+  weight: 1.72
+  effort: 1.43
+  capability: grip
 - id: p3
-  position: [46.85, 45.94]
-  radius: 1.25
-  weight: 5.29
-  effort: 0.94
+  position: [6.79, 87.42]
+  radius: 1.45
+  weight: 3.5
+  effort: 3.28
   capability: lift
 - id: p4
-  position: [73.48, 12.06]
-  radius: 1.45
-  weight: 0.98
-  effort: 1.76
+  position: [26.23, 90.56]
+  radius: 0.69
+  weight: 4.44
+  effort: 0.76
   capability: push
 edges:
 - [p0, p1]
-- [p1, p2]
+- [p0, p2]
 - [p0, p3]
-- [p3, p4]
+- [p0, p4]

@@ -1,5 +1,5 @@
 name: paper50-27
-description: 'generated: graph star, 6 robots, 12 parts, 3 obstacles, 1 moving'
+description: 'generated: graph star, 6 robots, 12 parts, 3 obstacles, 2 moving'
 goal:
   position: [40.83, 31.2]
   radius: 5.86
@@ -18,10 +18,16 @@ obstacles:
   radius: 5.17
 dynamic_obstacles:
 - id: d0
-  position: [35.53, 25.21]
-  radius: 2.1
-  speed: 0.42
-  heading: 2.03
+  position: [85.98, 83.99]
+  radius: 1.7
+  speed: 0.68
+  heading: -0.03
+  motion: random_walk
+- id: d1
+  position: [56.81, 36.78]
+  radius: 2.43
+  speed: 0.56
+  heading: -2.83
 robots:
 - id: lifter-0
   position: [62.41, 72.92]
@@ -79,77 +85,77 @@ robots:
   detection_range: 13.58
 parts:
 - id: p0
-  position: [24.77, 32.9]
-  radius: 1.91
+  position: [93.96, 50.37]
+  radius: 1.89
   weight: 2.45
   effort: 1.88
   capability: grip
 - id: p1
-  position: [78.12, 23.27]
-  radius: 1.09
-  weight: 1.83
-  effort: 1.33
+  position: [96.7, 3.91]
+  radius: 1.11
+  weight: 2.11
+  effort: 1.09
   capability: lift
 - id: p2
-  position: [14.52, 58.83]
-  radius: 1.76
-  weight: 0.76
-  effort: 1.99
-  capability: push
+  position: [29.39, 45.58]
+  radius: 1.77
+  weight: 3.03
+  effort: 0.74
+  capability: lift
 - id: p3
-  position: [47.49, 72.46]
-  radius: 1.34
-  weight: 5.54
-  effort: 1.77
+  position: [4.85, 69.83]
+  radius: 0.78
+  weight: 2.53
+  effort: 0.99
   capability: push
 - id: p4
-  position: [68.54, 6.46]
-  radius: 0.72
-  weight: 1.14
-  effort: 0.78
-  capability: grip
-- id: p5
-  position: [65.94, 69.79]
-  radius: 1.3
-  weight: 3.12
+  position: [14.05, 24.28]
+  radius: 1.06
+  weight: 3.53
   effort: 0.66
-  capability: grip
-- id: p6
-  position: [74.62, 15.85]
-  radius: 0.85
-  weight: 4.08
+  capability: push
+- id: p5
+  position: [72.51, 35.24]
+  radius: 1.17
+  weight: 4.66
   effort: 1.31
-  capability: grip
+  capability: push
+- id: p6
+  position: [24.59, 37.04]
+  radius: 0.93
+  weight: 7.23
+  effort: 0.79
+  capability: push
 - id: p7
-  position: [65.76, 93.9]
-  radius: 1.95
-  weight: 3.18
-  effort: 0.51
-  capability: grip
+  position: [80.95, 18.87]
+  radius: 1.19
+  weight: 1.07
+  effort: 1.05
+  capability: lift
 - id: p8
-  position: [50.38, 96.94]
-  radius: 0.86
-  weight: 1.3
-  effort: 1.79
+  position: [51.1, 63.2]
+  radius: 1.48
+  weight: 2.65
+  effort: 1.72
   capability: push
 - id: p9
-  position: [4.51, 29.38]
-  radius: 1.73
-  weight: 1.03
-  effort: 1.19
-  capability: push
+  position: [88.7, 4.53]
+  radius: 0.98
+  weight: 0.59
+  effort: 16.17
+  capability: lift
 - id: p10
-  position: [45.55, 5.51]
-  radius: 1.48
-  weight: 2.78
-  effort: 0.96
+  position: [90.03, 34.62]
+  radius: 1.6
+  weight: 3.8
+  effort: 1.39
   capability: grip
 - id: p11
-  position: [69.88, 13.75]
-  radius: 0.66
-  weight: 0.61
-  effort: 1.65
-  capability: push
+  position: [94.36, 15.6]
+  radius: 1.63
+  weight: 0.46
+  effort: 1.5
+  capability: lift
 edges:
 - [p0, p1]
 - [p0, p2]

@@ -22,21 +22,22 @@ obstacles:
   max: [22.48, 48.37]
 dynamic_obstacles:
 - id: d0
-  position: [77.05, 49.46]
-  radius: 1.21
-  speed: 0.62
-  heading: 0.42
+  position: [39.02, 92.39]
+  radius: 2.0
+  speed: 0.2
+  heading: 2.79
   motion: random_walk
 - id: d1
-  position: [92.77, 3.25]
-  radius: 1.57
-  speed: 0.77
-  heading: 1.14
+  position: [71.63, 96.66]
+  radius: 1.01
+  speed: 0.69
+  heading: -0.72
+  motion: random_walk
 - id: d2
-  position: [95.61, 79.32]
-  radius: 2.09
-  speed: 0.43
-  heading: 0.81
+  position: [48.38, 58.89]
+  radius: 1.24
+  speed: 0.35
+  heading: 1.81
 robots:
 - id: lifter-0
   position: [26.82, 69.33]
@@ -94,68 +95,68 @@ robots:
   detection_range: 6.74
 parts:
 - id: p0
-  position: [37.84, 92.5]
-  radius: 0.91
+  position: [22.71, 81.63]
+  radius: 1.15
   weight: 3.99
   effort: 1.91
   capability: lift
 - id: p1
-  position: [28.37, 29.18]
-  radius: 1.41
-  weight: 1.42
-  effort: 0.59
+  position: [93.57, 61.09]
+  radius: 1.85
+  weight: 5.68
+  effort: 1.41
   capability: push
 - id: p2
-  position: [92.92, 22.82]
-  radius: 1.34
-  weight: 3.93
-  effort: 0.53
-  capability: lift
+  position: [87.1, 41.36]
+  radius: 1.06
+  weight: 7.85
+  effort: 0.6
+  capability: push
 - id: p3
-  position: [81.73, 94.34]
-  radius: 1.01
-  weight: 9.29
-  effort: 1.06
+  position: [58.58, 68.4]
+  radius: 0.7
+  weight: 1.48
+  effort: 1.96
   capability: lift
 - id: p4
-  position: [61.08, 86.46]
-  radius: 1.89
-  weight: 1.8
-  effort: 0.7
-  capability: grip
-- id: p5
-  position: [41.39, 58.48]
-  radius: 1.21
+  position: [8.35, 85.61]
+  radius: 0.92
   weight: 1.16
   effort: 1.53
   capability: push
-- id: p6
-  position: [67.93, 9.23]
-  radius: 1.93
-  weight: 4.76
+- id: p5
+  position: [66.53, 93.17]
+  radius: 0.75
+  weight: 8.5
   effort: 0.61
-  capability: grip
+  capability: lift
+- id: p6
+  position: [66.44, 23.11]
+  radius: 1.25
+  weight: 0.99
+  effort: 1.31
+  capability: lift
 - id: p7
-  position: [85.77, 66.54]
-  radius: 0.71
-  weight: 7.15
-  effort: 1.2
-  capability: push
+  position: [10.26, 79.75]
+  radius: 1.46
+  weight: 2.1
+  effort: 1.06
+  capability: grip
 - id: p8
-  position: [92.57, 66.39]
-  radius: 1.42
-  weight: 1.76
-  effort: 1.38
+  position: [22.15, 60.09]
+  radius: 1.93
+  weight: 1.12
+  effort: 0.96
   capability: grip
 edges:
 - [p0, p1]
 - [p1, p2]
 - [p0, p3]
-- [p0, p4]
-- [p1, p5]
-- [p0, p6]
-- [p0, p7]
-- [p6, p8]
-- [p8, p1]
-- [p5, p6]
+- [p2, p4]
+- [p3, p5]
+- [p4, p6]
+- [p6, p7]
 - [p7, p8]
+- [p6, p5]
+- [p8, p5]
+- [p7, p5]

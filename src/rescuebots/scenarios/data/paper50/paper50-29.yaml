@@ -1,8 +1,20 @@
 name: paper50-29
-description: 'generated: graph none, 8 robots, 10 parts, 0 obstacles, 0 moving'
+description: 'generated: graph none, 8 robots, 10 parts, 0 obstacles, 2 moving'
 goal:
   position: [38.27, 66.36]
   radius: 6.96
+dynamic_obstacles:
+- id: d0
+  position: [18.92, 56.81]
+  radius: 1.92
+  speed: 0.79
+  heading: 1.63
+- id: d1
+  position: [85.31, 36.09]
+  radius: 1.13
+  speed: 0.36
+  heading: -0.74
+  motion: random_walk
 robots:
 - id: allround-0
   position: [77.56, 24.02]
@@ -77,61 +89,62 @@ robots:
   detection_range: 6.84
 parts:
 - id: p0
-  position: [30.07, 24.97]
-  radius: 1.26
+  position: [8.49, 66.63]
+  radius: 1.35
   weight: 2.53
   effort: 1.71
   capability: push
 - id: p1
-  position: [71.76, 39.82]
-  radius: 0.75
-  weight: 0.93
-  effort: 1.53
+  position: [56.31, 64.81]
+  radius: 1.44
+  weight: 7.93
+  effort: 0.75
   capability: push
 - id: p2
-  position: [63.79, 85.15]
-  radius: 1.46
-  weight: 3.87
-  effort: 1.16
+  position: [57.4, 17.95]
+  radius: 0.84
+  weight: 3.58
+  effort: 1.91
   capability: lift
 - id: p3
-  position: [56.56, 3.98]
-  radius: 1.68
-  weight: 5.32
-  effort: 0.84
-  capability: push
+  position: [48.68, 56.3]
+  radius: 0.73
+  weight: 4.15
+  effort: 1.2
+  capability: lift
 - id: p4
-  position: [8.94, 36.5]
-  radius: 0.69
-  weight: 2.38
-  effort: 0.73
-  capability: grip
-- id: p5
-  position: [60.34, 8.98]
-  radius: 1.92
+  position: [75.3, 41.18]
+  radius: 1.65
   weight: 4.68
   effort: 1.36
   capability: lift
-- id: p6
-  position: [66.47, 56.26]
-  radius: 1.8
+- id: p5
+  position: [4.22, 48.02]
+  radius: 1.99
   weight: 3.46
   effort: 0.52
   capability: push
+- id: p6
+  position: [84.91, 69.11]
+  radius: 1.97
+  weight: 5.1
+  effort: 0.77
+  capability: lift
 - id: p7
-  position: [18.65, 48.72]
-  radius: 1.9
-  weight: 5.41
+  position: [82.54, 94.99]
+  radius: 0.96
+  weight: 4.14
+  effort: 1.78
   capability: lift
 - id: p8
-  position: [56.18, 75.31]
-  radius: 1.62
-  weight: 5.33
-  effort: 1.23
+  position: [66.63, 43.34]
+  radius: 1.47
+  weight: 1.52
+  effort: 1.59
   capability: lift
 - id: p9
-  position: [41.24, 4.18]
-  radius: 1.94
-  weight: 1.54
-  effort: 0.96
-  capability: push
+  position: [88.26, 14.93]
+  radius: 1.41
+  weight: 3.23
+  effort: 3.15
+  capability: lift

@@ -1,5 +1,5 @@
 name: paper50-31
-description: 'generated: graph chain, 8 robots, 6 parts, 6 obstacles, 2 moving'
+description: 'generated: graph chain, 8 robots, 6 parts, 6 obstacles, 0 moving'
 goal:
   position: [57.79, 32.43]
   radius: 6.32
@@ -28,18 +28,6 @@ obstacles:
   shape: circle
   position: [72.15, 46.54]
   radius: 3.81
-dynamic_obstacles:
-- id: d0
-  position: [49.41, 42.78]
-  radius: 1.71
-  speed: 0.76
-  heading: -0.64
-  motion: random_walk
-- id: d1
-  position: [93.84, 20.3]
-  radius: 2.33
-  speed: 0.77
-  heading: 3.07
 robots:
 - id: pusher-0
   position: [59.43, 46.22]
@@ -115,41 +103,41 @@ robots:
   detection_range: 6.83
 parts:
 - id: p0
-  position: [7.48, 39.6]
-  radius: 1.8
+  position: [41.21, 74.99]
+  radius: 1.86
   weight: 3.27
   effort: 1.37
   capability: grip
 - id: p1
-  position: [62.24, 68.07]
-  radius: 1.2
-  weight: 2.04
-  effort: 1.94
+  position: [7.69, 77.66]
+  radius: 1.03
+  weight: 1.97
+  effort: 1.2
   capability: grip
 - id: p2
-  position: [41.16, 75.15]
-  radius: 1.56
-  weight: 1.36
-  effort: 1.09
-  capability: lift
+  position: [27.59, 57.6]
+  radius: 1.98
+  weight: 2.92
+  effort: 1.64
+  capability: push
 - id: p3
-  position: [8.34, 77.24]
-  radius: 1.77
-  weight: 3.28
-  effort: 1.38
+  position: [4.24, 18.55]
+  radius: 1.42
+  weight: 1.87
+  effort: 1.94
   capability: lift
 - id: p4
-  position: [27.32, 57.69]
-  radius: 1.42
-  weight: 3.19
-  effort: 1.69
-  capability: lift
-- id: p5
-  position: [4.5, 18.73]
+  position: [47.71, 49.41]
   radius: 1.69
-  weight: 3.04
-  effort: 1.94
+  weight: 0.65
+  effort: 1.45
   capability: grip
+- id: p5
+  position: [42.75, 90.71]
+  radius: 1.53
+  weight: 1.5
+  effort: 0.93
+  capability: lift
 edges:
 - [p0, p1]
 - [p1, p2]

@@ -26,20 +26,22 @@ obstacles:
   radius: 2.51
 dynamic_obstacles:
 - id: d0
-  position: [7.06, 39.13]
-  radius: 1.27
-  speed: 0.7
-  heading: -0.77
+  position: [48.14, 72.44]
+  radius: 2.32
+  speed: 0.66
+  heading: 1.61
 - id: d1
-  position: [84.55, 32.19]
-  radius: 1.46
-  speed: 0.49
-  heading: -1.1
+  position: [94.07, 48.39]
+  radius: 2.04
+  speed: 0.27
+  heading: 2.96
+  motion: random_walk
 - id: d2
-  position: [49.45, 37.42]
-  radius: 2.43
-  speed: 0.74
-  heading: 2.41
+  position: [69.3, 57.09]
+  radius: 1.95
+  speed: 0.61
+  heading: 0.47
+  motion: random_walk
 robots:
 - id: pusher-0
   position: [24.78, 16.67]
@@ -97,64 +99,64 @@ robots:
   detection_range: 11.85
 parts:
 - id: p0
-  position: [82.77, 26.57]
-  radius: 1.49
+  position: [47.02, 47.18]
+  radius: 1.7
   weight: 1.27
   effort: 1.82
   capability: grip
 - id: p1
-  position: [73.31, 55.88]
-  radius: 1.81
-  weight: 2.88
-  effort: 1.22
-  capability: grip
+  position: [65.73, 30.88]
+  radius: 1.62
+  weight: 2.39
+  effort: 5.76
+  capability: lift
 - id: p2
-  position: [40.13, 88.24]
-  radius: 1.77
-  weight: 6.71
-  effort: 1.62
+  position: [60.9, 5.42]
+  radius: 1.17
+  weight: 2.3
+  effort: 1.89
   capability: lift
 - id: p3
-  position: [68.8, 52.22]
-  radius: 1.61
-  weight: 4.18
-  effort: 1.17
+  position: [59.51, 23.81]
+  radius: 0.55
+  weight: 1.05
   capability: lift
 - id: p4
-  position: [66.72, 14.01]
-  radius: 1.48
-  weight: 0.81
-  capability: grip
-- id: p5
-  position: [88.51, 21.81]
-  radius: 1.91
+  position: [19.57, 7.32]
+  radius: 1.56
   weight: 5.91
   effort: 1.88
   capability: lift
+- id: p5
+  position: [39.07, 81.93]
+  radius: 1.01
+  weight: 7.26
+  effort: 1.35
+  capability: push
 - id: p6
-  position: [47.0, 47.16]
-  radius: 1.38
-  weight: 4.05
-  effort: 0.67
-  capability: push
-- id: p7
-  position: [66.0, 30.56]
-  radius: 0.82
-  weight: 1.79
-  effort: 1.46
-  capability: push
-- id: p8
-  position: [60.87, 5.54]
+  position: [38.27, 13.31]
   radius: 1.3
-  weight: 0.6
-  effort: 0.83
-  capability: grip
+  weight: 1.24
+  effort: 9.85
+  capability: lift
+- id: p7
+  position: [32.05, 84.26]
+  radius: 1.86
+  weight: 3.57
+  effort: 1.34
+  capability: lift
+- id: p8
+  position: [33.19, 22.59]
+  radius: 0.8
+  weight: 2.59
+  effort: 6.44
+  capability: lift
 edges:
 - [p0, p1]
 - [p1, p2]
-- [p1, p3]
-- [p0, p4]
-- [p1, p5]
-- [p1, p6]
-- [p0, p7]
-- [p2, p8]
+- [p2, p3]
+- [p1, p4]
+- [p2, p5]
+- [p5, p6]
+- [p2, p7]
+- [p7, p8]

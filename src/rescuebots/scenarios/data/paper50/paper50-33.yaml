@@ -1,5 +1,5 @@
 name: paper50-33
-description: 'generated: graph star, 6 robots, 9 parts, 9 obstacles, 3 moving'
+description: 'generated: graph star, 6 robots, 9 parts, 9 obstacles, 2 moving'
 goal:
   position: [34.45, 67.61]
   radius: 7.73
@@ -42,21 +42,15 @@ obstacles:
   max: [71.24, 68.73]
 dynamic_obstacles:
 - id: d0
-  position: [86.87, 5.83]
-  radius: 1.54
-  speed: 0.56
-  heading: 0.97
+  position: [40.87, 61.9]
+  radius: 1.99
+  speed: 0.24
+  heading: -2.47
 - id: d1
-  position: [48.64, 73.53]
-  radius: 1.04
-  speed: 0.34
-  heading: 1.56
-- id: d2
-  position: [58.76, 70.53]
-  radius: 2.07
-  speed: 0.6
-  heading: -0.61
-  motion: random_walk
+  position: [27.95, 93.6]
+  radius: 2.36
+  speed: 0.73
+  heading: 2.39
 robots:
 - id: lifter-0
   position: [57.82, 56.45]
@@ -114,59 +108,59 @@ robots:
   detection_range: 8.3
 parts:
 - id: p0
-  position: [90.58, 22.69]
-  radius: 1.95
+  position: [56.01, 93.92]
+  radius: 1.38
   weight: 3.16
   effort: 1.92
   capability: grip
 - id: p1
-  position: [11.89, 25.54]
-  radius: 1.55
-  weight: 4.02
-  effort: 0.63
+  position: [6.35, 11.49]
+  radius: 1.42
+  weight: 0.63
+  effort: 1.55
   capability: push
 - id: p2
-  position: [16.42, 83.89]
-  radius: 1.72
-  weight: 1.76
-  effort: 1.87
-  capability: push
+  position: [60.34, 89.95]
+  radius: 1.39
+  weight: 2.52
+  effort: 1.05
+  capability: grip
 - id: p3
-  position: [94.48, 5.76]
-  radius: 0.78
-  weight: 3.36
-  effort: 1.39
-  capability: lift
-- id: p4
-  position: [11.54, 41.13]
+  position: [21.53, 95.36]
   radius: 1.48
-  weight: 0.43
-  effort: 0.58
+  weight: 3.67
+  effort: 1.54
+  capability: grip
+- id: p4
+  position: [86.71, 6.03]
+  radius: 1.75
+  weight: 2.5
+  effort: 1.29
   capability: grip
 - id: p5
-  position: [64.54, 60.36]
-  radius: 1.29
-  weight: 2.29
-  effort: 1.71
-  capability: push
-- id: p6
-  position: [90.64, 41.82]
-  radius: 0.57
-  weight: 1.86
-  effort: 0.92
-  capability: push
-- id: p7
-  position: [57.89, 21.35]
-  radius: 1.17
-  weight: 1.77
-  effort: 1.33
-  capability: lift
-- id: p8
-  position: [95.91, 53.09]
-  radius: 0.9
-  weight: 1.52
-  effort: 0.93
+  position: [59.89, 64.86]
+  radius: 1.07
+  weight: 1.07
+  effort: 0.57
   capability: grip
+- id: p6
+  position: [8.69, 4.63]
+  radius: 0.93
+  weight: 2.69
+  effort: 1.16
+  capability: grip
+- id: p7
+  position: [48.64, 73.51]
+  radius: 1.07
+  weight: 2.84
+  effort: 1.86
+  capability: grip
+- id: p8
+  position: [58.93, 70.91]
+  radius: 1.2
+  weight: 6.77
+  effort: 1.3
+  capability: lift
 edges:
 - [p0, p1]
 - [p0, p2]

@@ -1,5 +1,5 @@
 name: paper50-34
-description: 'generated: graph random, 8 robots, 5 parts, 4 obstacles, 0 moving'
+description: 'generated: graph random, 8 robots, 5 parts, 4 obstacles, 2 moving'
 goal:
   position: [35.06, 45.28]
   radius: 6.5
@@ -20,6 +20,19 @@ obstacles:
   shape: circle
   position: [70.77, 74.43]
   radius: 3.88
+dynamic_obstacles:
+- id: d0
+  position: [97.18, 22.68]
+  radius: 1.72
+  speed: 0.45
+  heading: 2.13
+  motion: random_walk
+- id: d1
+  position: [86.06, 90.57]
+  radius: 1.44
+  speed: 0.23
+  heading: 0.17
+  motion: random_walk
 robots:
 - id: lifter-0
   position: [96.5, 30.62]
@@ -95,39 +108,38 @@ robots:
   detection_range: 9.47
 parts:
 - id: p0
-  position: [56.84, 55.48]
-  radius: 1.6
+  position: [16.98, 17.29]
+  radius: 1.22
   weight: 5.76
   effort: 0.64
   capability: grip
 - id: p1
-  position: [63.46, 16.92]
-  radius: 0.64
-  weight: 2.9
-  effort: 1.34
+  position: [91.89, 22.75]
+  radius: 1.7
+  weight: 2.51
+  effort: 4.42
   capability: push
 - id: p2
-  position: [26.46, 91.93]
-  radius: 1.87
-  weight: 3.45
-  effort: 0.56
-  capability: lift
-- id: p3
-  position: [16.73, 17.05]
+  position: [26.11, 25.12]
   radius: 0.87
-  weight: 2.88
-  effort: 1.36
+  weight: 2.91
+  effort: 1.49
+  capability: grip
+- id: p3
+  position: [5.62, 9.15]
+  radius: 0.6
+  weight: 2.94
+  effort: 1.56
   capability: push
 - id: p4
-  position: [92.86, 22.12]
-  radius: 0.6
-  weight: 3.07
-  effort: 1.82
+  position: [82.92, 86.31]
+  radius: 1.92
+  weight: 2.81
+  effort: 0.74
   capability: lift
 edges:
 - [p0, p1]
 - [p1, p2]
-- [p2, p3]
-- [p1, p4]
-- [p3, p1]
-- [p4, p0]
+- [p1, p3]
+- [p3, p4]
+- [p2, p0]

@@ -1,5 +1,5 @@
 name: paper50-35
-description: 'generated: graph none, 9 robots, 3 parts, 5 obstacles, 2 moving'
+description: 'generated: graph none, 9 robots, 3 parts, 5 obstacles, 1 moving'
 goal:
   position: [36.08, 58.03]
   radius: 7.88
@@ -26,15 +26,11 @@ obstacles:
   radius: 4.96
 dynamic_obstacles:
 - id: d0
-  position: [21.9, 67.15]
-  radius: 2.18
-  speed: 0.7
-  heading: 0.69
-- id: d1
-  position: [20.53, 55.12]
-  radius: 1.1
-  speed: 0.52
-  heading: 0.03
+  position: [15.55, 9.1]
+  radius: 1.92
+  speed: 0.32
+  heading: 0.34
+  motion: random_walk
 robots:
 - id: gripper-0
   position: [85.88, 77.26]
@@ -119,20 +115,20 @@ robots:
   detection_range: 7.8
 parts:
 - id: p0
-  position: [73.91, 10.89]
-  radius: 1.88
+  position: [4.65, 71.08]
+  radius: 0.54
   weight: 1.03
   effort: 0.64
   capability: push
 - id: p1
-  position: [33.87, 37.61]
-  radius: 0.67
-  weight: 7.72
-  effort: 1.16
+  position: [77.49, 21.43]
+  radius: 1.4
+  weight: 2.68
+  effort: 0.67
   capability: lift
 - id: p2
-  position: [5.78, 70.55]
-  radius: 1.75
-  weight: 1.45
-  effort: 1.24
-  capability: grip
+  position: [67.57, 81.72]
+  radius: 1.06
+  weight: 4.82
+  effort: 2.2
+  capability: lift

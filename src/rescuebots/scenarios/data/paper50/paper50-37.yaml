@@ -1,5 +1,5 @@
 name: paper50-37
-description: 'generated: graph chain, 3 robots, 11 parts, 4 obstacles, 2 moving'
+description: 'generated: graph chain, 3 robots, 11 parts, 4 obstacles, 1 moving'
 goal:
   position: [44.69, 37.97]
   radius: 6.42
@@ -22,16 +22,10 @@ obstacles:
   max: [32.04, 86.66]
 dynamic_obstacles:
 - id: d0
-  position: [69.37, 32.08]
-  radius: 1.15
-  speed: 0.65
-  heading: 2.27
-- id: d1
-  position: [62.74, 10.35]
-  radius: 1.55
-  speed: 0.35
-  heading: -1.28
-  motion: random_walk
+  position: [59.66, 88.27]
+  radius: 2.33
+  speed: 0.49
+  heading: 1.87
 robots:
 - id: pusher-0
   position: [79.01, 63.53]
@@ -62,70 +56,69 @@ robots:
   detection_range: 7.35
 parts:
 - id: p0
-  position: [79.53, 45.81]
-  radius: 1.67
+  position: [52.26, 64.86]
+  radius: 1.36
   weight: 1.47
   effort: 0.55
   capability: push
 - id: p1
-  position: [80.14, 12.5]
-  radius: 1.71
-  weight: 1.98
-  effort: 1.68
+  position: [43.61, 93.95]
+  radius: 1.47
+  weight: 2.6
+  effort: 1.71
   capability: lift
 - id: p2
-  position: [18.61, 65.06]
-  radius: 1.94
-  weight: 1.03
-  effort: 1.06
+  position: [6.32, 6.25]
+  radius: 1.43
+  weight: 1.38
+  effort: 1.5
   capability: grip
 - id: p3
-  position: [29.35, 57.37]
-  radius: 1.43
-  weight: 1.05
-  effort: 1.32
+  position: [15.99, 28.69]
+  radius: 1.82
+  weight: 0.47
+  effort: 0.78
   capability: grip
 - id: p4
-  position: [52.62, 52.24]
-  radius: 1.82
-  weight: 0.51
-  effort: 1.71
-  capability: grip
-- id: p5
-  position: [64.8, 43.63]
-  radius: 1.56
-  weight: 1.27
+  position: [97.0, 17.76]
+  radius: 1.15
+  weight: 1.11
   effort: 1.8
-  capability: push
-- id: p6
-  position: [93.46, 6.84]
-  radius: 2.0
+  capability: lift
+- id: p5
+  position: [73.57, 11.77]
   weight: 2.15
   effort: 0.65
   capability: lift
+- id: p6
+  position: [69.63, 31.84]
+  radius: 0.51
+  weight: 6.24
+  effort: 1.2
+  capability: push
 - id: p7
-  position: [29.12, 15.06]
-  radius: 0.52
-  weight: 0.67
-  effort: 1.22
+  position: [74.37, 84.36]
+  radius: 1.35
+  weight: 0.86
+  effort: 0.62
   capability: grip
 - id: p8
-  position: [28.1, 49.94]
-  radius: 0.51
-  weight: 0.83
-  effort: 1.26
-  capability: grip
+  position: [23.2, 37.14]
+  radius: 1.72
+  weight: 2.87
+  effort: 4.32
+  capability: lift
 - id: p9
-  position: [43.68, 96.71]
-  radius: 1.45
-  weight: 1.74
-  effort: 0.62
+  position: [62.76, 10.3]
+  radius: 1.49
+  weight: 1.63
+  effort: 5.43
   capability: lift
 - id: p10
-  position: [17.66, 73.57]
-  radius: 1.01
-  weight: 1.24
-  effort: 1.82
+  position: [25.67, 30.62]
+  radius: 1.29
+  weight: 0.95
+  effort: 0.98
   capability: grip
 edges:
 - [p0, p1]

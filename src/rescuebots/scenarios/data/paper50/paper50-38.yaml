@@ -1,5 +1,5 @@
 name: paper50-38
-description: 'generated: graph tree, 5 robots, 11 parts, 3 obstacles, 1 moving'
+description: 'generated: graph tree, 5 robots, 11 parts, 3 obstacles, 2 moving'
 goal:
   position: [67.59, 53.62]
   radius: 5.63
@@ -18,10 +18,15 @@ obstacles:
   radius: 4.36
 dynamic_obstacles:
 - id: d0
-  position: [72.88, 92.53]
-  radius: 1.41
-  speed: 0.6
-  heading: -1.1
+  position: [93.75, 50.61]
+  radius: 2.26
+  speed: 0.76
+  heading: -1.08
+  motion: random_walk
+- id: d1
+  position: [34.73, 58.37]
+  radius: 1.89
+  heading: 2.21
 robots:
 - id: pusher-0
   position: [49.62, 11.44]
@@ -70,79 +75,79 @@ robots:
   detection_range: 10.46
 parts:
 - id: p0
-  position: [57.99, 75.7]
-  radius: 1.95
+  position: [34.17, 31.11]
+  radius: 1.52
   weight: 3.81
   effort: 1.68
   capability: grip
 - id: p1
-  position: [3.37, 14.5]
-  radius: 1.24
-  weight: 3.79
-  effort: 1.52
+  position: [63.68, 36.09]
+  radius: 1.65
+  weight: 3.07
+  effort: 1.24
   capability: push
 - id: p2
-  position: [13.99, 5.64]
-  radius: 1.29
-  weight: 3.42
-  effort: 1.18
+  position: [35.8, 23.71]
+  radius: 1.45
+  weight: 2.45
+  effort: 1.49
   capability: lift
 - id: p3
-  position: [49.96, 58.83]
-  radius: 1.87
-  weight: 2.89
-  effort: 1.44
-  capability: lift
-- id: p4
-  position: [86.7, 68.87]
+  position: [20.77, 95.83]
   radius: 0.8
-  weight: 2.64
-  effort: 1.11
+  weight: 2.52
+  effort: 1.99
+  capability: push
+- id: p4
+  position: [48.04, 61.25]
+  radius: 1.15
+  weight: 0.36
+  effort: 1.24
   capability: grip
 - id: p5
-  position: [38.45, 6.95]
-  radius: 1.15
-  weight: 5.74
-  effort: 1.59
-  capability: lift
+  position: [69.64, 21.92]
+  radius: 1.95
+  weight: 1.35
+  effort: 0.55
+  capability: push
 - id: p6
-  position: [33.85, 30.72]
-  radius: 0.55
-  weight: 3.59
-  effort: 0.89
-  capability: grip
+  position: [9.21, 52.91]
+  radius: 1.73
+  weight: 2.86
+  effort: 1.77
+  capability: push
 - id: p7
-  position: [63.65, 36.13]
-  radius: 1.77
-  weight: 1.98
-  effort: 1.44
-  capability: push
+  position: [60.61, 91.21]
+  radius: 0.97
+  weight: 2.75
+  effort: 1.77
+  capability: lift
 - id: p8
-  position: [35.92, 23.93]
-  radius: 1.84
-  weight: 3.64
-  effort: 1.05
-  capability: push
-- id: p9
-  position: [20.66, 96.01]
-  radius: 0.61
-  weight: 1.91
-  effort: 0.97
-  capability: push
-- id: p10
-  position: [69.91, 21.54]
+  position: [72.94, 92.63]
   radius: 1.3
+  weight: 3.8
+  effort: 1.82
+  capability: grip
+- id: p9
+  position: [65.9, 33.35]
+  radius: 1.25
+  weight: 0.35
+  effort: 25.64
+  capability: lift
+- id: p10
+  position: [8.42, 76.31]
+  radius: 0.58
   weight: 2.38
-  effort: 1.94
+  effort: 1.54
   capability: grip
 edges:
 - [p0, p1]
 - [p0, p2]
 - [p0, p3]
-- [p3, p4]
-- [p2, p5]
-- [p2, p6]
-- [p4, p7]
-- [p0, p8]
+- [p2, p4]
+- [p3, p5]
+- [p1, p6]
+- [p2, p7]
+- [p1, p8]
 - [p8, p9]
-- [p1, p10]
+- [p6, p10]

@@ -1,25 +1,8 @@
 name: paper50-40
-description: 'generated: graph random, 10 robots, 11 parts, 0 obstacles, 3 moving'
+description: 'generated: graph random, 10 robots, 11 parts, 0 obstacles, 0 moving'
 goal:
   position: [42.46, 62.56]
   radius: 7.18
-dynamic_obstacles:
-- id: d0
-  position: [80.66, 58.82]
-  radius: 1.83
-  speed: 0.28
-  heading: 2.6
-- id: d1
-  position: [43.01, 14.3]
-  radius: 2.3
-  speed: 0.63
-  heading: 2.67
-  motion: random_walk
-- id: d2
-  position: [24.73, 81.36]
-  radius: 1.41
-  speed: 0.27
-  heading: 2.09
 robots:
 - id: pusher-0
   position: [15.81, 14.89]
@@ -113,82 +96,82 @@ robots:
   detection_range: 11.88
 parts:
 - id: p0
-  position: [43.09, 96.24]
-  radius: 0.82
+  position: [23.4, 31.82]
+  radius: 1.24
   weight: 2.61
   effort: 1.35
   capability: push
 - id: p1
-  position: [76.72, 49.66]
-  radius: 1.68
-  weight: 9.83
-  effort: 1.01
-  capability: push
+  position: [77.32, 2.31]
+  radius: 1.02
+  weight: 1.2
+  effort: 1.68
+  capability: grip
 - id: p2
-  position: [36.62, 50.73]
-  radius: 1.81
-  weight: 1.23
-  effort: 0.85
-  capability: grip
+  position: [14.61, 57.27]
+  radius: 0.55
+  weight: 10.59
+  effort: 0.87
+  capability: push
 - id: p3
-  position: [91.59, 8.21]
-  radius: 1.46
-  weight: 0.5
-  effort: 0.81
-  capability: lift
-- id: p4
-  position: [58.64, 63.46]
+  position: [92.71, 34.02]
   radius: 1.69
-  weight: 6.42
-  effort: 1.69
+  weight: 1.38
+  effort: 0.63
   capability: push
-- id: p5
-  position: [23.48, 31.88]
+- id: p4
+  position: [85.97, 42.8]
   radius: 1.39
-  weight: 9.15
-  effort: 1.06
-  capability: push
-- id: p6
-  position: [76.8, 3.22]
-  radius: 1.94
-  weight: 1.09
-  effort: 0.75
-  capability: grip
-- id: p7
-  position: [14.7, 57.25]
-  radius: 0.68
-  weight: 5.48
+  weight: 0.68
   effort: 1.4
   capability: push
+- id: p5
+  position: [50.7, 92.22]
+  radius: 1.78
+  weight: 0.74
+  effort: 1.94
+  capability: grip
+- id: p6
+  position: [2.91, 74.99]
+  radius: 1.64
+  weight: 3.63
+  effort: 0.68
+  capability: push
+- id: p7
+  position: [28.33, 29.51]
+  radius: 1.25
+  weight: 0.91
+  effort: 0.76
+  capability: grip
 - id: p8
-  position: [92.61, 34.06]
-  radius: 1.8
-  weight: 4.53
-  effort: 1.27
-  capability: lift
+  position: [40.15, 96.26]
+  radius: 1.15
+  weight: 2.31
+  effort: 1.6
+  capability: grip
 - id: p9
-  position: [86.25, 42.74]
-  radius: 1.01
-  weight: 8.87
-  effort: 1.25
+  position: [51.93, 22.4]
+  radius: 1.26
+  weight: 4.67
+  effort: 1.24
   capability: push
 - id: p10
-  position: [50.71, 92.78]
-  radius: 1.15
-  weight: 4.4
-  effort: 1.38
-  capability: push
+  position: [69.2, 12.72]
+  radius: 1.46
+  weight: 2.06
+  effort: 3.52
+  capability: grip
 edges:
 - [p0, p1]
 - [p0, p2]
-- [p0, p3]
-- [p2, p4]
-- [p3, p5]
-- [p2, p6]
-- [p1, p7]
-- [p3, p8]
-- [p2, p9]
-- [p2, p10]
-- [p3, p4]
-- [p5, p10]
 - [p1, p3]
+- [p0, p4]
+- [p2, p5]
+- [p4, p6]
+- [p6, p7]
+- [p4, p8]
+- [p4, p9]
+- [p7, p10]
+- [p5, p1]
+- [p10, p6]
+- [p0, p7]

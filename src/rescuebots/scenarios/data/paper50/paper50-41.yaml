@@ -1,163 +1,181 @@
 name: paper50-41
-description: 'generated: graph none, 9 robots, 12 parts, 1 obstacles, 0 moving'
+description: 'generated: graph none, 8 robots, 10 parts, 6 obstacles, 3 moving'
 goal:
-  position: [47.18, 30.53]
-  radius: 6.14
+  position: [65.1, 69.69]
+  radius: 5.41
 obstacles:
 - id: b0
   shape: rect
-  min: [33.24, 17.59]
-  max: [37.77, 24.59]
+  min: [74.65, 48.33]
+  max: [79.97, 61.3]
+- id: c1
+  shape: circle
+  position: [38.03, 7.91]
+  radius: 3.69
+- id: b2
+  shape: rect
+  min: [27.62, 12.63]
+  max: [35.35, 23.7]
+- id: b3
+  shape: rect
+  min: [28.2, 43.72]
+  max: [30.6, 51.79]
+- id: c4
+  shape: circle
+  position: [6.09, 68.66]
+  radius: 4.3
+- id: b5
+  shape: rect
+  min: [16.72, 17.16]
+  max: [30.11, 23.46]
+dynamic_obstacles:
+- id: d0
+  position: [39.68, 37.56]
+  radius: 1.96
+  speed: 0.77
+  heading: 1.36
+  motion: random_walk
+- id: d1
+  position: [87.11, 79.37]
+  radius: 2.29
+  speed: 0.58
+  heading: -2.99
+- id: d2
+  position: [66.06, 63.94]
+  radius: 1.74
+  speed: 0.38
+  heading: -2.3
+  motion: random_walk
 robots:
-- id: allround-0
-  position: [71.3, 59.45]
-  heading: 0.63
-  speed: 1.12
-  turn_rate: 0.37
-  capabilities: [push, grip, lift]
-  capacity: 2.24
-  operating_cost: 2.47
-  detection_range: 8.45
-- id: pusher-1
-  position: [21.94, 5.64]
-  heading: 0.28
-  speed: 0.95
-  turn_rate: 0.72
+- id: pusher-0
+  position: [44.89, 16.1]
+  heading: -1.16
+  speed: 0.84
+  turn_rate: 0.56
   capabilities: [push]
-  capacity: 3.72
-  operating_cost: 0.88
-  detection_range: 6.91
-- id: pusher-2
-  position: [64.05, 14.57]
-  heading: 0.69
-  speed: 1.15
-  turn_rate: 0.62
-  capabilities: [push]
-  capacity: 3.65
+  capacity: 2.97
   operating_cost: 1.1
-  detection_range: 6.34
-- id: gripper-3
-  position: [21.04, 3.51]
-  heading: 1.38
+  detection_range: 12.28
+- id: allround-1
+  position: [45.02, 42.15]
+  heading: -1.26
   speed: 1.06
-  turn_rate: 0.35
-  capabilities: [grip]
-  capacity: 1.37
-  operating_cost: 1.06
-  detection_range: 7.04
-- id: gripper-4
-  position: [66.23, 42.91]
-  heading: 0.98
-  turn_rate: 0.32
-  capabilities: [grip]
-  capacity: 1.18
-  operating_cost: 0.89
-  detection_range: 10.03
-- id: lifter-5
-  position: [15.34, 6.23]
-  heading: -2.18
-  speed: 0.78
-  turn_rate: 0.78
+  turn_rate: 0.75
+  capabilities: [push, grip, lift]
+  capacity: 2.6
+  operating_cost: 2.83
+  detection_range: 13.28
+- id: lifter-2
+  position: [80.16, 11.3]
+  heading: -2.56
+  speed: 0.97
+  turn_rate: 0.41
   capabilities: [lift, push]
-  capacity: 5.59
-  operating_cost: 1.83
-  detection_range: 13.32
-- id: lifter-6
-  position: [76.36, 21.59]
-  heading: -0.22
-  speed: 0.95
-  turn_rate: 0.72
-  capabilities: [lift, push]
-  capacity: 4.55
-  operating_cost: 2.33
-  detection_range: 9.28
-- id: lifter-7
-  position: [35.27, 81.47]
-  heading: 1.4
+  capacity: 5.15
+  operating_cost: 2.35
+  detection_range: 10.45
+- id: allround-3
+  position: [16.03, 39.52]
+  heading: -0.94
   speed: 0.83
-  turn_rate: 0.3
-  capabilities: [lift, push]
-  capacity: 4.13
-  operating_cost: 1.97
-  detection_range: 12.6
-- id: gripper-8
-  position: [84.79, 15.89]
-  heading: -1.79
-  speed: 1.58
-  turn_rate: 0.63
+  turn_rate: 0.68
+  capabilities: [push, grip, lift]
+  capacity: 2.87
+  operating_cost: 3.53
+  detection_range: 7.93
+- id: gripper-4
+  position: [7.1, 52.82]
+  heading: -1.3
+  speed: 1.06
+  turn_rate: 0.68
   capabilities: [grip]
-  capacity: 1.12
-  operating_cost: 0.82
-  detection_range: 8.03
+  capacity: 1.82
+  operating_cost: 0.95
+  detection_range: 7.59
+- id: gripper-5
+  position: [12.62, 64.21]
+  heading: -2.72
+  speed: 1.21
+  turn_rate: 0.66
+  capabilities: [grip]
+  capacity: 1.02
+  operating_cost: 0.8
+  detection_range: 12.45
+- id: lifter-6
+  position: [23.4, 90.83]
+  heading: -1.09
+  speed: 0.96
+  capabilities: [lift, push]
+  capacity: 3.34
+  operating_cost: 1.6
+  detection_range: 12.95
+- id: gripper-7
+  position: [61.42, 25.68]
+  heading: -0.36
+  speed: 1.17
+  turn_rate: 0.51
+  capabilities: [grip]
+  capacity: 1.22
+  operating_cost: 0.89
+  detection_range: 8.89
 parts:
 - id: p0
-  position: [27.21, 40.57]
-  radius: 1.31
-  weight: 0.45
-  effort: 0.9
+  position: [56.41, 18.9]
+  radius: 1.9
+  weight: 3.93
+  effort: 1.49
   capability: push
 - id: p1
-  position: [21.26, 10.52]
-  radius: 0.82
-  weight: 2.65
-  effort: 1.62
-  capability: lift
-- id: p2
-  position: [5.97, 23.67]
-  radius: 1.03
-  weight: 8.21
-  effort: 1.16
-  capability: push
-- id: p3
-  position: [33.07, 86.73]
-  radius: 0.58
-  weight: 3.73
-  effort: 1.29
-  capability: push
-- id: p4
-  position: [65.91, 64.72]
-  radius: 1.87
-  weight: 1.95
-  effort: 0.72
-  capability: push
-- id: p5
-  position: [11.27, 82.08]
-  weight: 1.03
-  effort: 1.82
-  capability: lift
-- id: p6
-  position: [96.05, 54.24]
-  radius: 0.72
-  weight: 4.1
-  effort: 0.95
-  capability: lift
-- id: p7
-  position: [72.97, 33.14]
-  radius: 1.04
-  weight: 1.14
-  effort: 1.08
-  capability: lift
-- id: p8
-  position: [55.41, 5.94]
-  radius: 1.35
-  weight: 3.95
-  effort: 0.63
-  capability: lift
-- id: p9
-  position: [78.55, 78.8]
-  radius: 0.71
-  weight: 8.88
-  effort: 1.61
-  capability: push
-- id: p10
-  position: [63.88, 96.94]
-  radius: 1.94
-  weight: 1.51
+  position: [44.22, 81.78]
+  radius: 1.95
+  weight: 4.98
   effort: 1.13
   capability: lift
-- id: p11
-  position: [53.68, 50.62]
-  radius: 2.0
-  weight: 2.44
-  effort: 1.8
+- id: p2
+  position: [73.34, 78.9]
+  radius: 1.97
+  weight: 2.54
+  effort: 3.68
+  capability: lift
+- id: p3
+  position: [50.95, 86.91]
+  radius: 0.65
+  weight: 5.71
+  effort: 1.37
   capability: push
+- id: p4
+  position: [18.04, 72.77]
+  radius: 1.78
+  weight: 8.37
+  effort: 1.27
+  capability: push
+- id: p5
+  position: [59.61, 14.75]
+  radius: 0.56
+  weight: 1.52
+  effort: 1.61
+  capability: lift
+- id: p6
+  position: [37.35, 27.21]
+  radius: 1.61
+  weight: 0.43
+  effort: 0.76
+  capability: push
+- id: p7
+  position: [65.38, 15.89]
+  radius: 0.78
+  weight: 5.52
+  effort: 1.89
+  capability: lift
+- id: p8
+  position: [5.4, 26.5]
+  radius: 1.66
+  weight: 5.07
+  effort: 0.73
+  capability: push
+- id: p9
+  position: [95.22, 57.4]
+  radius: 0.94
+  weight: 0.84
+  effort: 0.69
+  capability: grip

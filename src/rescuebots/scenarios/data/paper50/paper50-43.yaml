@@ -1,5 +1,5 @@
 name: paper50-43
-description: 'generated: graph chain, 5 robots, 12 parts, 9 obstacles, 0 moving'
+description: 'generated: graph chain, 5 robots, 12 parts, 9 obstacles, 2 moving'
 goal:
   position: [68.55, 36.09]
   radius: 6.87
@@ -40,6 +40,18 @@ obstacles:
   shape: rect
   min: [92.39, 4.44]
   max: [97.46, 6.65]
+dynamic_obstacles:
+- id: d0
+  position: [55.48, 9.65]
+  radius: 2.07
+  speed: 0.48
+  heading: 2.7
+  motion: random_walk
+- id: d1
+  position: [21.43, 55.6]
+  radius: 2.37
+  speed: 0.7
+  heading: 3.14
 robots:
 - id: gripper-0
   position: [75.88, 63.72]
@@ -88,76 +100,75 @@ robots:
   detection_range: 13.45
 parts:
 - id: p0
-  position: [34.18, 46.1]
-  radius: 1.51
+  position: [41.23, 50.44]
+  radius: 1.06
   weight: 1.43
   effort: 0.87
   capability: lift
 - id: p1
-  position: [27.25, 37.21]
-  radius: 0.78
-  weight: 2.41
-  effort: 0.92
+  position: [53.55, 22.95]
+  radius: 1.23
+  weight: 1.16
+  effort: 0.78
   capability: lift
 - id: p2
-  position: [84.48, 53.59]
-  radius: 0.93
-  weight: 1.17
-  effort: 1.66
+  position: [80.66, 95.12]
+  radius: 0.63
+  weight: 1.2
+  effort: 1.28
   capability: lift
 - id: p3
-  position: [78.26, 6.01]
-  radius: 1.62
-  weight: 1.28
-  effort: 0.63
-  capability: lift
+  position: [17.11, 15.29]
+  radius: 0.98
+  weight: 0.58
+  effort: 0.79
+  capability: push
 - id: p4
-  position: [83.34, 11.87]
-  radius: 1.21
-  weight: 4.69
-  effort: 0.98
-  capability: push
-- id: p5
-  position: [41.32, 50.44]
-  radius: 1.57
-  weight: 1.09
+  position: [28.86, 10.84]
+  radius: 1.06
+  weight: 0.75
   effort: 1.48
-  capability: push
-- id: p6
-  position: [53.52, 23.21]
-  radius: 1.68
-  weight: 2.36
+  capability: grip
+- id: p5
+  position: [50.95, 69.31]
+  radius: 1.75
+  weight: 1.48
   effort: 0.85
-  capability: lift
+  capability: grip
+- id: p6
+  position: [91.16, 52.18]
+  radius: 1.16
+  weight: 2.52
+  effort: 0.8
+  capability: push
 - id: p7
-  position: [80.06, 94.24]
-  radius: 1.57
-  weight: 1.01
-  effort: 1.23
+  position: [91.6, 41.42]
+  radius: 0.51
+  weight: 2.8
+  effort: 1.53
   capability: grip
 - id: p8
-  position: [17.34, 15.53]
-  radius: 1.32
-  weight: 1.66
-  effort: 0.73
+  position: [57.95, 12.79]
+  radius: 0.89
+  weight: 3.2
+  effort: 1.28
   capability: lift
 - id: p9
-  position: [29.06, 11.22]
-  radius: 1.53
-  weight: 2.32
-  effort: 0.51
-  capability: push
-- id: p10
-  position: [50.97, 69.66]
-  radius: 0.89
-  weight: 1.23
-  effort: 0.9
-  capability: grip
-- id: p11
-  position: [91.45, 52.2]
-  radius: 0.82
-  weight: 1.03
+  position: [25.06, 11.42]
+  weight: 1.58
   effort: 1.5
+  capability: lift
+- id: p10
+  position: [59.1, 49.95]
+  radius: 1.7
+  weight: 1.44
+  effort: 1.79
+  capability: lift
+- id: p11
+  position: [44.18, 82.59]
+  radius: 0.65
+  weight: 3.1
+  effort: 1.12
   capability: grip
 edges:
 - [p0, p1]

@@ -1,5 +1,5 @@
 name: paper50-44
-description: 'generated: graph tree, 5 robots, 9 parts, 6 obstacles, 3 moving'
+description: 'generated: graph tree, 5 robots, 9 parts, 6 obstacles, 1 moving'
 goal:
   position: [66.75, 69.81]
   radius: 6.23
@@ -30,22 +30,10 @@ obstacles:
   radius: 5.88
 dynamic_obstacles:
 - id: d0
-  position: [72.33, 55.98]
-  radius: 1.78
-  speed: 0.37
-  heading: 1.69
-- id: d1
-  position: [54.66, 52.72]
-  radius: 2.13
-  speed: 0.69
-  heading: -1.61
-  motion: random_walk
-- id: d2
-  position: [22.2, 68.38]
-  radius: 2.36
-  speed: 0.26
-  heading: 0.35
-  motion: random_walk
+  position: [81.54, 88.55]
+  radius: 1.36
+  speed: 0.32
+  heading: 1.24
 robots:
 - id: allround-0
   position: [39.22, 40.1]
@@ -93,65 +81,65 @@ robots:
   detection_range: 7.1
 parts:
 - id: p0
-  position: [44.96, 17.75]
-  radius: 1.17
+  position: [24.3, 77.49]
+  radius: 1.58
   weight: 1.01
   effort: 0.54
   capability: push
 - id: p1
-  position: [82.15, 16.54]
-  radius: 1.26
-  weight: 0.94
-  effort: 1.86
+  position: [57.89, 89.44]
+  radius: 1.94
+  weight: 6.96
+  effort: 1.26
   capability: push
 - id: p2
-  position: [28.98, 56.43]
-  radius: 0.77
-  weight: 1.09
-  effort: 0.85
+  position: [36.71, 37.23]
+  radius: 1.15
+  weight: 4.32
+  effort: 1.07
   capability: lift
 - id: p3
-  position: [88.01, 79.43]
-  radius: 0.6
-  weight: 3.06
-  effort: 1.15
-  capability: grip
+  position: [8.68, 34.23]
+  radius: 0.59
+  weight: 7.06
+  effort: 1.75
+  capability: push
 - id: p4
-  position: [61.93, 96.14]
-  radius: 1.64
-  weight: 1.31
-  effort: 0.59
-  capability: grip
-- id: p5
-  position: [24.39, 77.39]
-  radius: 1.74
+  position: [78.91, 23.82]
+  radius: 1.63
   weight: 0.69
   effort: 1.03
   capability: lift
+- id: p5
+  position: [54.08, 92.64]
+  radius: 1.09
+  weight: 3.13
+  effort: 3.69
+  capability: lift
 - id: p6
-  position: [58.11, 90.57]
-  radius: 0.59
-  weight: 3.16
-  effort: 1.11
-  capability: push
+  position: [52.23, 72.63]
+  radius: 1.14
+  weight: 0.79
+  effort: 1.25
+  capability: lift
 - id: p7
-  position: [36.9, 37.41]
-  radius: 1.83
-  weight: 1.59
-  effort: 1.79
+  position: [56.11, 28.62]
+  radius: 0.72
+  weight: 1.78
+  effort: 0.74
   capability: lift
 - id: p8
-  position: [9.86, 34.68]
-  radius: 1.97
-  weight: 2.17
-  effort: 1.14
-  capability: push
+  position: [75.27, 14.22]
+  radius: 1.98
+  weight: 3.13
+  effort: 1.71
+  capability: grip
 edges:
 - [p0, p1]
 - [p0, p2]
-- [p2, p3]
+- [p0, p3]
 - [p3, p4]
-- [p3, p5]
-- [p1, p6]
+- [p2, p5]
+- [p3, p6]
 - [p3, p7]
 - [p4, p8]

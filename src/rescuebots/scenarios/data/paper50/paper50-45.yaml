@@ -14,10 +14,10 @@ obstacles:
   max: [31.3, 43.2]
 dynamic_obstacles:
 - id: d0
-  position: [73.94, 51.38]
-  radius: 2.3
-  speed: 0.45
-  heading: 2.18
+  position: [82.16, 34.25]
+  radius: 1.36
+  speed: 0.44
+  heading: 3.11
 robots:
 - id: gripper-0
   position: [8.62, 59.62]
@@ -84,46 +84,46 @@ robots:
   detection_range: 7.02
 parts:
 - id: p0
-  position: [12.41, 29.52]
-  radius: 1.38
+  position: [56.15, 37.92]
+  radius: 0.78
   weight: 2.77
   effort: 0.74
   capability: push
 - id: p1
-  position: [90.54, 31.05]
-  radius: 0.72
-  weight: 1.91
-  effort: 1.04
+  position: [56.38, 84.48]
+  radius: 1.57
+  weight: 1.2
+  effort: 5.02
   capability: grip
 - id: p2
-  position: [3.66, 40.05]
-  radius: 0.52
-  weight: 5.8
-  effort: 1.57
-  capability: push
-- id: p3
-  position: [6.14, 13.18]
-  radius: 1.39
-  weight: 3.64
-  effort: 1.86
+  position: [68.91, 84.85]
+  radius: 1.86
+  weight: 5.22
+  effort: 0.83
   capability: grip
-- id: p4
-  position: [51.07, 72.08]
-  radius: 0.5
+- id: p3
+  position: [74.66, 51.42]
+  radius: 0.9
   weight: 4.04
-  effort: 0.98
-  capability: lift
+  effort: 1.92
+  capability: push
+- id: p4
+  position: [42.37, 83.34]
+  radius: 0.99
+  weight: 1.29
+  effort: 1.27
+  capability: grip
 - id: p5
-  position: [56.08, 38.04]
-  radius: 1.27
-  weight: 3.42
-  effort: 1.09
+  position: [8.41, 49.16]
+  radius: 0.96
+  weight: 0.86
+  effort: 0.93
   capability: push
 - id: p6
-  position: [56.39, 84.54]
-  radius: 1.49
-  weight: 1.12
-  effort: 1.38
+  position: [49.37, 74.89]
+  radius: 1.59
+  weight: 3.9
+  effort: 2.0
   capability: grip
 edges:
 - [p0, p1]

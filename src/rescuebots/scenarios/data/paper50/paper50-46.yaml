@@ -18,10 +18,10 @@ obstacles:
   max: [26.09, 73.49]
 dynamic_obstacles:
 - id: d0
-  position: [51.28, 42.89]
-  radius: 1.8
-  speed: 0.41
-  heading: -1.18
+  position: [63.39, 22.14]
+  radius: 1.91
+  speed: 0.47
+  heading: -0.7
   motion: random_walk
 robots:
 - id: pusher-0
@@ -107,23 +107,23 @@ robots:
   detection_range: 9.35
 parts:
 - id: p0
-  position: [52.24, 22.51]
-  radius: 1.16
+  position: [15.61, 22.11]
+  radius: 1.82
   weight: 3.25
   effort: 0.85
   capability: push
 - id: p1
-  position: [29.27, 58.35]
-  radius: 0.72
-  weight: 1.26
-  effort: 1.78
+  position: [29.94, 53.0]
+  radius: 0.84
+  weight: 6.94
+  effort: 0.72
   capability: push
 - id: p2
-  position: [63.68, 15.46]
-  radius: 1.62
-  weight: 4.49
-  effort: 1.99
-  capability: push
+  position: [51.3, 42.76]
+  radius: 0.93
+  weight: 3.24
+  effort: 1.29
+  capability: lift
 edges:
 - [p0, p1]
-- [p1, p2]
+- [p0, p2]

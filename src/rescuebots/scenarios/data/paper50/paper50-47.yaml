@@ -60,32 +60,32 @@ robots:
   detection_range: 11.41
 parts:
 - id: p0
-  position: [77.71, 90.05]
-  radius: 1.1
+  position: [50.94, 52.77]
+  radius: 1.69
   weight: 0.33
   effort: 1.82
   capability: push
 - id: p1
-  position: [3.71, 70.65]
-  radius: 0.86
-  weight: 1.65
-  effort: 0.57
+  position: [34.53, 69.76]
+  radius: 0.78
+  weight: 0.43
+  effort: 0.86
   capability: grip
 - id: p2
-  position: [32.1, 50.95]
-  radius: 0.83
-  weight: 5.14
-  effort: 1.68
+  position: [95.29, 54.03]
+  radius: 1.74
+  weight: 1.25
+  effort: 0.71
   capability: push
 - id: p3
-  position: [52.8, 56.8]
-  radius: 1.25
-  weight: 6.79
-  effort: 1.74
-  capability: lift
+  position: [23.23, 91.12]
+  radius: 0.89
+  weight: 0.99
+  effort: 1.31
+  capability: push
 - id: p4
-  position: [59.05, 34.49]
-  radius: 0.68
-  weight: 4.01
-  effort: 0.89
-  capability: lift
+  position: [34.03, 11.84]
+  radius: 0.97
+  weight: 2.81
+  effort: 0.53
+  capability: grip

@@ -15,6 +15,7 @@ generator:
   - 0
   - 3
   heavy_share: 0.25
+  hard_share: 0.2
   concave_share: 0.2
   world:
   - 100.0

@@ -1,5 +1,5 @@
 name: smoke-00
-description: 'generated: graph chain, 3 robots, 4 parts, 3 obstacles, 0 moving'
+description: 'generated: graph chain, 3 robots, 4 parts, 3 obstacles, 1 moving'
 goal:
   position: [55.0, 65.89]
   radius: 7.33
@@ -16,6 +16,13 @@ obstacles:
   shape: rect
   min: [72.42, 53.54]
   max: [81.06, 67.49]
+dynamic_obstacles:
+- id: d0
+  position: [65.15, 15.6]
+  radius: 2.31
+  speed: 0.71
+  heading: 2.8
+  motion: random_walk
 robots:
 - id: pusher-0
   position: [22.38, 17.04]
@@ -46,29 +53,29 @@ robots:
   detection_range: 12.78
 parts:
 - id: p0
-  position: [66.83, 16.69]
-  radius: 1.31
+  position: [44.3, 25.13]
+  radius: 1.26
   weight: 0.96
   effort: 0.64
   capability: grip
 - id: p1
-  position: [44.32, 25.21]
-  radius: 1.4
-  weight: 4.95
-  effort: 1.04
-  capability: lift
-- id: p2
   position: [40.64, 11.27]
   radius: 0.98
-  weight: 0.35
-  effort: 1.08
+  weight: 0.62
+  effort: 5.91
   capability: grip
+- id: p2
+  position: [94.0, 23.19]
+  radius: 1.97
+  weight: 1.1
+  effort: 1.72
+  capability: lift
 - id: p3
-  position: [94.56, 22.86]
-  radius: 1.38
-  weight: 2.33
-  effort: 1.97
-  capability: push
+  position: [66.58, 30.73]
+  radius: 0.73
+  weight: 0.84
+  effort: 1.46
+  capability: grip
 edges:
 - [p0, p1]
 - [p1, p2]

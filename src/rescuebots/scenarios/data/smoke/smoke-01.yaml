@@ -1,15 +1,8 @@
 name: smoke-01
-description: 'generated: graph tree, 3 robots, 4 parts, 0 obstacles, 1 moving'
+description: 'generated: graph tree, 3 robots, 4 parts, 0 obstacles, 0 moving'
 goal:
   position: [60.81, 34.48]
   radius: 5.57
-dynamic_obstacles:
-- id: d0
-  position: [85.63, 26.79]
-  radius: 1.8
-  speed: 0.71
-  heading: 2.83
-  motion: random_walk
 robots:
 - id: gripper-0
   position: [97.8, 31.22]
@@ -40,30 +33,30 @@ robots:
   detection_range: 6.42
 parts:
 - id: p0
-  position: [85.05, 56.62]
-  radius: 1.42
+  position: [34.3, 70.88]
+  radius: 1.61
   weight: 3.21
   effort: 0.66
   capability: lift
 - id: p1
-  position: [19.67, 75.72]
-  radius: 0.84
-  weight: 0.63
-  effort: 0.59
-  capability: grip
-- id: p2
-  position: [17.62, 34.29]
-  radius: 1.57
-  weight: 1.99
-  effort: 1.49
+  position: [10.61, 88.77]
+  radius: 1.49
+  weight: 0.48
+  effort: 0.84
   capability: lift
+- id: p2
+  position: [53.22, 72.6]
+  radius: 1.21
+  weight: 0.83
+  effort: 1.52
+  capability: grip
 - id: p3
-  position: [71.31, 9.89]
-  radius: 0.62
-  weight: 1.74
-  effort: 1.09
+  position: [7.31, 86.43]
+  radius: 0.74
+  weight: 6.21
+  effort: 1.95
   capability: push
 edges:
 - [p0, p1]
-- [p1, p2]
+- [p0, p2]
 - [p0, p3]

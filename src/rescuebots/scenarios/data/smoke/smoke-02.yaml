@@ -51,28 +51,28 @@ robots:
   detection_range: 13.6
 parts:
 - id: p0
-  position: [16.27, 80.72]
-  radius: 1.4
+  position: [76.43, 33.12]
+  radius: 0.64
   weight: 4.25
   effort: 0.88
   capability: lift
 - id: p1
-  position: [90.09, 76.09]
-  radius: 1.27
-  weight: 3.44
-  effort: 1.03
+  position: [46.87, 64.24]
+  radius: 0.81
+  weight: 4.49
+  effort: 1.27
   capability: push
 - id: p2
-  position: [64.13, 58.06]
-  radius: 1.2
-  weight: 4.65
-  effort: 1.05
-  capability: lift
-- id: p3
-  position: [92.13, 11.57]
-  radius: 1.92
-  weight: 3.94
+  position: [58.14, 93.22]
+  radius: 0.7
+  weight: 1.7
   effort: 0.7
+  capability: push
+- id: p3
+  position: [11.54, 61.78]
+  radius: 1.88
+  weight: 1.2
+  effort: 6.36
   capability: grip
 edges:
 - [p0, p1]

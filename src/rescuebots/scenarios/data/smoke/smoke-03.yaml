@@ -1,8 +1,14 @@
 name: smoke-03
-description: 'generated: graph none, 4 robots, 4 parts, 0 obstacles, 0 moving'
+description: 'generated: graph none, 4 robots, 4 parts, 0 obstacles, 1 moving'
 goal:
   position: [69.0, 65.38]
   radius: 5.7
+dynamic_obstacles:
+- id: d0
+  position: [10.13, 47.62]
+  radius: 1.77
+  speed: 0.59
+  heading: 0.53
 robots:
 - id: lifter-0
   position: [42.81, 89.84]
@@ -42,26 +48,26 @@ robots:
   detection_range: 9.45
 parts:
 - id: p0
-  position: [17.82, 5.15]
-  radius: 0.58
+  position: [73.05, 2.66]
+  radius: 1.3
   weight: 3.14
-  effort: 1.75
+  effort: 3.21
   capability: grip
 - id: p1
-  position: [58.65, 74.86]
-  radius: 0.7
-  weight: 1.9
-  effort: 1.07
+  position: [23.87, 69.48]
+  radius: 1.62
+  weight: 0.71
+  effort: 1.72
   capability: grip
 - id: p2
-  position: [27.51, 72.73]
-  radius: 1.96
-  weight: 3.03
-  effort: 0.77
-  capability: lift
-- id: p3
-  position: [2.27, 23.48]
+  position: [46.76, 79.13]
   radius: 0.91
-  weight: 4.9
-  effort: 1.81
-  capability: lift
+  weight: 0.52
+  effort: 0.89
+  capability: push
+- id: p3
+  position: [47.7, 54.58]
+  radius: 0.89
+  weight: 4.23
+  effort: 1.38
+  capability: push

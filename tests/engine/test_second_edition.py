@@ -1,0 +1,219 @@
+"""The model's second edition (MODEL.md 4, 7, 8.4, 14), each rule on a scenario built for it:
+waiting with patience and the causes of failure, the effort term, and robots that act in a fair order."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rescuebots.engine import kernel as K
+from rescuebots.engine.api import evaluate, failure_codes, run_mission
+from rescuebots.model.cost import normalisation
+from rescuebots.model.io import scenario_from_data
+from rescuebots.model.weights import load_weights
+from tests.conftest import base_data
+from tests.engine.test_behaviour import events
+
+INTUITIVE = load_weights("intuitive")
+
+
+def two_heavy_parts(patience, *, step_limit: int = 5000, mirrored: bool = True):
+    """Two robots of capacity 1, each beside a part of weight 2 it finds at once, far from the
+    other: each waits at its part for a helper who is waiting too (the paper's protocol deadlocks).
+    Mirrored about x = 50, so that the two robots would also leave their parts in step."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0}
+    d["goal"] = {"position": [50.0, 90.0], "radius": 5.0}
+    d["robots"] = [
+        {"id": "a", "position": [10.0, 20.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
+        {"id": "b", "position": [90.0, 20.0], "heading": np.pi, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
+    ]
+    d["parts"] = [
+        {"id": "p", "position": [14.0, 20.0], "radius": 1.0, "weight": 2.0, "capability": "push"},
+        {"id": "q", "position": [86.0 if mirrored else 80.0, 20.0], "radius": 1.0, "weight": 2.0, "capability": "push"},
+    ]
+    d["protocol"] = {"wait_patience": patience}
+    d["limits"] = {"step_limit": step_limit}
+    return scenario_from_data(d, "deadlock")
+
+
+def test_the_papers_protocol_deadlocks_and_says_so():
+    res = run_mission(two_heavy_parts(None, step_limit=3000), INTUITIVE, conflicts=False, trace=True)
+    assert not res.completed
+    assert res.failure == "deadlock"
+    assert res.counters["ended_deadlocked"] == 1 and res.counters["waits_abandoned"] == 0
+    assert (res.trace.robots[-1, :, 3] == K.WAIT).all()  # both still waiting at the end
+
+
+def test_with_patience_the_same_mission_ends_though_the_robots_are_mirrored():
+    for seed in range(4):
+        res = run_mission(two_heavy_parts(100), INTUITIVE, conflicts=False, seed=seed, trace=True)
+        assert res.completed, (seed, res.failure)
+        assert res.counters["waits_abandoned"] >= 1
+        leaves = [e for e in events(res, K.EV_LEAVE) if e[4] == 2.0]  # out of patience
+        assert leaves and leaves[0][0] >= 100  # not before its patience ran out
+        assert len({int(e[0]) for e in leaves}) == len(leaves)  # never two leaving in the same step
+
+
+def test_a_part_nobody_sensed_is_lost_in_the_search():
+    d = base_data()
+    d["parts"][0]["position"] = [30.0, 90.0]
+    d["robots"][0]["detection_range"] = 2.0
+    d["limits"] = {"step_limit": 5}
+    res = run_mission(scenario_from_data(d, "hidden"), INTUITIVE)
+    assert res.failure == "lost in the search" and res.counters["parts_never_found"] == 1
+    ok = run_mission(scenario_from_data(base_data(), "found"), INTUITIVE)
+    assert ok.completed and ok.failure is None and ok.counters["parts_never_found"] == 0
+
+
+def test_failure_codes_of_a_batch_match_each_missions_cause():
+    sc = [two_heavy_parts(None, step_limit=800), two_heavy_parts(200, step_limit=3000)]
+    ev = evaluate(sc, INTUITIVE, trials=3, seed=5, conflicts=False)
+    codes = failure_codes(ev.completed, ev.counters)[0]
+    assert (codes[:, 0] == 0).all()  # deadlock every trial
+    assert (codes[:, 1] == -1).all()  # completed every trial
+    for t in range(3):
+        one = run_mission(sc[0], INTUITIVE, conflicts=False, seed=5, trial=t)
+        assert one.failure == "deadlock"
+
+
+def test_the_effort_term_is_the_parts_weight_times_its_effort_factor():
+    """A robot that weighs only effort goes for the lighter of two parts with the same effort factor."""
+    d = base_data()
+    d["robots"][0].update(position=[50.0, 50.0], heading=0.0)
+    d["parts"] = [  # at the same distance and angle; the heavier one first, so that a tie would pick it
+        {"id": "heavy", "position": [50.0, 55.0], "radius": 1.0, "weight": 1.8, "effort": 1.0, "capability": "push"},
+        {"id": "light", "position": [50.0, 45.0], "radius": 1.0, "weight": 0.5, "effort": 1.0, "capability": "push"},
+    ]
+    s = scenario_from_data(d, "effort")
+    assert normalisation(s)[3] == 1.8  # the largest weight x effort
+    w = np.zeros(7)
+    w[3] = 1.0
+    res = run_mission(s, w, trace=True)
+    first = events(res, K.EV_FOUND)[0]
+    assert s.parts[int(first[3])].id == "light"
+
+
+def test_mirrored_identical_robots_win_a_race_equally_often():
+    """Two identical robots at mirrored places reach one light part in the same step: whoever acts
+    first takes it. With robots acting in id order robot 0 would always win."""
+    d = base_data()
+    d["goal"] = {"position": [50.0, 90.0], "radius": 5.0}
+    d["robots"] = [
+        {"id": "left", "position": [44.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
+        {"id": "right", "position": [56.0, 50.0], "heading": np.pi, "capabilities": ["push"], "capacity": 2.0},
+    ]
+    d["parts"] = [{"id": "p", "position": [50.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"}]
+    d["limits"] = {"step_limit": 30}
+    s = scenario_from_data(d, "race")
+    wins = np.zeros(2, dtype=int)
+    n = 200
+    for seed in range(n):
+        res = run_mission(s, INTUITIVE, seed=seed, trace=True)
+        joins = events(res, K.EV_JOIN)
+        assert len(joins) == 1 and int(joins[0][0]) == int(events(res, K.EV_LEAVE)[0][0])  # a race, decided in one step
+        wins[int(joins[0][2])] += 1
+    # binomial(200, 1/2): within 3.5 standard deviations (7.1) of 100
+    assert abs(wins[0] - n / 2) <= 25, wins
+
+
+def test_a_hard_push_calls_for_aid_and_the_helper_speeds_it_up():
+    """A lone robot pushes a part whose weight x effort is three times its capacity: its speed is a
+    third of its maximum, below the difficulty threshold (MODEL.md 4). It calls for aid; a searching
+    robot comes, joins, and the part moves faster."""
+    d = base_data()
+    d["goal"] = {"position": [90.0, 50.0], "radius": 4.0}
+    d["robots"] = [
+        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0},
+        {"id": "b", "position": [20.0, 80.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0, "detection_range": 1.0},
+    ]
+    d["parts"] = [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "effort": 3.0, "capability": "push"}]
+    res = run_mission(scenario_from_data(d, "aid"), INTUITIVE, trace=True)
+    assert res.completed and res.counters["aid_calls"] >= 1
+    aid = [e for e in events(res, K.EV_CALL) if int(e[4]) == K.CALL_AID]
+    joins = events(res, K.EV_JOIN)
+    helper = [e for e in joins if int(e[2]) == 1]
+    assert aid and helper and helper[0][0] > aid[0][0]
+    t_join = int(helper[0][0])
+    x = res.trace.parts[:, 0, 0]
+    before = x[t_join - 5] - x[t_join - 10]
+    after = x[t_join + 10] - x[t_join + 5]
+    assert abs(before - 5 / 3) < 0.05, before  # a third of full speed, alone
+    assert after > 2.5 * before, (before, after)  # capacity 3 of 3: full speed
+
+
+def test_no_heading_changes_faster_than_the_turn_rate_in_any_state_pushers_included():
+    from rescuebots.scenarios.library import load_named_scenario
+
+    for name in ("cart", "paper50-03", "paper50-07"):
+        s = load_named_scenario(name)
+        res = run_mission(s, INTUITIVE, seed=1, trace=True)
+        h = res.trace.robots[:, :, 2]
+        turn = np.array([r.turn_rate for r in s.robots])
+        dh = np.abs((np.diff(h, axis=0) + np.pi) % (2 * np.pi) - np.pi)
+        assert (dh <= turn[None, :] + 1e-9).all(), (name, np.argwhere(dh > turn[None, :] + 1e-9)[:5])
+        pushing = res.trace.robots[1:, :, 3] == K.PUSH
+        assert pushing.any() and (dh[pushing] > 0).any()  # pushers turn too (the check is not empty)
+
+
+def _inside_debris_along_the_way(s, res) -> list:
+    """Steps and robots whose body touched debris at any point of a move (start to end of each step)."""
+    from rescuebots.model.geometry import pack_obstacles, segment_obstacle_distance
+
+    obs = pack_obstacles(s)
+    rob = res.trace.robots
+    bad = []
+    for r, body in enumerate(s.robots):
+        for t in range(rob.shape[0] - 1):
+            x0, y0, x1, y1 = rob[t, r, 0], rob[t, r, 1], rob[t + 1, r, 0], rob[t + 1, r, 1]
+            if any(segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < body.radius - 1e-9 for k in range(obs.shape[0])):
+                bad.append((t, r))
+    return bad
+
+
+def test_no_body_passes_through_debris_at_the_largest_speed():
+    """A robot of the schema's largest speed sees a part behind a thin wall: no move crosses the wall,
+    and it still delivers (it goes round), the part landing in the goal without overshooting it."""
+    from rescuebots.model.scenario import Robot
+
+    top = Robot.model_fields["speed"].metadata
+    vmax = next(m.le for m in top if hasattr(m, "le"))
+    d = base_data()
+    d["goal"] = {"position": [10.0, 50.0], "radius": 4.0}
+    d["robots"] = [{"id": "a", "position": [20.0, 50.0], "heading": 0.0, "speed": vmax, "turn_rate": 3.0, "capabilities": ["push"],
+                    "capacity": 2.0, "detection_range": 1.0}]
+    d["parts"] = [{"id": "p", "position": [80.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"}]
+    d["obstacles"] = [{"id": "wall", "shape": "rect", "min": [50.0, 20.0], "max": [50.3, 80.0]}]
+    d["limits"] = {"step_limit": 3000}
+    s = scenario_from_data(d, "fast")
+    res = run_mission(s, INTUITIVE, trace=True)
+    assert _inside_debris_along_the_way(s, res) == []
+    for name in ("cart", "paper50-07"):
+        from rescuebots.scenarios.library import load_named_scenario
+
+        sc = load_named_scenario(name)
+        assert _inside_debris_along_the_way(sc, run_mission(sc, INTUITIVE, seed=2, trace=True)) == [], name
+
+
+def test_a_fast_robot_delivers_without_overshooting_the_goal():
+    """Speed 20, a part 45 units from a goal of radius 5: before, the part oscillated round the goal."""
+    d = base_data()
+    d["robots"][0].update(speed=20.0, turn_rate=3.0)
+    res = run_mission(scenario_from_data(d, "speed20"), INTUITIVE, trace=True)
+    assert res.completed and res.steps < 20, res.steps
+
+
+def test_a_pusher_attaches_at_the_rim_and_never_jumps():
+    from rescuebots.scenarios.library import load_named_scenario
+
+    s = load_named_scenario("cart")
+    res = run_mission(s, INTUITIVE, seed=3, trace=True)
+    rob = res.trace.robots
+    step = np.hypot(*np.diff(rob[:, :, :2], axis=0).transpose(2, 0, 1))
+    speed = np.array([r.speed for r in s.robots])
+    assert (step <= speed[None, :] + 1e-9).all()  # no robot ever moves faster than its speed
+    for e in events(res, K.EV_JOIN):
+        t, r, j = int(e[0]), int(e[2]), int(e[3])
+        gap = np.hypot(*(rob[t, r, :2] - res.trace.parts[t, j, :2]))
+        moved = np.hypot(*(res.trace.parts[t, j, :2] - res.trace.parts[t - 1, j, :2]))  # a moving part came closer
+        rim = s.parts[j].radius + s.robots[r].radius
+        assert rim - moved - 1e-9 <= gap <= rim + K.CONTACT + moved + 1e-9, (t, r, j, gap, rim)  # at the rim, not at the centre
