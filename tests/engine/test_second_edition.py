@@ -217,3 +217,46 @@ def test_a_pusher_attaches_at_the_rim_and_never_jumps():
         moved = np.hypot(*(res.trace.parts[t, j, :2] - res.trace.parts[t - 1, j, :2]))  # a moving part came closer
         rim = s.parts[j].radius + s.robots[r].radius
         assert rim - moved - 1e-9 <= gap <= rim + K.CONTACT + moved + 1e-9, (t, r, j, gap, rim)  # at the rim, not at the centre
+
+
+def test_a_lone_robot_fetches_the_part_it_sensed_while_busy():
+    """On its way to the goal with part A, the robot passes part B, off its way (no in-bound
+    decision). After delivering A it goes straight back for B, out of its sight by then."""
+    d = base_data()
+    d["parts"] = [
+        {"id": "a", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+        {"id": "b", "position": [50.0, 58.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+    ]
+    s = scenario_from_data(d, "memory")
+    for seed in range(3):
+        res = run_mission(s, INTUITIVE, seed=seed, trace=True)
+        assert res.completed
+        t_a = res.delivered["a"]
+        rob = res.trace.robots[:, 0, :2]
+        b = np.array([50.0, 58.0])
+        assert np.hypot(*(rob[t_a] - b)) > 20  # out of range when it is free again
+        assert np.hypot(*(rob[t_a] - b)) - np.hypot(*(rob[t_a + 20] - b)) > 12  # heading for it at once (after turning round)
+        join_b = [e for e in events(res, K.EV_JOIN) if int(e[3]) == 1]
+        assert join_b and join_b[0][0] - t_a < 40, (seed, t_a, join_b)
+
+
+def test_the_swept_box_test_equals_the_exact_segment_distance():
+    """`capsule_meets_box` (slabs and corners) against `segment_obstacle_distance` on random moves
+    near random boxes, degenerate moves (a point) included."""
+    from rescuebots.engine.phases.navigation import capsule_meets_box
+    from rescuebots.model.geometry import segment_obstacle_distance
+
+    rng = np.random.default_rng(12)
+    for i in range(20000):
+        ax, ay = rng.uniform(0, 10, 2)
+        bx, by = ax + rng.uniform(0.1, 5), ay + rng.uniform(0.1, 5)
+        x0, y0 = rng.uniform(-5, 20, 2)
+        x1, y1 = (x0, y0) if i % 10 == 0 else (x0 + rng.normal(0, 3), y0 + rng.normal(0, 3))
+        if i % 7 == 0:
+            x1 = x0  # axis-parallel moves
+        rad = rng.uniform(0.05, 2.0)
+        d = segment_obstacle_distance(x0, y0, x1, y1, np.array([1.0, ax, ay, bx, by]))
+        if abs(d - rad) < 1e-9:
+            continue  # on the boundary either answer is right
+        assert capsule_meets_box(x0, y0, x1, y1, rad, ax, ay, bx, by) == (d < rad), (x0, y0, x1, y1, rad, ax, ay, bx, by, d)
+

@@ -109,11 +109,19 @@ def draw(root: np.uint64, purpose: int, a: int, b: int) -> float:
 
 
 @njit(cache=True)
-def normal(state: np.ndarray) -> float:
-    """A standard normal draw (Box-Muller) from ``state``."""
+def normal(state: np.ndarray, spare: np.ndarray) -> float:
+    """A standard normal draw from ``state``: Box-Muller gives two from two uniforms; the second is
+    kept in ``spare`` (float64 (2,): [whether one is kept, its value]) for the next call."""
+    if spare[0] != 0.0:
+        spare[0] = 0.0
+        return spare[1]
     u1 = uniform(state)
     u2 = uniform(state)
-    return math.sqrt(-2.0 * math.log(1.0 - u1)) * math.cos(2.0 * math.pi * u2)
+    m = math.sqrt(-2.0 * math.log(1.0 - u1))
+    a = 2.0 * math.pi * u2
+    spare[0] = 1.0
+    spare[1] = m * math.sin(a)
+    return m * math.cos(a)
 
 
 @njit(cache=True)

@@ -137,7 +137,8 @@ structref.define_proxy(Scen, ScenType, list(Scen.FIELDS))
 class Robots(structref.StructRefProxy):
     """The robots (R,): pose (x, y, unit heading hx, hy), state and target part, search waypoint,
     progress toward a target, faults, own coverage map, sensing caches, what each heard of parts,
-    time per state, each robot's search stream, the step its current wait began (``wait_since``), and
+    time per state, each robot's search stream, the step its current wait began and the step it leaves (``wait_since``,
+    ``wait_until``), and
     the stream ``ostream`` from which each step's order of the robots is drawn (MODEL.md 14: no
     robot wins by its id).
 
@@ -148,7 +149,7 @@ class Robots(structref.StructRefProxy):
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
     "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
-    "wait_since", "ostream",
+    "wait_since", "wait_until", "ostream",
 ])
 
 
@@ -195,9 +196,10 @@ structref.define_proxy(Parts, PartsType, list(Parts.FIELDS))
 
 
 class Dynamic(structref.StructRefProxy):
-    """The moving obstacles (D,): position, heading (radians), and their stream."""
+    """The moving obstacles (D,): position, heading (radians) and its (cos, sin) ``dc`` (D, 2), their stream and its spare normal draw
+    (:func:`rescuebots.engine.rng.normal`)."""
 
-    FIELDS = tuple(["dx", "dy", "dh", "env"])
+    FIELDS = tuple(["dx", "dy", "dh", "dc", "env", "spare"])
 
 
 @structref.register
@@ -343,6 +345,9 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
                     recover_at[r] = fail_at[r] + si[s, I_FDUR]
     enx = max(1, int(math.ceil(W / ecell)))
     eny = max(1, int(math.ceil(H / ecell)))
+    prmax = 0.0
+    for j in range(P):
+        prmax = max(prmax, pf[po + j, P_RAD])
     x = rf[ro:ro + R, R_X].copy()
     y = rf[ro:ro + R, R_Y].copy()
     rb = Robots(
@@ -352,7 +357,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         -np.ones(R, dtype=np.int64), np.zeros((R, 3)), np.zeros((R, 3)),
         -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
-        np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
+        np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
     )
     bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64))
     # parts
@@ -364,9 +369,6 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     reach = 0.0
     for r in range(R):
         reach = max(reach, rf[ro + r, R_RANGE])
-    prmax = 0.0
-    for j in range(P):
-        prmax = max(prmax, pf[po + j, P_RAD])
     pcell, pnx, pny = grid_shape(W, H, reach + prmax, P)
     pt = Parts(
         pf[po:po + P, P_X].copy(), pf[po:po + P, P_Y].copy(), np.ones(P), np.zeros(P), np.zeros(P, dtype=np.int64), np.zeros(P), np.zeros(P, dtype=np.int64),
@@ -376,7 +378,12 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         np.zeros(P, dtype=np.int64), np.zeros(P + 1, dtype=np.int64), np.zeros(max(R, 1), dtype=np.int64),
         np.zeros(P + 1, dtype=np.int64),
     )
-    dyn = Dynamic(df[do:do + D, D_X].copy(), df[do:do + D, D_Y].copy(), df[do:do + D, D_H].copy(), env)
+    dh = df[do:do + D, D_H].copy()
+    dc = np.empty((D, 2))
+    for k in range(D):  # math's cos and sin, as the moving obstacles' phase uses (numpy's may differ in the last bit)
+        dc[k, 0] = math.cos(dh[k])
+        dc[k, 1] = math.sin(dh[k])
+    dyn = Dynamic(df[do:do + D, D_X].copy(), df[do:do + D, D_Y].copy(), dh, dc, env, np.zeros(2))
     # navigation: field rows are part j, and the goal (row P)
     gny = max(1, int(math.ceil(H / ncell)))
     gnx = max(1, int(math.ceil(W / ncell)))
@@ -445,7 +452,7 @@ def copy_mission(m: Mission) -> Mission:
         rb.vpool.copy(), rb.vused.copy(),
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
-        rb.wait_since.copy(), rb.ostream.copy(),
+        rb.wait_since.copy(), rb.wait_until.copy(), rb.ostream.copy(),
     )
     bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy())
     pt2 = Parts(
@@ -453,7 +460,7 @@ def copy_mission(m: Mission) -> Mission:
         pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.seen.copy(), pt.gstart.copy(), pt.gitems.copy(),
         pt.gfill.copy(), pt.cand.copy(), pt.pstart.copy(), pt.pitems.copy(), pt.pfill.copy(),
     )
-    dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.env.copy())
+    dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.dc.copy(), dyn.env.copy(), dyn.spare.copy())
     nav2 = Nav(
         nav.blocked.copy(), nav.known.copy(), nav.fields.copy(), nav.field_trust.copy(), nav.field_tc.copy(), nav.field_level.copy(),
         nav.field_done.copy(), nav.field_pending.copy(), nav.queue.copy(),

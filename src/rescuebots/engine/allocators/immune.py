@@ -156,6 +156,8 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
     if log.on:
         event(log, t, EV_CONFLICT, r, j, float(bd.origin[r]), float(o1))
         event(log, t, EV_DROP, r, o1, 0.0, 0.0)
+    rb.heard_free[r, o1] = True  # it remembers the part it dropped (MODEL.md 14)
+    rb.heard_any[r] = True
     if pt.att_n[o1] == 0 and pt.status[o1] != DELIVERED:
         if pt.status[o1] == MOVING:
             pt.status[o1] = LYING

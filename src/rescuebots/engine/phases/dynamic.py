@@ -27,16 +27,18 @@ def move_obstacles(c, rb, pt, dyn) -> None:
     H = c.H
     for k in range(c.D):
         if c.dwalk[k] > 0.0:
-            dh[k] = wrap(dh[k] + c.dsd[k] * normal(dyn.env))
+            dh[k] = wrap(dh[k] + c.dsd[k] * normal(dyn.env, dyn.spare))
+            _face(k, dyn)
         sp = c.dspeed[k]
-        nx_ = dx[k] + sp * math.cos(dh[k])
-        ny_ = dy[k] + sp * math.sin(dh[k])
+        nx_ = dx[k] + sp * dyn.dc[k, 0]
+        ny_ = dy[k] + sp * dyn.dc[k, 1]
         ok = nx_ >= dr[k] and nx_ <= W - dr[k] and ny_ >= dr[k] and ny_ <= H - dr[k]
         if not ok:
             if nx_ < dr[k] or nx_ > W - dr[k]:
                 dh[k] = wrap(math.pi - dh[k])
             if ny_ < dr[k] or ny_ > H - dr[k]:
                 dh[k] = wrap(-dh[k])
+            _face(k, dyn)
             continue
         ok = debris_hit(nx_, ny_, nx_, ny_, dr[k], c) < 0
         if ok:
@@ -58,3 +60,11 @@ def move_obstacles(c, rb, pt, dyn) -> None:
             dy[k] = ny_
         else:
             dh[k] = wrap(dh[k] + math.pi)
+            _face(k, dyn)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _face(k: int, dyn) -> None:
+    """Moving obstacle ``k``'s heading changed: its direction (cos, sin), kept in ``dyn.dc``."""
+    dyn.dc[k, 0] = math.cos(dyn.dh[k])
+    dyn.dc[k, 1] = math.sin(dyn.dh[k])

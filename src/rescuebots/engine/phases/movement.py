@@ -7,7 +7,7 @@ way, and picks anew on arrival or timeout. A free robot that heard of a free par
 searches there first. A robot on its way to a part arrives (:func:`.transport.arrive`) or, if it
 has not got closer for :data:`GIVE_UP` steps, gives it up. A robot waiting at a part for helpers
 repeats its call, and with ``wait_patience`` set leaves the part when its patience runs out
-(:func:`patience`, :func:`leave_wait`; MODEL.md 8.4). Robots turn at most ``turn_rate`` a step and
+(:func:`.transport.start_wait`, :func:`leave_wait`; MODEL.md 8.4). Robots turn at most ``turn_rate`` a step and
 move at ``speed`` times the cosine of the heading error, never beyond the rim of the part they go
 for; every move is swept against the debris (:func:`.navigation.blocked_move`). Robots act in an
 order drawn each step (MODEL.md 14); they do not yet collide with one another.
@@ -55,7 +55,7 @@ from rescuebots.engine.phases.navigation import (
 from rescuebots.engine.phases.spatial import bin_points
 from rescuebots.engine.phases.sensing import sense_debris, sense_parts
 from rescuebots.engine.phases.transport import CONTACT, arrive
-from rescuebots.engine.rng import STREAM_PATIENCE, draw, uniform, uniform_at
+from rescuebots.engine.rng import uniform, uniform_at
 from rescuebots.model.grid import cell_of
 
 #: A robot on its way that has not got closer for this many steps gives the part up.
@@ -153,14 +153,6 @@ def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
         event(log, t, EV_LEAVE, r, j, why, 0.0)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def patience(r: int, c, rb) -> int:
-    """How long robot ``r`` waits this time (steps): ``wait_patience`` plus a draw of up to half of it,
-    counter-based on (robot, the step its wait began), so that two robots at two heavy parts do not
-    leave in the same step and swap parts for ever (MODEL.md 8.4: the symmetry broken)."""
-    return c.patience + int(draw(c.root[0], STREAM_PATIENCE, r, rb.wait_since[r]) * (c.patience // 2 + 1))
-
-
 @njit(cache=True, error_model="numpy")
 def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
     """Robot ``r`` has waited at its part longer than its patience: it leaves the part and searches;
@@ -172,6 +164,8 @@ def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np
         pt.att_cap[j] = 0.0
     count[C_ABANDONED] += 1
     _give_up(r, j, t, 2.0, c, rb, log)
+    rb.heard_free[r, j] = True  # it remembers the part, and may come back once others could be free
+    rb.heard_any[r] = True
     if pt.att_n[j] == 0 and pt.status[j] != DELIVERED:
         if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
@@ -219,7 +213,7 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
             ty = pt.py[j]
             fi = j
     elif st == WAIT:
-        if c.patience >= 0 and t - rb.wait_since[r] >= patience(r, c, rb):
+        if c.patience >= 0 and t >= rb.wait_until[r]:
             leave_wait(r, t, nb, c, rb, pt, cm, sc, count, log)
             moves = True
             fi = -2  # it searches at once

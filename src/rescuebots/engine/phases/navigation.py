@@ -170,9 +170,49 @@ def _swept(k: int, x0: float, y0: float, x1: float, y1: float, rad: float, obs: 
     at any point of the move (its bounding box first)."""
     if max(x0, x1) < bb[k, 0] - rad or min(x0, x1) > bb[k, 2] + rad or max(y0, y1) < bb[k, 1] - rad or min(y0, y1) > bb[k, 3] + rad:
         return False
-    if point_obstacle_distance(x1, y1, obs[k]) < rad:
+    ob = obs[k]
+    if ob[0] == 0:  # a circle
+        return point_segment_distance(ob[1], ob[2], x0, y0, x1, y1) < rad + ob[3]
+    return capsule_meets_box(x0, y0, x1, y1, rad, ob[1], ob[2], ob[3], ob[4])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def capsule_meets_box(x0: float, y0: float, x1: float, y1: float, rad: float, ax: float, ay: float, bx: float, by: float) -> bool:
+    """Whether the segment (x0, y0)-(x1, y1) comes closer than ``rad`` to the box [ax, bx] x [ay, by]:
+    whether it meets the box grown by ``rad`` with rounded corners. The segment is clipped to the
+    grown box (slabs); a clipped piece that reaches the box's cross (within [ax, bx] or [ay, by])
+    meets it; any other lies in one corner square and is tested against that corner."""
+    vx = x1 - x0
+    vy = y1 - y0
+    t0, t1 = _clip(x0, vx, ax - rad, bx + rad, 0.0, 1.0)
+    t0, t1 = _clip(y0, vy, ay - rad, by + rad, t0, t1)
+    if t0 > t1:
+        return False
+    u0, u1 = _clip(x0, vx, ax, bx, t0, t1)
+    if u0 <= u1:
         return True
-    return (x0 != x1 or y0 != y1) and segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < rad
+    u0, u1 = _clip(y0, vy, ay, by, t0, t1)
+    if u0 <= u1:
+        return True
+    px = x0 + t0 * vx
+    py = y0 + t0 * vy
+    cx = ax if px < ax else bx
+    cy = ay if py < ay else by
+    return point_segment_distance(cx, cy, px, py, x0 + t1 * vx, y0 + t1 * vy) < rad
+
+
+@njit(cache=True, error_model="numpy")
+def _clip(p0: float, v: float, lo: float, hi: float, t0: float, t1: float):
+    """The part [t0, t1] of the parameter range where p0 + t v lies in [lo, hi] (empty: t0 > t1)."""
+    if v == 0.0:
+        if p0 < lo or p0 > hi:
+            return 1.0, 0.0
+        return t0, t1
+    a = (lo - p0) / v
+    b = (hi - p0) / v
+    if a > b:
+        a, b = b, a
+    return max(t0, a), min(t1, b)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -214,18 +254,22 @@ def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, c, dyn)
     if x1 < rad or x1 > c.W - rad or y1 < rad or y1 > c.H - rad:
         return -2
     hit = debris_hit(x0, y0, x1, y1, rad, c)
-    if hit == -1:
+    if hit == -1 and c.D > 0:
         dx = dyn.dx
         dy = dyn.dy
         dr = c.dr
+        reach = hyp(x1 - x0, y1 - y0) + rad
         for k in range(dx.shape[0]):
-            if point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
+            ex = dx[k] - x1
+            ey = dy[k] - y1
+            rr = reach + dr[k]
+            if ex * ex + ey * ey < rr * rr and point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
                 hit = -2
                 break
     return hit
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def turn_toward(hx: float, hy: float, ux: float, uy: float, cturn: float, sturn: float):
     """The unit heading (hx, hy) turned toward the unit direction (ux, uy) by at most the turn rate
     whose cosine and sine are ``cturn``, ``sturn`` (MODEL.md 3: the turn-rate limit, in every state)."""

@@ -1,7 +1,8 @@
 """Sensing and the robots' own knowledge (MODEL.md 2, 3 and 14; the paper: robots do not know
 where the parts are).
 
-A robot senses debris and parts within its detection range. The team pools the debris it has
+A robot senses debris and parts within its detection range; a busy robot remembers the parts it
+could move that it senses, and goes for them when free (:func:`.movement.search_target`). The team pools the debris it has
 sensed into one map (ours). A part a robot cannot move is broadcast as a call (at most once per
 ``recall_interval``); a searching robot goes for the part it senses that costs it least (equation
 3); a busy one, with conflicts on, weighs a sensed part on its way against its own (the in-bound
@@ -177,7 +178,12 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         if j == rb.target[r]:
             continue
         dist = math.sqrt(d2)
-        if ((c.caps[r] >> c.pbit[j]) & 1) == 0:
+        capable = ((c.caps[r] >> c.pbit[j]) & 1) != 0
+        if capable and st != SEARCH:
+            # busy: it remembers the part, and goes back for it when free (MODEL.md 14)
+            rb.heard_free[r, j] = True
+            rb.heard_any[r] = True
+        if not capable:
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
                 rb.announced_at[r, j] = t

@@ -54,10 +54,23 @@ from rescuebots.engine.phases.navigation import (
     steer,
     turn_toward,
 )
+from rescuebots.engine.rng import STREAM_PATIENCE, draw
 from rescuebots.model.taskgraph import deliver
 
 #: Contact distance beyond the two radii at which a robot has reached a part (units).
 CONTACT = 0.5
+
+
+@njit(cache=True, error_model="numpy")
+def start_wait(r: int, t: int, c, rb) -> None:
+    """Robot ``r`` starts waiting at its part at step ``t``, with this wait's patience: it leaves at
+    ``wait_until`` (with ``wait_patience`` set). The patience is ``wait_patience`` plus a draw of up
+    to half of it, counter-based on (robot, the step the wait began), so that two robots at two
+    heavy parts do not leave in the same step and swap parts for ever (MODEL.md 8.4)."""
+    rb.state[r] = WAIT
+    rb.wait_since[r] = t
+    if c.patience >= 0:
+        rb.wait_until[r] = t + c.patience + int(draw(c.root[0], STREAM_PATIENCE, r, t) * (c.patience // 2 + 1))
 
 
 @njit(cache=True, error_model="numpy")
@@ -80,8 +93,7 @@ def arrive(r: int, j: int, t: int, c, rb, pt, log):
         if log.on:
             event(log, t, EV_PUSH, r, j, pt.att_cap[j], 0.0)
     else:
-        rb.state[r] = WAIT
-        rb.wait_since[r] = t
+        start_wait(r, t, c, rb)
         if pt.att_n[j] == 1:
             pt.last_call[j] = -(1 << 40)  # the first to wait calls at once
 
@@ -258,8 +270,7 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: 
             pt.status[j] = LYING
             sc[SC_LYINGVER] += 1
             for e in range(start[j], start[j + 1]):
-                rb.state[items[e]] = WAIT
-                rb.wait_since[items[e]] = t
+                start_wait(items[e], t, c, rb)
             continue
         ratio = capsum / c.pload[j]
         v = vmin * min(1.0, ratio)
