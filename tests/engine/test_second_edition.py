@@ -124,7 +124,7 @@ def test_a_hard_push_calls_for_aid_and_the_helper_speeds_it_up():
     d["goal"] = {"position": [90.0, 50.0], "radius": 4.0}
     d["robots"] = [
         {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0},
-        {"id": "b", "position": [20.0, 80.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0, "detection_range": 1.0},
+        {"id": "b", "position": [20.0, 80.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0, "detection_range": 12.0},
     ]
     d["parts"] = [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "effort": 3.0, "capability": "push"}]
     res = run_mission(scenario_from_data(d, "aid"), INTUITIVE, trace=True)
@@ -260,3 +260,57 @@ def test_the_swept_box_test_equals_the_exact_segment_distance():
             continue  # on the boundary either answer is right
         assert capsule_meets_box(x0, y0, x1, y1, rad, ax, ay, bx, by) == (d < rad), (x0, y0, x1, y1, rad, ax, ay, bx, by, d)
 
+
+
+def test_a_helper_heads_for_the_announced_position_and_finds_the_part_moved_from_it():
+    """A lone robot pushes a hard part at a quarter of its speed and calls for aid; the helper, far
+    away, knows only where the call said the part was: it heads there (not where the part has got to
+    since), sees the part near there, and joins it (MODEL.md 14)."""
+    d = base_data()
+    d["goal"] = {"position": [90.0, 50.0], "radius": 4.0}
+    d["robots"] = [
+        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0},
+        {"id": "b", "position": [20.0, 90.0], "heading": -1.57, "capabilities": ["push"], "capacity": 3.0, "detection_range": 12.0},
+    ]
+    d["parts"] = [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "effort": 4.0, "capability": "push"}]
+    res = run_mission(scenario_from_data(d, "announced"), INTUITIVE, trace=True)
+    aid = [e for e in events(res, K.EV_CALL) if int(e[4]) == K.CALL_AID]
+    claim = [e for e in events(res, K.EV_CLAIM) if int(e[2]) == 1]
+    assert aid and claim
+    t_aid = int(aid[0][0])
+    said = res.trace.parts[t_aid - 1, 0, :2]  # where the part was when the call went out
+    rob, part = res.trace.robots, res.trace.parts
+    far = [t for t in range(int(claim[0][0]) + 8, rob.shape[0])
+           if rob[t, 1, 3] == K.HELP and np.hypot(*(rob[t, 1, :2] - part[t, 0, :2])) - 1.0 > 12.0]
+    assert len(far) >= 5  # a stretch on its way with the part out of its sight
+    t = far[-1]
+    to_said = np.arctan2(*(said - rob[t, 1, :2])[::-1])
+    to_true = np.arctan2(*(part[t, 0, :2] - rob[t, 1, :2])[::-1])
+    wrap = lambda a: abs((a + np.pi) % (2 * np.pi) - np.pi)  # noqa: E731
+    assert wrap(rob[t, 1, 2] - to_said) < 0.05 and wrap(to_true - to_said) > 0.2, (rob[t, 1, 2], to_said, to_true)
+    joins = [e for e in events(res, K.EV_JOIN) if int(e[2]) == 1]
+    assert joins and np.hypot(*(part[int(joins[0][0]), 0, :2] - said)) > 3.0  # found, moved away from where it was said to be
+    assert res.completed
+
+
+def test_a_robot_that_did_not_hear_a_call_does_not_act_on_it():
+    """Robot a waits at a part too heavy for it and calls; b is free, capable and far. With every
+    message lost b never bids nor helps; with none lost it does."""
+    def mission(loss: float):
+        d = base_data()
+        d["robots"] = [
+            {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0},
+            {"id": "b", "position": [20.0, 90.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0, "detection_range": 2.0},
+        ]
+        d["parts"][0]["weight"] = 2.0
+        d["communication"] = {"loss": loss}
+        d["limits"] = {"step_limit": 400}
+        d["protocol"] = {"wait_patience": None}
+        return run_mission(scenario_from_data(d, "deaf"), INTUITIVE, trace=True)
+
+    deaf = mission(1.0)
+    assert deaf.counters["calls"] >= 1 and deaf.counters["messages_lost"] == deaf.counters["messages_sent"] > 0
+    assert not [e for e in events(deaf, K.EV_BID) if int(e[2]) == 1]
+    assert not (deaf.trace.robots[:, 1, 3] == K.HELP).any()
+    heard = mission(0.0)
+    assert [e for e in events(heard, K.EV_BID) if int(e[2]) == 1] and (heard.trace.robots[:, 1, 3] == K.HELP).any()

@@ -88,7 +88,7 @@ class Trace:
                 rec["from"] = scenario.robots[int(v1)].id
                 rec["message"] = ("call", "bid", "claim")[int(v2)]
             elif k == K.EV_LEAVE:
-                rec["reason"] = ("not needed", "gave up", "out of patience")[int(v1)]
+                rec["reason"] = ("not needed", "gave up", "out of patience", "not where announced")[int(v1)]
             out.append(rec)
         return out
 

@@ -149,7 +149,7 @@ class Robots(structref.StructRefProxy):
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
     "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
-    "wait_since", "wait_until", "ostream",
+    "wait_since", "wait_until", "ostream", "aim_x", "aim_y",
 ])
 
 
@@ -163,9 +163,10 @@ structref.define_proxy(Robots, RobotsType, list(Robots.FIELDS))
 
 class Bids(structref.StructRefProxy):
     """The immune protocol's bids, one per robot: the part, its equation-3 cost, the call's round, the
-    capacity the call needs, the capacity of better bids heard, and the decision it comes from."""
+    capacity the call needs, the capacity of better bids heard, the decision it comes from, and where
+    the call said the part was (``x``, ``y``)."""
 
-    FIELDS = tuple(["part", "cost", "round", "need", "better", "origin"])
+    FIELDS = tuple(["part", "cost", "round", "need", "better", "origin", "x", "y"])
 
 
 @structref.register
@@ -358,8 +359,10 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
         np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
+        np.zeros(R), np.zeros(R),
     )
-    bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64))
+    bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64),
+              np.zeros(R), np.zeros(R))
     # parts
     deliv = np.full(P, -1, dtype=np.int32)
     # the grids (see .phases.spatial): obstacles by their boxes; parts within any robot's sensing reach
@@ -452,9 +455,10 @@ def copy_mission(m: Mission) -> Mission:
         rb.vpool.copy(), rb.vused.copy(),
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
-        rb.wait_since.copy(), rb.wait_until.copy(), rb.ostream.copy(),
+        rb.wait_since.copy(), rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(),
     )
-    bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy())
+    bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy(), bd.x.copy(),
+               bd.y.copy())
     pt2 = Parts(
         pt.px.copy(), pt.py.copy(), pt.phx.copy(), pt.phy.copy(), pt.status.copy(), pt.att_cap.copy(), pt.att_n.copy(), pt.aid_open.copy(), pt.last_call.copy(),
         pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.seen.copy(), pt.gstart.copy(), pt.gitems.copy(),

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from rescuebots.engine.phases.common import DELIVERED, EV_CLAIM, HELP, SEARCH, event, go_for, hyp
+from rescuebots.engine.phases.common import DELIVERED, EV_CLAIM, HELP, M_X, M_Y, SEARCH, event, go_for, hyp
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -28,16 +28,20 @@ def travel_time(r: int, dist: float, c) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def hear_call(r: int, j: int, t: int, c, rb, bd, pt) -> None:
+def hear_call(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm) -> None:
     """Robot ``r`` hears a call for part ``j``: if free and capable, it keeps the part it reaches soonest
     of this step's calls (in ``bd.part``, ``bd.cost``), and remembers the part as free."""
     if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and pt.status[j] != DELIVERED and rb.target[r] != j:
         if rb.state[r] == SEARCH:
-            tt = travel_time(r, hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r]), c)
+            x = cm.msg[cur, m, M_X]  # where the call says the part is
+            y = cm.msg[cur, m, M_Y]
+            tt = travel_time(r, hyp(x - rb.x[r], y - rb.y[r]), c)
             if bd.part[r] < 0 or tt < bd.cost[r]:
                 bd.part[r] = j
                 bd.cost[r] = tt
                 bd.round[r] = t
+                bd.x[r] = x
+                bd.y[r] = y
         rb.heard_free[r, j] = True
         rb.heard_any[r] = True
 
@@ -50,6 +54,6 @@ def settle(t: int, c, rb, bd, pt, log) -> None:
         if j >= 0:
             bd.part[r] = -1
             if rb.state[r] == SEARCH and pt.status[j] != DELIVERED:
-                go_for(r, j, HELP, t, rb)
+                go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
                 if log.on:
                     event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)

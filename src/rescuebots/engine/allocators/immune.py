@@ -50,6 +50,8 @@ from rescuebots.engine.phases.common import (
     M_COST,
     M_ROUND,
     M_SUB,
+    M_X,
+    M_Y,
     PUSH,
     SC_LYINGVER,
     SEARCH,
@@ -73,11 +75,13 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
     """Robot ``r`` hears call ``m`` (about part ``j``) and bids, or keeps it in mind as a free part."""
     if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and rb.target[r] != j and bd.part[r] < 0 and pt.status[j] != DELIVERED:
         msg = cm.msg
-        ddx = pt.px[j] - rb.x[r]
-        ddy = pt.py[j] - rb.y[r]
+        jx = msg[cur, m, M_X]  # where the call says the part is
+        jy = msg[cur, m, M_Y]
+        ddx = jx - rb.x[r]
+        ddy = jy - rb.y[r]
         dist = hyp(ddx, ddy)
         theta = angle(rb.hx[r], rb.hy[r], ddx, ddy)
-        go, origin = will_answer(r, j, int(msg[cur, m, M_SUB]), dist, theta, c, rb, pt, dyn)
+        go, origin = will_answer(r, j, jx, jy, int(msg[cur, m, M_SUB]), dist, theta, c, rb, pt, dyn)
         if go:
             c3 = cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)
             bd.part[r] = j
@@ -86,17 +90,19 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
             bd.need[r] = msg[cur, m, M_CAP]
             bd.better[r] = 0.0
             bd.origin[r] = origin
+            bd.x[r] = jx
+            bd.y[r] = jy
             # broadcast the bid (into the buffer being filled)
-            if post(nb, MSG_BID, 0, r, j, c3, c.rcapy[r], bd.round[r], c, cm, count) and log.on:
+            if post(nb, MSG_BID, 0, r, j, c3, c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
                 event(log, t, EV_BID, r, j, c3, msg[cur, m, M_ROUND])
         rb.heard_free[r, j] = True
         rb.heard_any[r] = True
 
 
 @njit(cache=True, error_model="numpy")
-def will_answer(r: int, j: int, sub: int, dist: float, theta: float, c, rb, pt, dyn):
-    """Whether robot ``r`` answers a call (of subtype ``sub``) for part ``j`` at ``dist``, angle
-    ``theta``: a searching robot does; with conflicts on, a busy one does when the called part costs
+def will_answer(r: int, j: int, jx: float, jy: float, sub: int, dist: float, theta: float, c, rb, pt, dyn):
+    """Whether robot ``r`` answers a call (of subtype ``sub``) for part ``j``, said to be at (jx, jy),
+    ``dist`` away at angle ``theta``: a searching robot does; with conflicts on, a busy one does when the called part costs
     it less than its own by equation 2 (the in-process decision, or the aiding one for an aid call).
 
     Returns:
@@ -109,14 +115,13 @@ def will_answer(r: int, j: int, sub: int, dist: float, theta: float, c, rb, pt, 
     elif c.conflicts and rb.state[r] != FAILED:
         x = rb.x
         y = rb.y
-        px = pt.px
-        py = pt.py
         o1 = rb.target[r]
-        # equation 2 for the called part and for the current one
-        o1x = px[o1] - x[r]
-        o1y = py[o1] - y[r]
-        b2 = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c, dyn)
-        b1 = crossing(x[r], y[r], px[o1], py[o1], c.rrad[r], c.rng[r], c, dyn)
+        # equation 2 for the called part and for the current one (where the robot believes it is)
+        ax, ay = aim(r, c, rb, pt)
+        o1x = ax - x[r]
+        o1y = ay - y[r]
+        b2 = crossing(x[r], y[r], jx, jy, c.rrad[r], c.rng[r], c, dyn)
+        b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
         c2 = cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b2, True)
         c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
                   c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
@@ -124,6 +129,16 @@ def will_answer(r: int, j: int, sub: int, dist: float, theta: float, c, rb, pt, 
             go = True
             origin = CONF_AID if sub == CALL_AID else CONF_INPROCESS
     return go, origin
+
+
+@njit(cache=True, error_model="numpy")
+def aim(r: int, c, rb, pt):
+    """Where busy robot ``r`` believes its part is: where it is, for a robot at it (waiting or
+    pushing); else where it last saw it or a call said it was (MODEL.md 14)."""
+    o1 = rb.target[r]
+    if rb.state[r] == WAIT or rb.state[r] == PUSH:
+        return pt.px[o1], pt.py[o1]
+    return rb.aim_x[r], rb.aim_y[r]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -163,7 +178,7 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
             pt.status[o1] = LYING
             sc[SC_LYINGVER] += 1
         # announce the dropped part as free (a call)
-        if post(nb, MSG_CALL, CALL_DROP, r, o1, 0.0, c.pw[o1], t, c, cm, count) and log.on:
+        if post(nb, MSG_CALL, CALL_DROP, r, o1, 0.0, c.pw[o1], t, c, cm, count, pt) and log.on:
             event(log, t, EV_CALL, r, o1, float(CALL_DROP), c.pw[o1])
 
 
@@ -186,8 +201,8 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.n
             if not c.conflicts or rb.target[r] == j:
                 continue
             _drop(r, rb.target[r], j, nb, t, c, rb, bd, pt, cm, sc, count, log)
-        go_for(r, j, HELP, t, rb)
-        if post(nb, MSG_CLAIM, 0, r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count) and log.on:
+        go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
+        if post(nb, MSG_CLAIM, 0, r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
             event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
 
 
@@ -198,9 +213,10 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
     x = rb.x
     y = rb.y
     o1 = rb.target[r]
-    b1 = crossing(x[r], y[r], pt.px[o1], pt.py[o1], c.rrad[r], c.rng[r], c, dyn)
-    o1x = pt.px[o1] - x[r]
-    o1y = pt.py[o1] - y[r]
+    ax, ay = aim(r, c, rb, pt)
+    b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
+    o1x = ax - x[r]
+    o1y = ay - y[r]
     c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
     rb.announced_at[r, best] = t
     if best_c < c1 and cm.nmsg[nb] + 1 < c.MCAP:
@@ -210,9 +226,9 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
         c3 = cost(c.w, c.norm, hyp(ddx, ddy), c.spd[r], angle(rb.hx[r], rb.hy[r], ddx, ddy), c.pload[j], 0.0, c.rcost[r], 0.0, False)
         q = cm.nmsg[nb]
         need = c.pw[j] - pt.att_cap[j]
-        put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, 0.0, need, t)
+        put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, 0.0, need, t, pt.px[j], pt.py[j])
         q += 1
-        put(cm.msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], t)
+        put(cm.msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], t, pt.px[j], pt.py[j])
         cm.nmsg[nb] += 2
         count[C_CALLS] += 1
         count[C_BIDS] += 1
@@ -222,6 +238,8 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
         bd.need[r] = need
         bd.better[r] = 0.0
         bd.origin[r] = CONF_INBOUND
+        bd.x[r] = pt.px[j]  # it sees it
+        bd.y[r] = pt.py[j]
         if log.on:
             event(log, t, EV_CALL, r, j, float(CALL_INBOUND), need)
             event(log, t, EV_BID, r, j, c3, float(t))

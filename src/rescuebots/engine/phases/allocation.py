@@ -43,7 +43,7 @@ ALLOCATOR_NAMES = ("immune", "greedy")
 def hear_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
     """Robot ``r`` hears call ``m`` (of buffer ``cur``) for part ``j``; replies go into buffer ``nb``."""
     if c.allocator == GREEDY:
-        greedy.hear_call(r, j, t, c, rb, bd, pt)
+        greedy.hear_call(r, m, j, cur, t, c, rb, bd, pt, cm)
     else:
         immune.answer_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
 
@@ -89,9 +89,9 @@ def compete(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def found_by_search(r: int, best: int, best_c: float, t: int, rb, log):
-    """A searching robot goes for the part it sensed that costs it least (equation 3)."""
-    go_for(r, best, APPROACH, t, rb)
+def found_by_search(r: int, best: int, best_c: float, t: int, rb, pt, log):
+    """A searching robot goes for the part it sensed that costs it least (equation 3), where it sees it."""
+    go_for(r, best, APPROACH, t, pt.px[best], pt.py[best], rb)
     if log.on:
         event(log, t, EV_FOUND, r, best, best_c, 0.0)
 
@@ -111,5 +111,5 @@ def call_for_helpers(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, 
     if lowest and t - pt.last_call[j] >= c.recall:
         pt.last_call[j] = t
         need = c.pw[j] - pt.att_cap[j]
-        if post(nb, MSG_CALL, CALL_WAIT, r, j, 0.0, need, t, c, cm, count) and log.on:
+        if post(nb, MSG_CALL, CALL_WAIT, r, j, 0.0, need, t, c, cm, count, pt) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_WAIT), need)

@@ -40,8 +40,9 @@ COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "d
                  "waits_abandoned", "ended_deadlocked", "parts_never_found")
 
 # Message record columns.
-M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND = 0, 1, 2, 3, 4, 5, 6
-NMF = 7
+# ``M_X``, ``M_Y``: where the sender knows the part to be (a call's "location of the screw").
+M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND, M_X, M_Y = 0, 1, 2, 3, 4, 5, 6, 7, 8
+NMF = 9
 
 # The mission's scalar variables, kept in one int64 array (``Mission.sc``) so that phases update them in place.
 # ``SC_BINNED``: 1 + the ``SC_LYINGVER`` at which the parts were last binned on their grid (0: never).
@@ -76,8 +77,8 @@ def wrap(a: float) -> float:
 
 
 @njit(cache=True, inline="always")
-def put(row: np.ndarray, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int) -> None:
-    """Fill one message record (columns M_KIND .. M_ROUND)."""
+def put(row: np.ndarray, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, x: float, y: float) -> None:
+    """Fill one message record (columns M_KIND .. M_Y)."""
     row[M_KIND] = kind
     row[M_SUB] = sub
     row[M_FROM] = sender
@@ -85,15 +86,19 @@ def put(row: np.ndarray, kind: int, sub: int, sender: int, part: int, cost: floa
     row[M_COST] = cost
     row[M_CAP] = cap
     row[M_ROUND] = rnd
+    row[M_X] = x
+    row[M_Y] = y
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, c, cm, count: np.ndarray) -> bool:
+def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, c, cm, count: np.ndarray,
+         pt) -> bool:
     """Queue a message in buffer ``nb`` and count it by kind (a call, a bid or a claim); when the buffer
-    is full, count an overflow instead. Returns whether the message was queued."""
+    is full, count an overflow instead. The message carries where the part is now (the sender is at
+    it, or sees it). Returns whether the message was queued."""
     sent = cm.nmsg[nb] < c.MCAP
     if sent:
-        put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd)
+        put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, pt.px[part], pt.py[part])
         cm.nmsg[nb] += 1
         count[C_CALLS if kind == MSG_CALL else (C_BIDS if kind == MSG_BID else C_CLAIMS)] += 1
     else:
@@ -102,10 +107,13 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def go_for(r: int, j: int, state: int, t: int, rb) -> None:
-    """Robot ``r`` heads for part ``j`` in ``state`` (approach or help), its progress toward it reset."""
+def go_for(r: int, j: int, state: int, t: int, x: float, y: float, rb) -> None:
+    """Robot ``r`` heads for part ``j`` in ``state`` (approach or help), believed at (x, y) (where it
+    saw it, or where a call said it was), its progress toward it reset."""
     rb.state[r] = state
     rb.target[r] = j
+    rb.aim_x[r] = x
+    rb.aim_y[r] = y
     rb.best_d[r] = np.inf
     rb.best_t[r] = t
     rb.heard_free[r, j] = False

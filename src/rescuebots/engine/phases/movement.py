@@ -5,7 +5,9 @@ random point (outside known debris) in the least visited of eight randomly drawn
 hidden behind known debris counts :data:`HIDDEN_PENALTY` visits more), sliding along debris in its
 way, and picks anew on arrival or timeout. A free robot that heard of a free part it can move
 searches there first. A robot on its way to a part arrives (:func:`.transport.arrive`) or, if it
-has not got closer for :data:`GIVE_UP` steps, gives it up. A robot waiting at a part for helpers
+has not got closer for :data:`GIVE_UP` steps, gives it up. It heads for where it believes the part
+is: where it saw it, or where the call it answered said it was, until it sees it (MODEL.md 14); if
+it reaches that place without seeing the part, it searches round there. A robot waiting at a part for helpers
 repeats its call, and with ``wait_patience`` set leaves the part when its patience runs out
 (:func:`.transport.start_wait`, :func:`leave_wait`; MODEL.md 8.4). Robots turn at most ``turn_rate`` a step and
 move at ``speed`` times the cosine of the heading error, never beyond the rim of the part they go
@@ -144,7 +146,7 @@ def waypoint(r: int, t: int, c, rb, nav):
 @njit(cache=True, error_model="numpy", inline="always")
 def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
     """Robot ``r`` leaves part ``j`` (not needed: ``why`` 0; gave up on the way: 1; out of patience
-    while waiting: 2) and searches again."""
+    while waiting: 2; not where it was said to be: 3) and searches again."""
     rb.state[r] = SEARCH
     rb.target[r] = -1
     rb.wp_until[r] = 0
@@ -167,7 +169,7 @@ def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np
     rb.heard_free[r, j] = True  # it remembers the part, and may come back once others could be free
     rb.heard_any[r] = True
     if pt.att_n[j] == 0 and pt.status[j] != DELIVERED:
-        if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count) and log.on:
+        if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
 
 
@@ -189,6 +191,11 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
     elif st == APPROACH or st == HELP:
         j = rb.target[r]
         dist = hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r])
+        seen = dist - c.prad[j] <= c.rng[r]
+        if seen:  # it sees the part: it knows where it is (MODEL.md 14)
+            rb.aim_x[r] = pt.px[j]
+            rb.aim_y[r] = pt.py[j]
+        adist = hyp(rb.aim_x[r] - rb.x[r], rb.aim_y[r] - rb.y[r])  # to where it believes the part is
         if pt.status[j] == DELIVERED:
             rb.state[r] = SEARCH
             rb.target[r] = -1
@@ -200,17 +207,27 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
                 _give_up(r, j, t, 0.0, c, rb, log)
             else:
                 arrive(r, j, t, c, rb, pt, log)
-        elif dist < rb.best_d[r] - 0.05:
-            rb.best_d[r] = dist
+        elif not seen and adist <= max(1.5, c.rng[r]):
+            # it sees the place where the call said the part was, and the part is not there: it
+            # searches round there
+            _give_up(r, j, t, 3.0, c, rb, log)
+            a = 2.0 * math.pi * uniform_at(rb.search, r)
+            rb.wx[r] = min(max(rb.x[r] + c.rng[r] * math.cos(a), 1.0), c.W - 1.0)
+            rb.wy[r] = min(max(rb.y[r] + c.rng[r] * math.sin(a), 1.0), c.H - 1.0)
+            rb.wp_until[r] = t + int(2.0 * c.rng[r] / c.spd[r]) + 20
+            moves = True
+            fi = -2
+        elif adist < rb.best_d[r] - 0.05:
+            rb.best_d[r] = adist
             rb.best_t[r] = t
             moves = True
         elif t - rb.best_t[r] > GIVE_UP:
             _give_up(r, j, t, 1.0, c, rb, log)
         else:
             moves = True
-        if moves:
-            tx = pt.px[j]
-            ty = pt.py[j]
+        if moves and fi != -2:
+            tx = rb.aim_x[r]
+            ty = rb.aim_y[r]
             fi = j
     elif st == WAIT:
         if c.patience >= 0 and t >= rb.wait_until[r]:

@@ -187,7 +187,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
                 rb.announced_at[r, j] = t
-                if post(nb, MSG_CALL, CALL_FOUND, r, j, 0.0, c.pw[j], t, c, cm, count) and log.on:
+                if post(nb, MSG_CALL, CALL_FOUND, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
                     event(log, t, EV_FOUND, r, j, 0.0, 0.0)
                     event(log, t, EV_CALL, r, j, float(CALL_FOUND), c.pw[j])
             continue
@@ -207,6 +207,6 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             best_c = cst
             best = j
     if best >= 0 and st == SEARCH:
-        found_by_search(r, best, best_c, t, rb, log)
+        found_by_search(r, best, best_c, t, rb, pt, log)
     elif best >= 0:
         compete(r, best, best_c, nb, t, c, rb, bd, pt, dyn, cm, count, log)

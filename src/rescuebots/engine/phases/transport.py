@@ -103,7 +103,7 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, pt, cm, count: np
     """A push with difficulty: the lead pusher calls for aid."""
     pt.last_aid[j] = t
     pt.aid_open[j] = True
-    if post(nb, MSG_CALL, CALL_AID, lead, j, 0.0, c.pload[j] - capsum, t, c, cm, count):
+    if post(nb, MSG_CALL, CALL_AID, lead, j, 0.0, c.pload[j] - capsum, t, c, cm, count, pt):
         count[C_AIDS] += 1
         if log.on:
             event(log, t, EV_CALL, lead, j, float(CALL_AID), c.pload[j] - capsum)
