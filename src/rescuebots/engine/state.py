@@ -137,8 +137,7 @@ structref.define_proxy(Scen, ScenType, list(Scen.FIELDS))
 class Robots(structref.StructRefProxy):
     """The robots (R,): pose (x, y, unit heading hx, hy), state and target part, search waypoint,
     progress toward a target, faults, own coverage map, sensing caches, what each heard of parts,
-    time per state, each robot's search stream, the step its current wait began and the step it leaves (``wait_since``,
-    ``wait_until``), and
+    time per state, each robot's search stream, the step at which its current wait runs out of patience (``wait_until``), and
     the stream ``ostream`` from which each step's order of the robots is drawn (MODEL.md 14: no
     robot wins by its id).
 
@@ -149,7 +148,7 @@ class Robots(structref.StructRefProxy):
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
     "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
-    "wait_since", "wait_until", "ostream", "aim_x", "aim_y",
+    "wait_until", "ostream", "aim_x", "aim_y",
 ])
 
 
@@ -358,7 +357,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         -np.ones(R, dtype=np.int64), np.zeros((R, 3)), np.zeros((R, 3)),
         -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
-        np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
+        np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
         np.zeros(R), np.zeros(R),
     )
     bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64),
@@ -455,7 +454,7 @@ def copy_mission(m: Mission) -> Mission:
         rb.vpool.copy(), rb.vused.copy(),
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
-        rb.wait_since.copy(), rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(),
+        rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(),
     )
     bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy(), bd.x.copy(),
                bd.y.copy())

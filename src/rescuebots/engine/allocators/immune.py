@@ -23,7 +23,6 @@ from numba import njit
 
 from rescuebots.engine.phases.common import (
     CALL_AID,
-    CALL_DROP,
     CALL_INBOUND,
     CONF_AID,
     CONF_INBOUND,
@@ -41,8 +40,6 @@ from rescuebots.engine.phases.common import (
     EV_SUPPRESS,
     FAILED,
     HELP,
-    LYING,
-    MOVING,
     MSG_BID,
     MSG_CALL,
     MSG_CLAIM,
@@ -53,15 +50,17 @@ from rescuebots.engine.phases.common import (
     M_X,
     M_Y,
     PUSH,
-    SC_LYINGVER,
     SEARCH,
     WAIT,
     angle,
+    announce_free,
+    detach,
     event,
     go_for,
     hyp,
     post,
     put,
+    remember,
 )
 from rescuebots.engine.phases.navigation import crossing
 from rescuebots.model.cost import cost
@@ -162,24 +161,14 @@ def hear_claim(r: int, j: int, t: int, c, rb) -> None:
 def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log):
     """A busy winner drops its part ``o1`` where it lies (a conflict decision) and announces it."""
     if rb.state[r] == WAIT or rb.state[r] == PUSH:
-        pt.att_cap[o1] -= c.rcapy[r]
-        pt.att_n[o1] -= 1
-        if pt.att_n[o1] == 0:
-            pt.att_cap[o1] = 0.0
+        detach(r, o1, c, pt)
     count[C_DROPS] += 1
     count[C_INPROCESS + bd.origin[r]] += 1
     if log.on:
         event(log, t, EV_CONFLICT, r, j, float(bd.origin[r]), float(o1))
         event(log, t, EV_DROP, r, o1, 0.0, 0.0)
-    rb.heard_free[r, o1] = True  # it remembers the part it dropped (MODEL.md 14)
-    rb.heard_any[r] = True
-    if pt.att_n[o1] == 0 and pt.status[o1] != DELIVERED:
-        if pt.status[o1] == MOVING:
-            pt.status[o1] = LYING
-            sc[SC_LYINGVER] += 1
-        # announce the dropped part as free (a call)
-        if post(nb, MSG_CALL, CALL_DROP, r, o1, 0.0, c.pw[o1], t, c, cm, count, pt) and log.on:
-            event(log, t, EV_CALL, r, o1, float(CALL_DROP), c.pw[o1])
+    remember(r, o1, rb)  # the part it dropped
+    announce_free(r, o1, nb, t, c, pt, cm, sc, count, log)
 
 
 @njit(cache=True, error_model="numpy")

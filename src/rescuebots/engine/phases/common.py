@@ -107,6 +107,34 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def detach(r: int, j: int, c, pt) -> None:
+    """Robot ``r`` lets go of part ``j``: its capacity leaves the part (all of it with the last robot)."""
+    pt.att_cap[j] -= c.rcapy[r]
+    pt.att_n[j] -= 1
+    if pt.att_n[j] == 0:
+        pt.att_cap[j] = 0.0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def remember(r: int, j: int, rb) -> None:
+    """Robot ``r`` keeps part ``j`` in mind as free, to go for it when free itself (MODEL.md 14)."""
+    rb.heard_free[r, j] = True
+    rb.heard_any[r] = True
+
+
+@njit(cache=True, error_model="numpy")
+def announce_free(r: int, j: int, nb: int, t: int, c, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+    """Robot ``r`` has let go of part ``j``: if nobody holds it now (and it is not delivered) it lies
+    where it is, and ``r`` announces it as free (a drop call, into buffer ``nb``)."""
+    if pt.att_n[j] == 0 and pt.status[j] != DELIVERED:
+        if pt.status[j] == MOVING:
+            pt.status[j] = LYING
+            sc[SC_LYINGVER] += 1
+        if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
+            event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def go_for(r: int, j: int, state: int, t: int, x: float, y: float, rb) -> None:
     """Robot ``r`` heads for part ``j`` in ``state`` (approach or help), believed at (x, y) (where it
     saw it, or where a call said it was), its progress toward it reset."""

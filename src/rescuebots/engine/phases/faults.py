@@ -14,6 +14,7 @@ from rescuebots.engine.phases.common import (
     PUSH,
     SEARCH,
     WAIT,
+    detach,
     event,
 )
 
@@ -24,11 +25,7 @@ def faults(t: int, c, rb, bd, pt, log):
     for r in range(c.R):
         if rb.fail_at[r] == t and rb.state[r] != FAILED:
             if rb.state[r] == WAIT or rb.state[r] == PUSH:
-                j = rb.target[r]
-                pt.att_cap[j] -= c.rcapy[r]
-                pt.att_n[j] -= 1
-                if pt.att_n[j] == 0:
-                    pt.att_cap[j] = 0.0
+                detach(r, rb.target[r], c, pt)
             rb.state[r] = FAILED
             rb.target[r] = -1
             bd.part[r] = -1

@@ -25,11 +25,7 @@ from numba import njit
 from rescuebots.engine.phases.allocation import call_for_helpers
 from rescuebots.engine.phases.common import (
     APPROACH,
-    CALL_DROP,
     C_ABANDONED,
-    EV_CALL,
-    MSG_CALL,
-    post,
     DELIVERED,
     EV_LEAVE,
     FAILED,
@@ -41,8 +37,11 @@ from rescuebots.engine.phases.common import (
     SC_MAPVER,
     SEARCH,
     WAIT,
+    announce_free,
+    detach,
     event,
     hyp,
+    remember,
 )
 from rescuebots.engine.phases.coverage import enter, visits
 from rescuebots.engine.phases.navigation import (
@@ -160,17 +159,11 @@ def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np
     """Robot ``r`` has waited at its part longer than its patience: it leaves the part and searches;
     the last to leave announces the part as free (a call, MODEL.md 8.4)."""
     j = rb.target[r]
-    pt.att_cap[j] -= c.rcapy[r]
-    pt.att_n[j] -= 1
-    if pt.att_n[j] == 0:
-        pt.att_cap[j] = 0.0
+    detach(r, j, c, pt)
     count[C_ABANDONED] += 1
     _give_up(r, j, t, 2.0, c, rb, log)
-    rb.heard_free[r, j] = True  # it remembers the part, and may come back once others could be free
-    rb.heard_any[r] = True
-    if pt.att_n[j] == 0 and pt.status[j] != DELIVERED:
-        if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
-            event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
+    remember(r, j, rb)  # it may come back once others could be free
+    announce_free(r, j, nb, t, c, pt, cm, sc, count, log)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -34,6 +34,7 @@ from rescuebots.engine.phases.common import (
     angle,
     event,
     post,
+    remember,
 )
 from rescuebots.engine.phases.navigation import crossing, reveal
 from rescuebots.engine.phases.spatial import around, block, block_edge, sort_small
@@ -180,9 +181,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         dist = math.sqrt(d2)
         capable = ((c.caps[r] >> c.pbit[j]) & 1) != 0
         if capable and st != SEARCH:
-            # busy: it remembers the part, and goes back for it when free (MODEL.md 14)
-            rb.heard_free[r, j] = True
-            rb.heard_any[r] = True
+            remember(r, j, rb)  # busy: it goes back for it when free
         if not capable:
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:

@@ -68,7 +68,6 @@ def start_wait(r: int, t: int, c, rb) -> None:
     to half of it, counter-based on (robot, the step the wait began), so that two robots at two
     heavy parts do not leave in the same step and swap parts for ever (MODEL.md 8.4)."""
     rb.state[r] = WAIT
-    rb.wait_since[r] = t
     if c.patience >= 0:
         rb.wait_until[r] = t + c.patience + int(draw(c.root[0], STREAM_PATIENCE, r, t) * (c.patience // 2 + 1))
 
