@@ -73,8 +73,9 @@ def check_invariants(s, res) -> None:
     assert sum(sum(v.values()) for v in res.state_steps.values()) == res.steps * len(s.robots)
 
 
-def kill_after_generations(proc, db, n: int, timeout: float = 120.0) -> None:
-    """SIGKILL ``proc`` once the store ``db`` holds ``n`` committed generations (or fail)."""
+def kill_after_generations(proc, db, n: int, timeout: float = 120.0, table: str = "generations") -> None:
+    """SIGKILL ``proc`` once the store ``db`` holds ``n`` committed rows of ``table`` (generations,
+    or a comparison's chunks), or fail."""
     import os
     import signal
     import sqlite3
@@ -85,7 +86,7 @@ def kill_after_generations(proc, db, n: int, timeout: float = 120.0) -> None:
         time.sleep(0.05)
         try:
             con = sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=1)  # never creates the file
-            have = con.execute("SELECT COUNT(*) FROM generations").fetchone()[0]
+            have = con.execute(f"SELECT COUNT(*) FROM {table}").fetchone()[0]  # noqa: S608 - a fixed name
             con.close()
         except sqlite3.Error:
             continue

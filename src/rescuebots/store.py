@@ -8,7 +8,9 @@ full data of every scenario an experiment ran, by suite hash: a report needs no 
 ``runs`` (one optimiser run each, with its seed, versions, status and result), ``generations``
 (best and mean score, wall time and the optimiser's full state after each generation),
 ``individuals`` (every weight set scored, with its per-trial scores), ``evaluations`` (chunks of
-trials of a weight set, with every mission's score, steps and completion) and ``sessions`` (each
+trials of a weight set, with every mission's score, steps and completion), ``comparisons`` (chunks
+of trials of one policy under one condition of a comparison, with every mission's score, steps,
+completion, failure, messages and bytes, and the versions that made them) and ``sessions`` (each
 process that worked on an experiment and for how long: wall time survives a resume).
 
 A generation or a chunk is written in one transaction, so a run killed at any moment loses at most
@@ -61,10 +63,16 @@ CREATE TABLE IF NOT EXISTS evaluations(
 CREATE TABLE IF NOT EXISTS individuals(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, idx INTEGER NOT NULL, weights TEXT NOT NULL,
     score REAL NOT NULL, trial_scores TEXT NOT NULL, PRIMARY KEY(run_id, gen, idx));
+CREATE TABLE IF NOT EXISTS comparisons(
+    experiment TEXT NOT NULL, arm TEXT NOT NULL, condition TEXT NOT NULL, chunk INTEGER NOT NULL, allocator TEXT NOT NULL,
+    weights TEXT NOT NULL, conflicts INTEGER NOT NULL, loss REAL NOT NULL, range REAL, seed INTEGER NOT NULL,
+    trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL,
+    mission_done TEXT NOT NULL, mission_failures TEXT NOT NULL, mission_messages TEXT NOT NULL, mission_bytes TEXT NOT NULL,
+    versions TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, arm, condition, chunk));
 CREATE TABLE IF NOT EXISTS sessions(
     id INTEGER PRIMARY KEY, experiment TEXT NOT NULL, command TEXT NOT NULL, started REAL NOT NULL, elapsed REAL NOT NULL);
 """
-_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "evaluations", "sessions")
+_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "evaluations", "comparisons", "sessions")
 
 
 def versions() -> dict[str, str]:
@@ -480,6 +488,47 @@ class Store:
                  "suite_scores": json.loads(ss), "completed": json.loads(cp), "scores": json.loads(ms), "steps": json.loads(mt),
                  "done": json.loads(md), "failures": json.loads(mf), "wall_s": ws}
                 for c, w, cf, sd, to, n, ss, cp, ms, mt, md, mf, ws in cur]
+
+    @_writes
+    def add_comparison(self, experiment: str, arm: str, condition: str, chunk: int, *, allocator: str, weights: list[float],
+                       conflicts: bool, loss: float, crange: float | None, seed: int, trial_offset: int, missions: Sequence[Any],
+                       wall_s: float) -> None:
+        """Store one chunk of trials of one arm (policy and weights) under one condition of a comparison.
+
+        Args:
+            missions: Each mission's score, steps, completion, failure cause, messages and bytes,
+                six arrays of shape (trials, scenarios).
+        """
+        import numpy as np
+
+        arrays = [np.asarray(a, dtype=np.int64).tolist() for a in missions]
+        self.db.execute("BEGIN IMMEDIATE")
+        try:
+            self.db.execute("INSERT INTO comparisons VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                            (experiment, arm, condition, chunk, allocator, json.dumps(weights), int(conflicts), float(loss),
+                             None if crange is None else float(crange), seed, trial_offset, len(arrays[0]),
+                             *(_dumps(a) for a in arrays), _dumps(versions()), wall_s))
+            self._tick()
+            self.db.execute("COMMIT")
+        except BaseException:
+            self.db.execute("ROLLBACK")
+            raise
+
+    def comparison_chunks(self, experiment: str) -> list[dict[str, Any]]:
+        """Every stored chunk of a comparison, by arm, condition and chunk (per-mission arrays as nested lists)."""
+        cur = self.db.execute("SELECT arm, condition, chunk, allocator, weights, conflicts, loss, range, seed, trial_offset, trials, "
+                              "mission_scores, mission_steps, mission_done, mission_failures, mission_messages, mission_bytes, "
+                              "versions, wall_s FROM comparisons WHERE experiment=? ORDER BY arm, condition, chunk", (experiment,))
+        keys = ("arm", "condition", "chunk", "allocator", "weights", "conflicts", "loss", "range", "seed", "trial_offset", "trials",
+                "scores", "steps", "done", "failures", "messages", "bytes", "versions", "wall_s")
+        out = []
+        for row in cur:
+            d = dict(zip(keys, row))
+            for k in ("weights", "scores", "steps", "done", "failures", "messages", "bytes", "versions"):
+                d[k] = json.loads(d[k])
+            d["conflicts"] = bool(d["conflicts"])
+            out.append(d)
+        return out
 
     def integrity(self) -> str:
         """``PRAGMA integrity_check``'s answer (``ok`` when sound)."""

@@ -20,10 +20,10 @@ from tests.engine.test_behaviour import events, heavy_scenario, incapable_finder
 INTUITIVE = load_weights("intuitive")
 
 
-def test_the_policies_are_immune_and_greedy_and_an_unknown_name_is_refused():
-    assert ALLOCATORS == ("immune", "greedy")
-    with pytest.raises(ValueError, match="unknown allocator 'cbba': choose one of immune, greedy"):
-        run_mission(scenario_from_data(base_data(), "lone"), INTUITIVE, allocator="cbba")
+def test_the_policies_are_named_and_an_unknown_name_is_refused():
+    assert ALLOCATORS == ("immune", "greedy", "auction", "oracle", "cbba")
+    with pytest.raises(ValueError, match="unknown allocator 'market': choose one of immune, greedy, auction, oracle, cbba"):
+        run_mission(scenario_from_data(base_data(), "lone"), INTUITIVE, allocator="market")
 
 
 def test_greedy_delivers_a_lone_light_part_as_the_immune_robot_does():

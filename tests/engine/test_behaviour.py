@@ -42,13 +42,13 @@ def test_push_speed_follows_capacity_over_weight_times_effort():
     assert abs(res.steps - expected) <= 2, res.steps
 
 
-def heavy_scenario(loss: float):
+def heavy_scenario(loss: float, step_limit: int = 800):
     d = base_data()
     d["parts"][0]["weight"] = 5.0
     d["robots"][0]["capacity"] = 3.0
     d["robots"].append({"id": "b", "position": [10.0, 90.0], "capabilities": ["push"], "capacity": 3.0, "detection_range": 0.0})
     d["communication"] = {"loss": loss}
-    d["limits"] = {"step_limit": 800}
+    d["limits"] = {"step_limit": step_limit}
     return scenario_from_data(d, "heavy")
 
 

@@ -69,3 +69,40 @@ def check_dask(address: str | None) -> None:
     if not re.fullmatch(r"(?:(tcp|tls|inproc|ucx)://)?[A-Za-z0-9._\-\[\]:]+:\d{1,5}", address) or int(address.rsplit(":", 1)[1]) > 65535:
         raise fail("is not a Dask scheduler address; give tcp://HOST:PORT (e.g. tcp://127.0.0.1:8786) or 'local'",
                    source=address, field="--dask")
+
+
+def run_stored_experiment(store_path: Any, command: str, run: Any, build: Any) -> None:
+    """Run a stored experiment with progress bars, then write its report, and say where both are.
+
+    Args:
+        store_path: The store file (opened for writing here, closed at the end).
+        command: What is writing (shown to a second writer of the store).
+        run: ``run(store, hooks, command) -> key``: simulates into the store, reporting progress
+            through ``hooks`` (:class:`rescuebots.experiment.reproduce.Progress`).
+        build: ``build(store, key) -> path``: writes the report from the store.
+    """
+    import time
+
+    from rich.progress import Progress
+
+    from rescuebots.experiment.reproduce import Progress as Hooks
+    from rescuebots.store import Store
+
+    st = Store(store_path, command=command)
+    t0 = time.perf_counter()
+    try:
+        prepare_engine()
+        with Progress(*progress_columns(), console=console) as bar:
+            tasks: dict[str, Any] = {}
+
+            def step(label: str, total: int) -> None:
+                tasks[label] = bar.add_task(label, total=total)
+
+            def advance(label: str, n: int) -> None:
+                bar.advance(tasks[label], n)
+
+            key = run(st, Hooks(step, advance), command)
+        path = build(st, key)
+    finally:
+        st.close()
+    console.print(f"report written to {path} ({time.perf_counter() - t0:.0f} s); experiment {key} in store {store_path}")

@@ -13,13 +13,23 @@ from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_en
 from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
-ALLOCATOR_HELP = ("The allocation policy: immune (the paper's protocol) or greedy (each free robot takes the known part it "
-                  "reaches soonest; ignores the weights and --no-conflicts).")
+ALLOCATOR_HELP = ("The allocation policy: immune (the paper's protocol); greedy (each free robot takes the known part it "
+                  "reaches soonest); auction (sequential single-item auction, announce-bid-award); cbba (consensus-based bundle "
+                  "algorithm, bundles of protocol.bundle_length); oracle (centralised, "
+                  "omniscient optimal matching: an upper bound, not a competitor). All but immune ignore the weights and "
+                  "--no-conflicts.")
 
 
 def allocator_option() -> typer.models.OptionInfo:
     """The ``--allocator`` option every mission command shares."""
     return typer.Option("immune", "--allocator", help=ALLOCATOR_HELP, callback=_check_allocator)
+
+
+def allocator_label(name: str) -> str:
+    """A policy's name as printed: the oracle is marked as the upper bound it is."""
+    from rescuebots.engine.kernel import UPPER_BOUNDS
+
+    return f"{name} (an upper bound: it knows every part)" if name in UPPER_BOUNDS else name
 
 
 def _check_allocator(value: str) -> str:
@@ -70,7 +80,7 @@ def run(
         return
     status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red]: {res.failure} (penalty {sc.limits.penalty})"
     console.print(f"[bold]{sc.name}[/bold]: {status} in {res.steps} steps; score {res.score}  "
-                  f"(seed {seed}, trial {trial}, allocator {allocator}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
+                  f"(seed {seed}, trial {trial}, allocator {allocator_label(allocator)}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
     done = sorted((d, pid) for pid, d in res.delivered.items() if d is not None)
     console.print("delivered: " + (", ".join(f"{pid}@{d}" for d, pid in done) or "none"))
     missing = [pid for pid, d in res.delivered.items() if d is None]
@@ -135,7 +145,7 @@ def evaluate(
         print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "allocator": allocator, "seed": seed,
                     "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
         return
-    console.print(f"[bold]{s.name}[/bold] ({len(s)} scenarios), allocator {allocator}, weights {weights}, "
+    console.print(f"[bold]{s.name}[/bold] ({len(s)} scenarios), allocator {allocator_label(allocator)}, weights {weights}, "
                   f"conflicts {'on' if not no_conflicts else 'off'}, "
                   f"seed {seed}, {trials} trials in {dt:.1f} s")
     console.print(f"suite score S: mean {stats['mean']:.1f}, median {stats['median']:.1f}, std {stats['std']:.1f}, "

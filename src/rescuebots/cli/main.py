@@ -48,6 +48,7 @@ def _register() -> None:
     if _registered:
         return
     _registered = True
+    from rescuebots.cli import compare as compare_cli
     from rescuebots.cli import engine as engine_cli
     from rescuebots.cli import optimize as optimize_cli
     from rescuebots.cli import replay as replay_cli
@@ -57,6 +58,7 @@ def _register() -> None:
     optimize_cli.register(app)
     reproduce_cli.register(app)
     replay_cli.register(app)
+    compare_cli.register(app)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

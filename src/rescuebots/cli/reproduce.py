@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 from typing import Optional
 
@@ -19,38 +18,19 @@ def reproduce(
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
 ) -> None:
     """Run the paper's six-step experiment into the store, then write its report from the store."""
-    from rich.progress import Progress
-
-    from rescuebots.cli.common import check_dask, prepare_engine, progress_columns
+    from rescuebots.cli.common import check_dask, run_stored_experiment
     from rescuebots.experiment.report import build_report
-    from rescuebots.experiment.reproduce import Progress as Hooks, load_preset, run_reproduce
+    from rescuebots.experiment.reproduce import load_preset, run_reproduce
     from rescuebots.fileio import check_output_folder
-    from rescuebots.store import Store
 
     # Bad input is refused before anything is written or simulated.
     settings = load_preset(preset)
     check_dask(dask)
     check_output_folder(out)
-    store = store or out.with_name(out.name + ".db")
     command = f"rescuebots reproduce --preset {preset} --out {out}" + (" --resume" if resume else "")
-    st = Store(store, command=command)
-    t0 = time.perf_counter()
-    try:
-        prepare_engine()
-        with Progress(*progress_columns(), console=console) as bar:
-            tasks: dict[str, int] = {}
-
-            def step(label: str, total: int) -> None:
-                tasks[label] = bar.add_task(label, total=total)
-
-            def advance(label: str, n: int) -> None:
-                bar.advance(tasks[label], n)
-
-            key = run_reproduce(settings, st, resume=resume, dask=dask, progress=Hooks(step, advance), command=command)
-        path = build_report(st, out, key)
-    finally:
-        st.close()
-    console.print(f"report written to {path} ({time.perf_counter() - t0:.0f} s); experiment {key} in store {store}")
+    run_stored_experiment(store or out.with_name(out.name + ".db"), command,
+                          lambda st, hooks, cmd: run_reproduce(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
+                          lambda st, key: build_report(st, out, key))
 
 
 def report(

@@ -54,6 +54,7 @@ from rescuebots.engine.pack import (
     F_W,
     I_AID,
     I_AOFF,
+    I_BUNDLE,
     I_DOFF,
     I_FDUR,
     I_FW0,
@@ -85,7 +86,8 @@ from rescuebots.engine.pack import (
     R_X,
     R_Y,
 )
-from rescuebots.engine.phases.common import NMF, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
+from rescuebots.engine.allocators.cbba import n_slots_for
+from rescuebots.engine.phases.common import AUCTION, CBBA, IMMUNE, NMF, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.navigation import bboxes
 from rescuebots.engine.phases.record import record
 from rescuebots.engine.phases.coverage import TILE, tiles
@@ -99,6 +101,10 @@ from rescuebots.engine.rng import (
     stream,
     uniform,
 )
+
+
+#: The most bids an auctioneer keeps (the cheapest): far more capacity than any part needs.
+BOOK = 32
 
 
 class _Record(types.StructRef):
@@ -161,11 +167,23 @@ structref.define_proxy(Robots, RobotsType, list(Robots.FIELDS))
 
 
 class Bids(structref.StructRefProxy):
-    """The immune protocol's bids, one per robot: the part, its equation-3 cost, the call's round, the
-    capacity the call needs, the capacity of better bids heard, the decision it comes from, and where
-    the call said the part was (``x``, ``y``)."""
+    """The allocation policy's state. Each robot's bid (R,): the part, its cost, the call's round, the
+    capacity the call needs, the capacity of better bids heard, the decision it comes from, where
+    the call said the part was (``x``, ``y``) and, in the auction, who called it (``seller``) and
+    whether the bid has gone (``sent``). The
+    auction's books, one per auctioneer: the part auctioned (``book_part``, -1: none), its round
+    and the best bids heard, at most ``BOOK`` (``book_n``, ``book_who``, ``book_cost``, ``book_cap``,
+    (R, BOOK)). The oracle's signature of the situation it last solved (``osig``, (4,)). CBBA's
+    tables (:mod:`rescuebots.engine.allocators.cbba`), per robot and task (R, P x slots): the winner
+    it believes (``cb_z``), its bid, capacity and the step of the news (``cb_y``, ``cb_wcap``,
+    ``cb_tau``), whether to broadcast it (``cb_changed``); per robot and part (R, P): known, and
+    where (``cb_known``, ``cb_kx``, ``cb_ky``); its bundle and path (R, L) with their lengths, and
+    whether to build anew (``cb_dirty``). A policy's arrays are empty under the others."""
 
-    FIELDS = tuple(["part", "cost", "round", "need", "better", "origin", "x", "y"])
+    FIELDS = tuple(["part", "cost", "round", "need", "better", "origin", "x", "y", "seller", "sent",
+                    "book_part", "book_round", "book_n", "book_who", "book_cost", "book_cap", "osig",
+                    "cb_y", "cb_z", "cb_tau", "cb_wcap", "cb_changed", "cb_known", "cb_kx", "cb_ky", "cb_bundle", "cb_nb", "cb_path",
+                    "cb_np", "cb_dirty"])
 
 
 @structref.register
@@ -197,9 +215,9 @@ structref.define_proxy(Parts, PartsType, list(Parts.FIELDS))
 
 class Dynamic(structref.StructRefProxy):
     """The moving obstacles (D,): position, heading (radians) and its (cos, sin) ``dc`` (D, 2), their stream and its spare normal draw
-    (:func:`rescuebots.engine.rng.normal`)."""
+    (:func:`rescuebots.engine.rng.normal`), and whether each was turned round last step (``stuck``)."""
 
-    FIELDS = tuple(["dx", "dy", "dh", "dc", "env", "spare"])
+    FIELDS = tuple(["dx", "dy", "dh", "dc", "env", "spare", "stuck"])
 
 
 @structref.register
@@ -360,8 +378,14 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
         np.zeros(R), np.zeros(R),
     )
+    book = min(R, BOOK) if allocator == AUCTION else 0
+    L = si[s, I_BUNDLE] if allocator == CBBA else 0
+    cy, cz, ctau, cwcap, cchanged, cknown, ckx, cky, cbundle, cnb, cpath, cnp, cdirty = cbba_tables(R, P, L)
     bd = Bids(-np.ones(R, dtype=np.int64), np.zeros(R), np.zeros(R, dtype=np.int64), np.zeros(R), np.zeros(R), np.zeros(R, dtype=np.int64),
-              np.zeros(R), np.zeros(R))
+              np.zeros(R), np.zeros(R), -np.ones(R, dtype=np.int64), np.zeros(R, dtype=np.bool_),
+              -np.ones(R, dtype=np.int64), np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64),
+              np.zeros((R, book), dtype=np.int64), np.zeros((R, book)), np.zeros((R, book)), -np.ones(4, dtype=np.int64),
+              cy, cz, ctau, cwcap, cchanged, cknown, ckx, cky, cbundle, cnb, cpath, cnp, cdirty)
     # parts
     deliv = np.full(P, -1, dtype=np.int32)
     # the grids (see .phases.spatial): obstacles by their boxes; parts within any robot's sensing reach
@@ -385,7 +409,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     for k in range(D):  # math's cos and sin, as the moving obstacles' phase uses (numpy's may differ in the last bit)
         dc[k, 0] = math.cos(dh[k])
         dc[k, 1] = math.sin(dh[k])
-    dyn = Dynamic(df[do:do + D, D_X].copy(), df[do:do + D, D_Y].copy(), dh, dc, env, np.zeros(2))
+    dyn = Dynamic(df[do:do + D, D_X].copy(), df[do:do + D, D_Y].copy(), dh, dc, env, np.zeros(2), np.zeros(D, dtype=np.bool_))
     # navigation: field rows are part j, and the goal (row P)
     gny = max(1, int(math.ceil(H / ncell)))
     gnx = max(1, int(math.ceil(W / ncell)))
@@ -399,7 +423,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     cm = new_comms(sf[s, F_RANGE], W, H, R, MCAP)
     count = np.zeros(out_count.shape[0], dtype=np.int64)
     relay = si[s, I_RELAY] != 0
-    decide = conflicts and allocator == 0  # the conflict decisions are the immune protocol's (MODEL.md 9)
+    decide = conflicts and allocator == IMMUNE  # the conflict decisions are the immune protocol's (MODEL.md 9)
     c = Scen(
         W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], sf[s, F_INBOUND], ncell, ecell, sf[s, F_INFLATE], fprob,
         si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,
@@ -417,6 +441,18 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     sc = np.zeros(NSC, dtype=np.int64)
     sc[SC_CUR] = 0
     return Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, count, fstream)
+
+
+@njit(cache=True, error_model="numpy")
+def cbba_tables(R: int, P: int, L: int):
+    """CBBA's empty tables for ``R`` robots, ``P`` parts and bundles of ``L`` (all empty when ``L`` is 0: another policy)."""
+    T = P * n_slots_for(R) if L > 0 else 0
+    Pk = P if L > 0 else 0
+    Rk = R if L > 0 else 0
+    return (np.zeros((Rk, T)), -np.ones((Rk, T), dtype=np.int64), np.zeros((Rk, T), dtype=np.int64), np.zeros((Rk, T)),
+            np.zeros((Rk, T), dtype=np.bool_), np.zeros((Rk, Pk), dtype=np.bool_), np.zeros((Rk, Pk)), np.zeros((Rk, Pk)),
+            np.zeros((Rk, L), dtype=np.int64), np.zeros(Rk, dtype=np.int64), np.zeros((Rk, L), dtype=np.int64),
+            np.zeros(Rk, dtype=np.int64), np.zeros(Rk, dtype=np.bool_))
 
 
 @njit(cache=True, error_model="numpy")
@@ -457,13 +493,16 @@ def copy_mission(m: Mission) -> Mission:
         rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(),
     )
     bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy(), bd.x.copy(),
-               bd.y.copy())
+               bd.y.copy(), bd.seller.copy(), bd.sent.copy(), bd.book_part.copy(), bd.book_round.copy(), bd.book_n.copy(), bd.book_who.copy(), bd.book_cost.copy(),
+               bd.book_cap.copy(), bd.osig.copy(), bd.cb_y.copy(), bd.cb_z.copy(), bd.cb_tau.copy(), bd.cb_wcap.copy(),
+               bd.cb_changed.copy(), bd.cb_known.copy(), bd.cb_kx.copy(), bd.cb_ky.copy(), bd.cb_bundle.copy(), bd.cb_nb.copy(),
+               bd.cb_path.copy(), bd.cb_np.copy(), bd.cb_dirty.copy())
     pt2 = Parts(
         pt.px.copy(), pt.py.copy(), pt.phx.copy(), pt.phy.copy(), pt.status.copy(), pt.att_cap.copy(), pt.att_n.copy(), pt.aid_open.copy(), pt.last_call.copy(),
         pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.seen.copy(), pt.gstart.copy(), pt.gitems.copy(),
         pt.gfill.copy(), pt.cand.copy(), pt.pstart.copy(), pt.pitems.copy(), pt.pfill.copy(),
     )
-    dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.dc.copy(), dyn.env.copy(), dyn.spare.copy())
+    dyn2 = Dynamic(dyn.dx.copy(), dyn.dy.copy(), dyn.dh.copy(), dyn.dc.copy(), dyn.env.copy(), dyn.spare.copy(), dyn.stuck.copy())
     nav2 = Nav(
         nav.blocked.copy(), nav.known.copy(), nav.fields.copy(), nav.field_trust.copy(), nav.field_tc.copy(), nav.field_level.copy(),
         nav.field_done.copy(), nav.field_pending.copy(), nav.queue.copy(),

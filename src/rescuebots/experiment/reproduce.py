@@ -52,6 +52,37 @@ BOUNDS: dict[str, tuple[int, int]] = {
 }
 
 
+def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A preset by name, or a preset file's ``base`` preset and the settings it overrides (unchecked).
+
+    Returns:
+        ``(settings, overrides)``: the named preset's settings with ``preset`` (its name, or the
+        file's stem), and the file's other keys (none for a name).
+
+    Raises:
+        RescueError: for an unknown name, a file that is missing, unreadable or not a mapping, or
+            an unknown ``base``, naming the file and the field.
+    """
+    from pathlib import Path
+
+    from rescuebots.errors import RescueError
+    from rescuebots.model.io import parse_text, read_text
+
+    if spec in presets:
+        return dict(presets[spec]) | {"preset": spec}, {}
+    p = Path(spec)
+    if not p.exists() and p.suffix.lower() not in (".yaml", ".yml", ".json"):
+        raise RescueError(f"unknown preset; use one of {', '.join(presets)} or a .yaml/.json file", source=spec, field="--preset")
+    data = parse_text(read_text(p), spec)
+    if not isinstance(data, dict):
+        raise RescueError("a preset file is a mapping of settings", source=spec)
+    data = dict(data)
+    base = data.pop("base", default_base)
+    if not isinstance(base, str) or base not in presets:
+        raise RescueError(f"must be one of {', '.join(presets)}", source=spec, field="base")
+    return dict(presets[base]) | {"preset": p.stem}, data
+
+
 def load_preset(spec: str) -> dict[str, Any]:
     """A preset by name (``paper``, ``quick``) or from a YAML/JSON file, checked in full.
 
@@ -64,28 +95,14 @@ def load_preset(spec: str) -> dict[str, Any]:
         RescueError: for an unknown name, a missing file, an unknown key, a bad value or an unknown
             suite, naming the file and the field.
     """
-    from pathlib import Path
-
     from rescuebots.errors import RescueError
-    from rescuebots.model.io import parse_text, read_text
     from rescuebots.scenarios.library import load_suite
 
-    if spec in PRESETS:
-        return dict(PRESETS[spec]) | {"preset": spec}
-    p = Path(spec)
-    if not p.exists() and p.suffix.lower() not in (".yaml", ".yml", ".json"):
-        raise RescueError(f"unknown preset; use one of {', '.join(PRESETS)} or a .yaml/.json file", source=spec, field="--preset")
-    data = parse_text(read_text(p), spec)
-    if not isinstance(data, dict):
-        raise RescueError("a preset file is a mapping of settings", source=spec)
-    data = dict(data)
-    base = data.pop("base", "quick")
-    if not isinstance(base, str) or base not in PRESETS:
-        raise RescueError(f"must be one of {', '.join(PRESETS)}", source=spec, field="base")
-    out = dict(PRESETS[base])
+    out, data = read_preset(spec, PRESETS, "quick")
+    keys = [k for k in out if k != "preset"]
     for k, v in data.items():
-        if not isinstance(k, str) or k not in out:
-            raise RescueError(f"unknown key; use base or one of {', '.join(out)}", source=spec, field=str(k))
+        if not isinstance(k, str) or k not in keys:
+            raise RescueError(f"unknown key; use base or one of {', '.join(keys)}", source=spec, field=str(k))
         if k == "suite":
             if not isinstance(v, str) or not 0 < len(v) <= 4096:
                 raise RescueError("must be a suite name or path", source=spec, field=k)
@@ -98,7 +115,7 @@ def load_preset(spec: str) -> dict[str, Any]:
         load_suite(out["suite"])
     except RescueError as e:
         raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != out["suite"] else e.detail, source=spec, field="suite") from None
-    return out | {"preset": p.stem}
+    return out
 
 
 def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:

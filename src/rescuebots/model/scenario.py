@@ -179,6 +179,8 @@ class Protocol(_Strict):
     inbound_angle: float = Field(math.pi / 4, ge=0, le=math.pi, description=(
         "The in-bound decision weighs a part sensed on a busy robot's way only: within this angle (radians) of its "
         "heading to the goal while it pushes or waits, or to its part while on its way (MODEL.md 9)."))
+    bundle_length: int = Field(3, ge=1, le=64, description=(
+        "The CBBA allocator's bundle length L: the most tasks a robot plans ahead (ours; MODEL.md 15)."))
     nav_cell: float = Field(2.0, gt=0, le=MAX_LENGTH, description=(
         "Cell size of the navigation grid over sensed debris (units); at most 4,000,000 cells over the world, "
         "and 2**26 cells times (parts + 1)."))

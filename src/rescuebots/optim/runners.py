@@ -3,8 +3,10 @@
 A runner is called as ``runner(weights, trials=..., seed=..., trial_offset=...)`` with weights of
 shape (n, 7) and returns the suite scores ``S``, int64 (n, trials); ``runner.missions(...)`` gives
 every mission's score, steps, completion and failure cause (-1 completed, else an index of
-:data:`rescuebots.engine.api.FAILURE_CAUSES`), each of shape (n, trials, scenarios). Each mission's result depends
-on (seed, scenario, trial) and its weights alone, so splitting the work changes nothing.
+:data:`rescuebots.engine.api.FAILURE_CAUSES`), each of shape (n, trials, scenarios), and
+``runner.missions_and_messages(...)`` those and each mission's messages and bytes broadcast. Each
+mission's result depends on (seed, scenario, trial) and its weights alone, so splitting the work
+changes nothing. A runner runs one allocation policy (``allocator``, default the immune protocol).
 """
 
 from __future__ import annotations
@@ -30,31 +32,43 @@ class _Runner:
         return sc.sum(axis=-1), done.sum(axis=-1)
 
     def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Each mission's score (int64), steps (int64), completion (bool) and failure (int64), all (n, trials, scenarios)."""
+        return self.missions_and_messages(weights, trials=trials, seed=seed, trial_offset=trial_offset)[:4]  # type: ignore[return-value]
+
+    def missions_and_messages(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
+        """As :meth:`missions`, then each mission's messages broadcast and their bytes (int64, same shape)."""
         raise NotImplementedError
 
 
 class LocalRunner(_Runner):
     """The engine's batch call on this machine's cores."""
 
-    def __init__(self, packed: PackedSuite, conflicts: bool) -> None:
-        self.packed, self.conflicts = packed, conflicts
+    def __init__(self, packed: PackedSuite, conflicts: bool, allocator: str = "immune") -> None:
+        self.packed, self.conflicts, self.allocator = packed, conflicts, allocator
 
-    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Each mission's score (int64), steps (int64), completion (bool) and failure (int64), all (n, trials, scenarios)."""
-        return _score_chunk(self.packed, weights, self.conflicts, trials, seed, trial_offset, None)
+    def missions_and_messages(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
+        """As :meth:`missions`, then each mission's messages broadcast and their bytes (int64, same shape)."""
+        return _score_chunk(self.packed, weights, self.conflicts, trials, seed, trial_offset, None, self.allocator)
 
     def close(self) -> None:
         """Nothing to release."""
 
 
+#: The counters that are messages broadcast, one each (a call, a bid, a claim, an award).
+MESSAGE_COUNTERS = ("calls", "bids", "claims", "awards")
+
+
 def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int,
-                 threads: int | None = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+                 threads: int | None = 1, allocator: str = "immune") -> tuple[np.ndarray, ...]:
     if threads is not None:
         import numba
 
         numba.set_num_threads(threads)  # on a worker: one task per worker thread
-    ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset)
-    return ev.scores, ev.steps, ev.completed, ev.failures
+    from rescuebots.engine.kernel import COUNTER_NAMES
+
+    ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset, allocator=allocator)
+    msgs = sum(ev.counters[..., COUNTER_NAMES.index(k)] for k in MESSAGE_COUNTERS)
+    return ev.scores, ev.steps, ev.completed, ev.failures, msgs, ev.counters[..., COUNTER_NAMES.index("bytes_sent")]
 
 
 class DaskRunner(_Runner):
@@ -68,7 +82,8 @@ class DaskRunner(_Runner):
         chunk: Weight sets per task.
     """
 
-    def __init__(self, packed: PackedSuite, conflicts: bool, address: str, chunk: int = 2, n_workers: int | None = None) -> None:
+    def __init__(self, packed: PackedSuite, conflicts: bool, address: str, chunk: int = 2, n_workers: int | None = None,
+                 allocator: str = "immune") -> None:
         try:
             from dask.distributed import Client, LocalCluster
         except ImportError:  # pragma: no cover - depends on the install
@@ -86,14 +101,14 @@ class DaskRunner(_Runner):
                 self.client = Client(address, timeout=10)
         except (OSError, TimeoutError) as e:
             raise RescueError(f"cannot reach the Dask scheduler ({e})", source=address, field="--dask") from None
-        self.conflicts, self.chunk = conflicts, max(1, chunk)
+        self.conflicts, self.chunk, self.allocator = conflicts, max(1, chunk), allocator
         # The suite travels with each task (it is small) rather than scattered: a scattered copy
         # is lost with a worker that dies, and the tasks that need it are then cancelled.
         self.packed = packed
 
-    def missions(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Each mission's score, steps, completion and failure, all (n, trials, scenarios); tasks split
-        weight sets in chunks and, for a single weight set, its trials."""
+    def missions_and_messages(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
+        """Each mission's score, steps, completion, failure, messages and bytes, all (n, trials, scenarios);
+        tasks split weight sets in chunks and, for a single weight set, its trials."""
         if weights.shape[0] == 1 and trials > 1:
             step = max(1, trials // (4 * max(1, len(self.client.scheduler_info()["workers"]))))
             parts = [(weights, min(step, trials - a), trial_offset + a) for a in range(0, trials, step)]
@@ -101,9 +116,10 @@ class DaskRunner(_Runner):
         else:
             parts = [(weights[a : a + self.chunk], trials, trial_offset) for a in range(0, weights.shape[0], self.chunk)]
             axis = 0
-        futures = [self.client.submit(_score_chunk, self.packed, w, self.conflicts, n, seed, off, pure=False) for w, n, off in parts]
+        futures = [self.client.submit(_score_chunk, self.packed, w, self.conflicts, n, seed, off, 1, self.allocator, pure=False)
+                   for w, n, off in parts]
         got = self.client.gather(futures)
-        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(4))  # type: ignore[return-value]
+        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(6))
 
     def close(self) -> None:
         """Close the client (and the local cluster, if we started it)."""

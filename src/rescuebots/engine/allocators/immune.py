@@ -27,8 +27,6 @@ from rescuebots.engine.phases.common import (
     CONF_AID,
     CONF_INBOUND,
     CONF_INPROCESS,
-    C_BIDS,
-    C_CALLS,
     C_DROPS,
     C_INPROCESS,
     DELIVERED,
@@ -61,6 +59,7 @@ from rescuebots.engine.phases.common import (
     post,
     put,
     remember,
+    sent_as,
 )
 from rescuebots.engine.phases.navigation import crossing
 from rescuebots.model.cost import cost
@@ -219,8 +218,8 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
         q += 1
         put(cm.msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], t, pt.px[j], pt.py[j])
         cm.nmsg[nb] += 2
-        count[C_CALLS] += 1
-        count[C_BIDS] += 1
+        sent_as(MSG_CALL, count)
+        sent_as(MSG_BID, count)
         bd.part[r] = j
         bd.cost[r] = c3
         bd.round[r] = t

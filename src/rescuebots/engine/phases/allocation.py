@@ -5,8 +5,8 @@ The phases call these functions and nothing of a policy directly; each asks the 
 
 - :func:`hear_call`: a robot hears a call for a part (who answers, and how: a bid, a move, or
   only remembering the part as free);
-- :func:`hear_bid` and :func:`hear_claim`: a robot hears another's bid or claim (how bids are
-  compared);
+- :func:`hear_bid`, :func:`hear_claim` and :func:`hear_award`: a robot hears another's bid, claim
+  or award (how bids are compared);
 - :func:`settle`: once a step, after delivery, pending decisions are settled (who wins);
 - :func:`sensed_cost`: what a searching robot that senses parts minimises when it picks one;
 - :func:`compete`: a busy robot senses a part that costs it less than its own (when a busy robot
@@ -23,7 +23,16 @@ Policies (MODEL.md 15):
   suppression, and with conflicts on the three conflict decisions;
 - ``greedy`` (:mod:`~rescuebots.engine.allocators.greedy`): each free robot takes the known part
   it can reach soonest; heavy parts gather helpers first-come; a busy robot never leaves its task
-  (the conflict switch does not apply, and no aid is called for).
+  (the conflict switch does not apply, and no aid is called for);
+- ``auction`` (:mod:`~rescuebots.engine.allocators.auction`): a sequential single-item auction,
+  announce, bid and award over the lossy channel, the caller the auctioneer, with coalitions of
+  the cheapest bids for parts that need several robots;
+- ``oracle`` (:mod:`~rescuebots.engine.allocators.oracle`): centralised and omniscient, an optimal
+  matching of the free robots to the work left whenever the situation changes, and no messages:
+  an upper bound, not a competitor;
+- ``cbba`` (:mod:`~rescuebots.engine.allocators.cbba`): the consensus-based bundle algorithm,
+  bundles of ``bundle_length`` tasks and consensus over the robots that hear each other, with
+  coalition slots for parts that need several robots.
 """
 
 from __future__ import annotations
@@ -31,19 +40,41 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.allocators import greedy, immune
-from rescuebots.engine.phases.common import APPROACH, CALL_WAIT, EV_CALL, EV_FOUND, MSG_CALL, WAIT, event, go_for, post
+from rescuebots.engine.allocators import auction, cbba, greedy, immune, oracle
+from rescuebots.engine.phases.common import (
+    APPROACH,
+    AUCTION,
+    CBBA,
+    CALL_WAIT,
+    M_X,
+    M_Y,
+    EV_CALL,
+    EV_FOUND,
+    GREEDY,
+    IMMUNE,
+    MSG_CALL,
+    ORACLE,
+    WAIT,
+    event,
+    go_for,
+    post,
+)
 
-#: Allocation policies, by number (``c.allocator``).
-IMMUNE, GREEDY = 0, 1
-ALLOCATOR_NAMES = ("immune", "greedy")
+#: Allocation policies, by number (``c.allocator``: ``IMMUNE``, ``GREEDY``, ``AUCTION``, ``ORACLE``, ``CBBA``).
+ALLOCATOR_NAMES = ("immune", "greedy", "auction", "oracle", "cbba")
+#: Policies that are bounds rather than competitors (they know what no robot could).
+UPPER_BOUNDS = ("oracle",)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def hear_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
-    """Robot ``r`` hears call ``m`` (of buffer ``cur``) for part ``j``; replies go into buffer ``nb``."""
+def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
+    """Robot ``r`` hears call ``m`` (of buffer ``cur``) from ``sender`` for part ``j``; replies go into buffer ``nb``."""
     if c.allocator == GREEDY:
         greedy.hear_call(r, m, j, cur, t, c, rb, bd, pt, cm)
+    elif c.allocator == AUCTION:
+        auction.hear_call(r, m, j, sender, cur, c, rb, bd, pt, cm)
+    elif c.allocator == CBBA:
+        cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
     else:
         immune.answer_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
 
@@ -53,6 +84,8 @@ def hear_bid(r: int, m: int, j: int, sender: int, cur: int, c, bd, cm) -> None:
     """Robot ``r`` hears bid ``m`` for part ``j`` from ``sender``."""
     if c.allocator == IMMUNE:
         immune.hear_bid(r, m, j, sender, cur, bd, cm)
+    elif c.allocator == AUCTION:
+        auction.hear_bid(r, m, j, sender, cur, bd, cm)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -62,11 +95,38 @@ def hear_claim(r: int, j: int, t: int, c, rb) -> None:
         immune.hear_claim(r, j, t, c, rb)
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_award(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm, log) -> None:
+    """Robot ``r`` hears that part ``j`` was awarded (the auction's award, ``m`` of buffer ``cur``)."""
+    if c.allocator == AUCTION:
+        auction.hear_award(r, m, j, cur, t, c, rb, bd, pt, cm, log)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_entry(r: int, m: int, cur: int, t: int, c, bd, cm) -> None:
+    """Robot ``r`` hears another's entry for a task (CBBA's consensus, ``m`` of buffer ``cur``)."""
+    if c.allocator == CBBA:
+        cbba.hear_entry(r, m, cur, t, c, bd, cm)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def saw(r: int, j: int, c, bd, pt) -> None:
+    """Robot ``r`` senses part ``j`` lying (every policy's robots see it; CBBA's learn of it)."""
+    if c.allocator == CBBA:
+        cbba.learn(r, j, pt.px[j], pt.py[j], bd)
+
+
 @njit(cache=True, error_model="numpy")
 def settle(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
     """Step 1b: pending decisions are settled; winners go (messages into buffer ``nb``)."""
     if c.allocator == GREEDY:
         greedy.settle(t, c, rb, bd, pt, log)
+    elif c.allocator == AUCTION:
+        auction.settle(nb, t, c, rb, bd, pt, cm, count, log)
+    elif c.allocator == ORACLE:
+        oracle.settle(t, c, rb, bd, pt, sc, count, log)
+    elif c.allocator == CBBA:
+        cbba.settle(nb, t, c, rb, bd, pt, cm, count, log)
     else:
         immune.resolve_bids(nb, t, c, rb, bd, pt, cm, sc, count, log)
 
@@ -74,8 +134,10 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray
 @njit(cache=True, error_model="numpy", inline="always")
 def sensed_cost(r: int, j: int, dist: float, theta: float, c, pt) -> float:
     """What searching robot ``r`` minimises over the parts it senses (``j`` at ``dist``, angle ``theta``)."""
-    if c.allocator == GREEDY:
+    if c.allocator == GREEDY or c.allocator == AUCTION:
         v = greedy.travel_time(r, dist, c)
+    elif c.allocator == ORACLE or c.allocator == CBBA:
+        v = np.inf  # the oracle, or the team's consensus, decides who goes where
     else:
         v = immune.found_cost(r, j, dist, theta, c)
     return v

@@ -18,8 +18,18 @@ NSTATE = 6
 STATE_NAMES = ("search", "approach", "help", "wait", "push", "failed")
 # Part status.
 LYING, MOVING, DELIVERED = 0, 1, 2
-# Message kinds and call subtypes.
-MSG_CALL, MSG_BID, MSG_CLAIM = 0, 1, 2
+# Allocation policies, by number (``c.allocator``; the names are
+# :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES`).
+IMMUNE, GREEDY, AUCTION, ORACLE, CBBA = 0, 1, 2, 3, 4
+# Message kinds and call subtypes. An award (the auction's) names its winner in ``M_SUB``; an entry
+# (CBBA's winning bid for a task) its slot and winner.
+MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY = 0, 1, 2, 3, 4
+#: Bytes on the air of one message of each kind (MSG_*), as a radio would carry it: a header of
+#: kind, sender and part (1 + 2 + 2 bytes) and the fields the kind uses, 4 bytes each: a call its
+#: subtype (1), round, capacity needed and the part's position; a bid cost, capacity, round and
+#: its position; a claim cost, capacity and round; an award its winner (2) and round; an entry its
+#: slot and winner (2), bid, capacity, step and the part's position.
+MSG_BYTES = (5 + 1 + 4 * 4, 5 + 4 * 5, 5 + 4 * 3, 5 + 2 + 4, 5 + 2 + 4 * 5)
 CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
 CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
 # Event kinds (trace): columns step, kind, robot, part, value, value2.
@@ -33,11 +43,15 @@ CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
 # Counters.
 # ``C_DEADLOCK`` and ``C_UNFOUND`` describe how a mission that did not complete ended (see .phases.outcome).
 (C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
- C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND) = range(16)
-NCOUNT = 16
+ C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND, C_AWARDS, C_BYTES, C_SOLVES) = range(19)
+NCOUNT = 19
+#: The counter of each message kind (MSG_*): CBBA's entries count as bids.
+MSG_COUNTER = (C_CALLS, C_BIDS, C_CLAIMS, C_AWARDS, C_BIDS)
+# ``C_BYTES``: bytes broadcast (MSG_BYTES of every message queued, once, whatever its recipients);
+# ``C_SOLVES``: the oracle's matchings solved.
 COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
                  "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built",
-                 "waits_abandoned", "ended_deadlocked", "parts_never_found")
+                 "waits_abandoned", "ended_deadlocked", "parts_never_found", "awards", "bytes_sent", "matchings_solved")
 
 # Message record columns.
 # ``M_X``, ``M_Y``: where the sender knows the part to be (a call's "location of the screw").
@@ -95,15 +109,25 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
          pt) -> bool:
     """Queue a message in buffer ``nb`` and count it by kind (a call, a bid or a claim); when the buffer
     is full, count an overflow instead. The message carries where the part is now (the sender is at
-    it, or sees it). Returns whether the message was queued."""
+    it, or sees it). Returns whether the message was queued. Under the oracle nothing is sent: it
+    knows everything (MODEL.md 15)."""
+    if c.allocator == ORACLE:
+        return False
     sent = cm.nmsg[nb] < c.MCAP
     if sent:
         put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, pt.px[part], pt.py[part])
         cm.nmsg[nb] += 1
-        count[C_CALLS if kind == MSG_CALL else (C_BIDS if kind == MSG_BID else C_CLAIMS)] += 1
+        sent_as(kind, count)
     else:
         count[C_OVERFLOW] += 1
     return sent
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sent_as(kind: int, count: np.ndarray) -> None:
+    """Count one message queued, by kind, and its bytes."""
+    count[MSG_COUNTER[kind]] += 1
+    count[C_BYTES] += MSG_BYTES[kind]
 
 
 @njit(cache=True, error_model="numpy", inline="always")

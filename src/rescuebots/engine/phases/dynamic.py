@@ -2,7 +2,9 @@
 
 Each moves in a straight line (``bounce``) or with a heading that takes a normal step each step
 (``random_walk``, from the mission's moving-obstacles stream); walls reflect it, and debris, robots
-and parts not yet delivered turn it round (it then stays put that step).
+and parts not yet delivered turn it round (it then stays put that step). One turned round two steps
+running is wedged (say between a pushed part and its pushers, each blocking the other for ever):
+it takes a heading drawn at random from the same stream instead, until it can move.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from numba import njit
 
 from rescuebots.engine.phases.common import DELIVERED, wrap
 from rescuebots.engine.phases.navigation import debris_hit
-from rescuebots.engine.rng import normal
+from rescuebots.engine.rng import normal, uniform
 
 
 @njit(cache=True, error_model="numpy")
@@ -58,8 +60,13 @@ def move_obstacles(c, rb, pt, dyn) -> None:
         if ok:
             dx[k] = nx_
             dy[k] = ny_
+            dyn.stuck[k] = False
         else:
-            dh[k] = wrap(dh[k] + math.pi)
+            if dyn.stuck[k]:  # blocked both ways: a new heading at random
+                dh[k] = wrap(2.0 * math.pi * uniform(dyn.env))
+            else:
+                dh[k] = wrap(dh[k] + math.pi)
+            dyn.stuck[k] = True
             _face(k, dyn)
 
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.allocation import hear_bid, hear_call, hear_claim
+from rescuebots.engine.phases.allocation import hear_award, hear_bid, hear_call, hear_claim, hear_entry
 from rescuebots.engine.phases.common import (
     C_LOST,
     C_SENT,
@@ -26,7 +26,9 @@ from rescuebots.engine.phases.common import (
     M_KIND,
     M_PART,
     MSG_BID,
+    MSG_AWARD,
     MSG_CALL,
+    MSG_CLAIM,
     event,
     hyp,
 )
@@ -51,11 +53,15 @@ def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray
                 if ((bits >> np.uint64(b)) & np.uint64(1)) == 0 or rb.state[r] == FAILED:
                     continue
                 if kind == MSG_CALL:
-                    hear_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+                    hear_call(r, m, j, sender, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
                 elif kind == MSG_BID:
                     hear_bid(r, m, j, sender, cur, c, bd, cm)
-                else:  # MSG_CLAIM
+                elif kind == MSG_CLAIM:
                     hear_claim(r, j, t, c, rb)
+                elif kind == MSG_AWARD:
+                    hear_award(r, m, j, cur, t, c, rb, bd, pt, cm, log)
+                else:  # MSG_ENTRY
+                    hear_entry(r, m, cur, t, c, bd, cm)
 
 
 @njit(cache=True, error_model="numpy")

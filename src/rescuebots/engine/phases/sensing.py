@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.allocation import compete, found_by_search, sensed_cost
+from rescuebots.engine.phases.allocation import compete, found_by_search, saw, sensed_cost
 from rescuebots.engine.phases.common import (
     CALL_FOUND,
     EV_CALL,
@@ -176,6 +176,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             continue
         sp_f[r, 2] = 0.0
         pt.seen[j] = True
+        saw(r, j, c, bd, pt)
         if j == rb.target[r]:
             continue
         dist = math.sqrt(d2)

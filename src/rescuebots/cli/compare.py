@@ -1,0 +1,38 @@
+"""``rescuebots compare``: every allocation policy on a suite, stored, then reported."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+
+def compare(
+    preset: str = typer.Option("compare-quick", "--preset",
+                               help="compare-paper (paper50, 200 trials, four loss levels, two ranges), compare-quick (seconds), "
+                                    "or a .yaml file of settings."),
+    out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced); anything else is refused."),
+    store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the comparison stored in --store."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
+) -> None:
+    """Run every allocation policy (immune with intuitive and GA weights, greedy, auction, and the oracle as
+    an upper bound) on one suite at several message-loss levels and ranges, into the store; then write the report."""
+    from rescuebots.cli.common import check_dask, run_stored_experiment
+    from rescuebots.experiment.compare import load_compare_preset, run_compare
+    from rescuebots.experiment.compare_report import build_compare_report
+    from rescuebots.fileio import check_output_folder
+
+    settings = load_compare_preset(preset)  # bad input is refused before anything is written
+    check_dask(dask)
+    check_output_folder(out)
+    command = f"rescuebots compare --preset {preset} --out {out}" + (" --resume" if resume else "")
+    run_stored_experiment(store or out.with_name(out.name + ".db"), command,
+                          lambda st, hooks, cmd: run_compare(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
+                          lambda st, key: build_compare_report(st, out, key))
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to ``app``."""
+    app.command("compare")(compare)

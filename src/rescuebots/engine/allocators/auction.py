@@ -1,0 +1,170 @@
+"""A sequential single-item auction (MODEL.md 15), over the same lossy channel as every message.
+
+The standard market-based allocation of multi-robot task allocation (Gerkey and Mataric, "Sold!:
+auction methods for multirobot coordination", IEEE Trans. Robotics and Automation 18(5), 2002;
+the single-item, announce-bid-award cycle of their MURDOCH): one part is auctioned at a time by
+the robot that calls for it, and a robot holds one bid at a time.
+
+- **Announce.** Every call is an auction, and its caller the auctioneer: a robot that found a part
+  it cannot move, a robot waiting at a part for helpers (again every ``recall_interval``), a robot
+  that let a part go.
+- **Bid.** A searching, capable robot that hears one or more announcements in a step bids, the
+  next step, on the one it reaches soonest (its travel time, distance over speed in a straight
+  line, as :mod:`.greedy` measures it) with its capacity, and then holds that bid (it bids on
+  nothing else) until it is awarded or the award is overdue (``BID_DELAY + 1`` steps after the
+  announcement).
+- **Award, with coalitions.** ``BID_DELAY`` steps after its announcement the auctioneer awards the
+  part to the cheapest bids (ties to the lower id) whose capacities together cover what the part
+  still needs (its weight less the capacity at it); if all the bids together do not cover it, all
+  of them win, and the next call gathers the rest. One award message goes to each winner. An
+  auctioneer runs one auction at a time: bids for another of its calls are not kept (that part is
+  auctioned again at its next call).
+- **Recovery.** A lost announcement gets no bid, a lost bid no award, a lost award no helper; each
+  is recovered by the next call, ``recall_interval`` steps later. Only an award sends a robot to a
+  called part: unlike the other policies, hearing a call does not make a robot keep the part in
+  mind as free (the auctioneer decides who goes). Robots that hear an award for a
+  part leave it alone for ``recall_interval`` steps, as after an immune claim.
+
+A busy robot never leaves its task (the conflict switch does not apply, and no aid is called
+for); a searching robot goes for the part it senses that it reaches soonest, as in every policy.
+The weights are not used.
+
+Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`hear_call`,
+:func:`hear_bid`, :func:`hear_award`, :func:`settle`; the sensed cost is the greedy one.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.allocators.greedy import travel_time
+from rescuebots.engine.phases.common import (
+    DELIVERED,
+    EV_BID,
+    EV_CLAIM,
+    FAILED,
+    HELP,
+    M_CAP,
+    M_COST,
+    M_ROUND,
+    M_SUB,
+    M_X,
+    M_Y,
+    MSG_AWARD,
+    MSG_BID,
+    SEARCH,
+    event,
+    go_for,
+    hyp,
+    post,
+)
+
+#: Steps between an announcement and its award (as the immune protocol resolves its bids).
+BID_DELAY = 2
+
+
+@njit(cache=True, error_model="numpy")
+def hear_call(r: int, m: int, j: int, sender: int, cur: int, c, rb, bd, pt, cm) -> None:
+    """Robot ``r`` hears the announcement ``m`` of part ``j`` by ``sender``: a free, capable robot
+    without a bid keeps the one it reaches soonest of this step's announcements. Nobody keeps the
+    part in mind as free: only an award sends a robot to it."""
+    if ((c.caps[r] >> c.pbit[j]) & 1) == 0 or pt.status[j] == DELIVERED or rb.target[r] == j:
+        return
+    if rb.state[r] == SEARCH and not bd.sent[r]:
+        x = cm.msg[cur, m, M_X]
+        y = cm.msg[cur, m, M_Y]
+        tt = travel_time(r, hyp(x - rb.x[r], y - rb.y[r]), c)
+        if bd.part[r] < 0 or tt < bd.cost[r]:
+            bd.part[r] = j
+            bd.cost[r] = tt
+            bd.round[r] = int(cm.msg[cur, m, M_ROUND])
+            bd.seller[r] = sender
+            bd.x[r] = x
+            bd.y[r] = y
+
+
+@njit(cache=True, error_model="numpy")
+def hear_bid(r: int, m: int, j: int, sender: int, cur: int, bd, cm) -> None:
+    """Robot ``r`` hears a bid: if it is addressed to ``r`` (the auctioneer, in ``M_SUB``), for the
+    auction it runs (or opens), it goes into the book, which keeps the cheapest bids."""
+    if int(cm.msg[cur, m, M_SUB]) != r:
+        return
+    rnd = int(cm.msg[cur, m, M_ROUND])
+    if bd.book_part[r] < 0:
+        bd.book_part[r] = j
+        bd.book_round[r] = rnd
+        bd.book_n[r] = 0
+    elif bd.book_part[r] != j or bd.book_round[r] != rnd:
+        return  # one auction at a time
+    cst = cm.msg[cur, m, M_COST]
+    K = bd.book_who.shape[1]
+    n = bd.book_n[r]
+    if n == K:  # full: the bid replaces the dearest kept, if cheaper
+        if cst > bd.book_cost[r, n - 1] or (cst == bd.book_cost[r, n - 1] and sender > bd.book_who[r, n - 1]):
+            return
+        n -= 1
+    # insertion in (cost, id) order
+    q = n
+    while q > 0 and (bd.book_cost[r, q - 1] > cst or (bd.book_cost[r, q - 1] == cst and bd.book_who[r, q - 1] > sender)):
+        bd.book_who[r, q] = bd.book_who[r, q - 1]
+        bd.book_cost[r, q] = bd.book_cost[r, q - 1]
+        bd.book_cap[r, q] = bd.book_cap[r, q - 1]
+        q -= 1
+    bd.book_who[r, q] = sender
+    bd.book_cost[r, q] = cst
+    bd.book_cap[r, q] = cm.msg[cur, m, M_CAP]
+    bd.book_n[r] = n + 1
+
+
+@njit(cache=True, error_model="numpy")
+def hear_award(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm, log) -> None:
+    """Robot ``r`` hears an award of part ``j``: the winner (``M_SUB``), still free and holding that
+    bid, goes to help; everyone else leaves the part alone for a while."""
+    if int(cm.msg[cur, m, M_SUB]) == r:
+        if bd.sent[r] and bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]):
+            bd.part[r] = -1
+            bd.sent[r] = False
+            if rb.state[r] == SEARCH and pt.status[j] != DELIVERED:
+                go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
+                if log.on:
+                    event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
+    else:
+        rb.taken_until[r, j] = t + c.recall
+        rb.heard_free[r, j] = False
+
+
+@njit(cache=True, error_model="numpy")
+def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
+    """Step 1b: auctions due now are awarded; robots that chose an announcement bid on it; bids
+    whose award is overdue lapse."""
+    for a in range(c.R):
+        j = bd.book_part[a]
+        if j < 0 or t < bd.book_round[a] + BID_DELAY:
+            continue
+        bd.book_part[a] = -1
+        if pt.status[j] == DELIVERED or rb.state[a] == FAILED:
+            bd.book_n[a] = 0
+            continue
+        need = c.pw[j] - pt.att_cap[j]
+        got = 0.0
+        for q in range(bd.book_n[a]):
+            if got >= need:
+                break
+            got += bd.book_cap[a, q]
+            post(nb, MSG_AWARD, int(bd.book_who[a, q]), a, j, bd.book_cost[a, q], bd.book_cap[a, q], bd.book_round[a], c, cm, count, pt)
+        bd.book_n[a] = 0
+    for r in range(c.R):
+        j = bd.part[r]
+        if j < 0:
+            continue
+        if bd.sent[r]:
+            if t > bd.round[r] + BID_DELAY + 1:  # no award came
+                bd.part[r] = -1
+                bd.sent[r] = False
+        elif rb.state[r] != SEARCH or pt.status[j] == DELIVERED:
+            bd.part[r] = -1
+        else:
+            bd.sent[r] = True
+            if post(nb, MSG_BID, int(bd.seller[r]), r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
+                event(log, t, EV_BID, r, j, bd.cost[r], float(bd.round[r]))

@@ -1,0 +1,196 @@
+"""The comparison of allocation policies (MODEL.md 15; ``rescuebots compare``), stored chunk by chunk.
+
+Every *arm* (a policy with its weights: the immune protocol with the intuitive weights and with its
+best GA weights, the greedy policy, the auction, the oracle) runs the same suite under every
+*condition* (a message-loss level and a communication range), on the same missions: one seed, and
+trials 0 .. trials - 1 under every arm and condition (common random numbers: a scenario's luck
+comes from its name, the seed and the trial, never from the loss or the range, MODEL.md 16).
+
+Every chunk of ``chunk_trials`` trials of an arm under a condition is committed to the store
+before the next begins, so a killed run resumes where it stopped and finishes with the same
+numbers. The report is built from the store alone (:mod:`rescuebots.experiment.compare_report`).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from rescuebots.engine.pack import pack, suite_hash
+from rescuebots.errors import RescueError
+from rescuebots.experiment.reproduce import Progress
+from rescuebots.scenarios.library import Suite, load_suite
+from rescuebots.store import Store
+
+#: The arms, by label: (policy, weights: ``intuitive`` or ``ga``, what it is).
+ARMS: dict[str, tuple[str, str, str]] = {
+    "immune-intuitive": ("immune", "intuitive", "the paper's protocol, intuitive weights (Table 1), conflict resolution"),
+    "immune-ga": ("immune", "ga", "the paper's protocol, its best GA weights (the setting ga_weights: by default paper-ga, the paper's "
+                                  "own Table 2; a weights file from `rescuebots optimize` for yours), conflict resolution"),
+    "greedy": ("greedy", "intuitive", "each free robot takes the known part it reaches soonest"),
+    "auction": ("auction", "intuitive", "sequential single-item auction: announce, bid, award, with coalitions"),
+    "cbba": ("cbba", "intuitive", "consensus-based bundle algorithm (bundles of protocol.bundle_length), with coalition slots"),
+    "oracle": ("oracle", "intuitive", "centralised, omniscient optimal matching: an UPPER BOUND, not a competitor"),
+}
+#: The arm every other is measured against.
+REFERENCE = "immune-intuitive"
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "compare-paper": {"suite": "paper50", "trials": 200, "chunk_trials": 50, "seed": 2013, "losses": [0.0, 0.01, 0.1, 0.3],
+                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga"},
+    "compare-quick": {"suite": "smoke", "trials": 8, "chunk_trials": 4, "seed": 2013, "losses": [0.0, 0.3],
+                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga"},
+}
+_INTS = {"trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1)}
+
+
+@dataclass(frozen=True)
+class Condition:
+    """Message loss (probability per recipient) and communication range (world units; None: global)."""
+
+    loss: float
+    crange: float | None
+
+    @property
+    def label(self) -> str:
+        return f"loss {self.loss:g}, range {'global' if self.crange is None else f'{self.crange:g}'}"
+
+
+def conditions(settings: dict[str, Any]) -> list[Condition]:
+    """Every condition of a comparison, range by range, loss by loss."""
+    return [Condition(float(loss), None if r is None else float(r)) for r in settings["ranges"] for loss in settings["losses"]]
+
+
+def load_compare_preset(spec: str) -> dict[str, Any]:
+    """A comparison preset by name (``compare-paper``, ``compare-quick``) or from a YAML/JSON file.
+
+    A file holds ``base`` (a preset name, default ``compare-quick``) and any keys of :data:`PRESETS`
+    to override, e.g. ``{base: compare-paper, trials: 50, losses: [0, 0.1]}``. Everything is checked
+    here, before anything runs.
+
+    Raises:
+        RescueError: naming the file and the field, for an unknown name or key or a bad value.
+    """
+    from rescuebots.experiment.reproduce import read_preset
+    from rescuebots.model.weights import load_weights
+
+    out, data = read_preset(spec, PRESETS, "compare-quick")
+    for k, v in data.items():
+        if not isinstance(k, str) or k not in PRESETS["compare-quick"]:
+            raise RescueError(f"unknown key; use base or one of {', '.join(PRESETS['compare-quick'])}", source=spec, field=str(k))
+        if k in _INTS:
+            lo, hi = _INTS[k]
+            if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
+                raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
+        elif k == "losses":
+            if not isinstance(v, list) or not v or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and 0 <= x <= 1 for x in v):
+                raise RescueError("must be a list of loss probabilities from 0 to 1, e.g. [0, 0.01, 0.1]", source=spec, field=k)
+            v = [float(x) for x in v]
+        elif k == "ranges":
+            if not isinstance(v, list) or not v or not all(x is None or (isinstance(x, (int, float)) and not isinstance(x, bool) and x > 0)
+                                                            for x in v):
+                raise RescueError("must be a list of ranges: positive numbers, or null for global messaging", source=spec, field=k)
+            v = [None if x is None else float(x) for x in v]
+        elif k == "arms":
+            if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in ARMS for x in v):
+                raise RescueError(f"must be a list of arms from {', '.join(ARMS)}", source=spec, field=k)
+            if REFERENCE not in v:
+                raise RescueError(f"must include {REFERENCE}, the arm the others are measured against", source=spec, field=k)
+        elif not isinstance(v, str) or not 0 < len(v) <= 4096:
+            raise RescueError("must be a name or a path", source=spec, field=k)
+        out[k] = v
+    try:
+        load_suite(out["suite"])
+    except RescueError as e:
+        raise RescueError(e.detail, source=spec, field="suite") from None
+    if "immune-ga" in out["arms"]:
+        try:
+            load_weights(out["ga_weights"])
+        except RescueError as e:
+            raise RescueError(e.detail, source=spec, field="ga_weights") from None
+    return out
+
+
+def compare_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:
+    """The settings of a comparison (a preset name or file, or a mapping of its keys) and its suite."""
+    p = load_compare_preset(preset) if isinstance(preset, str) else dict(preset)
+    suite = load_suite(p["suite"])
+    p.setdefault("preset", "custom")
+    p["suite_hash"] = suite_hash(suite.scenarios)
+    p["n_scenarios"] = len(suite)
+    return p, suite
+
+
+def arm_weights(settings: dict[str, Any], arm: str) -> list[float]:
+    """The weights an arm runs with (only the immune protocol reads them)."""
+    from rescuebots.model.weights import load_weights
+
+    source = settings["ga_weights"] if ARMS[arm][1] == "ga" else "intuitive"
+    return [float(v) for v in load_weights(source)]
+
+
+def condition_suite(suite: Suite, cond: Condition) -> list[Any]:
+    """The suite's scenarios with the condition's message loss and range (everything else as it is)."""
+    return [s.model_copy(update={"communication": s.communication.model_copy(update={"loss": cond.loss, "range": cond.crange})})
+            for s in suite.scenarios]
+
+
+def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
+    """Whether every arm under every condition of the comparison ``key`` is stored in full."""
+    got: dict[tuple[str, str], int] = {}
+    for c in store.comparison_chunks(key):
+        got[(c["arm"], c["condition"])] = got.get((c["arm"], c["condition"]), 0) + c["trials"]
+    return all(got.get((a, cd.label), 0) == settings["trials"] for a in settings["arms"] for cd in conditions(settings))
+
+
+def run_compare(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
+                progress: Progress | None = None, command: str = "compare") -> str:
+    """Run (or resume) the comparison into ``store``; returns its key."""
+    from rescuebots.optim.loop import open_experiment, settings_key
+    from rescuebots.optim.runners import DaskRunner, LocalRunner
+
+    progress = progress or Progress()
+    settings, suite = compare_settings(preset)
+    key = settings_key(settings)
+    if not resume and key in store.experiments("compare") and is_finished(store, key, settings):
+        return key  # already whole in the store: nothing to simulate
+    key = open_experiment(store, settings, resume, kind="compare")
+    store.add_suite(settings["suite_hash"], suite.scenarios)
+    store.begin_session(key, command)
+    runner: Any = None
+    done: dict[tuple[str, str], int] = {}
+    for c in store.comparison_chunks(key):
+        done[(c["arm"], c["condition"])] = max(done.get((c["arm"], c["condition"]), -1), c["chunk"])
+    total, step = settings["trials"], settings["chunk_trials"]
+    n_chunks = (total + step - 1) // step
+    try:
+        for cond in conditions(settings):
+            packed = pack(condition_suite(suite, cond))
+            progress.step(cond.label, len(settings["arms"]) * total)
+            for arm in settings["arms"]:
+                allocator = ARMS[arm][0]
+                w = arm_weights(settings, arm)
+                first = done.get((arm, cond.label), -1) + 1
+                progress.advance(cond.label, min(total, first * step))
+                if first >= n_chunks:
+                    continue
+                if runner is None:
+                    runner = DaskRunner(packed, True, dask, allocator=allocator) if dask else LocalRunner(packed, True, allocator)
+                runner.packed, runner.allocator = packed, allocator  # one runner (one cluster) for every job
+                for ch in range(first, n_chunks):
+                    off = ch * step
+                    n = min(step, total - off)
+                    t0 = time.perf_counter()
+                    out = runner.missions_and_messages(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
+                    store.add_comparison(key, arm, cond.label, ch, allocator=allocator, weights=w, conflicts=True, loss=cond.loss,
+                                         crange=cond.crange, seed=settings["seed"], trial_offset=off, missions=[a[0] for a in out],
+                                         wall_s=time.perf_counter() - t0)
+                    progress.advance(cond.label, n)
+    finally:
+        if runner is not None:
+            runner.close()
+        store.end_session()
+    return key

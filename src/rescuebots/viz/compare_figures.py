@@ -1,0 +1,45 @@
+"""The comparison report's figures (each as PNG and SVG). Plain data in, files out."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Sequence
+
+from rescuebots.viz.figures import _save, plt
+
+
+def score_against_loss(stem: Path, rows: Sequence[dict[str, Any]], arms: Sequence[str], ranges: Sequence[float | None],
+                       losses: Sequence[float]) -> Path:
+    """Median suite score S (with its interval) against message loss, one line per arm, one panel per range."""
+    fig, axes = plt.subplots(1, len(ranges), figsize=(5.5 * len(ranges), 4), squeeze=False, sharey=True)
+    for ax, crange in zip(axes[0], ranges):
+        for k, arm in enumerate(arms):
+            rs = sorted((r for r in rows if r["arm"] == arm and r["range"] == crange), key=lambda r: r["loss"])
+            x = [100 * r["loss"] for r in rs]
+            y = [r["median"] for r in rs]
+            err = [[r["median"] - r["low"] for r in rs], [r["high"] - r["median"] for r in rs]]
+            bound = arm.startswith("oracle")
+            ax.errorbar(x, y, yerr=err, marker="o", ms=4, capsize=3, color=f"C{k}", ls="--" if bound else "-",
+                        label=f"{arm} (upper bound)" if bound else arm)
+        ax.set_title("global messaging" if crange is None else f"communication range {crange:g}", fontsize=10)
+        ax.set_xlabel("message loss (%)")
+        ax.set_xticks([100 * v for v in losses])
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("median suite score S (lower is better)")
+    axes[0][-1].legend(fontsize=8)
+    return _save(fig, stem)
+
+
+def messages_against_score(stem: Path, rows: Sequence[dict[str, Any]], arms: Sequence[str], n_scenarios: int) -> Path:
+    """Messages broadcast per mission against median S, a point per arm and condition."""
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    for k, arm in enumerate(arms):
+        rs = [r for r in rows if r["arm"] == arm]
+        ax.scatter([r["messages"] / n_scenarios for r in rs], [r["median"] for r in rs], color=f"C{k}", s=22,
+                   marker="x" if arm.startswith("oracle") else "o", label=f"{arm} (upper bound)" if arm.startswith("oracle") else arm)
+    ax.set_xlabel("messages broadcast per mission")
+    ax.set_ylabel("median suite score S")
+    ax.set_title("What the messages buy", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(fig, stem)

@@ -1,0 +1,138 @@
+"""The comparison of allocation policies end to end on a small preset: the report's files and
+numbers against the store and the engine, repeatability under the seed, a killed run resumed to
+the same report, a real local Dask cluster, and bad presets refused."""
+
+from __future__ import annotations
+
+import csv
+import sqlite3
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from rescuebots.cli.main import main
+from rescuebots.engine.api import evaluate
+from rescuebots.experiment.compare import ARMS, Condition, condition_suite, conditions, run_compare
+from rescuebots.experiment.compare_report import build_compare_report, load_compare_data
+from rescuebots.model.weights import load_weights
+from rescuebots.scenarios.library import load_suite
+from rescuebots.store import Store
+from tests.helpers import kill_after_generations
+
+TINY = {"suite": "smoke", "trials": 4, "chunk_trials": 2, "seed": 11, "losses": [0.0, 0.3], "ranges": [None, 25.0],
+        "arms": list(ARMS), "ga_weights": "paper-ga", "preset": "tiny"}
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.reader(f))
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    d = tmp_path_factory.mktemp("compare")
+    st = Store(d / "s.db")
+    key = run_compare(dict(TINY), st)
+    path = build_compare_report(st, d / "report", key)
+    return st, d, path, key
+
+
+def test_every_table_and_figure_is_written_and_the_oracle_is_marked_an_upper_bound(tiny):
+    st, d, path, _ = tiny
+    text = path.read_text()
+    for t in ("results", "speed", "arms"):
+        assert len(rows(d / "report" / "tables" / f"{t}.csv")) >= 2
+    for f in ("score_vs_loss", "messages_vs_score"):
+        assert (d / "report" / "figures" / f"{f}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"figures/{f}.png" in text
+    for heading in ("Who wins where", "Results", "Mann-Whitney", "Cliff's delta", "Speed"):
+        assert heading in text
+    results = rows(d / "report" / "tables" / "results.csv")
+    oracle = [r for r in results[1:] if r[1].startswith("oracle")]
+    assert oracle and all(r[1] == "oracle (upper bound)" for r in oracle)
+    assert len(results) - 1 == len(ARMS) * 4  # every arm under every condition
+
+
+def test_the_stored_missions_are_the_engines_on_common_random_numbers(tiny):
+    st, _, _, key = tiny
+    data = load_compare_data(st, key)
+    suite = load_suite("smoke")
+    cond = Condition(0.3, 25.0)
+    for arm, (alloc, _, _) in ARMS.items():
+        w = load_weights("paper-ga" if arm == "immune-ga" else "intuitive")
+        ev = evaluate(condition_suite(suite, cond), w, trials=4, seed=11, allocator=alloc)
+        assert np.array_equal(data.missions[(arm, cond.label)]["scores"], ev.scores[0]), arm
+    # one seed and the same trials under every condition: loss changes the outcome, never the luck
+    a = data.missions[("oracle", Condition(0.0, None).label)]["scores"]
+    b = data.missions[("oracle", Condition(0.3, None).label)]["scores"]
+    assert np.array_equal(a, b)  # the oracle sends nothing: loss cannot touch it
+    assert data.missions[("immune-intuitive", Condition(0.3, None).label)]["messages"].sum() > 0
+
+
+def test_the_comparison_repeats_under_its_seed(tiny, tmp_path):
+    _, d, _, _ = tiny
+    st = Store(tmp_path / "again.db")
+    key = run_compare(dict(TINY), st)
+    build_compare_report(st, tmp_path / "report", key)
+    assert (tmp_path / "report" / "tables" / "results.csv").read_text() == (d / "report" / "tables" / "results.csv").read_text()
+
+
+def test_running_a_finished_comparison_again_only_rebuilds_its_report(tiny):
+    st, _, _, key = tiny
+    before = st.db.execute("SELECT COUNT(*) FROM comparisons").fetchone()[0]
+    assert run_compare(dict(TINY), st) == key
+    assert st.db.execute("SELECT COUNT(*) FROM comparisons").fetchone()[0] == before == len(ARMS) * 4 * 2
+
+
+def test_bad_presets_are_refused_before_anything_is_written(tmp_path, capsys):
+    assert main(["compare", "--preset", "huge", "--out", str(tmp_path / "r")]) == 2
+    assert "unknown preset" in capsys.readouterr().err
+    f = tmp_path / "p.yaml"
+    for text, said in (("losses: [0, 1.5]\n", "losses: must be a list of loss probabilities"),
+                       ("ranges: [-3]\n", "ranges: must be a list of ranges"),
+                       ("arms: [greedy, auction]\n", "arms: must include immune-intuitive"),
+                       ("arms: [immune-intuitive, hungarian]\n", "arms: must be a list of arms"),
+                       ("trials: 0\n", "trials: must be a whole number"),
+                       ("ga_weights: nosuch\n", "ga_weights"),
+                       ("policy: cbba\n", "policy: unknown key")):
+        f.write_text(text)
+        assert main(["compare", "--preset", str(f), "--out", str(tmp_path / "r")]) == 2
+        err = capsys.readouterr().err
+        assert said in err and "p.yaml" in err and "Traceback" not in err, err
+    assert not list(tmp_path.glob("r*"))
+
+
+def test_a_killed_comparison_resumes_to_the_same_report(tmp_path):
+    preset = tmp_path / "mid.yaml"
+    preset.write_text("base: compare-quick\nsuite: paper50\ntrials: 6\nchunk_trials: 2\nlosses: [0, 0.1]\nranges: [null]\n")
+    cmd = [sys.executable, "-m", "rescuebots.cli.main", "compare", "--preset", str(preset)]
+    whole = subprocess.run([*cmd, "--out", str(tmp_path / "whole"), "--store", str(tmp_path / "whole.db")], capture_output=True, text=True)
+    assert whole.returncode == 0, whole.stderr
+    db = tmp_path / "killed.db"
+    proc = subprocess.Popen([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    kill_after_generations(proc, db, 7, timeout=300.0, table="comparisons")
+    assert not (tmp_path / "killed" / "report.md").exists()
+    con = sqlite3.connect(db)
+    assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+    kept = con.execute("SELECT COUNT(*) FROM comparisons").fetchone()[0]
+    con.close()
+    assert 7 <= kept < 6 * 2 * 3
+    again = subprocess.run([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db), "--resume"], capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr
+    assert (tmp_path / "killed" / "tables" / "results.csv").read_text() == (tmp_path / "whole" / "tables" / "results.csv").read_text()
+
+
+def test_a_real_local_dask_cluster_gives_the_same_comparison(tiny, tmp_path):
+    st0, _, _, key0 = tiny
+    small = dict(TINY, arms=["immune-intuitive", "cbba", "oracle"], losses=[0.3], ranges=[25.0])
+    st = Store(tmp_path / "dask.db")
+    key = run_compare(small, st, dask="local")
+    got = load_compare_data(st, key)
+    want = load_compare_data(st0, key0)
+    label = Condition(0.3, 25.0).label
+    for arm in small["arms"]:
+        for k in ("scores", "steps", "messages", "bytes"):
+            assert np.array_equal(got.missions[(arm, label)][k], want.missions[(arm, label)][k]), (arm, k)
+    assert [c.label for c in conditions(small)] == [label]
