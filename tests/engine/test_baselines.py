@@ -212,3 +212,38 @@ def test_cbbas_bundles_converge_to_the_assignment_computed_by_hand(b_y):
         heading = {r: int(tr[t, r, 4]) for r in (1, 2) if tr[t, r, 3] == K.HELP}
         assert heading == want, (t, heading)
     assert int(events(res, K.EV_DELIVER)[0][2]) == 1 and int(events(res, K.EV_DELIVER)[0][3]) == 0
+
+
+@pytest.mark.parametrize("alloc", ("auction", "cbba", "oracle"))
+def test_each_baseline_is_the_same_mission_alone_in_a_batch_and_on_any_thread_count(alloc):
+    import numba
+
+    from rescuebots.engine.check import evaluation_digest
+    from rescuebots.scenarios.library import load_suite
+
+    suite = load_suite("smoke")
+    saved = numba.get_num_threads()
+    try:
+        digests = []
+        for threads in (1, 2):
+            numba.set_num_threads(threads)
+            digests.append(evaluation_digest(evaluate(suite, INTUITIVE, trials=3, seed=5, allocator=alloc)))
+    finally:
+        numba.set_num_threads(saved)
+    assert digests[0] == digests[1]
+    ev = evaluate(suite, INTUITIVE, trials=3, seed=5, allocator=alloc)
+    one = run_mission(suite.scenarios[2], INTUITIVE, seed=5, trial=1, allocator=alloc)
+    assert one.score == ev.scores[0, 1, 2] and one.steps == ev.steps[0, 1, 2]
+    assert one.counters["bytes_sent"] == ev.counters[0, 1, 2, K.COUNTER_NAMES.index("bytes_sent")]
+
+
+@pytest.mark.parametrize("alloc", ("auction", "cbba", "oracle"))
+def test_each_baseline_stepped_37_steps_at_a_time_is_the_mission_run_at_once(alloc):
+    from rescuebots.engine.check import result_digest
+    from rescuebots.engine.stepping import SteppedMission
+
+    s = load_named_scenario("paper50-05")
+    m = SteppedMission(s, INTUITIVE, seed=3, trace=True, allocator=alloc)
+    while not m.done:
+        m.step(37)
+    assert result_digest(m.result()) == result_digest(run_mission(s, INTUITIVE, seed=3, trace=True, allocator=alloc))

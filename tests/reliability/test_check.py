@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from rescuebots.cli.main import main
 from rescuebots.engine.check import check
 from rescuebots.model.weights import load_weights
@@ -21,3 +23,11 @@ def test_check_command(capsys):
     out = capsys.readouterr().out
     assert "0 failed" in out and "FAIL" not in out
     assert main(["check", "nope"]) == 2
+
+
+@pytest.mark.parametrize("alloc", ["auction", "cbba", "oracle"])
+def test_every_determinism_check_passes_for_each_baseline_policy(alloc):
+    res = check(["smoke-00"], load_weights("intuitive"), seed=4, allocator=alloc)
+    assert "plain Python (NUMBA_DISABLE_JIT=1)" in {r.check for r in res}
+    failed = [r for r in res if not r.passed]
+    assert not failed, failed

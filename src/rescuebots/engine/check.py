@@ -59,8 +59,8 @@ def evaluation_digest(ev: Evaluation) -> str:
     return h.hexdigest()
 
 
-def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool) -> str:
-    """:func:`result_digest` of one traced mission of the scenario ``name``."""
+def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str = "immune") -> str:
+    """:func:`result_digest` of one traced mission of the scenario ``name`` under the policy ``allocator``."""
     import warnings
 
     from rescuebots.engine.api import run_mission
@@ -69,19 +69,19 @@ def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # plain-Python uint64 arithmetic wraps, with a warning
         r = run_mission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
-                        trial=trial, trace=True)
+                        trial=trial, trace=True, allocator=allocator)
     return result_digest(r)
 
 
-def stepped_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, k: int = 37,
-                   grids: bool = True) -> str:
+def stepped_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str = "immune",
+                   k: int = 37, grids: bool = True) -> str:
     """:func:`digest` of the same mission run as a :class:`~rescuebots.engine.stepping.SteppedMission`,
     ``k`` steps at a time, with or without the spatial grids."""
     from rescuebots.engine.stepping import SteppedMission
     from rescuebots.scenarios.library import load_named_scenario
 
     m = SteppedMission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
-                       trial=trial, trace=True, grids=grids)
+                       trial=trial, trace=True, grids=grids, allocator=allocator)
     while not m.done:
         m.step(k)
     return result_digest(m.result())
@@ -91,7 +91,8 @@ def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker
     return digest(*args)
 
 
-def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, batch: bool, threads: int) -> str:
+def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str, batch: bool,
+                  threads: int) -> str:
     """Digest of the score of a mission computed by the batch call (alone, or among others)."""
     import numba
 
@@ -103,7 +104,8 @@ def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, co
     before = numba.get_num_threads()
     numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     try:
-        ev = evaluate(scen, np.asarray(weights, dtype=np.float64), conflicts=conflicts, trials=trial + 1 + (2 if batch else 0), seed=seed)
+        ev = evaluate(scen, np.asarray(weights, dtype=np.float64), conflicts=conflicts, trials=trial + 1 + (2 if batch else 0), seed=seed,
+                      allocator=allocator)
     finally:
         numba.set_num_threads(before)
     return f"{int(ev.scores[0, trial, 0])}:{int(ev.steps[0, trial, 0])}:{ev.counters[0, trial, 0].tolist()}"
@@ -118,12 +120,12 @@ def _subprocess_digest(args: tuple, env: dict[str, str]) -> str:
 
 
 def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: int = 0, conflicts: bool = True,
-          python: bool = True, dask: bool = False) -> list[CheckResult]:
-    """Run every check on every scenario; see the module docstring."""
+          python: bool = True, dask: bool = False, allocator: str = "immune") -> list[CheckResult]:
+    """Run every check on every scenario, under the allocation policy ``allocator``; see the module docstring."""
     out: list[CheckResult] = []
     w = [float(v) for v in weights]
     for name in names:
-        args = (name, w, seed, trial, conflicts)
+        args = (name, w, seed, trial, conflicts, allocator)
         ref = digest(*args)
 
         def add(check_name: str, got: str, expect: str = ref) -> None:
@@ -132,9 +134,9 @@ def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: 
         add("repeat", digest(*args))
         add("stepped, 37 steps at a time", stepped_digest(*args))
         add("every spatial grid one cell", stepped_digest(*args, k=1_000_000, grids=False))
-        alone = _score_digest(name, w, seed, trial, conflicts, batch=False, threads=1)
-        add("batch composition", _score_digest(name, w, seed, trial, conflicts, batch=True, threads=1), alone)
-        add("one vs two threads", _score_digest(name, w, seed, trial, conflicts, batch=True, threads=2), alone)
+        alone = _score_digest(*args, batch=False, threads=1)
+        add("batch composition", _score_digest(*args, batch=True, threads=1), alone)
+        add("one vs two threads", _score_digest(*args, batch=True, threads=2), alone)
         for method in ("fork", "spawn"):
             if method in mp.get_all_start_methods():
                 with mp.get_context(method).Pool(1) as pool:
