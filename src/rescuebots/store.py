@@ -30,6 +30,7 @@ self-contained file that can be copied to another machine or onto read-only medi
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import os
@@ -38,7 +39,7 @@ import sqlite3
 import sys
 import time
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Iterator, Sequence
 
 from rescuebots.errors import RescueError
 
@@ -282,6 +283,18 @@ class Store:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
+    @contextlib.contextmanager
+    def _transaction(self) -> Iterator[None]:
+        """One write transaction: everything inside is committed together, or (on any exception,
+        a kill included) none of it."""
+        self.db.execute("BEGIN IMMEDIATE")
+        try:
+            yield
+            self.db.execute("COMMIT")
+        except BaseException:
+            self.db.execute("ROLLBACK")
+            raise
+
     # ---- sessions: the wall time of every process that worked on an experiment ----------------
     @_writes
     def begin_session(self, experiment: str, command: str) -> None:
@@ -351,15 +364,10 @@ class Store:
 
         if self.db.execute("SELECT 1 FROM suites WHERE hash=? LIMIT 1", (suite_hash,)).fetchone():
             return
-        self.db.execute("BEGIN IMMEDIATE")
-        try:
+        with self._transaction():
             self.db.executemany("INSERT INTO suites VALUES (?, ?, ?, ?)",
                                 [(suite_hash, i, s.name, json.dumps(to_data(s) | {"name": s.name}, sort_keys=True))
                                  for i, s in enumerate(scenarios)])
-            self.db.execute("COMMIT")
-        except BaseException:
-            self.db.execute("ROLLBACK")
-            raise
 
     def suite(self, suite_hash: str) -> list[Any]:
         """The stored scenarios of a suite, validated again, in order.
@@ -429,8 +437,7 @@ class Store:
     def commit_generation(self, run_id: int, gen: int, weights: Any, scores: Any, trial_scores: Any, state: dict[str, Any],
                           bests: list[float], wall_s: float) -> None:
         """Write one generation, its weight sets and the optimiser's state, atomically."""
-        self.db.execute("BEGIN IMMEDIATE")
-        try:
+        with self._transaction():
             self.db.executemany(
                 "INSERT INTO individuals VALUES (?, ?, ?, ?, ?, ?)",
                 [(run_id, gen, i, json.dumps([float(v) for v in w]), float(s), json.dumps([int(v) for v in ts]))
@@ -440,10 +447,6 @@ class Store:
                             (run_id, gen, float(min(scores)), float(sum(scores) / len(scores)), wall_s, json.dumps(state), json.dumps(bests)))
             self.db.execute("UPDATE runs SET generations=? WHERE id=?", (gen + 1, run_id))
             self._tick()
-            self.db.execute("COMMIT")
-        except BaseException:
-            self.db.execute("ROLLBACK")
-            raise
 
     @_writes
     def finish_run(self, run_id: int, best_weights: list[float], best_score: float, reason: str) -> None:
@@ -467,17 +470,12 @@ class Store:
         st = np.asarray(steps, dtype=np.int64)
         dn = np.asarray(done, dtype=bool)
         fl = np.asarray(failures, dtype=np.int64)
-        self.db.execute("BEGIN IMMEDIATE")
-        try:
+        with self._transaction():
             self.db.execute("INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                             (experiment, label, chunk, json.dumps(weights), int(conflicts), seed, trial_offset, int(sc.shape[0]),
                              _dumps(sc.sum(axis=1).tolist()), _dumps(dn.sum(axis=1).tolist()), _dumps(sc.tolist()),
                              _dumps(st.tolist()), _dumps(dn.astype(int).tolist()), _dumps(fl.tolist()), wall_s))
             self._tick()
-            self.db.execute("COMMIT")
-        except BaseException:
-            self.db.execute("ROLLBACK")
-            raise
 
     def evaluation_chunks(self, experiment: str, label: str) -> list[dict[str, Any]]:
         """The stored chunks of one evaluation, in order (per-mission arrays as nested lists)."""
@@ -502,17 +500,12 @@ class Store:
         import numpy as np
 
         arrays = [np.asarray(a, dtype=np.int64).tolist() for a in missions]
-        self.db.execute("BEGIN IMMEDIATE")
-        try:
+        with self._transaction():
             self.db.execute("INSERT INTO comparisons VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                             (experiment, arm, condition, chunk, allocator, json.dumps(weights), int(conflicts), float(loss),
                              None if crange is None else float(crange), seed, trial_offset, len(arrays[0]),
                              *(_dumps(a) for a in arrays), _dumps(versions()), wall_s))
             self._tick()
-            self.db.execute("COMMIT")
-        except BaseException:
-            self.db.execute("ROLLBACK")
-            raise
 
     def comparison_chunks(self, experiment: str) -> list[dict[str, Any]]:
         """Every stored chunk of a comparison, by arm, condition and chunk (per-mission arrays as nested lists)."""

@@ -54,6 +54,7 @@ from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's publi
     FAILED,
     HELP,
     LYING,
+    MESSAGE_COUNTERS,
     MOVING,
     MSG_AWARD,
     MSG_BID,

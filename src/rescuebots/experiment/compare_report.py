@@ -15,7 +15,7 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import _table
+from rescuebots.experiment.report import write_table
 from rescuebots.experiment.stats import bootstrap_median, compare, magnitude
 from rescuebots.store import Store
 
@@ -160,10 +160,10 @@ def _write(data: CompareData, tmp: Path) -> None:
              round(r["messages"] / s["n_scenarios"], 1), round(r["bytes"] / s["n_scenarios"], 1),
              "" if r["p"] is None else f"{r['p']:.3g}", "" if r["delta"] is None else f"{r['delta']:+.2f}",
              "" if r["delta"] is None else magnitude(r["delta"])] for r in rows]
-    md_results = _table(tmp / "tables" / "results", header, body)
+    md_results = write_table(tmp / "tables" / "results", header, body)
     sp = speeds(data)
-    md_speed = _table(tmp / "tables" / "speed", ["policy", "robot-steps per second"], [[_name(a), round(v)] for a, v in sp.items()])
-    arms_md = _table(tmp / "tables" / "arms", ["arm", "policy", "weights", "what it is"],
+    md_speed = write_table(tmp / "tables" / "speed", ["policy", "robot-steps per second"], [[_name(a), round(v)] for a, v in sp.items()])
+    arms_md = write_table(tmp / "tables" / "arms", ["arm", "policy", "weights", "what it is"],
                      [[a, ARMS[a][0], s["ga_weights"] if ARMS[a][1] == "ga" else ("intuitive" if ARMS[a][0] == "immune" else "not used"),
                        ARMS[a][2]] for a in s["arms"]])
     fig = tmp / "figures"

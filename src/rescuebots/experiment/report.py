@@ -98,7 +98,7 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
     return data
 
 
-def _table(path: Path, header: list[str], rows: list[list[Any]]) -> str:
+def write_table(path: Path, header: list[str], rows: list[list[Any]]) -> str:
     """Write a table as CSV and Markdown; returns the Markdown."""
     with open(path.with_suffix(".csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -121,15 +121,15 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
     n_scen = len(data.scenarios)
     runs = data.ga["ga-cr"]
     best_run = min(runs, key=lambda r: r["best_score"])
-    out["table2"] = _table(folder / "table2", ["weight", "value"], [[t, round(v, 4)] for t, v in as_mapping(best_run["best_weights"]).items()])
+    out["table2"] = write_table(folder / "table2", ["weight", "value"], [[t, round(v, 4)] for t, v in as_mapping(best_run["best_weights"]).items()])
     bests = np.array([r["best_score"] for r in runs])
     t3 = [["standard deviation", float(np.std(bests, ddof=1)) if bests.size > 1 else 0.0],
           ["median", float(np.median(bests))], ["mean", float(np.mean(bests))], ["runs", len(bests)]]
-    out["table3"] = _table(folder / "table3", ["statistic of the best scores of the GA runs", "value"], t3)
+    out["table3"] = write_table(folder / "table3", ["statistic of the best scores of the GA runs", "value"], t3)
     intuitive = as_mapping(as_vector(NAMED["intuitive"]))
     ga_cr = as_mapping(data.evals["ga-cr"]["weights"])
     ga_nocr = as_mapping(data.evals["ga-nocr"]["weights"])
-    out["table4"] = _table(folder / "table4", ["weight", "CR: intuitive", "CR: GA", "no CR: intuitive", "no CR: GA"],
+    out["table4"] = write_table(folder / "table4", ["weight", "CR: intuitive", "CR: GA", "no CR: intuitive", "no CR: GA"],
                            [[t, intuitive[t], round(ga_cr[t], 4), intuitive[t], round(ga_nocr[t], 4)] for t in TERMS])
     comparisons = {fig: compare(data.evals[a]["S"], data.evals[b]["S"], seed=data.settings["seed"]) for fig, a, b, _ in COMPARISONS}
     rows = []
@@ -140,7 +140,7 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
                      round(c["cliffs_delta"], 3), magnitude(c["cliffs_delta"]),
                      f"{100 * data.evals[a]['completed'].mean() / max(1, n_scen or 1):.1f}%",
                      f"{100 * data.evals[b]['completed'].mean() / max(1, n_scen or 1):.1f}%"])
-    out["stats"] = _table(folder / "comparisons", ["comparison", "first", "second", "median S (first)", "95% CI", "median S (second)",
+    out["stats"] = write_table(folder / "comparisons", ["comparison", "first", "second", "median S (first)", "95% CI", "median S (second)",
                                                     "95% CI", "Mann-Whitney U", "p", "Cliff's delta", "effect",
                                                     "missions completed (first)", "missions completed (second)"], rows)
     verdict = []
@@ -158,10 +158,10 @@ def tables(data: ReportData, folder: Path) -> dict[str, str]:
     for label in ("intuitive-nocr", "intuitive-cr", "ga-nocr", "ga-cr"):
         f = data.evals[label]["failures"]
         causes.append([LABELS[label], int(f.size), int((f >= 0).sum())] + [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))])
-    out["failures"] = _table(folder / "failures", ["weights and setting", "missions", "failed"] + list(FAILURE_CAUSES), causes)
-    out["paper"] = _table(folder / "paper_vs_run", ["where", "the paper's finding or figure", "holds here / paper", "this run"], verdict)
+    out["failures"] = write_table(folder / "failures", ["weights and setting", "missions", "failed"] + list(FAILURE_CAUSES), causes)
+    out["paper"] = write_table(folder / "paper_vs_run", ["where", "the paper's finding or figure", "holds here / paper", "this run"], verdict)
     s = data.settings
-    out["settings"] = _table(folder / "settings", ["setting", "value"],
+    out["settings"] = write_table(folder / "settings", ["setting", "value"],
                              [[k, json.dumps(v) if not isinstance(v, (int, float, str)) else v] for k, v in sorted(s.items())]
                              + [["experiment id", data.key], ["versions", json.dumps(data.versions)],
                                 ["wall time (s), all sessions", round(data.wall_s, 1)], ["sessions (1: never resumed)", data.sessions]])

@@ -54,17 +54,13 @@ class LocalRunner(_Runner):
         """Nothing to release."""
 
 
-#: The counters that are messages broadcast, one each (a call, a bid, a claim, an award).
-MESSAGE_COUNTERS = ("calls", "bids", "claims", "awards")
-
-
 def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int,
                  threads: int | None = 1, allocator: str = "immune") -> tuple[np.ndarray, ...]:
     if threads is not None:
         import numba
 
         numba.set_num_threads(threads)  # on a worker: one task per worker thread
-    from rescuebots.engine.kernel import COUNTER_NAMES
+    from rescuebots.engine.kernel import COUNTER_NAMES, MESSAGE_COUNTERS
 
     ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset, allocator=allocator)
     msgs = sum(ev.counters[..., COUNTER_NAMES.index(k)] for k in MESSAGE_COUNTERS)

@@ -46,7 +46,6 @@ from numba import njit
 
 from rescuebots.engine.phases.common import (
     APPROACH,
-    C_OVERFLOW,
     DELIVERED,
     EV_BID,
     EV_CLAIM,
@@ -66,8 +65,7 @@ from rescuebots.engine.phases.common import (
     event,
     go_for,
     hyp,
-    put,
-    sent_as,
+    post_at,
 )
 
 #: The most slots a part offers (a coalition of at most this many robots).
@@ -323,18 +321,11 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
             rb.state[r] = SEARCH
             rb.target[r] = -1
             rb.wp_until[r] = 0
-        # broadcast every entry that changed
+        # broadcast every entry that changed (the winner's capacity; for a withdrawal, who withdrew)
         for k in range(T):
             if not bd.cb_changed[r, k]:
                 continue
             bd.cb_changed[r, k] = False
-            if cm.nmsg[nb] >= c.MCAP:
-                count[C_OVERFLOW] += 1
-                continue
             j = k // S
-            z = bd.cb_z[r, k]
-            code = (k - j * S) + S * (z + 1)
-            capf = bd.cb_wcap[r, k]  # the winner's capacity; for a withdrawal, who withdrew
-            put(cm.msg[nb, cm.nmsg[nb]], MSG_ENTRY, code, r, j, bd.cb_y[r, k], capf, bd.cb_tau[r, k], bd.cb_kx[r, j], bd.cb_ky[r, j])
-            cm.nmsg[nb] += 1
-            sent_as(MSG_ENTRY, count)
+            code = (k - j * S) + S * (bd.cb_z[r, k] + 1)
+            post_at(nb, MSG_ENTRY, code, r, j, bd.cb_y[r, k], bd.cb_wcap[r, k], bd.cb_tau[r, k], bd.cb_kx[r, j], bd.cb_ky[r, j], c, cm, count)

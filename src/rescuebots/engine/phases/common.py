@@ -52,6 +52,8 @@ MSG_COUNTER = (C_CALLS, C_BIDS, C_CLAIMS, C_AWARDS, C_BIDS)
 COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
                  "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built",
                  "waits_abandoned", "ended_deadlocked", "parts_never_found", "awards", "bytes_sent", "matchings_solved")
+#: The counters whose sum is the messages broadcast (one per message queued, of any kind).
+MESSAGE_COUNTERS = tuple(COUNTER_NAMES[k] for k in sorted(set(MSG_COUNTER)))
 
 # Message record columns.
 # ``M_X``, ``M_Y``: where the sender knows the part to be (a call's "location of the screw").
@@ -111,11 +113,18 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
     is full, count an overflow instead. The message carries where the part is now (the sender is at
     it, or sees it). Returns whether the message was queued. Under the oracle nothing is sent: it
     knows everything (MODEL.md 15)."""
+    return post_at(nb, kind, sub, sender, part, cost, cap, rnd, pt.px[part], pt.py[part], c, cm, count)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, x: float, y: float, c, cm,
+            count: np.ndarray) -> bool:
+    """:func:`post`, the part said to be at (x, y) (where the sender believes it is)."""
     if c.allocator == ORACLE:
         return False
     sent = cm.nmsg[nb] < c.MCAP
     if sent:
-        put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, pt.px[part], pt.py[part])
+        put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, x, y)
         cm.nmsg[nb] += 1
         sent_as(kind, count)
     else:
