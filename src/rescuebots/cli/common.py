@@ -46,7 +46,7 @@ def prepare_engine(quiet: bool = False) -> None:
         return
     out = err_console
     if not quiet:
-        out.print("compiling the mission engine (first run only; about a minute, then cached) ...")
+        out.print("compiling the mission engine (first run only; a few minutes, then cached) ...")
     t0 = time.perf_counter()
     warm_up()
     if not quiet:
