@@ -95,3 +95,11 @@ def kill_after_generations(proc, db, n: int, timeout: float = 120.0, table: str 
     assert proc.poll() is None, "the run ended before it could be killed"
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
+
+
+def read_csv(path) -> list[list[str]]:  # noqa: ANN001
+    """The rows of a CSV table a report wrote, header first."""
+    import csv
+
+    with open(path) as f:
+        return list(csv.reader(f))

@@ -56,6 +56,9 @@ CREATE TABLE IF NOT EXISTS runs(
 CREATE TABLE IF NOT EXISTS generations(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, best REAL NOT NULL, mean REAL NOT NULL,
     wall_s REAL NOT NULL, state TEXT NOT NULL, bests TEXT NOT NULL, PRIMARY KEY(run_id, gen));
+CREATE TABLE IF NOT EXISTS validations(
+    run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, weights TEXT NOT NULL, score REAL NOT NULL,
+    trial_scores TEXT NOT NULL, PRIMARY KEY(run_id, gen));
 CREATE TABLE IF NOT EXISTS evaluations(
     experiment TEXT NOT NULL, label TEXT NOT NULL, chunk INTEGER NOT NULL, weights TEXT NOT NULL, conflicts INTEGER NOT NULL,
     seed INTEGER NOT NULL, trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, suite_scores TEXT NOT NULL,
@@ -73,7 +76,7 @@ CREATE TABLE IF NOT EXISTS comparisons(
 CREATE TABLE IF NOT EXISTS sessions(
     id INTEGER PRIMARY KEY, experiment TEXT NOT NULL, command TEXT NOT NULL, started REAL NOT NULL, elapsed REAL NOT NULL);
 """
-_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "evaluations", "comparisons", "sessions")
+_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "validations", "evaluations", "comparisons", "sessions")
 
 
 def versions() -> dict[str, str]:
@@ -433,11 +436,28 @@ class Store:
         return [{"gen": g, "best": b, "mean": m, "wall_s": w} for g, b, m, w in
                 self.db.execute("SELECT gen, best, mean, wall_s FROM generations WHERE run_id=? ORDER BY gen", (run_id,))]
 
+    def validations(self, run_id: int) -> list[dict[str, Any]]:
+        """Each generation's champion of a run and its score on the validation batch, by generation
+        (none for a run without validation, or in a store written before validation existed)."""
+        if not self._has_table("validations"):
+            return []
+        return [{"gen": g, "weights": json.loads(w), "score": s, "trial_scores": json.loads(t)} for g, w, s, t in
+                self.db.execute("SELECT gen, weights, score, trial_scores FROM validations WHERE run_id=? ORDER BY gen", (run_id,))]
+
+    def _has_table(self, name: str) -> bool:
+        return self.db.execute("SELECT 1 FROM sqlite_master WHERE type='table' AND name=?", (name,)).fetchone() is not None
+
     @_writes
     def commit_generation(self, run_id: int, gen: int, weights: Any, scores: Any, trial_scores: Any, state: dict[str, Any],
-                          bests: list[float], wall_s: float) -> None:
-        """Write one generation, its weight sets and the optimiser's state, atomically."""
+                          bests: list[float], wall_s: float, *, champion: Any = None,
+                          validated: tuple[float, list[int]] | None = None) -> None:
+        """Write one generation, its weight sets and the optimiser's state, atomically; with
+        ``champion`` and ``validated`` (score, suite scores of the validation trials), its
+        champion's validation too."""
         with self._transaction():
+            if champion is not None and validated is not None:
+                self.db.execute("INSERT INTO validations VALUES (?, ?, ?, ?, ?)",
+                                (run_id, gen, json.dumps([float(v) for v in champion]), float(validated[0]), json.dumps(validated[1])))
             self.db.executemany(
                 "INSERT INTO individuals VALUES (?, ?, ?, ?, ?, ?)",
                 [(run_id, gen, i, json.dumps([float(v) for v in w]), float(s), json.dumps([int(v) for v in ts]))
@@ -530,7 +550,7 @@ class Store:
     def export_csv(self, out: Path) -> list[Path]:
         """Write every table as CSV into the folder ``out`` (created); returns the files."""
         files = []
-        for table in _TABLES:
+        for table in (t for t in _TABLES if self._has_table(t)):
             cur = self.db.execute(f"SELECT * FROM {table}")  # noqa: S608 - fixed names
             p = out / f"{table}.csv"
             with open(p, "w", newline="") as f:

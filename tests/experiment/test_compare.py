@@ -4,7 +4,6 @@ the same report, a real local Dask cluster, and bad presets refused."""
 
 from __future__ import annotations
 
-import csv
 import sqlite3
 import subprocess
 import sys
@@ -19,15 +18,10 @@ from rescuebots.experiment.compare_report import build_compare_report, load_comp
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_suite
 from rescuebots.store import Store
-from tests.helpers import kill_after_generations
+from tests.helpers import kill_after_generations, read_csv as rows
 
 TINY = {"suite": "smoke", "trials": 4, "chunk_trials": 2, "seed": 11, "losses": [0.0, 0.3], "ranges": [None, 25.0],
         "arms": list(ARMS), "ga_weights": "paper-ga", "preset": "tiny"}
-
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.reader(f))
 
 
 @pytest.fixture(scope="module")

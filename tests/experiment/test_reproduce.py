@@ -3,7 +3,6 @@ the store, the report rebuilt from the store alone, and a killed run resumed to 
 
 from __future__ import annotations
 
-import csv
 import sqlite3
 import subprocess
 import sys
@@ -12,10 +11,10 @@ import numpy as np
 import pytest
 
 from rescuebots.cli.main import main
-from tests.helpers import kill_after_generations
+from tests.helpers import kill_after_generations, read_csv
 from rescuebots.experiment.report import build_report, load_report_data
 from rescuebots.experiment.reproduce import EVALUATIONS, run_reproduce
-from rescuebots.experiment.stats import bootstrap_median, compare
+from rescuebots.experiment.stats import bootstrap_median, compare, paired
 from rescuebots.store import Store
 
 TINY = {"suite": "smoke", "ga_runs": 2, "population": 4, "max_generations": 3, "ga_trials": 1,
@@ -24,11 +23,6 @@ TINY = {"suite": "smoke", "ga_runs": 2, "population": 4, "max_generations": 3, "
 FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6_angle", "fig7_distance", "fig8_velocity", "fig9_priority",
            "fig10_cost", "fig11_effort", "fig12_obstacles"]
 TABLES = ["table2", "table3", "table4", "comparisons", "failures", "paper_vs_run", "settings"]
-
-
-def read_csv(path):
-    with open(path) as f:
-        return list(csv.reader(f))
 
 
 @pytest.fixture(scope="module")
@@ -51,8 +45,10 @@ def test_every_table_and_figure_is_written(tiny):
         svg = d / "report" / "figures" / f"{f}.svg"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and svg.read_text().lstrip().startswith("<?xml")
         assert f"figures/{f}.png" in text
-    for heading in ("Table 2", "Table 3", "Table 4", "What holds", "Mann-Whitney", "Settings"):
+    for heading in ("Table 2", "Table 3", "Table 4", "What holds", "Mann-Whitney", "Wilcoxon", "Settings"):
         assert heading in text
+    # a run on the smoke suite says at its top that it is a smoke test
+    assert text.index("A smoke test, not a result") < text.index("## What holds")
 
 
 def test_table_numbers_match_the_store(tiny):
@@ -69,10 +65,16 @@ def test_table_numbers_match_the_store(tiny):
     assert data.evals["ga-cr"]["weights"] == best_run["best_weights"]
     for label in EVALUATIONS:
         assert data.evals[label]["S"].shape == (TINY["final_trials"],)
-    rows = read_csv(d / "report" / "tables" / "comparisons.csv")[1:]
-    c = compare(data.evals["intuitive-nocr"]["S"], data.evals["ga-nocr"]["S"], seed=TINY["seed"])
-    assert float(rows[0][3]) == pytest.approx(round(c["median_a"], 1)) and float(rows[0][7]) == pytest.approx(c["U"])
-    assert float(rows[0][3]) == pytest.approx(np.median(data.evals["intuitive-nocr"]["S"]))
+    header, *rows = read_csv(d / "report" / "tables" / "comparisons.csv")
+    row = dict(zip(header, rows[0]))  # Figure 3: the finding's better side (GA weights) first
+    a, b = data.evals["ga-nocr"]["S"], data.evals["intuitive-nocr"]["S"]
+    c = compare(a, b, seed=TINY["seed"])
+    pr = paired(a, b, seed=TINY["seed"])
+    assert row["first (the finding's better)"] == "GA weights, no conflict resolution"
+    assert float(row["median S (first)"]) == pytest.approx(np.median(a)) and float(row["median S (second)"]) == pytest.approx(np.median(b))
+    assert float(row["Mann-Whitney p"]) == pytest.approx(c["p"], rel=1e-2)
+    assert float(row["median paired difference"]) == pytest.approx(np.median(a - b))
+    assert float(row["Wilcoxon p (paired)"]) == pytest.approx(pr["p"], rel=1e-2)
 
 
 def test_evaluations_are_what_the_engine_gives(tiny):
@@ -101,8 +103,8 @@ def test_the_failure_table_counts_each_stored_cause(tmp_path):
         from rescuebots.experiment.report import LABELS
 
         row = rows[LABELS[label]]
-        assert int(row[1]) == f.size and int(row[2]) == int((f >= 0).sum())
-        assert [int(v) for v in row[3:]] == [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))]
+        assert row[1] == "smoke" and int(row[2]) == f.size and int(row[3]) == int((f >= 0).sum())
+        assert [int(v) for v in row[4:]] == [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))]
         assert int((f >= 0).sum()) == f.size - int(np.asarray(e["completed"]).sum())
 
 

@@ -64,3 +64,12 @@ def test_cart_has_pushers_that_move_only_large_parts():
     assert small and all(p.radius < 1.0 for p in small)
     bed = next(p for p in cart.parts if p.id == "bed")
     assert bed.weight > max(r.capacity for r in cart.robots if "push" in r.capabilities)
+
+
+def test_test50_is_held_out_fifty_from_another_seed_with_the_same_generator():
+    test, train = load_suite("test50").scenarios, load_suite("paper50").scenarios
+    assert len(test) == 50 and list(test) == build_suite("test50")
+    assert manifest("test50")["generator"] == manifest("paper50")["generator"]
+    assert manifest("test50")["seed"] != manifest("paper50")["seed"]
+    # no scenario of the held-out suite is one of the training suite's, in any part
+    assert not any(a.robots == b.robots or a.parts == b.parts for a in test for b in train)

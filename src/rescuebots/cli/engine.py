@@ -112,7 +112,7 @@ def summary(S: np.ndarray, completed: np.ndarray, failures: np.ndarray) -> dict[
 
 
 def evaluate(
-    suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart), a folder or a scenario file."),
+    suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, test50, smoke, cart), a folder or a scenario file."),
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     trials: int = typer.Option(10, "--trials", min=1, max=1_000_000, help="Trials (whole runs of the suite)."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),

@@ -13,28 +13,37 @@ runs_app = typer.Typer(help="Read an experiment store: list runs, show one, expo
 
 
 def optimize(
-    suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart), a folder or a scenario file."),
+    suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart; not the held-out test50), a folder or a scenario file."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Optimise for robots without conflict resolution."),
-    optimizer: str = typer.Option("ga", "--optimizer", help="ga (the paper's), cma (CMA-ES) or random."),
+    optimizer: str = typer.Option("ga", "--optimizer", help="ga (the paper's), cma (CMA-ES), random, or nsga2 (time and messages together)."),
     runs: int = typer.Option(1, "--runs", min=1, max=1000, help="Independent runs (the paper: fifteen)."),
     population: int = typer.Option(20, "--population", min=2, max=10000, help="Weight sets per generation."),
     max_generations: int = typer.Option(30, "--max-generations", min=1, max=100000, help="Cap on generations per run."),
     trials: int = typer.Option(1, "--trials", min=1, max=10000, help="Trials of the suite per weight set per generation."),
     elitism: int = typer.Option(1, "--elitism", min=0, max=5, help="GA: best parents copied into the next generation."),
     mutation: str = typer.Option("uniform", "--mutation", help="GA: uniform (redraw in [-1, 1]) or gaussian (+N(0, 0.2))."),
+    objective: str = typer.Option("mean", "--objective", help="What to minimise over a generation's trials: mean S, or q90 (its 90th percentile)."),
+    reevaluate: bool = typer.Option(False, "--reevaluate", help="GA, NSGA-II: score the parents again each generation (no old lucky scores)."),
+    validation_trials: int = typer.Option(0, "--validation-trials", min=0, max=100000,
+                                          help="Score each generation's champion on this many fresh validation trials; the run's winner is the best validated."),
+    fixed_budget: bool = typer.Option(False, "--fixed-budget", help="Run every generation up to --max-generations (no convergence stop)."),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The experiment's seed."),
     store: Path = typer.Option(..., "--store", help="The SQLite experiment store (created if missing)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the experiment stored in --store."),
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address, or 'local' to start a local cluster."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
 ) -> None:
-    """Tune the seven weights (the paper's GA by default), checkpointing every generation."""
+    """Tune the seven weights (the paper's GA by default), checkpointing every generation.
+
+    The robust options (--reevaluate, --validation-trials, --objective q90, --fixed-budget) are
+    off by default: without them this is the paper's GA, scored on one trial per weight set."""
     from rich.progress import Progress, TextColumn
 
     from rescuebots.engine.pack import pack, suite_hash
     from rescuebots.store import Store
     from rescuebots.model.weights import as_mapping
     from rescuebots.optim.loop import OPTIMIZERS, optimize as run_optimize
+    from rescuebots.optim.objectives import OBJECTIVES
     from rescuebots.optim.runners import DaskRunner, LocalRunner
     from rescuebots.scenarios.library import load_suite
 
@@ -42,16 +51,30 @@ def optimize(
         raise fail(f"unknown optimizer; use one of {', '.join(OPTIMIZERS)}", field="--optimizer")
     if mutation not in ("uniform", "gaussian"):
         raise fail("must be uniform or gaussian", field="--mutation")
+    if objective not in OBJECTIVES:
+        raise fail(f"must be one of {', '.join(OBJECTIVES)}", field="--objective")
+    if reevaluate and optimizer == "ga" and population <= 5:
+        raise fail("must exceed the GA's five parents with --reevaluate", field="--population")
+    if optimizer == "nsga2" and population < 4:
+        raise fail("must be at least 4 for nsga2", field="--population")
     if elitism > population:
         raise fail("cannot exceed --population", field="--elitism")
     check_dask(dask)
     s = load_suite(suite)  # before touching the store: bad input leaves it unharmed
+    from rescuebots.scenarios.library import held_out_hashes
+
+    if suite_hash(s.scenarios) in held_out_hashes():
+        raise fail(f"{suite} is a held-out suite, kept for testing: no optimiser trains on it; optimise on paper50 or your own suite",
+                   field="--suite")
     settings = {
         "suite": s.name, "suite_hash": suite_hash(s.scenarios),
         "conflicts": not no_conflicts, "optimizer": optimizer, "runs": runs, "population": population,
         "max_generations": max_generations, "trials": trials, "elitism": elitism, "mutation": mutation, "mutation_rate": 0.1,
-        "rel_tol": 0.01, "window": 3, "seed": seed,
+        "rel_tol": 0.0 if fixed_budget else 0.01, "window": 3, "seed": seed,
     }
+    # the robust settings only where asked for: the paper's GA keeps its settings (and its id)
+    settings |= {k: v for k, v, default in (("objective", objective, "mean"), ("reevaluate", reevaluate, False),
+                                            ("validation_trials", validation_trials, 0)) if v != default}
     packed = pack(list(s.scenarios))
     st = Store(store)
     try:
@@ -80,7 +103,7 @@ def optimize(
                              for r in results]})
         return
     console.print(f"{len(results)} run(s) of {optimizer} on {s.name} (conflicts {'on' if not no_conflicts else 'off'}); "
-                  f"best score {best.best_score:,.1f} (run {best.index + 1}, {best.generations} generations, {best.reason})")
+                  f"best {'validated ' if validation_trials else ''}score {best.best_score:,.1f} (run {best.index + 1}, {best.generations} generations, {best.reason})")
     for name, value in as_mapping(best.best_weights).items():
         console.print(f"  {name:<10} {value:+.3f}")
     console.print(f"stored in {store}")

@@ -28,7 +28,7 @@ def list_() -> None:
 
 @app.command("export")
 def export(
-    suite: str = typer.Argument(..., help="A shipped suite (paper50, smoke, cart), a folder or a file."),
+    suite: str = typer.Argument(..., help="A shipped suite (paper50, test50, smoke, cart), a folder or a file."),
     out: Path = typer.Option(..., "--out", help="Folder for the scenario files: new, empty, or an earlier export (replaced)."),
     fmt: str = typer.Option("yaml", "--format", help="yaml or json."),
 ) -> None:

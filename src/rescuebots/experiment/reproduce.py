@@ -7,6 +7,13 @@
 5. The intuitive weights (Table 1), ``final_trials`` trials, without conflict resolution.
 6. The intuitive weights, ``final_trials`` trials, with conflict resolution.
 
+The robust edition (preset ``robust``; issue "weights that hold on fresh missions") adds, through
+optional settings whose defaults are the paper's (:data:`ROBUST_DEFAULTS`): the GA's trials per
+generation chosen by a measured study (``ga_trials: 0``), parents re-evaluated, the winner of each
+run chosen on a validation batch, a fixed budget of generations (``converge: 0``), the other
+optimisers at the same budget (``optimizer_runs``), and every reported weight set scored also on a
+held-out suite (``test_suite``) that no optimiser sees. See :mod:`rescuebots.experiment.robust`.
+
 Every generation of every GA run and every chunk of ``chunk_trials`` trials is committed to the
 store before the next begins, so a killed run resumes where it stopped and finishes with the same
 numbers. Steps 2, 4, 5 and 6 use one evaluation seed and trials 0 .. final_trials - 1, so the
@@ -29,11 +36,23 @@ from rescuebots.optim.loop import open_experiment, optimize, settings_key
 from rescuebots.scenarios.library import Suite, load_suite
 
 PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {"suite": "paper50", "ga_runs": 15, "population": 20, "max_generations": 30, "ga_trials": 1,
+    "paper": {"suite": "paper50", "test_suite": "test50", "ga_runs": 15, "population": 20, "max_generations": 30, "ga_trials": 1,
               "final_trials": 1000, "chunk_trials": 100, "seed": 2013},
-    "quick": {"suite": "smoke", "ga_runs": 3, "population": 10, "max_generations": 6, "ga_trials": 1,
+    "quick": {"suite": "smoke", "test_suite": "test50", "ga_runs": 3, "population": 10, "max_generations": 6, "ga_trials": 1,
               "final_trials": 40, "chunk_trials": 20, "seed": 2013},
+    "robust": {"suite": "paper50", "test_suite": "test50", "ga_runs": 5, "population": 20, "max_generations": 20, "ga_trials": 0,
+               "reevaluate": 1, "validation_trials": 20, "objective": "mean", "converge": 0, "optimizer_runs": 2,
+               "final_trials": 500, "chunk_trials": 100, "seed": 2013},
+    "robust-quick": {"suite": "smoke", "test_suite": "test50", "ga_runs": 2, "population": 8, "max_generations": 4, "ga_trials": 0,
+                     "reevaluate": 1, "validation_trials": 4, "objective": "mean", "converge": 0, "optimizer_runs": 1,
+                     "final_trials": 6, "chunk_trials": 6, "seed": 2013},
 }
+#: The robust edition's settings and their defaults (the paper's experiment): a preset without
+#: them is the paper's, and its settings (and so its experiment id) are what they always were.
+ROBUST_DEFAULTS: dict[str, Any] = {"test_suite": "", "objective": "mean", "reevaluate": 0, "validation_trials": 0, "converge": 1,
+                                   "optimizer_runs": 0}
+#: Presets that are smoke tests: their reports say so at the top.
+SMOKE_PRESETS = ("quick", "robust-quick")
 
 #: The four evaluations: label -> (weights source, conflicts).
 EVALUATIONS: dict[str, tuple[str, bool]] = {
@@ -46,10 +65,17 @@ GA_KINDS = {"ga-cr": True, "ga-nocr": False}
 
 
 #: Bounds of a preset's settings: (least, most). Seeds fit SQLite's and the engine's integers.
+#: ``ga_trials`` 0 asks the trials study to choose.
 BOUNDS: dict[str, tuple[int, int]] = {
-    "ga_runs": (1, 1000), "population": (2, 10_000), "max_generations": (1, 100_000), "ga_trials": (1, 10_000),
+    "ga_runs": (1, 1000), "population": (2, 10_000), "max_generations": (1, 100_000), "ga_trials": (0, 10_000),
     "final_trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1),
+    "reevaluate": (0, 1), "validation_trials": (0, 100_000), "converge": (0, 1), "optimizer_runs": (0, 1000),
 }
+
+
+def option(settings: dict[str, Any], key: str) -> Any:
+    """A robust-edition setting of ``settings``, or its default (the paper's)."""
+    return settings.get(key, ROBUST_DEFAULTS[key])
 
 
 def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -98,44 +124,79 @@ def load_preset(spec: str) -> dict[str, Any]:
     from rescuebots.errors import RescueError
     from rescuebots.scenarios.library import load_suite
 
+    from rescuebots.optim.objectives import OBJECTIVES
+
     out, data = read_preset(spec, PRESETS, "quick")
-    keys = [k for k in out if k != "preset"]
+    keys = list(dict.fromkeys([k for k in out if k != "preset"] + list(ROBUST_DEFAULTS)))
     for k, v in data.items():
         if not isinstance(k, str) or k not in keys:
             raise RescueError(f"unknown key; use base or one of {', '.join(keys)}", source=spec, field=str(k))
-        if k == "suite":
-            if not isinstance(v, str) or not 0 < len(v) <= 4096:
-                raise RescueError("must be a suite name or path", source=spec, field=k)
+        if k in ("suite", "test_suite"):
+            if not isinstance(v, str) or not len(v) <= 4096 or (k == "suite" and not v):
+                raise RescueError("must be a suite name or path" + (" (empty: none)" if k == "test_suite" else ""), source=spec, field=k)
+        elif k == "objective":
+            if v not in OBJECTIVES:
+                raise RescueError(f"must be one of {', '.join(OBJECTIVES)} (got {v!r})", source=spec, field=k)
         else:
             lo, hi = BOUNDS[k]
             if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
                 raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
         out[k] = v
-    try:
-        load_suite(out["suite"])
-    except RescueError as e:
-        raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != out["suite"] else e.detail, source=spec, field="suite") from None
+    for k in ("suite", "test_suite"):
+        if not out.get(k):
+            continue
+        try:
+            load_suite(out[k])
+        except RescueError as e:
+            raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != out[k] else e.detail, source=spec, field=k) from None
+    if out.get("test_suite") and suite_hash(load_suite(out["test_suite"]).scenarios) == suite_hash(load_suite(out["suite"]).scenarios):
+        raise RescueError("is the training suite itself; a held-out suite must be another (e.g. test50)", source=spec, field="test_suite")
     return out
 
 
-def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:
-    """The settings of a preset (a name, or a mapping with the keys of :data:`PRESETS`)."""
+def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite, Suite | None]:
+    """The settings of a preset (a name, or a mapping with the keys of :data:`PRESETS`), its
+    training suite and its held-out test suite (None without one)."""
     p = load_preset(preset) if isinstance(preset, str) else dict(preset)
     suite = load_suite(p["suite"])
     p.setdefault("preset", "custom")
     p["suite_hash"] = suite_hash(suite.scenarios)
     p["n_scenarios"] = len(suite)
-    return p, suite
+    test = None
+    if option(p, "test_suite"):
+        test = load_suite(p["test_suite"])
+        p["test_suite_hash"] = suite_hash(test.scenarios)
+    return p, suite, test
 
 
-def ga_settings(settings: dict[str, Any], conflicts: bool) -> dict[str, Any]:
-    """The optimiser settings of one GA step."""
-    return {
+def ga_settings(settings: dict[str, Any], conflicts: bool, trials: int | None = None) -> dict[str, Any]:
+    """The optimiser settings of one GA step (``trials``: the GA's trials, when the study chose them)."""
+    out = {
         "suite": settings["suite"], "suite_hash": settings["suite_hash"], "conflicts": conflicts, "optimizer": "ga",
         "runs": settings["ga_runs"], "population": settings["population"], "max_generations": settings["max_generations"],
-        "trials": settings["ga_trials"], "elitism": 1, "mutation": "uniform", "mutation_rate": 0.1, "rel_tol": 0.01,
-        "window": 3, "seed": settings["seed"] + (0 if conflicts else 1),
+        "trials": trials or settings["ga_trials"], "elitism": 1, "mutation": "uniform", "mutation_rate": 0.1,
+        "rel_tol": 0.01 if option(settings, "converge") else 0.0, "window": 3, "seed": settings["seed"] + (0 if conflicts else 1),
     }
+    # the robust settings, only where they differ from the paper's (so the paper's GA keeps its id)
+    out |= {k: settings[k] for k in ("objective", "reevaluate", "validation_trials") if option(settings, k) != ROBUST_DEFAULTS[k]}
+    if option(settings, "validation_trials"):
+        out["validation_seed"] = settings["seed"]  # one validation batch for every GA and optimiser of the experiment
+    return out
+
+
+def evaluation_plan(settings: dict[str, Any]) -> list[tuple[str, str, bool, str]]:
+    """Every final evaluation of a reproduction: (label, weights source, conflicts, suite) with
+    suite ``"train"`` or ``"test"``. The paper's four on the training suite come first; with a
+    test suite each is repeated on it (label ``test:...``); with the optimiser comparison, each
+    optimiser's winner (with conflict resolution) joins on both."""
+    from rescuebots.experiment.robust import OPTIMIZER_ARMS
+
+    plan = [(label, source, conflicts, "train") for label, (source, conflicts) in EVALUATIONS.items()]
+    if option(settings, "optimizer_runs"):
+        plan += [(f"opt-{arm}", f"opt-{arm}", True, "train") for arm in OPTIMIZER_ARMS]
+    if option(settings, "test_suite"):
+        plan += [(f"test:{label}", source, conflicts, "test") for label, source, conflicts, _ in list(plan)]
+    return plan
 
 
 @dataclass
@@ -148,50 +209,66 @@ class Progress:
 
 def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
     """Whether every evaluation of the reproduction ``key`` is stored in full."""
-    return all(sum(c["trials"] for c in store.evaluation_chunks(key, label)) == settings["final_trials"] for label in EVALUATIONS)
+    return all(sum(c["trials"] for c in store.evaluation_chunks(key, label)) == settings["final_trials"]
+               for label, *_ in evaluation_plan(settings))
 
 
 def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
                   progress: Progress | None = None, command: str = "reproduce") -> str:
     """Run (or resume) the experiment into ``store``; returns its key.
 
-    The suite's scenarios are kept in the store, every mission's result too, and the time of this
+    The suites' scenarios are kept in the store, every mission's result too, and the time of this
     process is added to the experiment's sessions as it goes (a killed run keeps the time up to its
-    last commit).
+    last commit). No optimiser is ever given a runner on the test suite: it is scored only in the
+    final evaluations.
     """
+    from rescuebots.experiment.robust import OPTIMIZER_ARMS, arm_settings, trials_study
     from rescuebots.optim.runners import DaskRunner, LocalRunner
 
     progress = progress or Progress()
-    settings, suite = reproduce_settings(preset)
+    settings, suite, test = reproduce_settings(preset)
     key = settings_key(settings)
     if not resume and key in store.experiments("reproduce") and is_finished(store, key, settings):
         return key  # the same experiment, already whole in the store: nothing to simulate
     key = open_experiment(store, settings, resume, kind="reproduce")
     store.add_suite(settings["suite_hash"], suite.scenarios)
+    packed = {"train": pack(list(suite.scenarios))}
+    if test is not None:
+        store.add_suite(settings["test_suite_hash"], test.scenarios)
+        packed["test"] = pack(list(test.scenarios))
     store.begin_session(key, command)
-    packed = pack(list(suite.scenarios))
     best: dict[str, list[float]] = {}
-    runners: dict[bool, Any] = {}
+    runners: dict[tuple[str, bool], Any] = {}
 
-    def runner(conflicts: bool) -> Any:
-        if conflicts not in runners:
-            runners[conflicts] = DaskRunner(packed, conflicts, dask) if dask else LocalRunner(packed, conflicts)
-        return runners[conflicts]
+    def runner(conflicts: bool, which: str = "train") -> Any:
+        if (which, conflicts) not in runners:
+            p = packed[which]
+            runners[which, conflicts] = DaskRunner(p, conflicts, dask) if dask else LocalRunner(p, conflicts)
+        return runners[which, conflicts]
+
+    def optimise(gs: dict[str, Any], label: str, kind: str) -> list[Any]:
+        progress.step(label, gs["runs"] * gs["max_generations"])
+
+        def on_gen(k: int, g: int, b: float, term: Any, _cap: int = gs["max_generations"]) -> None:
+            progress.advance(label, 1 if not term.done else _cap - g)
+
+        return optimize(gs, store, runner(gs["conflicts"]), resume=settings_key(gs) in store.experiments(kind), on_generation=on_gen,
+                        kind=kind)
 
     try:
+        trials = settings["ga_trials"]
+        if trials == 0:
+            progress.step("trials study", 1)
+            trials = trials_study(store, key, runner(True), settings["seed"])["chosen"]
+            progress.advance("trials study", 1)
         for label, conflicts in GA_KINDS.items():
-            gs = ga_settings(settings, conflicts) | {"parent": key}
-            kind = f"reproduce-{label}"
-            progress.step(label, gs["runs"] * gs["max_generations"])
-
-            def on_gen(k: int, g: int, b: float, term: Any, _label: str = label, _cap: int = gs["max_generations"]) -> None:
-                progress.advance(_label, 1 if not term.done else _cap - g)
-
-            results = optimize(gs, store, runner(conflicts), resume=settings_key(gs) in store.experiments(kind),
-                               on_generation=on_gen, kind=kind)
-            top = min(results, key=lambda r: r.best_score)
-            best[label] = top.best_weights
-        for label, (source, conflicts) in EVALUATIONS.items():
+            results = optimise(ga_settings(settings, conflicts, trials) | {"parent": key}, label, f"reproduce-{label}")
+            best[label] = min(results, key=lambda r: r.best_score).best_weights
+        if option(settings, "optimizer_runs"):
+            for arm in OPTIMIZER_ARMS:
+                results = optimise(arm_settings(settings, arm, trials) | {"parent": key}, f"opt {arm}", f"reproduce-opt-{arm}")
+                best[f"opt-{arm}"] = min(results, key=lambda r: r.best_score).best_weights
+        for label, source, conflicts, which in evaluation_plan(settings):
             w = best[source] if source in best else [float(v) for v in load_weights(source)]
             chunks = store.evaluation_chunks(key, label)
             total = settings["final_trials"]
@@ -202,7 +279,7 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
                 off = c * step
                 n = min(step, total - off)
                 t0 = time.perf_counter()
-                sc, steps, done, fail = runner(conflicts).missions(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
+                sc, steps, done, fail = runner(conflicts, which).missions(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
                 store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0], fail[0],
                                      time.perf_counter() - t0)
                 progress.advance(f"eval {label}", n)

@@ -1,4 +1,5 @@
-"""The statistics the paper lacks: bootstrap intervals, the Mann-Whitney U test, an effect size."""
+"""The statistics the paper lacks: bootstrap intervals, the Mann-Whitney U test, an effect size, and
+the paired (Wilcoxon signed-rank) test for evaluations scored on the same trials."""
 
 from __future__ import annotations
 
@@ -46,3 +47,21 @@ def magnitude(delta: float) -> str:
     """Words for the size of Cliff's delta (Romano et al. 2006 thresholds)."""
     d = abs(delta)
     return "negligible" if d < 0.147 else "small" if d < 0.33 else "medium" if d < 0.474 else "large"
+
+
+def paired(a: np.ndarray, b: np.ndarray, n_boot: int = 2000, seed: int = 0) -> dict[str, float]:
+    """Compare two evaluations scored on the same trials, trial by trial (lower is better).
+
+    Returns:
+        The median paired difference ``a - b`` with a 95% percentile bootstrap interval, the
+        two-sided Wilcoxon signed-rank p value (ties at zero dropped; 1.0 when every pair ties) and
+        the share of trials in which ``a`` scored lower.
+    """
+    from scipy.stats import wilcoxon
+
+    d = np.asarray(a, dtype=np.float64) - np.asarray(b, dtype=np.float64)
+    rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
+    meds = np.median(d[rng.integers(0, d.size, size=(n_boot, d.size))], axis=1)
+    p = 1.0 if np.all(d == 0) else float(wilcoxon(d, zero_method="wilcox", alternative="two-sided").pvalue)
+    return {"median_diff": float(np.median(d)), "low": float(np.quantile(meds, 0.025)), "high": float(np.quantile(meds, 0.975)),
+            "p": p, "share_lower": float((d < 0).mean()), "n": float(d.size)}

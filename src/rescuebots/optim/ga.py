@@ -14,6 +14,13 @@
 Ours (the paper is silent): population 20, elitism 1, the uniform mutation, a cap of 30
 generations (:class:`~rescuebots.optim.base.Termination`). One ``np.random.Generator`` built from
 ``SeedSequence(seed)`` drives it all.
+
+Robust variant (not the paper's; ``reevaluate=True``): the parents are not kept with the scores
+they once drew. Each generation after the first is the ``n_parents`` parents, scored again on the
+generation's trials, and ``population - n_parents`` children; the next parents are the best of
+that generation alone. So no score survives from an earlier generation, the budget per generation
+stays ``population`` weight sets, and elitism is implied (a parent is replaced only by a weight
+set that scores better on the same trials).
 """
 
 from __future__ import annotations
@@ -37,13 +44,16 @@ class PaperGA(Tracked):
         mutation: str = "uniform",
         mutation_sd: float = 0.2,
         elitism: int = 1,
+        reevaluate: bool = False,
     ) -> None:
         if population < 2 or n_parents < 2 or not 0 <= elitism <= min(n_parents, population):
             raise ValueError("need population >= 2, n_parents >= 2 and 0 <= elitism <= n_parents")
         if mutation not in ("uniform", "gaussian"):
             raise ValueError("mutation is 'uniform' or 'gaussian'")
+        if reevaluate and population <= n_parents:
+            raise ValueError("re-evaluating parents needs population > n_parents (room for children)")
         super().__init__()
-        self.population, self.n_parents, self.elitism = population, n_parents, elitism
+        self.population, self.n_parents, self.elitism, self.reevaluate = population, n_parents, elitism, reevaluate
         self.mutation_rate, self.mutation, self.mutation_sd = mutation_rate, mutation, mutation_sd
         self.rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
         self.parents = np.zeros((0, 7))
@@ -84,7 +94,7 @@ class PaperGA(Tracked):
             if self.generation == 0:
                 self.pending = self.rng.uniform(LOW, HIGH, size=(self.population, 7))
             else:
-                kids = [self.parents[i].copy() for i in range(self.elitism)]
+                kids = [p.copy() for p in self.parents] if self.reevaluate else [self.parents[i].copy() for i in range(self.elitism)]
                 while len(kids) < self.population:
                     a, b = self.pick_parents()
                     kids.append(self.mutate(self.crossover(self.parents[a], self.parents[b])))
@@ -95,8 +105,11 @@ class PaperGA(Tracked):
         """Scores of the asked generation (lower is better)."""
         scores = self._told(scores)
         assert self.pending is not None
-        pool_w = np.concatenate([self.parents, self.pending])
-        pool_s = np.concatenate([self.parent_scores, scores])
+        if self.reevaluate:  # the parents are in the generation, scored afresh: nothing older counts
+            pool_w, pool_s = self.pending, scores
+        else:
+            pool_w = np.concatenate([self.parents, self.pending])
+            pool_s = np.concatenate([self.parent_scores, scores])
         order = np.argsort(pool_s, kind="stable")[: self.n_parents]
         self.parents, self.parent_scores = pool_w[order], pool_s[order]
         self._next_generation()

@@ -6,6 +6,18 @@ generation ``g`` is scored on trials ``g * trials .. (g + 1) * trials - 1`` unde
 of the run, the same trials for every weight set of the generation (common random numbers), fresh
 ones for the next. After each generation the optimiser's full state is committed, so a killed run
 resumed from the store gives exactly the result of an uninterrupted one.
+
+Robust settings (all optional; their defaults are the paper's GA):
+
+* ``objective``: ``"mean"`` S over the generation's trials, or ``"q90"`` (see
+  :mod:`rescuebots.optim.objectives`);
+* ``reevaluate``: the GA's and NSGA-II's parents scored again each generation;
+* ``validation_trials``: each generation's champion (its best weight set on its own trials) is
+  scored on a validation batch of that many trials, the same batch for every generation and run of
+  the experiment (engine seed :func:`validation_seed` of the setting ``validation_seed``, default
+  ``seed``; never used for training, and shared by experiments with the same one), and the run's
+  winner is the champion with the best validated score, not the best training score;
+* ``objectives``: NSGA-II's objectives (default time and messages).
 """
 
 from __future__ import annotations
@@ -21,8 +33,11 @@ import numpy as np
 from rescuebots.errors import RescueError
 from rescuebots.store import Store
 from rescuebots.optim.base import Termination
+from rescuebots.optim.objectives import fitness, objective_matrix
 
-OPTIMIZERS = ("ga", "cma", "random")
+OPTIMIZERS = ("ga", "cma", "random", "nsga2")
+#: The run index whose seed is the validation batch's (beyond any run: ``runs`` is at most 1000).
+VALIDATION_INDEX = 1_000_003
 
 
 def make_optimizer(settings: dict[str, Any], seed: int) -> Any:
@@ -32,7 +47,8 @@ def make_optimizer(settings: dict[str, Any], seed: int) -> Any:
         from rescuebots.optim.ga import PaperGA
 
         return PaperGA(seed=seed, population=settings["population"], elitism=settings["elitism"],
-                       mutation=settings["mutation"], mutation_rate=settings["mutation_rate"])
+                       mutation=settings["mutation"], mutation_rate=settings["mutation_rate"],
+                       reevaluate=bool(settings.get("reevaluate", False)))
     if kind == "random":
         from rescuebots.optim.random_search import RandomSearch
 
@@ -41,7 +57,17 @@ def make_optimizer(settings: dict[str, Any], seed: int) -> Any:
         from rescuebots.optim.cmaes import CMAES
 
         return CMAES(seed=seed, population=settings["population"])
+    if kind == "nsga2":
+        from rescuebots.optim.nsga2 import NSGA2
+
+        return NSGA2(seed=seed, population=settings["population"], n_objectives=len(objectives_of(settings)),
+                     reevaluate=bool(settings.get("reevaluate", False)))
     raise RescueError(f"unknown optimizer; use one of {', '.join(OPTIMIZERS)}", field="--optimizer")
+
+
+def objectives_of(settings: dict[str, Any]) -> list[str]:
+    """NSGA-II's objectives in ``settings`` (default mission time and messages)."""
+    return list(settings.get("objectives", ["time", "messages"]))
 
 
 def settings_key(settings: dict[str, Any]) -> str:
@@ -54,9 +80,15 @@ def run_seed(seed: int, k: int) -> int:
     return int(np.random.SeedSequence([seed, k]).generate_state(1, dtype=np.uint64)[0] >> np.uint64(1))
 
 
+def validation_seed(seed: int) -> int:
+    """The engine seed of an experiment's validation batch (distinct from every run's)."""
+    return run_seed(seed, VALIDATION_INDEX)
+
+
 @dataclass
 class RunResult:
-    """One finished optimiser run."""
+    """One finished optimiser run: its winner and the winner's score (validated when the
+    settings ask for validation, else its best training score)."""
 
     run_id: int
     index: int
@@ -108,7 +140,15 @@ def optimize(
         on_generation: Called as ``(run index, generation, best so far, termination)``.
         kind: The experiment's kind in the store (experiments of one kind are compared on resume).
     """
+    from rescuebots.scenarios.library import held_out_hashes
+
+    if settings.get("suite_hash") in held_out_hashes():
+        raise RescueError(f"is a held-out suite ({held_out_hashes()[settings['suite_hash']]}), kept for testing: no optimiser trains on it; "
+                          "optimise on paper50 or your own suite", field="--suite")
     key = open_experiment(store, settings, resume, kind)
+    trials = settings["trials"]
+    objective = settings.get("objective", "mean")
+    n_val = int(settings.get("validation_trials", 0))
     results = []
     for k in range(settings["runs"]):
         seed = run_seed(settings["seed"], k)
@@ -117,6 +157,7 @@ def optimize(
             results.append(RunResult(run["id"], k, seed, run["best_weights"], run["best_score"], run["generations"], run["reason"]))
             continue
         opt = make_optimizer(settings, seed)
+        multi = getattr(opt, "n_objectives", 1) > 1
         term = Termination(rel_tol=settings["rel_tol"], window=settings["window"], max_generations=settings["max_generations"])
         last = store.last_generation(run["id"])
         if last is not None:
@@ -126,14 +167,36 @@ def optimize(
             g = opt.generation
             t0 = time.perf_counter()
             W = opt.ask()
-            S = runner(W, trials=settings["trials"], seed=seed, trial_offset=g * settings["trials"])
-            fit = S.mean(axis=1)
-            opt.tell(fit)
+            if multi:
+                missions = runner.missions_and_messages(W, trials=trials, seed=seed, trial_offset=g * trials)
+                S = missions[0].sum(axis=2)
+                F = objective_matrix(missions, objectives_of(settings))
+                fit = F[:, 0]
+                opt.tell(F)
+            else:
+                S = runner(W, trials=trials, seed=seed, trial_offset=g * trials)
+                fit = fitness(S, objective)
+                opt.tell(fit)
             term.update(float(fit.min()))
-            store.commit_generation(run["id"], g, W, fit, S, opt.state(), term.history, time.perf_counter() - t0)
+            champion = validated = None
+            if n_val:
+                champion = W[int(np.argmin(fit))]
+                vseed = validation_seed(settings.get("validation_seed", settings["seed"]))
+                Sv = runner(champion[None, :], trials=n_val, seed=vseed, trial_offset=0)
+                validated = (float(fitness(Sv, objective)[0]), [int(v) for v in Sv[0]])
+            store.commit_generation(run["id"], g, W, fit, S, opt.state(), term.history, time.perf_counter() - t0,
+                                    champion=champion, validated=validated)
             if on_generation is not None:
                 on_generation(k, g, opt.best()[1], term)
-        w, s = opt.best()
+        w, s = winner(store, run["id"]) if n_val else opt.best()
         store.finish_run(run["id"], [float(v) for v in w], float(s), str(term.reason))
         results.append(RunResult(run["id"], k, seed, [float(v) for v in w], float(s), opt.generation, str(term.reason)))
     return results
+
+
+def winner(store: Store, run_id: int) -> tuple[np.ndarray, float]:
+    """The validated winner of a run: the generation champion with the best validated score
+    (the earliest of equals), and that score."""
+    vals = store.validations(run_id)
+    best = min(vals, key=lambda v: (v["score"], v["gen"]))
+    return np.array(best["weights"]), float(best["score"])

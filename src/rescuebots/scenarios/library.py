@@ -4,6 +4,8 @@ Shipped (in ``rescuebots/scenarios/data``), each suite a folder with a ``suite.y
 that records the generator's seed and configuration:
 
 * ``paper50``: fifty generated scenarios, as in the paper (its first is a cart, like section 3.2);
+* ``test50``: fifty more from another seed and the same generator settings, held out: the
+  optimisers never see it (the robust preset scores its weight sets on it to measure overfitting);
 * ``smoke``: four small scenarios, fast, for tests and demos;
 * ``cart``: the paper's cart example alone (also a suite of one).
 """
@@ -24,8 +26,20 @@ SCENARIO_SUFFIXES = (".yaml", ".yml", ".json")
 #: The shipped generated suites: name -> (seed, count, config).
 SUITES: dict[str, tuple[int, int, GeneratorConfig]] = {
     "paper50": (2013, 50, GeneratorConfig()),
+    "test50": (5081, 50, GeneratorConfig()),
     "smoke": (7, 4, GeneratorConfig(team=(3, 4), parts=(3, 4), obstacles=(0, 3), dynamic=(0, 1), shapes=("chain", "tree", "star", "none"))),
 }
+
+
+#: Shipped suites held out for testing: no optimiser may train on them.
+HELD_OUT = ("test50",)
+
+
+def held_out_hashes() -> dict[str, str]:
+    """The suite hashes of the held-out suites, by hash: their names."""
+    from rescuebots.engine.pack import suite_hash
+
+    return {suite_hash(load_suite(name).scenarios): name for name in HELD_OUT}
 
 
 @dataclass(frozen=True)
