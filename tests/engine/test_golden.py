@@ -1,9 +1,12 @@
 """Golden digests: every shipped mission's result and whole trace, frozen.
 
 The model changes only on purpose. This test holds a SHA-256 (:func:`rescuebots.engine.check.result_digest`)
-of the traced result of every shipped scenario (paper50, smoke, cart) under the three named weight
-sets, conflicts on and off, two seeds; and of batch evaluations of each suite
-(:func:`~rescuebots.engine.check.evaluation_digest`), which go through the parallel batch call.
+of the traced result of every shipped scenario of the model's suites (paper50, smoke, cart) under
+the three named weight sets, conflicts on and off, two seeds; and of batch evaluations of each
+shipped suite, the held-out test50 included (:func:`~rescuebots.engine.check.evaluation_digest`),
+which go through the parallel batch call. test50 is frozen by its batches alone: its scenarios
+come from the same generator, so tracing them too would double this test's time and freeze nothing
+the others do not.
 A restructuring of the engine must keep every digest. A commit that means to change the model
 renews them, with its reason, by
 
@@ -23,7 +26,7 @@ from pathlib import Path
 from rescuebots.engine.api import evaluate, run_mission
 from rescuebots.engine.check import evaluation_digest, result_digest
 from rescuebots.model.weights import NAMED, load_weights
-from rescuebots.scenarios.library import load_suite, shipped_suites
+from rescuebots.scenarios.library import HELD_OUT, load_suite, shipped_suites
 
 GOLDEN = Path(__file__).with_name("golden.json")
 SEEDS = (0, 2013)
@@ -43,7 +46,7 @@ def compute() -> dict[str, dict[str, str]]:
         for seed in SEEDS:
             for conflicts in (True, False):
                 sw = "cr" if conflicts else "nocr"
-                for s in suite.scenarios:
+                for s in () if suite_name in HELD_OUT else suite.scenarios:
                     for wname, w in zip(WEIGHTS, W):
                         r = run_mission(s, w, conflicts=conflicts, seed=seed, trial=seed % 7, trace=True)
                         missions[f"{s.name}|{wname}|{sw}|{seed}"] = result_digest(r)
@@ -70,6 +73,12 @@ def main() -> None:
     history = json.loads(GOLDEN.read_text()).get("history", []) if GOLDEN.exists() else []
     history.append({"date": datetime.date.today().isoformat(), "reason": a.renew})
     data = compute() | {"history": history}
+    if GOLDEN.exists():  # say what the renewal changes
+        old = json.loads(GOLDEN.read_text())
+        for kind in ("missions", "batches"):
+            changed = sum(old[kind].get(k) != v for k, v in data[kind].items() if k in old[kind])
+            added = len(set(data[kind]) - set(old[kind]))
+            print(f"{kind}: {changed} changed, {added} added, {len(set(old[kind]) - set(data[kind]))} gone", file=sys.stderr)
     GOLDEN.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     print(f"wrote {len(data['missions'])} mission and {len(data['batches'])} batch digests to {GOLDEN}", file=sys.stderr)
 

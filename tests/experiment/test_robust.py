@@ -142,3 +142,21 @@ def test_no_optimiser_may_train_on_the_held_out_suite(tmp_path, capsys):
                 "population": 2, "max_generations": 1, "trials": 1, "rel_tol": 0.0, "window": 3, "seed": 0, "conflicts": True}
     with pytest.raises(Exception, match="held-out"):
         optimize(settings, Store(tmp_path / "u.db"), lambda *a, **k: None)
+
+
+def test_the_robust_edition_on_a_real_local_dask_cluster_gives_the_local_numbers(tmp_path):
+    """The study, the validations and the final evaluations split single weight sets' trials across
+    the workers; the numbers must not move."""
+    small = dict(TINY, ga_runs=1, optimizer_runs=1, max_generations=2)
+    local = Store(tmp_path / "local.db")
+    remote = Store(tmp_path / "dask.db")
+    k1 = run_reproduce(dict(small), local)
+    k2 = run_reproduce(dict(small), remote, dask="local")
+    assert k1 == k2
+    q = "SELECT label, chunk, suite_scores, mission_failures FROM evaluations ORDER BY label, chunk"
+    assert local.db.execute(q).fetchall() == remote.db.execute(q).fetchall()
+    q = "SELECT gen, weights, score, trial_scores FROM validations ORDER BY run_id, gen"
+    assert local.db.execute(q).fetchall() == remote.db.execute(q).fetchall()
+    assert [r["best_weights"] for r in local.runs()] == [r["best_weights"] for r in remote.runs()]
+    local.close()
+    remote.close()
