@@ -16,6 +16,14 @@ if os.environ.get("CI"):
 
 from rescuebots.model.io import scenario_from_data
 
+#: Runs before every other test: on a fresh machine it compiles the engine into the shared cache.
+FIRST = "tests/cli/test_first_run.py::test_the_first_run_says_it_compiles_and_a_later_run_does_not"
+
+
+def pytest_collection_modifyitems(session, config, items):  # noqa: ANN001, ARG001
+    """Put the first-run test first (it pays for the session's one compilation of the engine)."""
+    items.sort(key=lambda item: item.nodeid != FIRST)
+
 
 def base_data(**over: Any) -> dict[str, Any]:
     """A minimal valid scenario as plain data: one pusher, one part, goal at the right."""

@@ -103,3 +103,28 @@ def read_csv(path) -> list[list[str]]:  # noqa: ANN001
 
     with open(path) as f:
         return list(csv.reader(f))
+
+
+def check_killed_run_resumes(cmd: list[str], tmp_path, table: str, after: int, total: int, files: list[str]) -> None:  # noqa: ANN001
+    """Run the command ``cmd`` (without ``--out`` and ``--store``) whole; run it again, SIGKILL it
+    once its store holds ``after`` rows of ``table``, and check that the store is sound, kept
+    between ``after`` and ``total`` rows, and that the run resumed with ``--resume`` writes the
+    report ``files`` (paths inside the report folder) byte for byte as the whole run did."""
+    import sqlite3
+    import subprocess
+
+    whole = subprocess.run([*cmd, "--out", str(tmp_path / "whole"), "--store", str(tmp_path / "whole.db")], capture_output=True, text=True)
+    assert whole.returncode == 0, whole.stderr
+    db = tmp_path / "killed.db"
+    proc = subprocess.Popen([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    kill_after_generations(proc, db, after, timeout=300.0, table=table)
+    assert not (tmp_path / "killed" / "report.md").exists()
+    con = sqlite3.connect(db)
+    assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+    kept = con.execute(f"SELECT COUNT(*) FROM {table}").fetchone()[0]  # noqa: S608 - a fixed name
+    con.close()
+    assert after <= kept < total
+    again = subprocess.run([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db), "--resume"], capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr
+    for f in files:
+        assert (tmp_path / "killed" / f).read_text() == (tmp_path / "whole" / f).read_text(), f

@@ -10,7 +10,9 @@ full data of every scenario an experiment ran, by suite hash: a report needs no 
 ``individuals`` (every weight set scored, with its per-trial scores), ``evaluations`` (chunks of
 trials of a weight set, with every mission's score, steps and completion), ``comparisons`` (chunks
 of trials of one policy under one condition of a comparison, with every mission's score, steps,
-completion, failure, messages and bytes, and the versions that made them) and ``sessions`` (each
+completion, failure, messages and bytes, and the versions that made them), ``study_chunks``
+(chunks of trials of one cell of a study, with its levels and every mission's score, steps,
+completion, failure and engine counters) and ``sessions`` (each
 process that worked on an experiment and for how long: wall time survives a resume).
 
 A generation or a chunk is written in one transaction, so a run killed at any moment loses at most
@@ -73,10 +75,16 @@ CREATE TABLE IF NOT EXISTS comparisons(
     trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL,
     mission_done TEXT NOT NULL, mission_failures TEXT NOT NULL, mission_messages TEXT NOT NULL, mission_bytes TEXT NOT NULL,
     versions TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, arm, condition, chunk));
+CREATE TABLE IF NOT EXISTS study_chunks(
+    experiment TEXT NOT NULL, cell INTEGER NOT NULL, chunk INTEGER NOT NULL, levels TEXT NOT NULL, allocator TEXT NOT NULL,
+    weights TEXT NOT NULL, conflicts INTEGER NOT NULL, seed INTEGER NOT NULL, trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL,
+    mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL, mission_done TEXT NOT NULL, mission_failures TEXT NOT NULL,
+    mission_counters TEXT NOT NULL, versions TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, cell, chunk));
 CREATE TABLE IF NOT EXISTS sessions(
     id INTEGER PRIMARY KEY, experiment TEXT NOT NULL, command TEXT NOT NULL, started REAL NOT NULL, elapsed REAL NOT NULL);
 """
-_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "validations", "evaluations", "comparisons", "sessions")
+_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "validations", "evaluations", "comparisons", "study_chunks",
+           "sessions")
 
 
 def versions() -> dict[str, str]:
@@ -323,6 +331,11 @@ class Store:
                 self.db.execute("SELECT command, started, elapsed FROM sessions WHERE experiment=? ORDER BY id", (experiment,))]
 
     # ---- experiments, suites and runs -----------------------------------------------------------
+    def wall_time(self, experiment: str) -> tuple[float, int]:
+        """The wall time (s) the sessions of an experiment took together, and how many there were."""
+        sessions = self.sessions(experiment)
+        return float(sum(x["elapsed"] for x in sessions)), len(sessions)
+
     def experiments(self, kind: str | None = None) -> dict[str, dict[str, Any]]:
         """Settings of the stored experiments (of ``kind``, or all), by key, oldest first."""
         if kind is None:
@@ -538,6 +551,45 @@ class Store:
         for row in cur:
             d = dict(zip(keys, row))
             for k in ("weights", "scores", "steps", "done", "failures", "messages", "bytes", "versions"):
+                d[k] = json.loads(d[k])
+            d["conflicts"] = bool(d["conflicts"])
+            out.append(d)
+        return out
+
+    @_writes
+    def add_study_chunk(self, experiment: str, cell: int, chunk: int, *, levels: dict[str, Any], allocator: str, weights: list[float],
+                        conflicts: bool, seed: int, trial_offset: int, missions: Sequence[Any], wall_s: float) -> None:
+        """Store one chunk of trials of one cell of a study.
+
+        Args:
+            missions: Each mission's score, steps, completion and failure cause, four arrays of
+                shape (trials, scenarios), and its engine counters (trials, scenarios, counters;
+                :data:`rescuebots.engine.kernel.COUNTER_NAMES`).
+        """
+        import numpy as np
+
+        arrays = [np.asarray(a, dtype=np.int64).tolist() for a in missions]
+        with self._transaction():
+            self.db.execute("INSERT INTO study_chunks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                            (experiment, cell, chunk, json.dumps(levels), allocator, json.dumps(weights), int(conflicts), seed, trial_offset,
+                             len(arrays[0]), *(_dumps(a) for a in arrays), _dumps(versions()), wall_s))
+            self._tick()
+
+    def study_chunks(self, experiment: str, arrays: bool = True) -> list[dict[str, Any]]:
+        """Every stored chunk of a study, by cell and chunk (per-mission arrays as nested lists; none with ``arrays=False``)."""
+        if not self._has_table("study_chunks"):
+            return []
+        cols = ["cell", "chunk", "levels", "allocator", "weights", "conflicts", "seed", "trial_offset", "trials", "versions", "wall_s"]
+        names = {"mission_scores": "scores", "mission_steps": "steps", "mission_done": "done", "mission_failures": "failures",
+                 "mission_counters": "counters"}
+        if arrays:
+            cols += list(names)
+        cur = self.db.execute(f"SELECT {', '.join(cols)} FROM study_chunks WHERE experiment=? ORDER BY cell, chunk",  # noqa: S608
+                              (experiment,))
+        out = []
+        for row in cur:
+            d = {names.get(k, k): v for k, v in zip(cols, row)}
+            for k in ("levels", "weights", "versions", *(names.values() if arrays else ())):
                 d[k] = json.loads(d[k])
             d["conflicts"] = bool(d["conflicts"])
             out.append(d)

@@ -8,7 +8,15 @@ import sys
 
 
 def test_the_first_run_says_it_compiles_and_a_later_run_does_not(tmp_path):
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))  # an empty cache: a fresh install
+    """The session runs this test first (see conftest). On a fresh machine (CI) the engine's cache
+    is cold: the first run compiles it into the cache every later test uses, so the suite pays
+    for one compilation, not two. Where the cache is warm already, the test compiles into a cache
+    of its own, to see the first run as a newcomer does."""
+    from rescuebots.engine.api import engine_compiled
+
+    env = dict(os.environ)
+    if engine_compiled():
+        env["NUMBA_CACHE_DIR"] = str(tmp_path / "cache")  # an empty cache: a fresh install
     cmd = [sys.executable, "-m", "rescuebots.cli.main", "run", "cart"]
     first = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
     assert first.returncode == 0, first.stderr

@@ -4,8 +4,6 @@ the same report, a real local Dask cluster, and bad presets refused."""
 
 from __future__ import annotations
 
-import sqlite3
-import subprocess
 import sys
 
 import numpy as np
@@ -18,7 +16,7 @@ from rescuebots.experiment.compare_report import build_compare_report, load_comp
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_suite
 from rescuebots.store import Store
-from tests.helpers import kill_after_generations, read_csv as rows
+from tests.helpers import check_killed_run_resumes, read_csv as rows
 
 TINY = {"suite": "smoke", "trials": 4, "chunk_trials": 2, "seed": 11, "losses": [0.0, 0.3], "ranges": [None, 25.0],
         "arms": list(ARMS), "ga_weights": "paper-ga", "preset": "tiny"}
@@ -102,20 +100,7 @@ def test_a_killed_comparison_resumes_to_the_same_report(tmp_path):
     preset = tmp_path / "mid.yaml"
     preset.write_text("base: compare-quick\nsuite: paper50\ntrials: 6\nchunk_trials: 2\nlosses: [0, 0.1]\nranges: [null]\n")
     cmd = [sys.executable, "-m", "rescuebots.cli.main", "compare", "--preset", str(preset)]
-    whole = subprocess.run([*cmd, "--out", str(tmp_path / "whole"), "--store", str(tmp_path / "whole.db")], capture_output=True, text=True)
-    assert whole.returncode == 0, whole.stderr
-    db = tmp_path / "killed.db"
-    proc = subprocess.Popen([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    kill_after_generations(proc, db, 7, timeout=300.0, table="comparisons")
-    assert not (tmp_path / "killed" / "report.md").exists()
-    con = sqlite3.connect(db)
-    assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
-    kept = con.execute("SELECT COUNT(*) FROM comparisons").fetchone()[0]
-    con.close()
-    assert 7 <= kept < 6 * 2 * 3
-    again = subprocess.run([*cmd, "--out", str(tmp_path / "killed"), "--store", str(db), "--resume"], capture_output=True, text=True)
-    assert again.returncode == 0, again.stderr
-    assert (tmp_path / "killed" / "tables" / "results.csv").read_text() == (tmp_path / "whole" / "tables" / "results.csv").read_text()
+    check_killed_run_resumes(cmd, tmp_path, "comparisons", 7, 6 * 2 * 3, ["tables/results.csv"])
 
 
 def test_a_real_local_dask_cluster_gives_the_same_comparison(tiny, tmp_path):

@@ -145,5 +145,5 @@ def test_runs_commands(tmp_path, capsys):
     assert shown["settings"]["optimizer"] == "random" and len(shown["generations_detail"]) == 3
     assert main(["runs", "export", "--store", str(db), "--out", str(tmp_path / "csv")]) == 0
     assert {p.name for p in (tmp_path / "csv").iterdir()} == {"experiments.csv", "suites.csv", "runs.csv", "generations.csv", "individuals.csv", "validations.csv",
-                                                            "evaluations.csv", "comparisons.csv", "sessions.csv", ".rescuebots-output"}
+                                                            "evaluations.csv", "comparisons.csv", "study_chunks.csv", "sessions.csv", ".rescuebots-output"}
     assert main(["runs", "show", "99", "--store", str(db)]) == 2

@@ -53,12 +53,14 @@ def _register() -> None:
     from rescuebots.cli import optimize as optimize_cli
     from rescuebots.cli import replay as replay_cli
     from rescuebots.cli import reproduce as reproduce_cli
+    from rescuebots.cli import study as study_cli
 
     engine_cli.register(app)
     optimize_cli.register(app)
     reproduce_cli.register(app)
     replay_cli.register(app)
     compare_cli.register(app)
+    study_cli.register(app)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

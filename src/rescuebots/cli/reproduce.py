@@ -38,15 +38,22 @@ def report(
     out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced)."),
     experiment: Optional[str] = typer.Option(None, "--experiment", help="The reproduction's id (or its start), when the store holds several; see 'runs list'."),
 ) -> None:
-    """Rebuild the report from a store alone, without simulating again."""
+    """Rebuild the report from a store alone, without simulating again: of a reproduction, a
+    comparison or a study (the kind the store holds, or the one --experiment names)."""
+    from rescuebots.experiment.compare_report import build_compare_report
     from rescuebots.experiment.report import build_report
+    from rescuebots.experiment.study_report import build_study_report
     from rescuebots.fileio import check_output_folder
     from rescuebots.store import Store
 
     check_output_folder(out)
+    builders = {"reproduce": build_report, "compare": build_compare_report, "study": build_study_report}
     st = Store(store, readonly=True)
     try:
-        path = build_report(st, out, experiment)
+        kinds = {e["kind"] for e in st.experiment_list() if e["kind"] in builders
+                 and (experiment is None or e["key"].startswith(experiment))}
+        kind = kinds.pop() if len(kinds) == 1 else "reproduce"  # none or several kinds: the reproduction's error names them
+        path = builders[kind](st, out, experiment)
     finally:
         st.close()
     console.print(f"report written to {path}")

@@ -47,7 +47,7 @@ def advance(m, k: int) -> None:
         nb = 1 - cur  # the buffer filled this step
         cm.nmsg[nb] = 0
         if c.fprob > 0.0:
-            faults(t, c, rb, bd, pt, log)
+            faults(t, c, rb, bd, pt, cm, log)
         deliver(cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
         settle(nb, t, c, rb, bd, pt, cm, sc, count, log)
         robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, sc, count, log)

@@ -64,6 +64,8 @@ from rescuebots.engine.pack import (
     I_NP,
     I_NR,
     I_OOFF,
+    I_FCOUNT,
+    I_FKIND,
     I_PATIENCE,
     I_PENALTY,
     I_POFF,
@@ -122,7 +124,7 @@ class Scen(structref.StructRefProxy):
     :mod:`.phases.spatial`) and the largest part radius ``prmax``."""
 
     FIELDS = tuple([
-    "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "cinbound", "ncell", "ecell", "inflate", "fprob", "limit", "penalty", "recall",
+    "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "cinbound", "ncell", "ecell", "inflate", "fprob", "fkind", "limit", "penalty", "recall",
     "aid_every", "relay", "conflicts", "allocator", "R", "P", "D", "NO", "enx", "eny", "gny", "gnx", "MCAP", "root",
     "w", "norm", "obs", "bb", "ptr", "aidx",
     "spd", "cturn", "sturn", "rrad", "rcapy", "rcost", "rng", "caps",
@@ -251,9 +253,10 @@ class Comms(structref.StructRefProxy):
     as bits (2, MCAP, ceil(R / 64)) and counts (2,); and the addressing grid (see
     :func:`rescuebots.engine.phases.messages.neighbourhoods`): its shape ``grid`` (nx, ny), the cells' width
     ``cellw`` (1,), the robots binned (``cell_start``, ``cell_items``, ``fill``)
-    and, with relay, each robot's component ``comp`` (BFS ``queue``)."""
+    and, with relay, each robot's component ``comp`` (BFS ``queue``); which robots' transmitters
+    are down (``silent`` (R,), a ``mute`` fault: they send nothing and relay nothing, and still hear)."""
 
-    FIELDS = tuple(["msg", "rec", "nmsg", "grid", "cellw", "cell_start", "cell_items", "fill", "comp", "queue"])
+    FIELDS = tuple(["msg", "rec", "nmsg", "grid", "cellw", "cell_start", "cell_items", "fill", "comp", "queue", "silent"])
 
 
 @structref.register
@@ -353,7 +356,21 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     # robots
     fail_at = -np.ones(R, dtype=np.int64)
     recover_at = -np.ones(R, dtype=np.int64)
-    if fprob > 0.0:
+    if si[s, I_FCOUNT] >= 0:
+        # exactly ``count`` robots fail, chosen at random (a partial Fisher-Yates shuffle), each at
+        # a step drawn uniformly in the window; the faults are on when any robot fails
+        order = np.arange(R)
+        k = min(si[s, I_FCOUNT], R)
+        for q in range(k):
+            e = q + int(uniform(fstream) * (R - q))
+            order[q], order[e] = order[e], order[q]
+            a = si[s, I_FW0]
+            b = si[s, I_FW1]
+            fail_at[order[q]] = max(1, a + int(uniform(fstream) * (b - a + 1)))
+            if si[s, I_FDUR] > 0:
+                recover_at[order[q]] = fail_at[order[q]] + si[s, I_FDUR]
+        fprob = 1.0 if k > 0 else 0.0
+    elif fprob > 0.0:
         for r in range(R):
             if uniform(fstream) < fprob:
                 a = si[s, I_FW0]
@@ -426,7 +443,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     decide = conflicts and allocator == IMMUNE  # the conflict decisions are the immune protocol's (MODEL.md 9)
     c = Scen(
         W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], sf[s, F_INBOUND], ncell, ecell, sf[s, F_INFLATE], fprob,
-        si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,
+        si[s, I_FKIND], si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,
         gnx, MCAP, roots, w.copy(), sf[s, F_NORM:F_NORM + 7].copy(), obs.copy(), bbs, aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
         aidx.copy(), rf[ro:ro + R, R_SPEED].copy(), np.cos(rf[ro:ro + R, R_TURN]), np.sin(rf[ro:ro + R, R_TURN]),
         rf[ro:ro + R, R_RAD].copy(), rf[ro:ro + R, R_CAP].copy(), rf[ro:ro + R, R_COST].copy(), rf[ro:ro + R, R_RANGE].copy(),
@@ -467,7 +484,7 @@ def new_comms(crange: float, W: float, H: float, R: int, MCAP: int) -> Comms:
         ncell = grid[0] * grid[1]
     return Comms(np.zeros((2, MCAP, NMF)), np.zeros((2, MCAP, (R + 63) // 64), dtype=np.uint64), np.zeros(2, dtype=np.int64),
                  grid, cellw, np.zeros(ncell + 1, dtype=np.int64), np.zeros(R, dtype=np.int64), np.zeros(ncell + 1, dtype=np.int64),
-                 np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64))
+                 np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.bool_))
 
 
 @njit(cache=True)
@@ -476,7 +493,7 @@ def copy_mission(m: Mission) -> Mission:
     copy, advanced alike, replays the same future."""
     c, rb, bd, pt, dyn, nav, cm, log = m.c, m.rb, m.bd, m.pt, m.dyn, m.nav, m.cm, m.log
     c2 = Scen(
-        c.W, c.H, c.gx, c.gy, c.gr, c.loss, c.crange, c.thr, c.cinbound, c.ncell, c.ecell, c.inflate, c.fprob, c.limit, c.penalty, c.recall,
+        c.W, c.H, c.gx, c.gy, c.gr, c.loss, c.crange, c.thr, c.cinbound, c.ncell, c.ecell, c.inflate, c.fprob, c.fkind, c.limit, c.penalty, c.recall,
         c.aid_every, c.relay, c.conflicts, c.allocator, c.R, c.P, c.D, c.NO, c.enx, c.eny, c.gny, c.gnx, c.MCAP, c.root.copy(),
         c.w.copy(), c.norm.copy(), c.obs.copy(), c.bb.copy(), c.ptr.copy(), c.aidx.copy(),
         c.spd.copy(), c.cturn.copy(), c.sturn.copy(), c.rrad.copy(), c.rcapy.copy(), c.rcost.copy(), c.rng.copy(), c.caps.copy(),
@@ -509,7 +526,7 @@ def copy_mission(m: Mission) -> Mission:
         nav.nav_i.copy(), nav.nav_f.copy(),
     )
     cm2 = Comms(cm.msg.copy(), cm.rec.copy(), cm.nmsg.copy(), cm.grid.copy(), cm.cellw.copy(), cm.cell_start.copy(),
-                cm.cell_items.copy(), cm.fill.copy(), cm.comp.copy(), cm.queue.copy())
+                cm.cell_items.copy(), cm.fill.copy(), cm.comp.copy(), cm.queue.copy(), cm.silent.copy())
     log2 = Log(log.on, log.ev.copy(), log.n, log.rob.copy(), log.part.copy(), log.dyn.copy())
     return Mission(c2, rb2, bd2, pt2, dyn2, nav2, cm2, log2, m.sc.copy(), m.count.copy(), m.fstream.copy())
 

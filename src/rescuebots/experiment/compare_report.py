@@ -15,7 +15,7 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import write_table
+from rescuebots.experiment.report import wall_text, write_table
 from rescuebots.experiment.stats import bootstrap_median, compare, magnitude
 from rescuebots.store import Store
 
@@ -60,9 +60,7 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
                                                 for k in ("scores", "steps", "done", "failures", "messages", "bytes")}
             data.wall[(arm, cond.label)] = float(sum(c["wall_s"] for c in got))
             data.versions = got[0]["versions"]
-    sessions = store.sessions(key)
-    data.wall_s = sum(x["elapsed"] for x in sessions)
-    data.sessions = len(sessions)
+    data.wall_s, data.sessions = store.wall_time(key)
     return data
 
 
@@ -170,7 +168,7 @@ def _write(data: CompareData, tmp: Path) -> None:
     fig.mkdir()
     f1 = compare_figures.score_against_loss(fig / "score_vs_loss", rows, s["arms"], s["ranges"], s["losses"])
     f2 = compare_figures.messages_against_score(fig / "messages_vs_score", rows, s["arms"], s["n_scenarios"])
-    wall = f"{data.wall_s:,.0f} s of wall time in {data.sessions} session{'s' if data.sessions != 1 else ''}"
+    wall = wall_text(data.wall_s, data.sessions)
     text = [f"# Allocation policies compared ({s['preset']} preset)", "",
             f"Experiment `{data.key}`. Suite `{s['suite']}` ({s['n_scenarios']} scenarios, hash {s['suite_hash']}, kept in the store); "
             f"{s['trials']} trials of every arm under every condition, on common random numbers (seed {s['seed']}, trials "

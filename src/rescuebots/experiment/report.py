@@ -129,10 +129,13 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
         data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
                              "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"],
                              "failures": np.array([v for c in chunks for v in c["failures"]], dtype=np.int64)}
-    sessions = store.sessions(key)
-    data.wall_s = sum(x["elapsed"] for x in sessions)
-    data.sessions = len(sessions)
+    data.wall_s, data.sessions = store.wall_time(key)
     return data
+
+
+def wall_text(wall_s: float, sessions: int) -> str:
+    """``1,234 s of wall time in 2 sessions``: what a report says of the time its experiment took."""
+    return f"{wall_s:,.0f} s of wall time in {sessions} session{'s' if sessions != 1 else ''}"
 
 
 def write_table(path: Path, header: list[str], rows: list[list[Any]]) -> str:

@@ -19,6 +19,24 @@ def bootstrap_median(x: np.ndarray, n_boot: int = 2000, level: float = 0.95, see
     return float(np.median(x)), float(np.quantile(meds, a)), float(np.quantile(meds, 1.0 - a))
 
 
+def median_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float, float]:
+    """The median of ``x`` and its distribution-free interval from order statistics: the ranks
+    ``l`` and ``n + 1 - l`` with ``l`` the binomial(n, 1/2) quantile of ``(1 - level) / 2``
+    (exact coverage of at least ``level`` for any continuous distribution; no resampling, so it
+    costs a sort even for a million missions).
+
+    Returns:
+        ``(median, low, high)``.
+    """
+    from scipy.stats import binom
+
+    x = np.sort(np.asarray(x, dtype=np.float64).ravel())
+    n = x.size
+    lo_rank = int(binom.ppf((1.0 - level) / 2.0, n, 0.5))  # 1-based rank of the lower bound
+    lo_rank = max(1, lo_rank)
+    return float(np.median(x)), float(x[lo_rank - 1]), float(x[n - lo_rank])
+
+
 def compare(a: np.ndarray, b: np.ndarray, seed: int = 0) -> dict[str, float]:
     """Compare two samples of suite scores (lower is better).
 

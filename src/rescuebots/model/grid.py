@@ -289,17 +289,33 @@ def unreachable(s: "Scenario") -> tuple[str, int] | None:
     Returns:
         ``("robots", i)`` or ``("parts", j)``, or None when every body can reach the goal.
     """
-    from rescuebots.model.geometry import pack_obstacles
-
-    obs = pack_obstacles(s)
-    clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
-    cell = s.protocol.nav_cell
-    blocked = blocked_grid(obs, s.world.width, s.world.height, cell, clearance + 0.5 * cell)
-    ny, nx = blocked.shape
-    fieldv = np.empty(ny * nx, dtype=np.int32)
-    bfs_field(blocked, cell_of(s.goal.position[0], s.goal.position[1], cell, ny, nx), fieldv, np.empty(ny * nx, dtype=np.int64))
+    fieldv, cell, ny, nx = goal_field(s)
     for group, bodies in (("robots", s.robots), ("parts", s.parts)):
         for i, body in enumerate(bodies):
             if fieldv[cell_of(body.position[0], body.position[1], cell, ny, nx)] < 0:
                 return group, i
     return None
+
+
+def goal_field(s: "Scenario", clearance: float | None = None) -> tuple[np.ndarray, float, int, int]:
+    """The navigation grid's distance field to the goal of ``s`` through its static debris, with
+    the whole map known (see :func:`unreachable`).
+
+    Args:
+        clearance: The debris inflation less half a cell (default: the largest body radius of ``s``).
+
+    Returns:
+        ``(field, cell, ny, nx)``: steps in cells from each cell (ny * nx,), -1 where cut off; look
+        a point up with :func:`cell_of`.
+    """
+    from rescuebots.model.geometry import pack_obstacles
+
+    obs = pack_obstacles(s)
+    if clearance is None:
+        clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
+    cell = s.protocol.nav_cell
+    blocked = blocked_grid(obs, s.world.width, s.world.height, cell, clearance + 0.5 * cell)
+    ny, nx = blocked.shape
+    fieldv = np.empty(ny * nx, dtype=np.int32)
+    bfs_field(blocked, cell_of(s.goal.position[0], s.goal.position[1], cell, ny, nx), fieldv, np.empty(ny * nx, dtype=np.int64))
+    return fieldv, cell, ny, nx

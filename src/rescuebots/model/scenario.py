@@ -188,14 +188,26 @@ class Protocol(_Strict):
         "Cell size of the team's exploration map (units); at most 1,000,000 cells over the world."))
 
 
+#: What a failure does (``faults.kind``; the engine numbers them in this order).
+FAULT_KINDS: tuple[str, ...] = ("stop", "mute", "halve")
+
+
 class Faults(_Strict):
     """Ours, optional: robot failures at seeded times (the immune lineage is about fault tolerance).
 
-    Each robot fails with probability ``probability`` at a step drawn uniformly in ``window``; it
-    stops (dropping what it pushes) for ``duration`` steps, or for good when ``duration`` is None.
+    Who fails: each robot with probability ``probability``, or exactly ``count`` robots chosen at
+    random (set one of the two); each at a step drawn uniformly in ``window``. What a failure is
+    (``kind``): ``stop`` (the robot stops, dropping what it pushes, and neither hears nor sends),
+    ``mute`` (a partial fault: its transmitter is down; it keeps moving and pushing on what it
+    knows and still hears, but sends and relays nothing) or ``halve`` (a partial fault: its carrying
+    capacity halves). It lasts ``duration`` steps, or for good when ``duration`` is None.
     """
 
-    probability: float = Field(0.0, ge=0, le=1)
+    probability: float = Field(0.0, ge=0, le=1, description="Each robot fails with this probability (or use count).")
+    count: int | None = Field(None, ge=0, le=MAX_ROBOTS, description=(
+        "Exactly this many robots fail, chosen at random (at most the team; instead of probability)."))
+    kind: Literal["stop", "mute", "halve"] = Field("stop", description=(
+        "stop: the robot stops; mute: it sends and relays nothing but keeps working; halve: its capacity halves."))
     window: Annotated[list[Annotated[int, Field(ge=0, le=MAX_STEPS_VALUE)]], Field(min_length=2, max_length=2)] = Field(
         default_factory=lambda: [0, 5000])
     duration: int | None = Field(None, ge=1, le=MAX_STEPS_VALUE)
@@ -204,6 +216,8 @@ class Faults(_Strict):
     def _window(self) -> "Faults":
         if not (0 <= self.window[0] <= self.window[1]):
             raise ValueError("window must be [first, last] with 0 <= first <= last")
+        if self.count is not None and self.probability > 0:
+            raise ValueError("set either probability or count, not both")
         return self
 
 
@@ -259,6 +273,9 @@ class Scenario(_Strict):
                     ("parts", j, "weight"),
                     f"weight {part.weight:g} exceeds the capacity of all robots with {part.capability!r} together ({total:g})",
                 )
+        if self.faults.count is not None and self.faults.count > len(self.robots):
+            raise _at(("faults", "count"), f"{self.faults.count} robots to fail, but the team has {len(self.robots)}; "
+                      "at most the team can fail")
         capabilities = {c for r in self.robots for c in r.capabilities}
         if len(capabilities) > MAX_CAPABILITIES:
             raise _at(("robots",), f"{len(capabilities)} distinct capabilities; the engine takes at most {MAX_CAPABILITIES} in one mission")

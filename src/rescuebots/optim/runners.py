@@ -37,6 +37,15 @@ class _Runner:
 
     def missions_and_messages(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
         """As :meth:`missions`, then each mission's messages broadcast and their bytes (int64, same shape)."""
+        sc, st, done, fail, counters = self.missions_and_counters(weights, trials=trials, seed=seed, trial_offset=trial_offset)
+        from rescuebots.engine.kernel import COUNTER_NAMES, MESSAGE_COUNTERS
+
+        msgs = sum(counters[..., COUNTER_NAMES.index(k)] for k in MESSAGE_COUNTERS)
+        return sc, st, done, fail, msgs, counters[..., COUNTER_NAMES.index("bytes_sent")]
+
+    def missions_and_counters(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
+        """As :meth:`missions`, then each mission's engine counters, int64 (n, trials, scenarios,
+        counters; :data:`rescuebots.engine.kernel.COUNTER_NAMES`)."""
         raise NotImplementedError
 
 
@@ -46,8 +55,8 @@ class LocalRunner(_Runner):
     def __init__(self, packed: PackedSuite, conflicts: bool, allocator: str = "immune") -> None:
         self.packed, self.conflicts, self.allocator = packed, conflicts, allocator
 
-    def missions_and_messages(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
-        """As :meth:`missions`, then each mission's messages broadcast and their bytes (int64, same shape)."""
+    def missions_and_counters(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
+        """As :meth:`missions`, then each mission's engine counters."""
         return _score_chunk(self.packed, weights, self.conflicts, trials, seed, trial_offset, None, self.allocator)
 
     def close(self) -> None:
@@ -60,11 +69,8 @@ def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, tria
         import numba
 
         numba.set_num_threads(threads)  # on a worker: one task per worker thread
-    from rescuebots.engine.kernel import COUNTER_NAMES, MESSAGE_COUNTERS
-
     ev = evaluate_packed(packed, weights, conflicts=conflicts, trials=trials, seed=seed, trial_offset=trial_offset, allocator=allocator)
-    msgs = sum(ev.counters[..., COUNTER_NAMES.index(k)] for k in MESSAGE_COUNTERS)
-    return ev.scores, ev.steps, ev.completed, ev.failures, msgs, ev.counters[..., COUNTER_NAMES.index("bytes_sent")]
+    return ev.scores, ev.steps, ev.completed, ev.failures, ev.counters
 
 
 class DaskRunner(_Runner):
@@ -102,9 +108,9 @@ class DaskRunner(_Runner):
         # is lost with a worker that dies, and the tasks that need it are then cancelled.
         self.packed = packed
 
-    def missions_and_messages(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
-        """Each mission's score, steps, completion, failure, messages and bytes, all (n, trials, scenarios);
-        tasks split weight sets in chunks and, for a single weight set, its trials."""
+    def missions_and_counters(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
+        """Each mission's score, steps, completion and failure, all (n, trials, scenarios), and its
+        counters; tasks split weight sets in chunks and, for a single weight set, its trials."""
         if weights.shape[0] == 1 and trials > 1:
             step = max(1, trials // (4 * max(1, len(self.client.scheduler_info()["workers"]))))
             parts = [(weights, min(step, trials - a), trial_offset + a) for a in range(0, trials, step)]
@@ -115,7 +121,7 @@ class DaskRunner(_Runner):
         futures = [self.client.submit(_score_chunk, self.packed, w, self.conflicts, n, seed, off, 1, self.allocator, pure=False)
                    for w, n, off in parts]
         got = self.client.gather(futures)
-        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(6))
+        return tuple(np.concatenate([g[i] for g in got], axis=axis) for i in range(5))
 
     def close(self) -> None:
         """Close the client (and the local cluster, if we started it)."""

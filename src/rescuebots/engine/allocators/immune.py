@@ -207,7 +207,7 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
     o1y = ay - y[r]
     c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
     rb.announced_at[r, best] = t
-    if best_c < c1 and cm.nmsg[nb] + 1 < c.MCAP:
+    if best_c < c1 and cm.nmsg[nb] + 1 < c.MCAP and not cm.silent[r]:  # a mute robot cannot call
         j = best
         ddx = pt.px[j] - x[r]
         ddy = pt.py[j] - y[r]

@@ -112,7 +112,7 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
     """Queue a message in buffer ``nb`` and count it by kind (a call, a bid or a claim); when the buffer
     is full, count an overflow instead. The message carries where the part is now (the sender is at
     it, or sees it). Returns whether the message was queued. Under the oracle nothing is sent: it
-    knows everything (MODEL.md 15)."""
+    knows everything (MODEL.md 15); nor by a robot whose transmitter is down (a ``mute`` fault)."""
     return post_at(nb, kind, sub, sender, part, cost, cap, rnd, pt.px[part], pt.py[part], c, cm, count)
 
 
@@ -120,8 +120,8 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
 def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, x: float, y: float, c, cm,
             count: np.ndarray) -> bool:
     """:func:`post`, the part said to be at (x, y) (where the sender believes it is)."""
-    if c.allocator == ORACLE:
-        return False
+    if c.allocator == ORACLE or cm.silent[sender]:
+        return False  # the oracle needs no messages; a mute robot's transmitter is down (nothing goes out)
     sent = cm.nmsg[nb] < c.MCAP
     if sent:
         put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, x, y)

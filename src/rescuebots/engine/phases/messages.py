@@ -73,7 +73,9 @@ def _set(row: np.ndarray, r: int) -> None:
 def neighbourhoods(c, rb, cm) -> None:
     """Before this step's messages are addressed: the robots binned on a grid of cells at least the
     communication range wide (so a robot's neighbours are in its own and the eight next cells), and,
-    with relay, each robot's component of the graph of working robots within range of one another.
+    with relay, each robot's component of the graph of working robots within range of one another
+    (a mute robot, whose transmitter is down, joins the first component that reaches it, as a leaf:
+    it hears it and relays nothing).
 
     Costs O(R + cells) a step (the cells are at most about 4 R), not O(R^2) a message.
     """
@@ -92,7 +94,7 @@ def neighbourhoods(c, rb, cm) -> None:
         comp[:] = -1
         queue = cm.queue
         for r0 in range(R):
-            if comp[r0] >= 0 or state[r0] == FAILED:
+            if comp[r0] >= 0 or state[r0] == FAILED or cm.silent[r0]:
                 continue
             comp[r0] = r0
             head = 0
@@ -109,8 +111,12 @@ def neighbourhoods(c, rb, cm) -> None:
                             r = items[e]
                             if comp[r] < 0 and state[r] != FAILED and hyp(x[r] - x[q], y[r] - y[q]) <= c.crange:
                                 comp[r] = r0
-                                queue[tail] = r
-                                tail += 1
+                                if not cm.silent[r]:  # a mute robot hears its component but relays nothing
+                                    queue[tail] = r
+                                    tail += 1
+        for r in range(R):
+            if comp[r] < 0 and state[r] != FAILED:
+                comp[r] = r  # a mute robot no working robot reaches: alone
 
 
 @njit(cache=True, error_model="numpy")

@@ -73,6 +73,20 @@ def start_wait(r: int, t: int, c, rb) -> None:
 
 
 @njit(cache=True, error_model="numpy")
+def set_off(r: int, j: int, t: int, c, rb, pt, log):
+    """Part ``j`` has the capacity it needs: it moves, the way robot ``r`` (which completed the
+    team) faces, and every robot waiting at it pushes."""
+    pt.status[j] = MOVING
+    pt.phx[j] = rb.hx[r]
+    pt.phy[j] = rb.hy[r]
+    for q in range(c.R):
+        if rb.target[q] == j and (rb.state[q] == WAIT or q == r):
+            rb.state[q] = PUSH
+    if log.on:
+        event(log, t, EV_PUSH, r, j, pt.att_cap[j], 0.0)
+
+
+@njit(cache=True, error_model="numpy")
 def arrive(r: int, j: int, t: int, c, rb, pt, log):
     """Robot ``r`` attaches to part ``j``: it pushes (the part may start moving) or waits for helpers."""
     pt.att_cap[j] += c.rcapy[r]
@@ -82,15 +96,7 @@ def arrive(r: int, j: int, t: int, c, rb, pt, log):
     if pt.status[j] == MOVING:
         rb.state[r] = PUSH
     elif pt.att_cap[j] >= c.pw[j]:
-        pt.status[j] = MOVING
-        # it sets off the way the robot that completed the team faces
-        pt.phx[j] = rb.hx[r]
-        pt.phy[j] = rb.hy[r]
-        for q in range(c.R):
-            if rb.target[q] == j and (rb.state[q] == WAIT or q == r):
-                rb.state[q] = PUSH
-        if log.on:
-            event(log, t, EV_PUSH, r, j, pt.att_cap[j], 0.0)
+        set_off(r, j, t, c, rb, pt, log)
     else:
         start_wait(r, t, c, rb)
         if pt.att_n[j] == 1:

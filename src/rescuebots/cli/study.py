@@ -1,0 +1,48 @@
+"""``rescuebots study``: a study of the paper's open questions, stored, then reported."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+
+def study(
+    spec: str = typer.Argument(..., metavar="STUDY", help="A shipped study (team-size, composition, comm-range, failures, patience, "
+                               "and their -quick versions; see 'rescuebots studies') or a study .yaml/.json file."),
+    out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced); anything else is refused."),
+    store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the study stored in --store."),
+    dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
+) -> None:
+    """Run a study (the factors it varies, every combination of their levels, on common random numbers) into
+    the store, a chunk of trials at a time; then write its report: a figure per factor, a table, the answer in words."""
+    from rescuebots.cli.common import check_dask, run_stored_experiment
+    from rescuebots.experiment.study import load_study, run_study
+    from rescuebots.experiment.study_report import build_study_report
+    from rescuebots.fileio import check_output_folder
+
+    settings = load_study(spec)  # bad input is refused before anything is written
+    check_dask(dask)
+    check_output_folder(out)
+    command = f"rescuebots study {spec} --out {out}" + (" --resume" if resume else "")
+    run_stored_experiment(store or out.with_name(out.name + ".db"), command,
+                          lambda st, hooks, cmd: run_study(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
+                          lambda st, key: build_study_report(st, out, key))
+
+
+def study_list() -> None:
+    """The shipped studies, each with its question."""
+    from rescuebots.cli.common import console
+    from rescuebots.experiment.study import load_study, shipped
+
+    for name in shipped():
+        s = load_study(name)
+        console.print(f"{name:<22} {s['question'] or s['description']}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the commands to ``app``."""
+    app.command("study")(study)
+    app.command("studies")(study_list)
