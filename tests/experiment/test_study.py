@@ -132,8 +132,11 @@ def test_bad_study_files_are_refused_with_one_line_naming_the_field(tmp_path, ca
     assert not list(tmp_path.glob("r*"))
 
 
-def test_every_shipped_study_is_valid_and_has_a_quick_version():
+def test_every_shipped_study_is_valid_and_has_a_quick_version(capsys):
+    assert main(["studies"]) == 0
+    listed = capsys.readouterr().out
     names = set(shipped())
+    assert all(n in listed for n in names)
     for n in ("team-size", "composition", "comm-range", "failures", "patience"):
         assert n in names and f"{n}-quick" in names
     for n in names:

@@ -35,11 +35,12 @@ def study(
 def study_list() -> None:
     """The shipped studies, each with its question."""
     from rescuebots.cli.common import console
-    from rescuebots.experiment.study import load_study, shipped
+    from rescuebots.experiment.study import shipped
+    from rescuebots.model.io import parse_text, read_text
 
-    for name in shipped():
-        s = load_study(name)
-        console.print(f"{name:<22} {s['question'] or s['description']}")
+    for name, path in shipped().items():
+        s = parse_text(read_text(path), str(path))  # the question only: `rescuebots study NAME` checks the whole file
+        console.print(f"{name:<22} {' '.join(str(s.get('question') or s.get('description', '')).split())}")
 
 
 def register(app: typer.Typer) -> None:

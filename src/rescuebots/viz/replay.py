@@ -26,10 +26,9 @@ from rescuebots.errors import RescueError  # noqa: E402
 MAX_FRAMES = 240
 
 
-def _draw(ax: Any, sc: dict[str, Any], k: int) -> None:
-    fr = sc["frames"][k]
+def _background(ax: Any, sc: dict[str, Any]) -> None:
+    """What every frame shares: the site's border, the goal and the static debris."""
     W, H = sc["world"]
-    ax.clear()
     ax.set_xlim(0, W)
     ax.set_ylim(0, H)
     ax.set_aspect("equal")
@@ -43,27 +42,40 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> None:
             ax.add_patch(patches.Circle((o["x"], o["y"]), o["r"], color="#8c6d46", zorder=1))
         else:
             ax.add_patch(patches.Rectangle((o["x0"], o["y0"]), o["x1"] - o["x0"], o["y1"] - o["y0"], color="#8c6d46", zorder=1))
+
+
+def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
+    """Frame ``k``'s own artists over the background (returned, to be removed before the next):
+    added with ``add_artist``, so the axes' limits (fixed by the background) are not recomputed."""
+    from matplotlib.lines import Line2D
+
+    fr = sc["frames"][k]
+    out: list[Any] = []
+
+    def add(a: Any) -> None:
+        out.append(ax.add_artist(a))
+
     for (x, y), r in zip(fr["dynamic"], sc["dynamic_radius"]):
-        ax.add_patch(patches.Circle((x, y), r, color="#555555", alpha=0.6, zorder=2))
+        add(patches.Circle((x, y), r, color="#555555", alpha=0.6, zorder=2))
     cmap = plt.get_cmap("viridis")
     pmax = max([p[3] for p in fr["parts"]] + [sc["initial_priority"]])
     for (x, y, status, prio), meta in zip(fr["parts"], sc["parts"]):
         size = meta["radius"] * (0.8 + 0.2 * min(meta["weight"], 8.0))
         colour = "#cccccc" if status == 2 else cmap(min(1.0, prio / (2 * pmax)) if pmax > 0 else 0.0)
-        ax.add_patch(patches.Circle((x, y), size, color=colour, ec="k", lw=0.5, zorder=3))
+        add(patches.Circle((x, y), size, color=colour, ec="k", lw=0.5, zorder=3))
         if status == 2:
-            ax.plot([x - size, x + size], [y - size, y + size], "k-", lw=0.8, zorder=4)
-            ax.plot([x - size, x + size], [y + size, y - size], "k-", lw=0.8, zorder=4)
+            add(Line2D([x - size, x + size], [y - size, y + size], color="k", lw=0.8, zorder=4))
+            add(Line2D([x - size, x + size], [y + size, y - size], color="k", lw=0.8, zorder=4))
     for (x, y, h, state, target), meta in zip(fr["robots"], sc["robots"]):
         c = sc["state_colours"][state]
         if target >= 0:
             tx, ty = fr["parts"][target][:2]
-            ax.plot([x, tx], [y, ty], color=c, lw=0.7, ls=":", zorder=4)
+            add(Line2D([x, tx], [y, ty], color=c, lw=0.7, ls=":", zorder=4))
         L = max(1.5, 3 * meta["radius"])
         tri = np.array([[L, 0], [-0.6 * L, 0.5 * L], [-0.6 * L, -0.5 * L]])
         rot = np.array([[np.cos(h), -np.sin(h)], [np.sin(h), np.cos(h)]])
-        ax.add_patch(patches.Polygon(tri @ rot.T + [x, y], color=c, zorder=5))
-        ax.text(x + 1.2, y + 1.2, meta["id"], fontsize=5, zorder=6)
+        add(patches.Polygon(tri @ rot.T + [x, y], color=c, zorder=5))
+        out.append(ax.text(x + 1.2, y + 1.2, meta["id"], fontsize=5, zorder=6))
     for i in fr["events"]:
         e = sc["events"][i]
         r = next((k for k, m in enumerate(sc["robots"]) if m["id"] == e.get("robot")), None)
@@ -71,25 +83,30 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> None:
             continue
         x, y = fr["robots"][r][:2]
         if e["event"] == "call":
-            ax.add_patch(patches.Circle((x, y), 4.0, fill=False, ec="#d62728" if e["call"] == "aid" else "#ff7f0e", lw=1.2, ls="--", zorder=6))
+            add(patches.Circle((x, y), 4.0, fill=False, ec="#d62728" if e["call"] == "aid" else "#ff7f0e", lw=1.2, ls="--", zorder=6))
         elif e["event"] in ("bid", "claim"):
-            ax.text(x, y - 2.5, e["event"], fontsize=5, color="#9467bd", zorder=6)
+            out.append(ax.text(x, y - 2.5, e["event"], fontsize=5, color="#9467bd", zorder=6))
     status = "done" if fr["delivered"] == len(sc["parts"]) else "running"
     ax.set_title(f"{sc['scenario']}  step {fr['step']}  delivered {fr['delivered']}/{len(sc['parts'])}  "
                  f"score so far {fr['step']}  ({status})", fontsize=8)
+    return out
 
 
 def render_frames(sc: dict[str, Any], progress: Callable[[int, int], None] | None = None, size: float = 5.0) -> list[Any]:
-    """Every frame of a scene as a PIL image (RGB)."""
+    """Every frame of a scene as a PIL image (RGB): the background drawn once, each frame's
+    bodies, links and messages over it."""
     from PIL import Image
 
     fig, ax = plt.subplots(figsize=(size, size * sc["world"][1] / sc["world"][0] + 0.3), dpi=100)
+    _background(ax, sc)
     images = []
     n = len(sc["frames"])
     for k in range(n):
-        _draw(ax, sc, k)
+        artists = _draw(ax, sc, k)
         fig.canvas.draw()
         images.append(Image.frombuffer("RGBA", fig.canvas.get_width_height(), fig.canvas.buffer_rgba()).convert("RGB"))
+        for a in artists:
+            a.remove()
         if progress is not None:
             progress(k + 1, n)
     plt.close(fig)
