@@ -443,7 +443,9 @@ def cell_scenarios(settings: dict[str, Any], base: list[Scenario], levels: dict[
             ck = (k, tuple(comp.items()))
             pool = None if cache is None else cache.get(ck)
             if pool is None or len(pool) < size:
-                pool = build_team(s, k, team, max(size, len(pool or [])), comp, settings["seed"], source)
+                # the largest team the study needs, once: a team is a prefix of a larger one (nested)
+                most = max([size, team["size"], *settings["factors"].get("team.size", [])])
+                pool = build_team(s, k, team, most, comp, settings["seed"], source)
                 if cache is not None:
                     cache[ck] = pool
             data["robots"] = pool[:size]
