@@ -16,8 +16,9 @@ def digest(folder):
     return {p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def store(tmp_path_factory):
+    """A finished tiny reproduction, shared by the module's tests (they only read it)."""
     d = tmp_path_factory.mktemp("store")
     preset = d / "tiny.yaml"
     preset.write_text(TINY_PRESET)
@@ -28,7 +29,7 @@ def store(tmp_path_factory):
 def folder_commands(store, out):
     return {
         "report": ["report", "--store", str(store), "--out", str(out)],
-        "reproduce": ["reproduce", "--preset", str(store.parent / "tiny.yaml"), "--store", str(store.parent / "other.db"), "--out", str(out)],
+        "reproduce": ["reproduce", "--preset", str(store.parent / "tiny.yaml"), "--store", str(out.parent / "other.db"), "--out", str(out)],
         "runs export": ["runs", "export", "--store", str(store), "--out", str(out)],
         "scenarios export": ["scenarios", "export", "smoke", "--out", str(out)],
         "scenarios generate": ["scenarios", "generate", "--count", "2", "--seed", "3", "--small", "--out", str(out)],
@@ -50,7 +51,7 @@ def test_a_foreign_file_in_the_output_folder_survives(store, tmp_path, capsys, n
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "did not write there" in err and "Traceback" not in err
     assert digest(out) == before
-    assert not (store.parent / "other.db").exists(), "a refused reproduce must not start"
+    assert not (out.parent / "other.db").exists(), "a refused reproduce must not start"
 
 
 @pytest.mark.parametrize("name", FOLDER_COMMANDS)
