@@ -156,6 +156,17 @@ def test_teams_are_nested_and_follow_the_composition():
     assert kinds.count("pusher") == 10 and kinds.count("gripper") == 5 and kinds.count("lifter") == 5
 
 
+def test_teams_start_clear_of_the_moving_obstacles():
+    # one that starts overlapping a robot is held by it for ever, and can wedge a pushed part
+    sites = [s for s in base_suite(load_study("team-size-quick")) if s.dynamic_obstacles]
+    assert sites
+    team = {"lead": True, "detection": [6.0, 14.0]}
+    for k, s in enumerate(sites):
+        for r in build_team(s, k, team, 300, {"pusher": 0.5, "gripper": 0.5}, 7):
+            for d in s.dynamic_obstacles:
+                assert np.hypot(r["position"][0] - d.position[0], r["position"][1] - d.position[1]) >= d.radius + 1.5
+
+
 def test_the_scalability_law_fit_recovers_its_parameters():
     n = np.array([1, 2, 4, 8, 16, 32, 64, 128], dtype=float)
     sp = n / (1 + 0.05 * (n - 1) + 0.0004 * n * (n - 1))

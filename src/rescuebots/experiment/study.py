@@ -369,8 +369,9 @@ def build_team(scenario: Scenario, index: int, team: dict[str, Any], size: int, 
     With ``lead`` (the default), robot 0 is an all-rounder with every capability the parts need
     and the capacity of the heaviest part, so that every team, down to one robot, can complete
     the mission (slowly: a part heavy or awkward for it moves at ``capacity / (weight x effort)``);
-    the shares set the other robots. Places are drawn anew (up to 200 times) until the robot can
-    reach the goal on the navigation grid.
+    the shares set the other robots. Places are drawn anew (up to 200 times) until the robot is
+    clear of the debris, the parts and the moving obstacles and can reach the goal on the
+    navigation grid.
     """
     from rescuebots.model.geometry import pack_obstacles, point_obstacle_distance
     from rescuebots.model.grid import cell_of, goal_field
@@ -400,6 +401,10 @@ def build_team(scenario: Scenario, index: int, team: dict[str, Any], size: int, 
             if any(point_obstacle_distance(x, y, obs[k]) < 1.5 for k in range(obs.shape[0])):
                 continue
             if any(math.hypot(x - p.position[0], y - p.position[1]) < p.radius + 1.0 for p in scenario.parts):
+                continue
+            # clear of the moving obstacles too: one that starts overlapping a robot is held by it
+            # for ever, and can wedge a pushed part against it (the validator does not refuse that)
+            if any(math.hypot(x - d.position[0], y - d.position[1]) < d.radius + 1.5 for d in scenario.dynamic_obstacles):
                 continue
             if fieldv[cell_of(x, y, gcell, gny, gnx)] >= 0:
                 pos = [x, y]
