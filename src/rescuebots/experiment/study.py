@@ -32,6 +32,7 @@ A study file (YAML or JSON)::
 
 from __future__ import annotations
 
+import copy
 import itertools
 import math
 import time
@@ -58,6 +59,10 @@ _TOP = ("name", "description", "question", "base", "factors", "trials", "chunk_t
         "cost_per_robot", "series")
 _BASE = ("suite", "generate", "weights", "allocator", "conflicts", "team", "scenario")
 _TEAM = ("size", "composition", "lead", "detection")
+#: A rebuilt team's settings when the study does not give them: the four types in equal shares,
+#: with a lead all-rounder (see :func:`build_team`).
+DEFAULT_TEAM: dict[str, Any] = {"size": 8, "composition": {"pusher": 0.25, "gripper": 0.25, "lifter": 0.25, "allround": 0.25},
+                                "lead": True, "detection": [6.0, 14.0]}
 #: Where the shipped studies live.
 STUDY_DIR = Path(__file__).with_name("studies")
 
@@ -127,6 +132,8 @@ def load_study(spec: str) -> dict[str, Any]:
     st["base"] = _check_base(data["base"], source)
     st["factors"] = _check_factors(data["factors"], st["base"], source)
     st["order"] = list(st["factors"])  # the store sorts mapping keys: the factors' order is kept as a list
+    if st["base"]["team"] is None and any(f.startswith("team.") for f in st["factors"]):
+        st["base"]["team"] = copy.deepcopy(DEFAULT_TEAM)  # a team factor rebuilds the teams
     st["series"] = data.get("series")
     if st["series"] is not None and st["series"] not in st["factors"]:
         raise _err("must be one of the factors: the one drawn as a line of its own in every other factor's figure", source, "series")
@@ -195,10 +202,9 @@ def _check_base(b: Any, source: str) -> dict[str, Any]:
         for k in t:
             if k not in _TEAM:
                 raise _err(f"unknown key; use one of {', '.join(_TEAM)}", source, f"base.team.{k}")
-        team = {"size": _int(t.get("size", 8), 1, 1000, source, "base.team.size"),
-                "composition": _composition(t.get("composition", {"pusher": 0.25, "gripper": 0.25, "lifter": 0.25, "allround": 0.25}),
-                                            source, "base.team.composition"),
-                "lead": t.get("lead", True), "detection": t.get("detection", [6.0, 14.0])}
+        team = {"size": _int(t.get("size", DEFAULT_TEAM["size"]), 1, 1000, source, "base.team.size"),
+                "composition": _composition(t.get("composition", DEFAULT_TEAM["composition"]), source, "base.team.composition"),
+                "lead": t.get("lead", DEFAULT_TEAM["lead"]), "detection": t.get("detection", DEFAULT_TEAM["detection"])}
         if not isinstance(team["lead"], bool):
             raise _err("must be true or false", source, "base.team.lead")
         d = team["detection"]
@@ -245,9 +251,6 @@ def _check_factors(f: Any, base: dict[str, Any], source: str) -> dict[str, list[
                        f"{', '.join(SECTIONS)} such as communication.range", source, where)
         if not isinstance(levels, list) or not levels:
             raise _err("must be a non-empty list of levels", source, where)
-        if name.startswith("team.") and base["team"] is None:
-            base["team"] = {"size": 8, "composition": {"pusher": 0.25, "gripper": 0.25, "lifter": 0.25, "allround": 0.25},
-                            "lead": True, "detection": [6.0, 14.0]}
         checked = []
         for i, v in enumerate(levels):
             at = f"{where}[{i}]"

@@ -37,6 +37,7 @@ class StudyData:
     cells: list[Cell]
     parts: np.ndarray  # parts per scenario (S,)
     robots: list[np.ndarray] = field(default_factory=list)  # robots per scenario, per cell
+    rows: dict[int, dict[str, Any]] = field(default_factory=dict)  # each cell's measures, once (see cell_row)
     wall_s: float = 0.0
     sessions: int = 0
     versions: dict[str, str] = field(default_factory=dict)
@@ -89,6 +90,9 @@ def messages(c: Cell) -> np.ndarray:
 def cell_row(data: StudyData, c: Cell, robots: np.ndarray | None = None, parts: np.ndarray | None = None) -> dict[str, Any]:
     """One cell's measures (pooled over its missions); ``robots`` and ``parts`` per scenario
     column (default: the cell's own and the suite's)."""
+    own = robots is None and parts is None
+    if own and c.index in data.rows:
+        return data.rows[c.index]  # the table, the figures and the analyses read one cell many times
     robots = data.robots[c.index] if robots is None else robots
     parts = data.parts if parts is None else parts
     t = c.scores.ravel()
@@ -105,6 +109,8 @@ def cell_row(data: StudyData, c: Cell, robots: np.ndarray | None = None, parts: 
            "waits_abandoned": float(_counter(c, "waits_abandoned").mean()),
            "robots": float(robots.mean()), "wall_s": c.wall_s,
            "causes": {name: int((c.failures == k).sum()) for k, name in enumerate(FAILURE_CAUSES)}}
+    if own:
+        data.rows[c.index] = row
     return row
 
 
