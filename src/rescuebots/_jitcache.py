@@ -5,7 +5,8 @@ stale machine code in its callers (the engine is many modules). Pointing ``numba
 at a folder named by a hash of all the compiled sources and the numba version, before any of them
 is imported, makes a changed source mean a fresh folder: never stale code, and no cache to clear
 by hand. The folder lies under ``$NUMBA_CACHE_DIR`` when set, else ``$XDG_CACHE_HOME/rescuebots``
-(``~/.cache/rescuebots``). Imported first by :mod:`rescuebots.model` and :mod:`rescuebots.engine`.
+(``~/.cache/rescuebots``). Imported first by :mod:`rescuebots.model` and :mod:`rescuebots.engine` (which
+:mod:`rescuebots.env.kernel` imports before it compiles anything).
 """
 
 from __future__ import annotations
@@ -17,15 +18,16 @@ from pathlib import Path
 import numba
 
 _ROOT = Path(__file__).parent
-#: The folders whose modules hold compiled (cached) functions.
-COMPILED = ("engine", "model")
+#: The folders (and single modules) that hold compiled (cached) functions.
+COMPILED = ("engine", "model", "env/kernel.py")
 
 
 def source_hash() -> str:
-    """A short hash of the numba version and every module of the compiled folders."""
+    """A short hash of the numba version and every module of the compiled folders and modules."""
     h = hashlib.sha256(numba.__version__.encode())
-    for folder in COMPILED:
-        for f in sorted((_ROOT / folder).rglob("*.py")):
+    for entry in COMPILED:
+        p = _ROOT / entry
+        for f in [p] if p.is_file() else sorted(p.rglob("*.py")):
             h.update(f.relative_to(_ROOT).as_posix().encode())
             h.update(f.read_bytes())
     return h.hexdigest()[:16]

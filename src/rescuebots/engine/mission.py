@@ -1,6 +1,7 @@
 """The mission loop: one step calls the phases in the model's order (MODEL.md 2 to 10).
 
     0. faults            robots fail and recover                         (.phases.faults)
+    0b. orders           a driven mission's orders (rescuebots.env)      (.phases.allocation)
     1. deliver           last step's messages reach their recipients     (.phases.messages, .phases.allocation)
     1b. settle           the allocation policy's winners go              (.phases.allocation)
     2. robots act        sense, decide, head somewhere, move             (.phases.sensing, .phases.movement)
@@ -19,7 +20,7 @@ from __future__ import annotations
 from numba import njit
 
 from rescuebots.engine.borrowed import borrow
-from rescuebots.engine.phases.allocation import settle
+from rescuebots.engine.phases.allocation import obey, settle
 from rescuebots.engine.phases.common import SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.dynamic import move_obstacles
 from rescuebots.engine.phases.faults import faults
@@ -48,6 +49,7 @@ def advance(m, k: int) -> None:
         cm.nmsg[nb] = 0
         if c.fprob > 0.0:
             faults(t, c, rb, bd, pt, cm, log)
+        obey(nb, t, c, rb, bd, pt, cm, sc, count, log)
         deliver(cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
         settle(nb, t, c, rb, bd, pt, cm, sc, count, log)
         robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, sc, count, log)

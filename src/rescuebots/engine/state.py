@@ -89,7 +89,7 @@ from rescuebots.engine.pack import (
     R_Y,
 )
 from rescuebots.engine.allocators.cbba import n_slots_for
-from rescuebots.engine.phases.common import AUCTION, CBBA, IMMUNE, NMF, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
+from rescuebots.engine.phases.common import AUCTION, CBBA, IMMUNE, NMF, NO_ORDER, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.navigation import bboxes
 from rescuebots.engine.phases.record import record
 from rescuebots.engine.phases.coverage import TILE, tiles
@@ -117,7 +117,7 @@ class _Record(types.StructRef):
 
 
 class Scen(structref.StructRefProxy):
-    """The mission's constants: the packed scenario's numbers, the weights, the switches, the random
+    """The mission's constants: the packed scenario's numbers, the weights (``w`` (R, 7), each robot's), the switches, the random
     root; robots' own numbers (R,), parts' (P,), moving obstacles' (D,); the grid of the static
     obstacles (cells ``ocell`` wide, ``onx`` x ``ony``, each obstacle binned by its bounding box:
     ``ostart``, ``oitems``), the shape of the parts' grid (``pcell``, ``pnx``, ``pny``; see
@@ -180,12 +180,15 @@ class Bids(structref.StructRefProxy):
     it believes (``cb_z``), its bid, capacity and the step of the news (``cb_y``, ``cb_wcap``,
     ``cb_tau``), whether to broadcast it (``cb_changed``); per robot and part (R, P): known, and
     where (``cb_known``, ``cb_kx``, ``cb_ky``); its bundle and path (R, L) with their lengths, and
-    whether to build anew (``cb_dirty``). A policy's arrays are empty under the others."""
+    whether to build anew (``cb_dirty``). A policy's arrays are empty under the others (CBBA's
+    knowledge, ``cb_known``, ``cb_kx``, ``cb_ky`` and ``cb_dirty``, is kept too in a mission driven
+    from outside, :mod:`rescuebots.env`). The orders given from outside for the next step
+    (``order`` (R,): ``NO_ORDER``, ``ORDER_SEARCH`` or a part; :func:`rescuebots.engine.phases.allocation.obey`)."""
 
     FIELDS = tuple(["part", "cost", "round", "need", "better", "origin", "x", "y", "seller", "sent",
                     "book_part", "book_round", "book_n", "book_who", "book_cost", "book_cap", "osig",
                     "cb_y", "cb_z", "cb_tau", "cb_wcap", "cb_changed", "cb_known", "cb_kx", "cb_ky", "cb_bundle", "cb_nb", "cb_path",
-                    "cb_np", "cb_dirty"])
+                    "cb_np", "cb_dirty", "order"])
 
 
 @structref.register
@@ -402,7 +405,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
               np.zeros(R), np.zeros(R), -np.ones(R, dtype=np.int64), np.zeros(R, dtype=np.bool_),
               -np.ones(R, dtype=np.int64), np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64),
               np.zeros((R, book), dtype=np.int64), np.zeros((R, book)), np.zeros((R, book)), -np.ones(4, dtype=np.int64),
-              cy, cz, ctau, cwcap, cchanged, cknown, ckx, cky, cbundle, cnb, cpath, cnp, cdirty)
+              cy, cz, ctau, cwcap, cchanged, cknown, ckx, cky, cbundle, cnb, cpath, cnp, cdirty, np.full(R, NO_ORDER, dtype=np.int64))
     # parts
     deliv = np.full(P, -1, dtype=np.int32)
     # the grids (see .phases.spatial): obstacles by their boxes; parts within any robot's sensing reach
@@ -440,11 +443,14 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     cm = new_comms(sf[s, F_RANGE], W, H, R, MCAP)
     count = np.zeros(out_count.shape[0], dtype=np.int64)
     relay = si[s, I_RELAY] != 0
+    wr = np.empty((R, 7))  # each robot's weights (the same for all, unless a driven mission sets them: rescuebots.env)
+    for r in range(R):
+        wr[r, :] = w
     decide = conflicts and allocator == IMMUNE  # the conflict decisions are the immune protocol's (MODEL.md 9)
     c = Scen(
         W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], sf[s, F_INBOUND], ncell, ecell, sf[s, F_INFLATE], fprob,
         si[s, I_FKIND], si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,
-        gnx, MCAP, roots, w.copy(), sf[s, F_NORM:F_NORM + 7].copy(), obs.copy(), bbs, aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
+        gnx, MCAP, roots, wr, sf[s, F_NORM:F_NORM + 7].copy(), obs.copy(), bbs, aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
         aidx.copy(), rf[ro:ro + R, R_SPEED].copy(), np.cos(rf[ro:ro + R, R_TURN]), np.sin(rf[ro:ro + R, R_TURN]),
         rf[ro:ro + R, R_RAD].copy(), rf[ro:ro + R, R_CAP].copy(), rf[ro:ro + R, R_COST].copy(), rf[ro:ro + R, R_RANGE].copy(),
         rcap[ro:ro + R].copy(), pf[po:po + P, P_RAD].copy(), pf[po:po + P, P_W].copy(), pf[po:po + P, P_EFF].copy(),
@@ -513,7 +519,7 @@ def copy_mission(m: Mission) -> Mission:
                bd.y.copy(), bd.seller.copy(), bd.sent.copy(), bd.book_part.copy(), bd.book_round.copy(), bd.book_n.copy(), bd.book_who.copy(), bd.book_cost.copy(),
                bd.book_cap.copy(), bd.osig.copy(), bd.cb_y.copy(), bd.cb_z.copy(), bd.cb_tau.copy(), bd.cb_wcap.copy(),
                bd.cb_changed.copy(), bd.cb_known.copy(), bd.cb_kx.copy(), bd.cb_ky.copy(), bd.cb_bundle.copy(), bd.cb_nb.copy(),
-               bd.cb_path.copy(), bd.cb_np.copy(), bd.cb_dirty.copy())
+               bd.cb_path.copy(), bd.cb_np.copy(), bd.cb_dirty.copy(), bd.order.copy())
     pt2 = Parts(
         pt.px.copy(), pt.py.copy(), pt.phx.copy(), pt.phy.copy(), pt.status.copy(), pt.att_cap.copy(), pt.att_n.copy(), pt.aid_open.copy(), pt.last_call.copy(),
         pt.last_aid.copy(), pt.prio.copy(), pt.remaining.copy(), pt.deliv.copy(), pt.seen.copy(), pt.gstart.copy(), pt.gitems.copy(),

@@ -81,7 +81,7 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
         theta = angle(rb.hx[r], rb.hy[r], ddx, ddy)
         go, origin = will_answer(r, j, jx, jy, int(msg[cur, m, M_SUB]), dist, theta, c, rb, pt, dyn)
         if go:
-            c3 = cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)
+            c3 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)
             bd.part[r] = j
             bd.cost[r] = c3
             bd.round[r] = int(msg[cur, m, M_ROUND])
@@ -120,8 +120,8 @@ def will_answer(r: int, j: int, jx: float, jy: float, sub: int, dist: float, the
         o1y = ay - y[r]
         b2 = crossing(x[r], y[r], jx, jy, c.rrad[r], c.rng[r], c, dyn)
         b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
-        c2 = cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b2, True)
-        c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
+        c2 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b2, True)
+        c1 = cost(c.w[r], c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
                   c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
         if c2 < c1:
             go = True
@@ -205,13 +205,13 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
     b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
     o1x = ax - x[r]
     o1y = ay - y[r]
-    c1 = cost(c.w, c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
+    c1 = cost(c.w[r], c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
     rb.announced_at[r, best] = t
     if best_c < c1 and cm.nmsg[nb] + 1 < c.MCAP and not cm.silent[r]:  # a mute robot cannot call
         j = best
         ddx = pt.px[j] - x[r]
         ddy = pt.py[j] - y[r]
-        c3 = cost(c.w, c.norm, hyp(ddx, ddy), c.spd[r], angle(rb.hx[r], rb.hy[r], ddx, ddy), c.pload[j], 0.0, c.rcost[r], 0.0, False)
+        c3 = cost(c.w[r], c.norm, hyp(ddx, ddy), c.spd[r], angle(rb.hx[r], rb.hy[r], ddx, ddy), c.pload[j], 0.0, c.rcost[r], 0.0, False)
         q = cm.nmsg[nb]
         need = c.pw[j] - pt.att_cap[j]
         put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, 0.0, need, t, pt.px[j], pt.py[j])
@@ -236,4 +236,4 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
 @njit(cache=True, error_model="numpy", inline="always")
 def found_cost(r: int, j: int, dist: float, theta: float, c) -> float:
     """Equation 3: what a searching robot minimises over the parts it senses (rule 1)."""
-    return cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)
+    return cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)

@@ -46,6 +46,18 @@ from rescuebots.engine.phases.common import (
     AUCTION,
     CBBA,
     CALL_WAIT,
+    DELIVERED,
+    EV_CLAIM,
+    EV_DROP,
+    EV_LEAVE,
+    EXTERNAL,
+    FAILED,
+    HELP,
+    MSG_CLAIM,
+    NO_ORDER,
+    ORDER_SEARCH,
+    PUSH,
+    SEARCH,
     M_X,
     M_Y,
     EV_CALL,
@@ -55,6 +67,8 @@ from rescuebots.engine.phases.common import (
     MSG_CALL,
     ORACLE,
     WAIT,
+    announce_free,
+    detach,
     event,
     go_for,
     post,
@@ -73,10 +87,13 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, c,
         greedy.hear_call(r, m, j, cur, t, c, rb, bd, pt, cm)
     elif c.allocator == AUCTION:
         auction.hear_call(r, m, j, sender, cur, c, rb, bd, pt, cm)
-    elif c.allocator == CBBA:
+    elif c.allocator == CBBA or c.allocator == EXTERNAL:
         cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
+        return
     else:
         immune.answer_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+    if bd.cb_known.shape[0] > 0:  # a mission that keeps what each robot knows (:mod:`rescuebots.env`)
+        cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -111,8 +128,9 @@ def hear_entry(r: int, m: int, cur: int, t: int, c, bd, cm) -> None:
 
 @njit(cache=True, error_model="numpy", inline="always")
 def saw(r: int, j: int, c, bd, pt) -> None:
-    """Robot ``r`` senses part ``j`` lying (every policy's robots see it; CBBA's learn of it)."""
-    if c.allocator == CBBA:
+    """Robot ``r`` senses part ``j`` lying (every policy's robots see it; CBBA's, and those of a mission
+    that keeps what each robot knows, learn of it)."""
+    if bd.cb_known.shape[0] > 0:
         cbba.learn(r, j, pt.px[j], pt.py[j], bd)
 
 
@@ -127,8 +145,56 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray
         oracle.settle(t, c, rb, bd, pt, sc, count, log)
     elif c.allocator == CBBA:
         cbba.settle(nb, t, c, rb, bd, pt, cm, count, log)
-    else:
+    elif c.allocator == IMMUNE:
         immune.resolve_bids(nb, t, c, rb, bd, pt, cm, sc, count, log)
+
+
+@njit(cache=True, error_model="numpy")
+def obey(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+    """Step 0b, after the faults and before anything else: the orders given from outside (``bd.order``, set by
+    :mod:`rescuebots.env` between two steps, on what the robots were doing then) are carried out,
+    and cleared; messages go into buffer ``nb``, sent this step.
+
+    An order is ``ORDER_SEARCH`` (leave any task and search) or a part (go for it, where the robot
+    believes it is, and broadcast a claim). A robot that leaves a part it holds lets go of it and
+    announces it as free, as a conflict's loser does (MODEL.md 9); a robot given a new task drops
+    its pending bid (the policy does not send it elsewhere on an old bid). Orders that change
+    nothing are no-ops: searching while searching, the part it already has, a part delivered, a
+    part it cannot move, or a failed robot. Without orders (every mission but a driven one) this
+    is a loop over the robots that finds none.
+    """
+    for r in range(c.R):
+        a = bd.order[r]
+        if a == NO_ORDER:
+            continue
+        bd.order[r] = NO_ORDER
+        st = rb.state[r]
+        j0 = rb.target[r]
+        if st == FAILED or (a == ORDER_SEARCH and st == SEARCH):
+            continue
+        if a >= 0 and (pt.status[a] == DELIVERED or ((c.caps[r] >> c.pbit[a]) & 1) == 0 or (a == j0 and st != SEARCH)):
+            continue
+        bd.part[r] = -1
+        if st == WAIT or st == PUSH:
+            detach(r, j0, c, pt)
+            if log.on:
+                event(log, t, EV_DROP, r, j0, 0.0, 0.0)
+            announce_free(r, j0, nb, t, c, pt, cm, sc, count, log)
+        if a == ORDER_SEARCH:
+            rb.state[r] = SEARCH
+            rb.target[r] = -1
+            rb.wp_until[r] = 0
+            if log.on and j0 >= 0:
+                event(log, t, EV_LEAVE, r, j0, 4.0, 0.0)
+            continue
+        x = pt.px[a]
+        y = pt.py[a]
+        if bd.cb_known.shape[0] > 0 and bd.cb_known[r, a]:
+            x = bd.cb_kx[r, a]  # where it believes the part is (MODEL.md 14)
+            y = bd.cb_ky[r, a]
+        go_for(r, a, HELP, t, x, y, rb)
+        if post(nb, MSG_CLAIM, 0, r, a, 0.0, c.rcapy[r], t, c, cm, count, pt) and log.on:
+            event(log, t, EV_CLAIM, r, a, 0.0, 0.0)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -136,7 +202,7 @@ def sensed_cost(r: int, j: int, dist: float, theta: float, c, pt) -> float:
     """What searching robot ``r`` minimises over the parts it senses (``j`` at ``dist``, angle ``theta``)."""
     if c.allocator == GREEDY or c.allocator == AUCTION:
         v = greedy.travel_time(r, dist, c)
-    elif c.allocator == ORACLE or c.allocator == CBBA:
+    elif c.allocator == ORACLE or c.allocator == CBBA or c.allocator == EXTERNAL:
         v = np.inf  # the oracle, or the team's consensus, decides who goes where
     else:
         v = immune.found_cost(r, j, dist, theta, c)

@@ -21,6 +21,11 @@ LYING, MOVING, DELIVERED = 0, 1, 2
 # Allocation policies, by number (``c.allocator``; the names are
 # :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES`).
 IMMUNE, GREEDY, AUCTION, ORACLE, CBBA = 0, 1, 2, 3, 4
+#: The policy of a mission driven from outside (:mod:`rescuebots.env`): robots take no part of their
+#: own; they search until an order sends them (not one of ``ALLOCATOR_NAMES``: alone it delivers nothing).
+EXTERNAL = 5
+#: An order (``bd.order``): none this step; search (leave any task). An order >= 0 is a part to go for.
+NO_ORDER, ORDER_SEARCH = -2, -1
 # Message kinds and call subtypes. An award (the auction's) names its winner in ``M_SUB``; an entry
 # (CBBA's winning bid for a task) its slot and winner.
 MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY = 0, 1, 2, 3, 4

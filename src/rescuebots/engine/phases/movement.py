@@ -145,7 +145,7 @@ def waypoint(r: int, t: int, c, rb, nav):
 @njit(cache=True, error_model="numpy", inline="always")
 def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
     """Robot ``r`` leaves part ``j`` (not needed: ``why`` 0; gave up on the way: 1; out of patience
-    while waiting: 2; not where it was said to be: 3) and searches again."""
+    while waiting: 2; not where it was said to be: 3; an order from outside, :func:`.allocation.obey`: 4) and searches again."""
     rb.state[r] = SEARCH
     rb.target[r] = -1
     rb.wp_until[r] = 0

@@ -202,7 +202,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             if not on_the_way(r, ddx, ddy, dist, c, rb, pt):
                 continue
             b = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c, dyn)
-            cst = cost(c.w, c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b, True)
+            cst = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b, True)
         if cst < best_c:
             best_c = cst
             best = j

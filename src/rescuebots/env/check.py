@@ -1,0 +1,77 @@
+"""A determinism checker for the learning environment (our own; it does not rely on PettingZoo's seed test).
+
+    from rescuebots.env.check import check_determinism
+    check_determinism(lambda: BatchedRescueEnv(suite, num_envs=8), seed=0, steps=300)
+
+Two environments from ``make_env`` are reset with one seed and given the same actions (drawn
+from the same generator among the legal ones, or from a policy); every array of every step, the
+observations, rewards, terminations and infos, must be equal: the whole trajectories, to their
+ends, across auto-resets. It returns the trajectory's digest, so that runs in other processes,
+thread counts or batch compositions can be compared too.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Callable
+
+import numpy as np
+
+from rescuebots.env.core import BatchedRescueEnv, random_actions
+
+
+def _digest_step(h: "hashlib._Hash", arrays: dict[str, np.ndarray]) -> None:
+    for k in sorted(arrays):
+        a = np.ascontiguousarray(arrays[k])
+        h.update(k.encode())
+        h.update(str(a.dtype).encode())
+        h.update(a.tobytes())
+
+
+def trajectory(env: BatchedRescueEnv, seed: int, steps: int,
+               policy: Callable[[dict[str, np.ndarray], np.random.Generator], np.ndarray] | None = None) -> list[str]:
+    """Each step's digest (hex) of ``steps`` steps of ``env`` from ``reset(seed)``, the first the reset's.
+
+    Args:
+        policy: ``policy(obs, rng) -> actions``; by default a legal action uniformly at random
+            (allocation mode) or uniform weights in [-1, 1] (weights mode), from a generator
+            seeded with ``seed``.
+    """
+    rng = np.random.default_rng(seed)
+    obs = env.reset(seed=seed)
+    h = hashlib.sha256()
+    _digest_step(h, obs)
+    out = [h.hexdigest()]
+    for _ in range(steps):
+        if policy is not None:
+            act = policy(obs, rng)
+        elif env.mode == "allocation":
+            act = random_actions(obs, rng)
+        else:
+            shape = (env.num_envs, env.max_robots, 7) if env.per_robot else (env.num_envs, 7)
+            act = rng.uniform(-1.0, 1.0, shape)
+        obs, rew, term, trunc, info = env.step(act)
+        h = hashlib.sha256()
+        _digest_step(h, obs)
+        _digest_step(h, {"reward": rew, "terminated": term, "truncated": trunc})
+        _digest_step(h, info)
+        out.append(h.hexdigest())
+    return out
+
+
+def check_determinism(make_env: Callable[[], BatchedRescueEnv], seed: int = 0, steps: int = 200,
+                      policy: Callable[[dict[str, np.ndarray], np.random.Generator], np.ndarray] | None = None) -> str:
+    """Raise AssertionError at the first step where two runs of one seed differ; else the trajectory's digest.
+
+    Args:
+        make_env: Builds a fresh environment (called twice).
+        seed: The seed of both resets and of the actions' generator.
+        steps: Batch steps compared (each one whole, every array).
+        policy: As for :func:`trajectory`.
+    """
+    a = trajectory(make_env(), seed, steps, policy)
+    b = trajectory(make_env(), seed, steps, policy)
+    for k, (x, y) in enumerate(zip(a, b)):
+        if x != y:
+            raise AssertionError(f"not deterministic: the runs differ at step {k} of {steps} (seed {seed})")
+    return hashlib.sha256("".join(a).encode()).hexdigest()

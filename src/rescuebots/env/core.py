@@ -1,0 +1,338 @@
+"""A batched multi-agent environment over the mission engine, for learned allocation.
+
+    env = BatchedRescueEnv(load_suite("smoke").scenarios, num_envs=64)
+    obs = env.reset(seed=0)
+    while True:
+        actions = my_policy(obs)                       # int64 (64, Rmax)
+        obs, reward, terminated, truncated, info = env.step(actions)
+
+Every environment plays one mission at a time on the compiled engine; one :meth:`~BatchedRescueEnv.step`
+is one Python call for the whole batch, and the environments run on all cores (threads over
+chunks, as the engine's batches do). Robots are padded to the largest team (``max_robots``) and
+parts to the most parts (``max_parts``); ``obs["robot_mask"]`` marks the real, working robots.
+
+**Episodes.** Environment ``e``'s ``k``-th mission is episode ``g = k * num_envs + e``: scenario
+``g % len(scenarios)``, trial ``g``, under the seed given to :meth:`reset`. Its random streams are
+the engine's (MODEL.md 16), so episode ``g`` with the same actions is the same mission as
+``run_mission(scenarios[g % S], weights, seed=seed, trial=g)``, whatever ``num_envs`` or the
+thread count; with ``allocator="immune"`` and every action ``KEEP`` it is that mission exactly.
+
+**Auto-reset** (Gymnasium's ``next-step`` mode): a mission that ends returns its last observation
+with ``terminated``; the next :meth:`step` ignores that environment's actions, starts its next
+mission and returns its first observation with reward 0. ``autoreset=False`` leaves an ended
+environment ended until :meth:`reset` (its later steps return reward 0 and ``terminated`` again).
+
+**Actions, allocation mode** (int64 (envs, Rmax)): ``KEEP`` (0) carries on, ``SEARCH`` (1) leaves
+any task and searches, ``2 + j`` goes for part ``j``. A robot decides only at a decision point
+(``obs["robot"][..., RF_DECIDE]``; see :mod:`rescuebots.env.kernel`): when it can go for a part it
+knows of and, since it last decided, it has learned of a new part or become free. Its legal
+actions are ``obs["action_mask"]``: part ``j`` when it knows of it, can move it, and it is neither
+delivered nor already its task. A robot not at a decision point, or given an illegal action, keeps
+what it does (illegal actions are counted in ``info["invalid"]``). One environment step runs the
+engine until some robot is at a decision point, the mission ends, or ``max_skip`` steps.
+An order is carried out in the engine's step 1b (:func:`rescuebots.engine.phases.allocation.obey`):
+the robot goes where it believes the part is and broadcasts a claim; leaving a part it holds, it
+lets go and announces it as free. The movement, pushing, help calls and patience stay the engine's.
+
+``allocator`` says what the robots do between orders: ``"none"`` (the default) leaves every
+choice to the actions (robots search until sent; they still call for helpers at a heavy part and
+broadcast parts they cannot move); ``"immune"`` (or another policy of
+:data:`rescuebots.engine.api.ALLOCATORS`) keeps that policy running, the actions overriding it.
+
+**Actions, weights mode** (float (envs, 7), or (envs, Rmax, 7) with ``per_robot=True``): the seven
+cost weights (clipped to [-1, 1], the GA's range) of the immune protocol for the next
+``decision_interval`` engine steps; a constant action is the GA's setting.
+
+**Observations** (a dict of arrays, fixed shapes): ``robot`` float32 (E, Rmax, NROB) (see
+``ROBOT_FEATURES`` and then one column per capability), ``parts`` float32 (E, Rmax, Pmax, NPART)
+(``PART_FEATURES``; what robot ``r`` knows of each part: where it last sensed it or a call said it
+was, or where it is when in sight), ``part_mask`` bool (E, Rmax, Pmax) (known and not delivered),
+``messages`` float32 (E, Rmax, L, NMSG) (``MESSAGE_FEATURES``: the last ``L`` messages it was
+sent, newest first; positions relative to it), ``action_mask`` bool (E, Rmax, 2 + Pmax),
+``robot_mask`` bool (E, Rmax), ``target`` int64 (E, Rmax) (its task's part, -1: none). Lengths
+are over the world's width and height (``dx``, ``dy``) or its diagonal (distances).
+
+**Rewards**: minus one per engine step until the mission ends, for the team (every robot gets the
+team's); at the step limit, minus the penalty's excess over the limit, so an episode's return is
+minus the paper's score (MODEL.md 11). ``reward="shaped"`` adds ``delivery_bonus`` per part
+delivered (by default the step limit over the number of parts: a dense signal; it changes the
+returns' scale, not which missions are faster).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from rescuebots.engine import kernel as K
+from rescuebots.engine.api import MissionResult, _seed, _weights, allocator_index, mission_result
+from rescuebots.engine.pack import pack
+from rescuebots.engine.phases.common import EXTERNAL
+from rescuebots.engine.state import outputs
+from rescuebots.env import kernel as EK
+from rescuebots.model.scenario import Scenario
+from rescuebots.model.weights import as_mapping, load_weights
+
+KEEP, SEARCH, FIRST_PART = EK.KEEP, EK.SEARCH_ACTION, EK.FIRST_PART
+MODES = ("allocation", "weights")
+REWARDS = ("paper", "shaped")
+
+
+class BatchedRescueEnv:
+    """``num_envs`` missions stepped together in compiled code (see the module's docstring).
+
+    Args:
+        scenarios: The scenarios episodes cycle through (at least one).
+        num_envs: Environments in the batch.
+        mode: ``"allocation"`` or ``"weights"``.
+        allocator: What robots do between orders (allocation mode): ``"none"`` or a policy of
+            ``ALLOCATORS``; the weights mode needs ``"immune"`` (the only policy that reads weights).
+        weights: The seven weights the immune protocol starts from (a name or an array (7,)).
+        conflicts: The conflict switch (MODEL.md 9).
+        per_robot: Weights mode: one weight vector per robot instead of one for the team.
+        decision_interval: Weights mode: engine steps per environment step.
+        max_skip: Allocation mode: at most this many engine steps per environment step (0: none).
+        messages: How many of its last messages each robot observes (``L``).
+        reward: ``"paper"`` or ``"shaped"``; ``delivery_bonus`` its bonus per part delivered.
+        autoreset: Start an ended environment's next mission on the next step (``next-step`` mode).
+        threads: Threads that step the batch (default: numba's thread count).
+    """
+
+    def __init__(self, scenarios: Sequence[Scenario], num_envs: int = 1, *, mode: str = "allocation", allocator: str | None = None,
+                 weights: object = "intuitive", conflicts: bool = True, per_robot: bool = False, decision_interval: int = 25,
+                 max_skip: int = 0, messages: int = 4, reward: str = "paper", delivery_bonus: float | None = None,
+                 autoreset: bool = True, threads: int | None = None) -> None:
+        scenarios = list(scenarios)
+        if not scenarios:
+            raise ValueError("BatchedRescueEnv needs at least one scenario")
+        if int(num_envs) < 1:
+            raise ValueError(f"num_envs must be at least 1, got {num_envs}")
+        if mode not in MODES:
+            raise ValueError(f"unknown mode {mode!r}: choose one of {', '.join(MODES)}")
+        if reward not in REWARDS:
+            raise ValueError(f"unknown reward {reward!r}: choose one of {', '.join(REWARDS)}")
+        allocator = allocator or ("none" if mode == "allocation" else "immune")
+        if mode == "weights" and allocator != "immune":
+            raise ValueError(f"the weights mode drives the immune protocol (the only policy that reads weights), not {allocator!r}")
+        if allocator != "none":
+            allocator_index(allocator)  # a clear error for an unknown name
+        if int(decision_interval) < 1 or int(max_skip) < 0 or int(messages) < 1:
+            raise ValueError("decision_interval and messages must be at least 1, max_skip at least 0")
+        self.scenarios = scenarios
+        self.num_envs = int(num_envs)
+        self.mode = mode
+        self.allocator = allocator
+        self._alloc = EXTERNAL if allocator == "none" else allocator_index(allocator)
+        self.weights = _weights(load_weights(weights) if isinstance(weights, str) else weights)[0]
+        self.conflicts = bool(conflicts)
+        self.per_robot = bool(per_robot)
+        self.decision_interval = int(decision_interval)
+        self.max_skip = int(max_skip)
+        self.reward_mode = reward
+        self.packed = pack(scenarios)
+        self.max_robots = max(len(s.robots) for s in scenarios)
+        self.max_parts = max(len(s.parts) for s in scenarios)
+        self.capabilities = list(self.packed.capabilities)
+        limit = max(s.limits.step_limit for s in scenarios)
+        self.delivery_bonus = 0.0 if reward == "paper" else float(limit / self.max_parts if delivery_bonus is None else delivery_bonus)
+        self.autoreset = bool(autoreset)
+        self.n_actions = FIRST_PART + self.max_parts
+        self.threads = threads
+        E, R, P, L = self.num_envs, self.max_robots, self.max_parts, int(messages)
+        self.obs_shapes = {
+            "robot": (E, R, EK.NROB_BASE + len(self.capabilities)), "parts": (E, R, P, EK.NPART), "part_mask": (E, R, P),
+            "messages": (E, R, L, EK.NMSG), "action_mask": (E, R, self.n_actions), "robot_mask": (E, R), "target": (E, R),
+        }
+        self._obs = {k: np.zeros(v, dtype=np.float32) for k, v in self.obs_shapes.items()}
+        for k in ("part_mask", "action_mask", "robot_mask"):
+            self._obs[k] = np.zeros(self.obs_shapes[k], dtype=np.bool_)
+        self._obs["target"] = np.zeros(self.obs_shapes["target"], dtype=np.int64)
+        self._decide = np.zeros((E, R), dtype=np.bool_)
+        self._nknown = np.zeros((E, R), dtype=np.int64)
+        self._newk = np.zeros((E, R), dtype=np.bool_)
+        self._freed = np.zeros((E, R), dtype=np.bool_)
+        self._was = np.zeros((E, R), dtype=np.int64)
+        self._msgs = np.zeros((E, R, L, EK.NMSG), dtype=np.float32)
+        self._mcount = np.zeros((E, R), dtype=np.int64)
+        self._reward = np.zeros(E)
+        self._done = np.zeros(E, dtype=np.bool_)
+        self._completed = np.zeros(E, dtype=np.bool_)
+        self._t = np.zeros(E, dtype=np.int64)
+        self._ran = np.zeros(E, dtype=np.int64)
+        self._invalid = np.zeros(E, dtype=np.int64)
+        self._fresh = np.zeros(E, dtype=np.bool_)
+        self._episode = np.arange(E, dtype=np.int64)
+        need = max(int(K.work_size(self.packed.sf, self.packed.si, s)) for s in range(len(scenarios)))
+        self._work = np.zeros((E, need), dtype=np.int32)
+        self._missions = None
+        self._chunks: list[tuple[int, int]] | None = None
+        self._pool: ThreadPoolExecutor | None = None
+        self._penalty = np.array([s.limits.penalty for s in scenarios], dtype=np.int64)
+        self._seed = 0
+        self._ended = np.zeros(E, dtype=np.bool_)  # ended, not yet renewed
+
+    # -- episodes -------------------------------------------------------------------------------
+
+    def _scen(self, episodes: np.ndarray) -> np.ndarray:
+        return (episodes % len(self.scenarios)).astype(np.int64)
+
+    def reset(self, seed: int | None = None, episode: int | None = None, episodes: Sequence[int] | np.ndarray | None = None) -> dict[str, np.ndarray]:
+        """Start a mission in every environment: episodes ``episode`` .. ``episode + num_envs - 1``.
+
+        With a seed, the episodes start at 0 (or ``episode``) under that seed; without one, under
+        the last seed given (0 at first), at ``episode`` or else after the last episode begun: new
+        missions, as Gymnasium's ``reset()`` without a seed goes on to new episodes. ``episodes``
+        (int (num_envs,)) gives each environment its episode instead (several may play the same
+        one: common random numbers for comparing policies); auto-reset then adds ``num_envs``.
+
+        Returns:
+            The observations (a dict of arrays; see the module's docstring). They are the
+            environment's own buffers, overwritten by the next step: copy what you keep.
+        """
+        if seed is not None:
+            self._seed = int(_seed(seed))
+        if episodes is not None:
+            eps = np.asarray(episodes)
+            if eps.shape != (self.num_envs,) or not np.issubdtype(eps.dtype, np.integer) or (eps < 0).any():
+                raise ValueError(f"episodes must be {self.num_envs} integers >= 0 (one per environment), got {eps.dtype} {eps.shape}")
+            self._episode = eps.astype(np.int64)
+        else:
+            if episode is not None:
+                base = int(episode)
+            elif seed is not None or self._missions is None:
+                base = 0
+            else:
+                base = int(self._episode.max()) + 1
+            if base < 0:
+                raise ValueError(f"episode must be at least 0, got {episode}")
+            self._episode = base + np.arange(self.num_envs, dtype=np.int64)
+        p = self.packed
+        self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self.conflicts,
+                                         self._alloc, *p.arrays(), K.NCOUNT, self._work)
+        self._fresh[:] = True
+        self._ended[:] = False
+        self._run(np.zeros((self.num_envs, self.max_robots), dtype=np.int64), None)
+        return self._obs
+
+    def _run(self, alloc: np.ndarray, wts: np.ndarray | None) -> None:
+        if wts is None:
+            wts = np.zeros((self.num_envs, 1, 7))
+        E = self.num_envs
+        args = (self._missions, 0 if self.mode == "allocation" else 1, alloc, wts, self.per_robot, self.decision_interval,
+                self.max_skip, self.delivery_bonus, self._fresh, self._decide, self._nknown, self._newk, self._freed, self._was,
+                self._msgs, self._mcount, self._obs["robot"], self._obs["parts"], self._obs["part_mask"], self._obs["messages"],
+                self._obs["action_mask"], self._obs["robot_mask"], self._obs["target"], self._reward, self._done, self._completed,
+                self._t, self._ran, self._invalid)
+        if self._chunks is None:
+            import numba
+
+            threads = min(self.threads or numba.get_num_threads(), E)
+            size = max(1, -(-E // (4 * threads))) if threads > 1 else E
+            self._chunks = [(lo, min(E, lo + size)) for lo in range(0, E, size)]
+            if threads > 1 and len(self._chunks) > 1:
+                self._pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="rescuebots-env")
+        if self._pool is None:
+            for lo, hi in self._chunks:
+                EK.step_range(lo, hi, *args)
+            return
+        for f in [self._pool.submit(EK.step_range, lo, hi, *args) for lo, hi in self._chunks]:
+            f.result()
+
+    def close(self) -> None:
+        """Stop the batch's threads (a later step starts them again)."""
+        if self._pool is not None:
+            self._pool.shutdown()
+        self._pool = None
+        self._chunks = None
+
+    def __del__(self) -> None:
+        pool = getattr(self, "_pool", None)
+        if pool is not None:
+            pool.shutdown(wait=False)
+
+    def step(self, actions: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        """One step of every environment.
+
+        Args:
+            actions: allocation mode: int (num_envs, max_robots); weights mode: float (num_envs, 7),
+                or (num_envs, max_robots, 7) with ``per_robot``.
+
+        Returns:
+            ``(obs, reward, terminated, truncated, info)``: reward float64 (E,), terminated bool (E,)
+            (the mission ended: every part delivered, or the step limit with its penalty, part of
+            the paper's task, so never a truncation), truncated bool (E,) (always False), and info
+            with int64 (E,) arrays ``t`` (the mission's step), ``steps`` (engine steps this call),
+            ``invalid`` (illegal actions ignored), ``episode`` (the episode played), ``scenario``
+            (its index), and for ended missions ``completed`` (bool) and ``score`` (the paper's).
+        """
+        if self._missions is None:
+            raise RuntimeError("call reset() before step()")
+        E, R = self.num_envs, self.max_robots
+        if self.mode == "allocation":
+            a = np.asarray(actions)
+            if a.shape != (E, R) or not np.issubdtype(a.dtype, np.integer):
+                raise ValueError(f"allocation actions must be integers shaped (num_envs, max_robots) = {(E, R)}, got {a.dtype} {a.shape}")
+            alloc, wts = np.ascontiguousarray(a, dtype=np.int64), None
+        else:
+            w = np.asarray(actions, dtype=np.float64)
+            want = (E, R, 7) if self.per_robot else (E, 7)
+            if w.shape != want or not np.all(np.isfinite(w)):
+                raise ValueError(f"weights actions must be finite floats shaped {want}, got {w.shape}")
+            alloc = np.zeros((E, R), dtype=np.int64)
+            wts = np.ascontiguousarray(w if self.per_robot else w[:, None, :])
+        ended_before = self._ended.copy()
+        if self.autoreset and ended_before.any():
+            self._episode[ended_before] += E
+            p = self.packed
+            EK.renew(self._missions, ended_before, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
+                     self.conflicts, self._alloc, *p.arrays(), K.NCOUNT, self._work)
+            self._fresh[ended_before] = True
+            self._ended[ended_before] = False
+        self._run(alloc, wts)  # (an ended environment not renewed runs nothing: reward 0, terminated again)
+        self._ended |= self._done
+        info = self._info()
+        return self._obs, self._reward, self._done, np.zeros(E, dtype=np.bool_), info
+
+    def _info(self) -> dict[str, np.ndarray]:
+        scen = self._scen(self._episode)
+        pen = self._penalty[scen]
+        score = np.where(self._completed, self._t, pen)
+        return {"t": self._t.copy(), "steps": self._ran.copy(), "invalid": self._invalid.copy(), "episode": self._episode.copy(),
+                "scenario": scen, "completed": self._completed.copy(), "score": np.where(self._done, score, -1)}
+
+    # -- inspection -----------------------------------------------------------------------------
+
+    def mission(self, e: int):
+        """Environment ``e``'s mission state (:class:`rescuebots.engine.state.Mission`; its arrays are live)."""
+        return self._missions[e]
+
+    def result(self, e: int) -> MissionResult:
+        """Environment ``e``'s mission so far as a :class:`~rescuebots.engine.api.MissionResult` (as ``run_mission`` gives it)."""
+        g = int(self._episode[e])
+        s = self.scenarios[g % len(self.scenarios)]
+        t, ndone, deliv, st_time, count, *_ = outputs(self._missions[e])
+        return mission_result(s, int(t), int(ndone) == len(s.parts), deliv, st_time, count, None, seed=self._seed, trial=g,
+                              conflicts=self.conflicts, weights=as_mapping(self.weights), allocator=self.allocator)
+
+    def expert_actions(self) -> np.ndarray:
+        """What each robot does now, as an action (int64 (E, Rmax)): its task's part, or ``SEARCH``.
+
+        Under ``allocator="immune"`` it is the immune method's own choice: given back as the
+        actions, it changes nothing (the mission is the immune policy's, exactly)."""
+        tgt = self._obs["target"]
+        return np.where(tgt >= 0, FIRST_PART + tgt, SEARCH).astype(np.int64)
+
+    @property
+    def robots_per_env(self) -> np.ndarray:
+        """Each environment's team size now (int64 (E,))."""
+        return np.array([len(self.scenarios[g % len(self.scenarios)].robots) for g in self._episode], dtype=np.int64)
+
+
+
+def random_actions(obs: dict[str, np.ndarray], rng: np.random.Generator) -> np.ndarray:
+    """A legal allocation action for every robot, uniformly among its ``action_mask`` (int64 (E, Rmax))."""
+    mask = obs["action_mask"]
+    u = rng.random(mask.shape)
+    return np.argmax(np.where(mask, u, -1.0), axis=-1).astype(np.int64)
