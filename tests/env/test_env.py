@@ -312,3 +312,12 @@ def test_the_vector_face_keeps_its_spaces_and_reproduces_the_immune_missions():
     w.action_space.seed(0)
     obs, *_ = w.step(w.action_space.sample())
     assert w.observation_space.contains(obs)
+
+
+def test_the_checkers_environment_rows_pass():
+    from rescuebots.env.check import env_checks
+
+    rows = env_checks(["smoke-01"], W, seed=4, steps=80)
+    assert [r.check for r in rows] == ["environment: repeat", "environment: one thread vs all"] + [
+        f"environment: immune choice, trial {e}" for e in range(3)]
+    assert all(r.passed for r in rows), rows

@@ -185,6 +185,7 @@ def check_cmd(
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     no_python: bool = typer.Option(False, "--no-python", help="Skip the (slower) plain-Python comparison."),
     dask: bool = typer.Option(False, "--dask", help="Also compare with a local Dask cluster."),
+    env: bool = typer.Option(False, "--env", help="Also check the learning environment (rescuebots.env): repeats, threads, the immune choice."),
     allocator: str = allocator_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the results as JSON."),
 ) -> None:
@@ -201,6 +202,10 @@ def check_cmd(
         load_named_scenario(n)
     prepare_engine(quiet=as_json)
     res = check(names, load_weights(weights), seed=seed, python=not no_python, dask=dask, allocator=allocator)
+    if env:
+        from rescuebots.env.check import env_checks
+
+        res += env_checks(names, load_weights(weights), seed=seed)
     if as_json:
         print_json([r.__dict__ for r in res])
     else:

@@ -13,10 +13,11 @@ thread counts or batch compositions can be compared too.
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from rescuebots.engine.check import CheckResult
 from rescuebots.env.core import BatchedRescueEnv, random_actions
 
 
@@ -75,3 +76,42 @@ def check_determinism(make_env: Callable[[], BatchedRescueEnv], seed: int = 0, s
         if x != y:
             raise AssertionError(f"not deterministic: the runs differ at step {k} of {steps} (seed {seed})")
     return hashlib.sha256("".join(a).encode()).hexdigest()
+
+
+def env_checks(names: Sequence[str], weights: Sequence[float], seed: int = 0, steps: int = 200) -> list[CheckResult]:
+    """The environment's part of ``rescuebots check --env``, for each scenario (a name or a file):
+
+    - two runs of one seed with the same (random, legal) actions give the same whole trajectory;
+    - one thread gives the trajectory of all threads;
+    - the immune method's own choice given back as the actions, in a batch of three, gives each
+      environment exactly ``run_mission``'s mission (the whole result: steps, deliveries, time per
+      state, counters).
+    """
+    import json
+
+    from rescuebots.engine.api import run_mission
+    from rescuebots.scenarios.library import load_named_scenario
+
+    out: list[CheckResult] = []
+    w = np.asarray(weights, dtype=np.float64)
+    for name in names:
+        s = load_named_scenario(name)
+
+        def add(check_name: str, got: str, expect: str, name: str = name) -> None:
+            out.append(CheckResult(name, check_name, got == expect, got[:16] if got == expect else f"{got[:60]} != {expect[:16]}"))
+
+        def run(threads: int | None, s=s) -> str:
+            return hashlib.sha256("".join(trajectory(BatchedRescueEnv([s], num_envs=4, threads=threads), seed, steps)).encode()).hexdigest()
+
+        ref = run(None)
+        add("environment: repeat", run(None), ref)
+        add("environment: one thread vs all", run(1), ref)
+        env = BatchedRescueEnv([s], num_envs=3, allocator="immune", weights=w, autoreset=False)
+        env.reset(seed=seed)
+        while not env.step(env.expert_actions())[2].all():
+            pass
+        for e in range(3):
+            got = hashlib.sha256(json.dumps(env.result(e).to_dict(), sort_keys=True).encode()).hexdigest()
+            want = hashlib.sha256(json.dumps(run_mission(s, w, seed=seed, trial=e).to_dict(), sort_keys=True).encode()).hexdigest()
+            add(f"environment: immune choice, trial {e}", got, want)
+    return out

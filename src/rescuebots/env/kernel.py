@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 from numba.typed import List
 
+from rescuebots.engine.borrowed import borrow
 from rescuebots.engine.mission import advance
 from rescuebots.engine.phases.common import (
     DELIVERED,
@@ -298,7 +299,8 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
     committed = np.zeros(o_parts.shape[2], dtype=np.int64)
     for e in range(lo, hi):
         m = missions[e]
-        c = m.c
+        b = borrow(m)  # the helpers read the state through handles, not counted references (see rescuebots.engine.borrowed)
+        c = b.c
         R = c.R
         if fresh[e]:
             fresh[e] = False
@@ -309,22 +311,22 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
                 was[e, r] = SEARCH
                 mcount[e, r] = 0
             msgs[e] = 0.0
-            _decisions(e, m, newk, freed, decide)
+            _decisions(e, b, newk, freed, decide)
             reward[e] = 0.0
             done[e] = False
             completed[e] = False
             ran[e] = 0
             invalid[e] = 0
-            t_out[e] = m.sc[SC_T]
-            observe(e, m, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
+            t_out[e] = b.sc[SC_T]
+            observe(e, b, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
             continue
-        if m.sc[SC_DONE] == c.P or m.sc[SC_T] >= c.limit:  # ended, and not renewed (no auto-reset)
+        if b.sc[SC_DONE] == c.P or b.sc[SC_T] >= c.limit:  # ended, and not renewed (no auto-reset)
             reward[e] = 0.0
             done[e] = True
             ran[e] = 0
             invalid[e] = 0
             decide[e] = False
-            observe(e, m, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
+            observe(e, b, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
             continue
         bad = 0
         if mode == ALLOCATION:
@@ -332,45 +334,45 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
                 if not decide[e, r]:
                     continue
                 a = alloc_act[e, r]
-                ok = a == KEEP or a == SEARCH_ACTION or (a >= FIRST_PART and a - FIRST_PART < c.P and _available(m, r, a - FIRST_PART))
+                ok = a == KEEP or a == SEARCH_ACTION or (a >= FIRST_PART and a - FIRST_PART < c.P and _available(b, r, a - FIRST_PART))
                 if not ok:
                     bad += 1
                     continue
                 newk[e, r] = False
                 freed[e, r] = False
                 if a == SEARCH_ACTION:
-                    m.bd.order[r] = ORDER_SEARCH
+                    b.bd.order[r] = ORDER_SEARCH
                 elif a >= FIRST_PART:
-                    m.bd.order[r] = a - FIRST_PART
+                    b.bd.order[r] = a - FIRST_PART
         else:
             for r in range(R):
                 row = r if per_robot else 0
                 for k in range(7):
-                    m.c.w[r, k] = min(1.0, max(-1.0, weight_act[e, row, k]))
-        before = m.sc[SC_DONE]
+                    b.c.w[r, k] = min(1.0, max(-1.0, weight_act[e, row, k]))
+        before = b.sc[SC_DONE]
         steps = 0
         while True:
-            advance(m, 1)
+            advance(m, 1)  # (the engine borrows it itself)
             steps += 1
-            _hear(e, m, msgs, mcount)
+            _hear(e, b, msgs, mcount)
             if mode == ALLOCATION:
-                _watch(e, m, nknown, newk, freed, was)
-            t = m.sc[SC_T]
-            ended = m.sc[SC_DONE] == c.P or t >= c.limit
+                _watch(e, b, nknown, newk, freed, was)
+            t = b.sc[SC_T]
+            ended = b.sc[SC_DONE] == c.P or t >= c.limit
             if ended or (max_skip > 0 and steps >= max_skip):
                 break
             if mode == ALLOCATION:
-                if _decisions(e, m, newk, freed, decide):
+                if _decisions(e, b, newk, freed, decide):
                     break
             elif steps >= interval:
                 break
-        t = m.sc[SC_T]
-        complete = m.sc[SC_DONE] == c.P
+        t = b.sc[SC_T]
+        complete = b.sc[SC_DONE] == c.P
         ended = complete or t >= c.limit
         r_ = -float(steps)
         if ended and not complete:
             r_ -= float(c.penalty - c.limit)
-        r_ += bonus * float(m.sc[SC_DONE] - before)
+        r_ += bonus * float(b.sc[SC_DONE] - before)
         reward[e] = r_
         done[e] = ended
         completed[e] = complete
@@ -381,8 +383,8 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
             if ended:
                 decide[e] = False
             else:
-                _decisions(e, m, newk, freed, decide)
+                _decisions(e, b, newk, freed, decide)
         else:
             for r in range(decide.shape[1]):
-                decide[e, r] = r < R and m.rb.state[r] != FAILED and not ended
-        observe(e, m, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
+                decide[e, r] = r < R and b.rb.state[r] != FAILED and not ended
+        observe(e, b, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
