@@ -84,6 +84,15 @@ def test_body_inside_an_obstacle_is_refused():
     assert "robots[0].position" in refused(d)
 
 
+def test_a_moving_obstacle_that_starts_on_a_robot_or_a_part_is_refused():
+    dog = {"id": "dog", "position": [21.0, 50.0], "radius": 1.5, "speed": 0.5, "heading": 0.0, "motion": "bounce"}
+    msg = refused(base_data(dynamic_obstacles=[dog]))
+    assert "dynamic_obstacles[0].position: moving obstacle 'dog'" in msg and "overlaps robot 'a' at the start" in msg
+    msg = refused(base_data(dynamic_obstacles=[dict(dog, position=[31.0, 51.0])]))
+    assert "overlaps part 'p' at the start" in msg
+    scenario_from_data(base_data(dynamic_obstacles=[dict(dog, position=[50.0, 20.0])]), "test")  # clear of both: accepted
+
+
 def test_capability_no_robot_has_is_refused():
     d = base_data()
     d["parts"][0]["capability"] = "grip"

@@ -116,7 +116,7 @@ def pack_obstacles(scenario: "Scenario") -> np.ndarray:
 
 
 def check_scenario_geometry(s: "Scenario", error: Callable[[tuple[object, ...], str], Exception]) -> None:
-    """Refuse bodies outside the world or overlapping static debris.
+    """Refuse bodies outside the world or overlapping static debris, and moving obstacles that start on a robot or a part.
 
     Args:
         s: The scenario (already checked field by field).
@@ -146,6 +146,13 @@ def check_scenario_geometry(s: "Scenario", error: Callable[[tuple[object, ...], 
                         (group, i, "position"),
                         f"{what} {it.id!r} at [{x:g}, {y:g}] overlaps static obstacle {s.obstacles[k].id!r}; move one of them",
                     )
+    for k, d in enumerate(s.dynamic_obstacles):
+        # a body under a moving obstacle at the start would turn it round, and hold it still, for ever
+        for group, items, what in groups[:2]:
+            for it in items:
+                if math.hypot(it.position[0] - d.position[0], it.position[1] - d.position[1]) < it.radius + d.radius:
+                    raise error(("dynamic_obstacles", k, "position"), f"moving obstacle {d.id!r} at [{d.position[0]:g}, {d.position[1]:g}] "
+                                f"overlaps {what} {it.id!r} at the start; move one of them")
     for j, p in enumerate(s.parts):
         if math.hypot(p.position[0] - gx, p.position[1] - gy) < s.goal.radius:
             raise error(("parts", j, "position"), f"part {p.id!r} starts inside the goal; place it outside the goal circle")
