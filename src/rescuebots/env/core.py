@@ -155,7 +155,6 @@ class BatchedRescueEnv:
         self._freed = np.zeros((E, R), dtype=np.bool_)
         self._was = np.zeros((E, R), dtype=np.int64)
         self._msgs = np.zeros((E, R, L, EK.NMSG), dtype=np.float32)
-        self._mcount = np.zeros((E, R), dtype=np.int64)
         self._reward = np.zeros(E)
         self._done = np.zeros(E, dtype=np.bool_)
         self._completed = np.zeros(E, dtype=np.bool_)
@@ -171,7 +170,6 @@ class BatchedRescueEnv:
         self._pool: ThreadPoolExecutor | None = None
         self._penalty = np.array([s.limits.penalty for s in scenarios], dtype=np.int64)
         self._seed = 0
-        self._ended = np.zeros(E, dtype=np.bool_)  # ended, not yet renewed
 
     # -- episodes -------------------------------------------------------------------------------
 
@@ -212,7 +210,6 @@ class BatchedRescueEnv:
         self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self.conflicts,
                                          self._alloc, *p.arrays(), K.NCOUNT, self._work)
         self._fresh[:] = True
-        self._ended[:] = False
         self._run(np.zeros((self.num_envs, self.max_robots), dtype=np.int64), None)
         return self._obs
 
@@ -222,7 +219,7 @@ class BatchedRescueEnv:
         E = self.num_envs
         args = (self._missions, 0 if self.mode == "allocation" else 1, alloc, wts, self.per_robot, self.decision_interval,
                 self.max_skip, self.delivery_bonus, self._fresh, self._decide, self._nknown, self._newk, self._freed, self._was,
-                self._msgs, self._mcount, self._obs["robot"], self._obs["parts"], self._obs["part_mask"], self._obs["messages"],
+                self._msgs, self._obs["robot"], self._obs["parts"], self._obs["part_mask"], self._obs["messages"],
                 self._obs["action_mask"], self._obs["robot_mask"], self._obs["target"], self._reward, self._done, self._completed,
                 self._t, self._ran, self._invalid)
         if self._chunks is None:
@@ -282,16 +279,14 @@ class BatchedRescueEnv:
                 raise ValueError(f"weights actions must be finite floats shaped {want}, got {w.shape}")
             alloc = np.zeros((E, R), dtype=np.int64)
             wts = np.ascontiguousarray(w if self.per_robot else w[:, None, :])
-        ended_before = self._ended.copy()
-        if self.autoreset and ended_before.any():
-            self._episode[ended_before] += E
+        if self.autoreset and self._done.any():  # the missions that ended last step start their next
+            ended = self._done.copy()
+            self._episode[ended] += E
             p = self.packed
-            EK.renew(self._missions, ended_before, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
+            EK.renew(self._missions, ended, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
                      self.conflicts, self._alloc, *p.arrays(), K.NCOUNT, self._work)
-            self._fresh[ended_before] = True
-            self._ended[ended_before] = False
+            self._fresh[ended] = True
         self._run(alloc, wts)  # (an ended environment not renewed runs nothing: reward 0, terminated again)
-        self._ended |= self._done
         info = self._info()
         return self._obs, self._reward, self._done, np.zeros(E, dtype=np.bool_), info
 

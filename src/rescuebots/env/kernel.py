@@ -118,7 +118,7 @@ def _available(m, r: int, j: int) -> bool:
 
 
 @njit(cache=True, error_model="numpy")
-def _hear(e: int, m, msgs: np.ndarray, mcount: np.ndarray) -> None:
+def _hear(e: int, m, msgs: np.ndarray) -> None:
     """The messages sent this step, into each recipient's memory (newest first, the oldest dropped)."""
     cm = m.cm
     cur = m.sc[SC_CUR]
@@ -145,7 +145,6 @@ def _hear(e: int, m, msgs: np.ndarray, mcount: np.ndarray) -> None:
                 msgs[e, r, 0, MF_DX] = row[M_X]  # absolute until observed (made relative there)
                 msgs[e, r, 0, MF_DY] = row[M_Y]
                 msgs[e, r, 0, MF_AGE] = t
-                mcount[e, r] += 1
 
 
 @njit(cache=True, error_model="numpy")
@@ -275,7 +274,7 @@ def observe(e: int, m, decide: np.ndarray, msgs: np.ndarray, o_robot: np.ndarray
 def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, weight_act: np.ndarray, per_robot: bool,
                interval: int, max_skip: int, bonus: float, fresh: np.ndarray,
                decide: np.ndarray, nknown: np.ndarray, newk: np.ndarray, freed: np.ndarray, was: np.ndarray,
-               msgs: np.ndarray, mcount: np.ndarray,
+               msgs: np.ndarray,
                o_robot: np.ndarray, o_parts: np.ndarray, o_pmask: np.ndarray, o_msgs: np.ndarray, o_amask: np.ndarray,
                o_rmask: np.ndarray, o_target: np.ndarray,
                reward: np.ndarray, done: np.ndarray, completed: np.ndarray, t_out: np.ndarray, ran: np.ndarray,
@@ -297,6 +296,7 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
         bonus: the shaped reward's bonus per part delivered (0: the paper's reward alone).
     """
     committed = np.zeros(o_parts.shape[2], dtype=np.int64)
+    one = np.int64(1)
     for e in range(lo, hi):
         m = missions[e]
         b = borrow(m)  # the helpers read the state through handles, not counted references (see rescuebots.engine.borrowed)
@@ -309,7 +309,6 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
                 newk[e, r] = False
                 freed[e, r] = False
                 was[e, r] = SEARCH
-                mcount[e, r] = 0
             msgs[e] = 0.0
             _decisions(e, b, newk, freed, decide)
             reward[e] = 0.0
@@ -352,9 +351,9 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
         before = b.sc[SC_DONE]
         steps = 0
         while True:
-            advance(m, 1)  # (the engine borrows it itself)
+            advance(m, one)  # (the engine borrows it itself; an int64, so that advance keeps its one compiled signature)
             steps += 1
-            _hear(e, b, msgs, mcount)
+            _hear(e, b, msgs)
             if mode == ALLOCATION:
                 _watch(e, b, nknown, newk, freed, was)
             t = b.sc[SC_T]
@@ -366,9 +365,7 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
                     break
             elif steps >= interval:
                 break
-        t = b.sc[SC_T]
-        complete = b.sc[SC_DONE] == c.P
-        ended = complete or t >= c.limit
+        complete = b.sc[SC_DONE] == c.P  # (t and ended as the loop left them)
         r_ = -float(steps)
         if ended and not complete:
             r_ -= float(c.penalty - c.limit)

@@ -87,12 +87,10 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, c,
         greedy.hear_call(r, m, j, cur, t, c, rb, bd, pt, cm)
     elif c.allocator == AUCTION:
         auction.hear_call(r, m, j, sender, cur, c, rb, bd, pt, cm)
-    elif c.allocator == CBBA or c.allocator == EXTERNAL:
-        cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
-        return
-    else:
+    elif c.allocator != CBBA and c.allocator != EXTERNAL:
         immune.answer_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
-    if bd.cb_known.shape[0] > 0:  # a mission that keeps what each robot knows (:mod:`rescuebots.env`)
+    # CBBA's robots, and those of a mission that keeps what each robot knows (rescuebots.env), learn of the part
+    if bd.cb_known.shape[0] > 0:
         cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
 
 
