@@ -314,3 +314,62 @@ def test_a_robot_that_did_not_hear_a_call_does_not_act_on_it():
     assert not (deaf.trace.robots[:, 1, 3] == K.HELP).any()
     heard = mission(0.0)
     assert [e for e in events(heard, K.EV_BID) if int(e[2]) == 1] and (heard.trace.robots[:, 1, 3] == K.HELP).any()
+
+
+def _overlaps(s, res) -> list:
+    """(step, a, b) where robots a and b overlap, and (step, robot, part) where a robot is inside a
+    pushed part it does not push, at the start or end of any step (beyond rounding)."""
+    rob = res.trace.robots
+    prt = res.trace.parts
+    rad = np.array([r.radius for r in s.robots])
+    prad = np.array([p.radius for p in s.parts])
+    bad = []
+    for a in range(len(rad)):
+        for b in range(a + 1, len(rad)):
+            gap = np.hypot(rob[:, a, 0] - rob[:, b, 0], rob[:, a, 1] - rob[:, b, 1]) - rad[a] - rad[b]
+            bad += [(int(t), a, b) for t in np.nonzero(gap < -1e-9)[0]]
+        for j in range(len(prad)):
+            gap = np.hypot(rob[:, a, 0] - prt[:, j, 0], rob[:, a, 1] - prt[:, j, 1]) - rad[a] - prad[j]
+            pushed_by_other = (prt[:, j, 2] == K.MOVING) & ~((rob[:, a, 3] == K.PUSH) & (rob[:, a, 4] == j))
+            bad += [(int(t), a, -1 - j) for t in np.nonzero((gap < -1e-9) & pushed_by_other)[0]]
+    return bad
+
+
+def two_robots_crossing(collisions: bool):
+    """Two robots head-on along y = 50, each for the part behind the other (each can move only its
+    own): without bodies they pass through each other."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0, "robot_collisions": collisions}
+    d["goal"] = {"position": [50.0, 92.0], "radius": 5.0}
+    d["robots"] = [
+        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0, "detection_range": 70.0},
+        {"id": "b", "position": [80.0, 50.0], "heading": np.pi, "capabilities": ["grip"], "capacity": 2.0, "detection_range": 70.0},
+    ]
+    d["parts"] = [
+        {"id": "p", "position": [86.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+        {"id": "q", "position": [14.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "grip"},
+    ]
+    d["limits"] = {"step_limit": 3000}
+    return scenario_from_data(d, "crossing")
+
+
+def test_no_two_robots_overlap_with_collisions_on():
+    """Head-on robots: with bodies (the default) they never overlap and both still deliver; with
+    ``world.robot_collisions`` off the same mission has them pass through each other. The shipped
+    missions too: no robot overlaps another, nor a part pushed by others."""
+    from rescuebots.scenarios.library import load_named_scenario
+
+    on = two_robots_crossing(True)
+    assert on.world.robot_collisions and scenario_from_data(base_data(), "d").world.robot_collisions  # on by default
+    res = run_mission(on, INTUITIVE, trace=True)
+    assert res.completed, res.failure
+    assert _overlaps(on, res) == []
+    off = two_robots_crossing(False)
+    res_off = run_mission(off, INTUITIVE, trace=True)
+    assert res_off.completed
+    assert any(b >= 0 for _, _, b in _overlaps(off, res_off))  # the scenario does make them cross
+    for name in ("cart", "paper50-03", "paper50-07", "paper50-11"):
+        s = load_named_scenario(name)
+        for seed in (1, 2):
+            r = run_mission(s, INTUITIVE, seed=seed, trace=True)
+            assert _overlaps(s, r) == [], (name, seed, _overlaps(s, r)[:5])

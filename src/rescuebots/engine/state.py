@@ -65,6 +65,7 @@ from rescuebots.engine.pack import (
     I_NR,
     I_OOFF,
     I_FCOUNT,
+    I_COLLIDE,
     I_FKIND,
     I_PATIENCE,
     I_PENALTY,
@@ -121,7 +122,8 @@ class Scen(structref.StructRefProxy):
     root; robots' own numbers (R,), parts' (P,), moving obstacles' (D,); the grid of the static
     obstacles (cells ``ocell`` wide, ``onx`` x ``ony``, each obstacle binned by its bounding box:
     ``ostart``, ``oitems``), the shape of the parts' grid (``pcell``, ``pnx``, ``pny``; see
-    :mod:`.phases.spatial`) and the largest part radius ``prmax``."""
+    :mod:`.phases.spatial`), the largest part radius ``prmax``, and whether robots and pushed parts are
+    bodies to one another (``collide``: ``world.robot_collisions``)."""
 
     FIELDS = tuple([
     "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "cinbound", "ncell", "ecell", "inflate", "fprob", "fkind", "limit", "penalty", "recall",
@@ -130,7 +132,7 @@ class Scen(structref.StructRefProxy):
     "spd", "cturn", "sturn", "rrad", "rcapy", "rcost", "rng", "caps",
     "prad", "pw", "peff", "pload", "pbit", "patience",
     "dr", "dwalk", "dsd", "dspeed",
-    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax",
+    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax", "collide",
 ])
 
 
@@ -455,7 +457,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         rf[ro:ro + R, R_RAD].copy(), rf[ro:ro + R, R_CAP].copy(), rf[ro:ro + R, R_COST].copy(), rf[ro:ro + R, R_RANGE].copy(),
         rcap[ro:ro + R].copy(), pf[po:po + P, P_RAD].copy(), pf[po:po + P, P_W].copy(), pf[po:po + P, P_EFF].copy(),
         pf[po:po + P, P_W] * pf[po:po + P, P_EFF], pcap[po:po + P].copy(), si[s, I_PATIENCE], df[do:do + D, D_RAD].copy(), df[do:do + D, D_WALK].copy(), df[do:do + D, D_SD].copy(),
-        df[do:do + D, D_SPEED].copy(), ocell, onx, ony, ostart, oitems, pcell, pnx, pny, prmax,
+        df[do:do + D, D_SPEED].copy(), ocell, onx, ony, ostart, oitems, pcell, pnx, pny, prmax, si[s, I_COLLIDE] != 0,
     )
     rows = si[s, I_STEPS] + 1 if trace else 1
     log = Log(trace, np.zeros((256 if trace else 1, 6)), 0, np.zeros((rows, R, 5)), np.zeros((rows, P, 4)), np.zeros((rows, D, 2)))
@@ -505,7 +507,7 @@ def copy_mission(m: Mission) -> Mission:
         c.spd.copy(), c.cturn.copy(), c.sturn.copy(), c.rrad.copy(), c.rcapy.copy(), c.rcost.copy(), c.rng.copy(), c.caps.copy(),
         c.prad.copy(), c.pw.copy(), c.peff.copy(), c.pload.copy(), c.pbit.copy(), c.patience,
         c.dr.copy(), c.dwalk.copy(), c.dsd.copy(), c.dspeed.copy(), c.ocell, c.onx, c.ony, c.ostart.copy(), c.oitems.copy(),
-        c.pcell, c.pnx, c.pny, c.prmax,
+        c.pcell, c.pnx, c.pny, c.prmax, c.collide,
     )
     rb2 = Robots(
         rb.x.copy(), rb.y.copy(), rb.hx.copy(), rb.hy.copy(), rb.state.copy(), rb.target.copy(), rb.wx.copy(), rb.wy.copy(),

@@ -63,6 +63,9 @@ class World(_Strict):
 
     width: float = Field(100.0, gt=0, le=10000, description="Width of the site (units).")
     height: float = Field(100.0, gt=0, le=10000, description="Height of the site (units).")
+    robot_collisions: bool = Field(True, description=(
+        "Robots and pushed parts are bodies that other robots do not pass through (the paper: robots transporting parts "
+        "become obstacles themselves); false lets robots pass through one another, an idealised run (ours)."))
 
 
 class Goal(_Strict):

@@ -11,8 +11,9 @@ it reaches that place without seeing the part, it searches round there. A robot 
 repeats its call, and with ``wait_patience`` set leaves the part when its patience runs out
 (:func:`.transport.start_wait`, :func:`leave_wait`; MODEL.md 8.4). Robots turn at most ``turn_rate`` a step and
 move at ``speed`` times the cosine of the heading error, never beyond the rim of the part they go
-for; every move is swept against the debris (:func:`.navigation.blocked_move`). Robots act in an
-order drawn each step (MODEL.md 14); they do not yet collide with one another.
+for; every move is swept against the debris (:func:`.navigation.blocked_move`) and, with
+``world.robot_collisions`` on (the default), against the other robots and the pushed parts
+(:func:`.navigation.bodies_hit`). Robots act in an order drawn each step (MODEL.md 14).
 """
 
 from __future__ import annotations
@@ -48,6 +49,7 @@ from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
     blocked_move,
+    bodies_hit,
     los,
     reveal,
     steer,
@@ -258,14 +260,16 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc:
                 ex = tx - x[r]
                 ey = ty - y[r]
                 v = min(v, max(math.sqrt(ex * ex + ey * ey) - c.rrad[r] - c.prad[rb.target[r]], 0.05))
-            forward(r, v, c, rb, dyn, nav, sc)
+            forward(r, v, c, rb, pt, dyn, nav, sc)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
+def forward(r: int, v: float, c, rb, pt, dyn, nav, sc: np.ndarray) -> None:
     """Robot ``r`` moves ``v`` along its heading, or slides up to 70 degrees either way when debris,
-    a wall or a moving obstacle is in the way at any point of the move (else it waits); debris it
-    bumps into is revealed."""
+    a wall, a moving obstacle or another body (a robot, a pushed part: :func:`.navigation.bodies_hit`)
+    is in the way at any point of the move (else it waits); debris it bumps into is revealed."""
+    st = rb.state[r]
+    own = rb.target[r] if st == APPROACH or st == HELP else -1  # the part it goes for is no body to it
     x = rb.x
     y = rb.y
     hx = rb.hx
@@ -276,6 +280,8 @@ def forward(r: int, v: float, c, rb, dyn, nav, sc: np.ndarray) -> None:
         nx_ = x[r] + v * mx
         ny_ = y[r] + v * my
         hit = blocked_move(x[r], y[r], nx_, ny_, c.rrad[r], c, dyn)
+        if hit == -1 and bodies_hit(x[r], y[r], nx_, ny_, c.rrad[r], r, own, c, rb, pt):
+            hit = -2
         if a > 0:
             nav.nav_i[r, 1] = -1  # off the straight line: look again next step
         if hit == -1:

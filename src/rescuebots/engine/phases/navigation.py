@@ -6,7 +6,8 @@ clearance); otherwise down a breadth-first distance field over the known debris 
 :data:`LOOKAHEAD` cells ahead. Fields are cached per target and rebuilt when the map or the
 target's cell changes (built lazily, as far as the robots ask: :func:`rescuebots.model.grid.field_ready`).
 On a grid of one cell (few obstacles) the debris is looked at directly, without the obstacles'
-grid (:mod:`.spatial`). Moves never touch debris at any point (swept: :func:`blocked_move`): a blocked move slides up to 70 degrees either way
+grid (:mod:`.spatial`). Moves never touch debris at any point (swept: :func:`blocked_move`), nor, with
+``world.robot_collisions`` on, another robot or a pushed part (:func:`bodies_hit`): a blocked move slides up to 70 degrees either way
 (:data:`SLIDE_C`, :data:`SLIDE_S`), else waits; bumping into debris reveals it.
 """
 
@@ -15,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.common import C_FIELDS, SC_MAPVER, hyp
+from rescuebots.engine.phases.common import C_FIELDS, MOVING, PUSH, SC_MAPVER, hyp
 from rescuebots.model.geometry import (
     point_obstacle_distance,
     point_segment_distance,
@@ -267,6 +268,61 @@ def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, c, dyn)
                 hit = -2
                 break
     return hit
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _meets(qx: float, qy: float, rs: float, x0: float, y0: float, x1: float, y1: float, reach: float) -> bool:
+    """Whether a move (x0, y0)-(x1, y1) (``reach``: its length plus the mover's radius) brings the
+    mover within ``rs`` (the two radii) of a body at (qx, qy) at any point. A mover already closer
+    than ``rs`` (bodies placed overlapping) may only move away, never closer."""
+    ex = qx - x1
+    ey = qy - y1
+    rr = reach + rs
+    if ex * ex + ey * ey >= rr * rr:
+        return False
+    fx = qx - x0
+    fy = qy - y0
+    d0 = fx * fx + fy * fy
+    if d0 < rs * rs:
+        return ex * ex + ey * ey < d0
+    return point_segment_distance(qx, qy, x0, y0, x1, y1) < rs
+
+
+@njit(cache=True, error_model="numpy")
+def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, own: int, c, rb, pt) -> bool:
+    """Whether a disc of radius ``rad`` moving from (x0, y0) to (x1, y1) touches another body at any
+    point of the move (MODEL.md 2; the paper: robots transporting parts become obstacles themselves):
+    a robot other than ``me`` and not pushing part ``own``, or a pushed part other than ``own``.
+
+    Args:
+        me: the robot moving (-1: a part moves).
+        own: the part the mover goes for or moves with (-1: none): not a body to it; when the mover is
+            that part or one of its pushers, neither are the part's pushers (they move as one).
+
+    Always False with ``world.robot_collisions`` off (``c.collide``).
+    """
+    if not c.collide:
+        return False
+    reach = hyp(x1 - x0, y1 - y0) + rad
+    state = rb.state
+    target = rb.target
+    group = own if me < 0 or (state[me] == PUSH and target[me] == own) else -1  # the pushers moving as one with the mover
+    x = rb.x
+    y = rb.y
+    rrad = c.rrad
+    for q in range(c.R):
+        if q == me or (group >= 0 and target[q] == group and state[q] == PUSH):
+            continue
+        if _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
+            return True
+    status = pt.status
+    px = pt.px
+    py = pt.py
+    prad = c.prad
+    for k in range(c.P):
+        if k != own and status[k] == MOVING and _meets(px[k], py[k], rad + prad[k], x0, y0, x1, y1, reach):
+            return True
+    return False
 
 
 @njit(cache=True, inline="always")

@@ -50,6 +50,7 @@ from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
     blocked_move,
+    bodies_hit,
     reveal,
     steer,
     turn_toward,
@@ -120,7 +121,9 @@ def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav
     most the turn rate of its slowest-turning pusher ``slow``, the move is ``v`` times the cosine of
     the heading error and never beyond the goal's centre, and it slides along debris like a robot.
     The part (a disc of clearance ``clear``) and every pusher are swept against the debris, the
-    walls and the moving obstacles; the pushers keep their places at the part (a rigid translation)."""
+    walls and the moving obstacles, and (each at its own radius) against the other bodies: robots
+    not pushing it and other pushed parts (:func:`.navigation.bodies_hit`); the pushers keep their
+    places at the part (a rigid translation)."""
     px = pt.px
     py = pt.py
     ux = c.gx - px[j]
@@ -147,11 +150,15 @@ def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav
         mx = hx * SLIDE_C[a] - hy * SLIDE_S[a]
         my = hx * SLIDE_S[a] + hy * SLIDE_C[a]
         hit = blocked_move(px[j], py[j], px[j] + v * mx, py[j] + v * my, clear, c, dyn)
+        if hit == -1 and bodies_hit(px[j], py[j], px[j] + v * mx, py[j] + v * my, c.prad[j], -1, j, c, rb, pt):
+            hit = -2  # another body in the part's own way: no pusher can make room
         for e in range(start[j], start[j + 1]):
             if hit != -1:
                 break
             r = items[e]
             hit = blocked_move(rb.x[r], rb.y[r], rb.x[r] + v * mx, rb.y[r] + v * my, c.rrad[r], c, dyn)
+            if hit == -1 and bodies_hit(rb.x[r], rb.y[r], rb.x[r] + v * mx, rb.y[r] + v * my, c.rrad[r], r, j, c, rb, pt):
+                hit = -2
             if hit != -1 and stuck < 0:
                 stuck = r
         if a > 0:
@@ -176,7 +183,7 @@ RESEAT = 0.3
 
 @njit(cache=True, error_model="numpy")
 def _reseat(r: int, j: int, hx: float, hy: float, c, rb, pt, dyn) -> None:
-    """Pusher ``r`` is in the way of its part ``j`` (its body would hit debris where the part could go):
+    """Pusher ``r`` is in the way of its part ``j`` (its body would hit debris or another body where the part could go):
     it walks round the part's rim toward the part's back (opposite the heading ``hx``, ``hy``), by at
     most :data:`RESEAT` a step, where the way round is free; the part waits for it."""
     ox = rb.x[r] - pt.px[j]
@@ -196,7 +203,7 @@ def _reseat(r: int, j: int, hx: float, hy: float, c, rb, pt, dyn) -> None:
         sa = math.sin(a)
         nx_ = pt.px[j] + ox * ca - oy * sa
         ny_ = pt.py[j] + ox * sa + oy * ca
-        if blocked_move(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], c, dyn) == -1:
+        if blocked_move(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], c, dyn) == -1 and not bodies_hit(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], r, j, c, rb, pt):
             rb.x[r] = nx_
             rb.y[r] = ny_
             return
