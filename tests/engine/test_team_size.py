@@ -109,13 +109,13 @@ def test_a_thousand_robots_and_two_thousand_parts_run_and_repeat():
 
 @njit
 def _cells(m):
-    """Cells of the obstacles', the parts' and the addressing grid of mission state ``m``."""
-    return m.c.onx * m.c.ony, m.c.pnx * m.c.pny, m.cm.grid[0] * m.cm.grid[1]
+    """Cells of the obstacles', the parts', the addressing and the robots' (bodies) grid of mission state ``m``."""
+    return m.c.onx * m.c.ony, m.c.pnx * m.c.pny, m.cm.grid[0] * m.cm.grid[1], m.c.rnx * m.c.rny
 
 
 def test_the_grids_change_no_answer_a_look_at_everything_gives():
     """200 robots, 400 parts, 100 debris boxes, range 25: every grid is in use (obstacles, parts,
-    addressing); the same mission with every grid one cell is, step for step, the same."""
+    addressing, robots' bodies); the same mission with every grid one cell is, step for step, the same."""
     sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
     from scaling import mission
 
@@ -126,7 +126,7 @@ def test_the_grids_change_no_answer_a_look_at_everything_gives():
     gridded = SteppedMission(s, W, seed=4, trace=True)
     assert min(_cells(gridded.state)) > 1
     flat = SteppedMission(s, W, seed=4, trace=True, grids=False)
-    assert _cells(flat.state) == (1, 1, 1)
+    assert _cells(flat.state) == (1, 1, 1, 1)
     for m in (gridded, flat):
         while not m.done:
             m.step(50)

@@ -122,8 +122,10 @@ class Scen(structref.StructRefProxy):
     root; robots' own numbers (R,), parts' (P,), moving obstacles' (D,); the grid of the static
     obstacles (cells ``ocell`` wide, ``onx`` x ``ony``, each obstacle binned by its bounding box:
     ``ostart``, ``oitems``), the shape of the parts' grid (``pcell``, ``pnx``, ``pny``; see
-    :mod:`.phases.spatial`), the largest part radius ``prmax``, and whether robots and pushed parts are
-    bodies to one another (``collide``: ``world.robot_collisions``)."""
+    :mod:`.phases.spatial`), the largest part radius ``prmax``, whether robots and pushed parts are
+    bodies to one another (``collide``: ``world.robot_collisions``), and the robots' grid for it
+    (``rcell``, ``rnx``, ``rny``; ``rreach``: how far a robot can be from where it was binned, plus
+    the largest robot radius: :func:`rescuebots.engine.phases.navigation.bodies_hit`)."""
 
     FIELDS = tuple([
     "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "cinbound", "ncell", "ecell", "inflate", "fprob", "fkind", "limit", "penalty", "recall",
@@ -132,7 +134,7 @@ class Scen(structref.StructRefProxy):
     "spd", "cturn", "sturn", "rrad", "rcapy", "rcost", "rng", "caps",
     "prad", "pw", "peff", "pload", "pbit", "patience",
     "dr", "dwalk", "dsd", "dspeed",
-    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax", "collide",
+    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax", "collide", "rcell", "rnx", "rny", "rreach",
 ])
 
 
@@ -149,7 +151,8 @@ class Robots(structref.StructRefProxy):
     progress toward a target, faults, own coverage map, sensing caches, what each heard of parts,
     time per state, each robot's search stream, the step at which its current wait runs out of patience (``wait_until``), and
     the stream ``ostream`` from which each step's order of the robots is drawn (MODEL.md 14: no
-    robot wins by its id).
+    robot wins by its id), and the robots binned on their grid (``rgstart``, ``rgitems``,
+    ``rgfill``; see :mod:`rescuebots.engine.phases.spatial`).
 
     The coverage maps are stored in tiles (see :mod:`rescuebots.engine.phases.coverage`): ``vtile``
     (R, tiles) int32, each robot's tile in the pool or -1; ``vpool``, the tiles' counts; ``vused``
@@ -158,7 +161,7 @@ class Robots(structref.StructRefProxy):
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
     "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
-    "wait_until", "ostream", "aim_x", "aim_y",
+    "wait_until", "ostream", "aim_x", "aim_y", "rgstart", "rgitems", "rgfill",
 ])
 
 
@@ -388,6 +391,15 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     prmax = 0.0
     for j in range(P):
         prmax = max(prmax, pf[po + j, P_RAD])
+    # the robots' grid (bodies, MODEL.md 2): binned at the start of a phase that moves robots, a robot
+    # is then at most its speed from where it was binned, or a rim walk (0.3 rad round a part it touches)
+    rrmax = 0.0
+    vmax = 0.0
+    for r in range(R):
+        rrmax = max(rrmax, rf[ro + r, R_RAD])
+        vmax = max(vmax, rf[ro + r, R_SPEED])
+    rreach = max(vmax, 0.3 * (prmax + rrmax + 0.5)) + rrmax  # 0.5: transport.CONTACT
+    rcell, rnx, rny = grid_shape(W, H, rreach + rrmax, R)
     x = rf[ro:ro + R, R_X].copy()
     y = rf[ro:ro + R, R_Y].copy()
     rb = Robots(
@@ -398,7 +410,8 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         -np.ones(R, dtype=np.int64), np.zeros((R, P), dtype=np.bool_), np.zeros(R, dtype=np.bool_), np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
         np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
-        np.zeros(R), np.zeros(R),
+        np.zeros(R), np.zeros(R), np.zeros(rnx * rny + 1, dtype=np.int64), np.zeros(max(R, 1), dtype=np.int64),
+        np.zeros(rnx * rny + 1, dtype=np.int64),
     )
     book = min(R, BOOK) if allocator == AUCTION else 0
     L = si[s, I_BUNDLE] if allocator == CBBA else 0
@@ -458,6 +471,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         rcap[ro:ro + R].copy(), pf[po:po + P, P_RAD].copy(), pf[po:po + P, P_W].copy(), pf[po:po + P, P_EFF].copy(),
         pf[po:po + P, P_W] * pf[po:po + P, P_EFF], pcap[po:po + P].copy(), si[s, I_PATIENCE], df[do:do + D, D_RAD].copy(), df[do:do + D, D_WALK].copy(), df[do:do + D, D_SD].copy(),
         df[do:do + D, D_SPEED].copy(), ocell, onx, ony, ostart, oitems, pcell, pnx, pny, prmax, si[s, I_COLLIDE] != 0,
+        rcell, rnx, rny, rreach,
     )
     rows = si[s, I_STEPS] + 1 if trace else 1
     log = Log(trace, np.zeros((256 if trace else 1, 6)), 0, np.zeros((rows, R, 5)), np.zeros((rows, P, 4)), np.zeros((rows, D, 2)))
@@ -507,7 +521,7 @@ def copy_mission(m: Mission) -> Mission:
         c.spd.copy(), c.cturn.copy(), c.sturn.copy(), c.rrad.copy(), c.rcapy.copy(), c.rcost.copy(), c.rng.copy(), c.caps.copy(),
         c.prad.copy(), c.pw.copy(), c.peff.copy(), c.pload.copy(), c.pbit.copy(), c.patience,
         c.dr.copy(), c.dwalk.copy(), c.dsd.copy(), c.dspeed.copy(), c.ocell, c.onx, c.ony, c.ostart.copy(), c.oitems.copy(),
-        c.pcell, c.pnx, c.pny, c.prmax, c.collide,
+        c.pcell, c.pnx, c.pny, c.prmax, c.collide, c.rcell, c.rnx, c.rny, c.rreach,
     )
     rb2 = Robots(
         rb.x.copy(), rb.y.copy(), rb.hx.copy(), rb.hy.copy(), rb.state.copy(), rb.target.copy(), rb.wx.copy(), rb.wy.copy(),
@@ -515,7 +529,8 @@ def copy_mission(m: Mission) -> Mission:
         rb.vpool.copy(), rb.vused.copy(),
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
-        rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(),
+        rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(), rb.rgstart.copy(), rb.rgitems.copy(),
+        rb.rgfill.copy(),
     )
     bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy(), bd.x.copy(),
                bd.y.copy(), bd.seller.copy(), bd.sent.copy(), bd.book_part.copy(), bd.book_round.copy(), bd.book_n.copy(), bd.book_who.copy(), bd.book_cost.copy(),
@@ -553,6 +568,9 @@ def without_grids(m: Mission) -> None:
     c.pcell = max(big, c.pcell)
     c.pnx = 1
     c.pny = 1
+    c.rcell = max(big, c.rcell)
+    c.rnx = 1
+    c.rny = 1
     cm = m.cm
     if cm.grid[0] * cm.grid[1] > 1:
         cm.cellw[0] = max(big, cm.cellw[0])

@@ -303,6 +303,8 @@ def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, cou
         # wherever they were, are passed over as not lying)
         bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)
         sc[SC_BINNED] = sc[SC_LYINGVER] + 1
+    if c.collide and c.rnx * c.rny > 1:
+        bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)  # bodies (large teams)
     # this step's order: the ids from a random first one, up or down (one draw a step): each robot is
     # first as often as any other, and of any two robots each acts first in half the steps
     u = uniform(rb.ostream) * 2 * c.R

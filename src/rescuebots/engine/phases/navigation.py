@@ -310,11 +310,29 @@ def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, 
     x = rb.x
     y = rb.y
     rrad = c.rrad
-    for q in range(c.R):
-        if q == me or (group >= 0 and target[q] == group and state[q] == PUSH):
-            continue
-        if _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
-            return True
+    if c.rnx * c.rny == 1:  # one cell (small teams): every robot
+        for q in range(c.R):
+            if q == me or (group >= 0 and target[q] == group and state[q] == PUSH):
+                continue
+            if _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
+                return True
+    else:
+        # the robots binned (this phase) within reach of the move: every robot it can meet, for none
+        # has moved farther than c.rreach less its radius since
+        cell = c.rcell
+        nx = c.rnx
+        start = rb.rgstart
+        items = rb.rgitems
+        gx0, gx1, gy0, gy1 = block(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (reach - rad) + rad + c.rreach, cell, nx, c.rny)
+        for gy in range(gy0, gy1 + 1):
+            for gx in range(gx0, gx1 + 1):
+                g = gy * nx + gx
+                for e in range(start[g], start[g + 1]):
+                    q = items[e]
+                    if q == me or (group >= 0 and target[q] == group and state[q] == PUSH):
+                        continue
+                    if _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
+                        return True
     status = pt.status
     px = pt.px
     py = pt.py

@@ -55,6 +55,7 @@ from rescuebots.engine.phases.navigation import (
     steer,
     turn_toward,
 )
+from rescuebots.engine.phases.spatial import bin_points
 from rescuebots.engine.rng import STREAM_PATIENCE, draw
 from rescuebots.model.taskgraph import deliver
 
@@ -257,6 +258,8 @@ def pushers(c, rb, pt) -> None:
 def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
     """Step 3: every moving part moves with its pushers; a part in the goal is delivered."""
     pushers(c, rb, pt)
+    if c.collide and c.rnx * c.rny > 1 and pt.pstart[c.P] > 0:
+        bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)  # bodies (large teams)
     start = pt.pstart
     items = pt.pitems
     for j in range(c.P):
