@@ -49,7 +49,6 @@ from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
     blocked_move,
-    bodies_hit,
     los,
     reveal,
     steer,
@@ -266,7 +265,7 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc:
 @njit(cache=True, error_model="numpy", inline="always")
 def forward(r: int, v: float, c, rb, pt, dyn, nav, sc: np.ndarray) -> None:
     """Robot ``r`` moves ``v`` along its heading, or slides up to 70 degrees either way when debris,
-    a wall, a moving obstacle or another body (a robot, a pushed part: :func:`.navigation.bodies_hit`)
+    a wall, a moving obstacle or another body (a robot, a pushed part: :func:`.navigation.blocked_move`)
     is in the way at any point of the move (else it waits); debris it bumps into is revealed."""
     st = rb.state[r]
     own = rb.target[r] if st == APPROACH or st == HELP else -1  # the part it goes for is no body to it
@@ -279,9 +278,7 @@ def forward(r: int, v: float, c, rb, pt, dyn, nav, sc: np.ndarray) -> None:
         my = hx[r] * SLIDE_S[a] + hy[r] * SLIDE_C[a]
         nx_ = x[r] + v * mx
         ny_ = y[r] + v * my
-        hit = blocked_move(x[r], y[r], nx_, ny_, c.rrad[r], c, dyn)
-        if hit == -1 and bodies_hit(x[r], y[r], nx_, ny_, c.rrad[r], r, own, c, rb, pt):
-            hit = -2
+        hit = blocked_move(x[r], y[r], nx_, ny_, c.rrad[r], c.rrad[r], r, own, c, rb, pt, dyn)
         if a > 0:
             nav.nav_i[r, 1] = -1  # off the straight line: look again next step
         if hit == -1:

@@ -247,11 +247,12 @@ def debris_hit(x0: float, y0: float, x1: float, y1: float, rad: float, c) -> int
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, c, dyn) -> int:
+def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, brad: float, me: int, own: int, c, rb, pt, dyn) -> int:
     """Whether a disc of radius ``rad`` can move from (x0, y0) to (x1, y1): swept, not only its end
-    checked (MODEL.md 2: nothing passes through debris at any point of a move, at any speed).
+    checked (MODEL.md 2: nothing passes through debris at any point of a move, at any speed), and,
+    at radius ``brad``, clear of the other bodies (:func:`bodies_hit`, whose ``me`` and ``own`` these are).
     Returns -1 (free), the lowest index of the static obstacles it touches (:func:`debris_hit`), or
-    -2 (a wall or a moving obstacle). The world is convex, so the walls are checked at the end point."""
+    -2 (a wall, a moving obstacle or another body). The world is convex, so the walls are checked at the end point."""
     if x1 < rad or x1 > c.W - rad or y1 < rad or y1 > c.H - rad:
         return -2
     hit = debris_hit(x0, y0, x1, y1, rad, c)
@@ -267,6 +268,8 @@ def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, c, dyn)
             if ex * ex + ey * ey < rr * rr and point_segment_distance(dx[k], dy[k], x0, y0, x1, y1) < rad + dr[k]:
                 hit = -2
                 break
+    if hit == -1 and bodies_hit(x0, y0, x1, y1, brad, me, own, c, rb, pt):
+        hit = -2
     return hit
 
 
@@ -312,9 +315,7 @@ def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, 
     rrad = c.rrad
     if c.rnx * c.rny == 1:  # one cell (small teams): every robot
         for q in range(c.R):
-            if q == me or (group >= 0 and target[q] == group and state[q] == PUSH):
-                continue
-            if _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
+            if q != me and not (group >= 0 and target[q] == group and state[q] == PUSH) and _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
                 return True
     else:
         # the robots binned (this phase) within reach of the move: every robot it can meet, for none
@@ -329,9 +330,7 @@ def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, 
                 g = gy * nx + gx
                 for e in range(start[g], start[g + 1]):
                     q = items[e]
-                    if q == me or (group >= 0 and target[q] == group and state[q] == PUSH):
-                        continue
-                    if _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
+                    if q != me and not (group >= 0 and target[q] == group and state[q] == PUSH) and _meets(x[q], y[q], rad + rrad[q], x0, y0, x1, y1, reach):
                         return True
     status = pt.status
     px = pt.px

@@ -50,7 +50,6 @@ from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
     blocked_move,
-    bodies_hit,
     reveal,
     steer,
     turn_toward,
@@ -123,7 +122,7 @@ def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav
     the heading error and never beyond the goal's centre, and it slides along debris like a robot.
     The part (a disc of clearance ``clear``) and every pusher are swept against the debris, the
     walls and the moving obstacles, and (each at its own radius) against the other bodies: robots
-    not pushing it and other pushed parts (:func:`.navigation.bodies_hit`); the pushers keep their
+    not pushing it and other pushed parts (:func:`.navigation.blocked_move`); the pushers keep their
     places at the part (a rigid translation)."""
     px = pt.px
     py = pt.py
@@ -150,16 +149,14 @@ def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav
     for a in range(5):
         mx = hx * SLIDE_C[a] - hy * SLIDE_S[a]
         my = hx * SLIDE_S[a] + hy * SLIDE_C[a]
-        hit = blocked_move(px[j], py[j], px[j] + v * mx, py[j] + v * my, clear, c, dyn)
-        if hit == -1 and bodies_hit(px[j], py[j], px[j] + v * mx, py[j] + v * my, c.prad[j], -1, j, c, rb, pt):
-            hit = -2  # another body in the part's own way: no pusher can make room
+        # the part itself (its clearance against debris, its own radius against other bodies): when it
+        # is blocked, no pusher can make room
+        hit = blocked_move(px[j], py[j], px[j] + v * mx, py[j] + v * my, clear, c.prad[j], -1, j, c, rb, pt, dyn)
         for e in range(start[j], start[j + 1]):
             if hit != -1:
                 break
             r = items[e]
-            hit = blocked_move(rb.x[r], rb.y[r], rb.x[r] + v * mx, rb.y[r] + v * my, c.rrad[r], c, dyn)
-            if hit == -1 and bodies_hit(rb.x[r], rb.y[r], rb.x[r] + v * mx, rb.y[r] + v * my, c.rrad[r], r, j, c, rb, pt):
-                hit = -2
+            hit = blocked_move(rb.x[r], rb.y[r], rb.x[r] + v * mx, rb.y[r] + v * my, c.rrad[r], c.rrad[r], r, j, c, rb, pt, dyn)
             if hit != -1 and stuck < 0:
                 stuck = r
         if a > 0:
@@ -204,7 +201,7 @@ def _reseat(r: int, j: int, hx: float, hy: float, c, rb, pt, dyn) -> None:
         sa = math.sin(a)
         nx_ = pt.px[j] + ox * ca - oy * sa
         ny_ = pt.py[j] + ox * sa + oy * ca
-        if blocked_move(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], c, dyn) == -1 and not bodies_hit(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], r, j, c, rb, pt):
+        if blocked_move(rb.x[r], rb.y[r], nx_, ny_, c.rrad[r], c.rrad[r], r, j, c, rb, pt, dyn) == -1:
             rb.x[r] = nx_
             rb.y[r] = ny_
             return
