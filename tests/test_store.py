@@ -119,3 +119,29 @@ def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys)
     assert main(["runs", "list", "--store", str(killed)]) == 0
     assert "reproduce" in capsys.readouterr().out
     assert main(["runs", "export", "--store", str(killed), "--out", str(tmp_path / "csv")]) == 0
+
+
+def test_an_experiment_is_not_resumed_on_another_model(tmp_path, capsys, monkeypatch):
+    """A store records the model (a digest of the engine's and the model's sources) beside each
+    experiment; resuming it under another model stops with one line and exit code 2, and the store
+    keeps what it held. Under the same model it resumes."""
+    import rescuebots.store as store_mod
+
+    path = tmp_path / "s.db"
+    assert main([*OPT, "--store", str(path)]) == 0
+    def held():
+        with Store(path, readonly=True) as st:
+            return [(r, st.generations(r["id"])) for r in st.runs()]
+
+    before = held()
+    assert before[0][0]["versions"]["model"] == store_mod.versions()["model"]
+    real = store_mod.versions
+    monkeypatch.setattr(store_mod, "versions", lambda: {**real(), "model": "0123456789abcdef"})
+    capsys.readouterr()
+    assert main([*OPT, "--store", str(path), "--resume"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "model" in err[0], err
+    assert "0123456789abcdef" in err[0] and str(path) in err[0] and "new store" in err[0]
+    assert held() == before
+    monkeypatch.setattr(store_mod, "versions", real)
+    assert main([*OPT, "--store", str(path), "--resume"]) == 0

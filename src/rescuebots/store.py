@@ -95,8 +95,12 @@ def versions() -> dict[str, str]:
     import numpy
 
     from rescuebots import __version__
+    from rescuebots._jitcache import source_hash
 
-    return {"rescuebots": __version__, "numba": numba.__version__, "numpy": numpy.__version__, "python": platform.python_version()}
+    # ``model``: a digest of the engine's and the model's sources (a model changed on purpose keeps
+    # its version number until a release, so the number alone cannot tell two models apart)
+    return {"rescuebots": __version__, "model": source_hash(), "numba": numba.__version__, "numpy": numpy.__version__,
+            "python": platform.python_version()}
 
 
 def _writes(method):  # noqa: ANN001, ANN201
@@ -370,8 +374,22 @@ class Store:
 
     @_writes
     def add_experiment(self, key: str, kind: str, settings: dict[str, Any]) -> None:
-        """Record an experiment's settings (once)."""
-        self.db.execute("INSERT OR IGNORE INTO experiments VALUES (?, ?, ?, ?)", (key, kind, json.dumps(settings, sort_keys=True), time.time()))
+        """Record an experiment's settings and the model that runs it (once).
+
+        Raises:
+            RescueError: when the store holds this experiment from another model (the engine's and
+                the model's sources differ, :func:`versions`' ``model``): resuming would mix the two.
+        """
+        now = versions()["model"]
+        with self._transaction():
+            fresh = self.db.execute("SELECT 1 FROM experiments WHERE key=?", (key,)).fetchone() is None
+            row = self.db.execute("SELECT value FROM meta WHERE key=?", (f"model:{key}",)).fetchone()
+            if not fresh and (row is None or row[0] != now):
+                made = f"model {row[0]}" if row else "a model it did not record (an older rescuebots)"
+                raise RescueError(f"holds experiment {key} from {made}, and this is model {now}: resuming would mix results of two "
+                                  "models; run it into a new store (--store), or only report on this one", source=str(self.path))
+            self.db.execute("INSERT OR IGNORE INTO experiments VALUES (?, ?, ?, ?)", (key, kind, json.dumps(settings, sort_keys=True), time.time()))
+            self.db.execute("INSERT OR IGNORE INTO meta VALUES (?, ?)", (f"model:{key}", now))
 
     @_writes
     def add_suite(self, suite_hash: str, scenarios: Sequence[Any]) -> None:

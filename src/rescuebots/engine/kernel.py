@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.mission import advance
-from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_NP, I_NR
+from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR
 from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, UPPER_BOUNDS  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's public names
     APPROACH,
@@ -123,7 +123,8 @@ def work_size(sf: np.ndarray, si: np.ndarray, s: int) -> int:
     """Scratch elements :func:`simulate` needs for scenario ``s``."""
     gny = max(1, int(math.ceil(sf[s, F_H] / sf[s, F_NAVCELL])))
     gnx = max(1, int(math.ceil(sf[s, F_W] / sf[s, F_NAVCELL])))
-    return (si[s, I_NP] + 1) * gny * gnx
+    rows = max(si[s, I_NP] + 1, si[s, I_NR]) if si[s, I_KNOW] != 0 else si[s, I_NP] + 1  # own maps: a row per robot
+    return rows * gny * gnx
 
 
 def run_batch(

@@ -50,7 +50,7 @@ def advance(m, k: int) -> None:
         if c.fprob > 0.0:
             faults(t, c, rb, bd, pt, cm, log)
         obey(nb, t, c, rb, bd, pt, cm, sc, count, log)
-        deliver(cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+        deliver(cur, nb, t, c, rb, bd, pt, dyn, nav, cm, count, log)
         settle(nb, t, c, rb, bd, pt, cm, sc, count, log)
         robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, sc, count, log)
         parts_move(t, nb, c, rb, pt, dyn, nav, cm, sc, count, log)

@@ -30,8 +30,8 @@ F_INBOUND = F_INFLATE + 1  # cosine of the in-bound angle
 NF = F_INBOUND + 1
 # Scenario int columns.
 (I_STEPS, I_PENALTY, I_RECALL, I_AID, I_RELAY, I_FW0, I_FW1, I_FDUR, I_ROFF, I_NR, I_POFF, I_NP, I_OOFF, I_NO,
- I_DOFF, I_ND, I_AOFF, I_PATIENCE, I_BUNDLE, I_FCOUNT, I_FKIND, I_COLLIDE) = range(22)
-NI = 22
+ I_DOFF, I_ND, I_AOFF, I_PATIENCE, I_BUNDLE, I_FCOUNT, I_FKIND, I_COLLIDE, I_KNOW) = range(23)
+NI = 23
 # Robot columns.
 R_X, R_Y, R_H, R_SPEED, R_TURN, R_RAD, R_CAP, R_COST, R_RANGE = range(9)
 NRF = 9
@@ -123,6 +123,7 @@ def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
             r_off, len(s.robots), p_off, len(s.parts), o_off, len(s.obstacles), d_off, len(s.dynamic_obstacles), p_off + k,
             -1 if s.protocol.wait_patience is None else s.protocol.wait_patience, s.protocol.bundle_length,
             -1 if f.count is None else f.count, FAULT_KINDS.index(f.kind), int(s.world.robot_collisions),
+            int(c.knowledge == "own"),
         )
         skey[k] = scenario_key(s.name)  # the name only: settings a study varies leave the luck alone
         for r in s.robots:

@@ -66,6 +66,7 @@ from rescuebots.engine.pack import (
     I_OOFF,
     I_FCOUNT,
     I_COLLIDE,
+    I_KNOW,
     I_FKIND,
     I_PATIENCE,
     I_PENALTY,
@@ -90,7 +91,7 @@ from rescuebots.engine.pack import (
     R_Y,
 )
 from rescuebots.engine.allocators.cbba import n_slots_for
-from rescuebots.engine.phases.common import AUCTION, CBBA, IMMUNE, NMF, NO_ORDER, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
+from rescuebots.engine.phases.common import AUCTION, CBBA, IMMUNE, NMF, ORACLE, NO_ORDER, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.navigation import bboxes
 from rescuebots.engine.phases.record import record
 from rescuebots.engine.phases.coverage import TILE, tiles
@@ -125,7 +126,9 @@ class Scen(structref.StructRefProxy):
     :mod:`.phases.spatial`), the largest part radius ``prmax``, whether robots and pushed parts are
     bodies to one another (``collide``: ``world.robot_collisions``), and the robots' grid for it
     (``rcell``, ``rnx``, ``rny``; ``rreach``: how far a robot can be from where it was binned, plus
-    the largest robot radius: :func:`rescuebots.engine.phases.navigation.bodies_hit`)."""
+    the largest robot radius: :func:`rescuebots.engine.phases.navigation.bodies_hit`), and whether
+    each robot acts on its own knowledge (``own``: ``communication.knowledge`` is own, MODEL.md 14;
+    never under the oracle, which knows everything)."""
 
     FIELDS = tuple([
     "W", "H", "gx", "gy", "gr", "loss", "crange", "thr", "cinbound", "ncell", "ecell", "inflate", "fprob", "fkind", "limit", "penalty", "recall",
@@ -134,7 +137,7 @@ class Scen(structref.StructRefProxy):
     "spd", "cturn", "sturn", "rrad", "rcapy", "rcost", "rng", "caps",
     "prad", "pw", "peff", "pload", "pbit", "patience",
     "dr", "dwalk", "dsd", "dspeed",
-    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax", "collide", "rcell", "rnx", "rny", "rreach",
+    "ocell", "onx", "ony", "ostart", "oitems", "pcell", "pnx", "pny", "prmax", "collide", "rcell", "rnx", "rny", "rreach", "own",
 ])
 
 
@@ -152,7 +155,10 @@ class Robots(structref.StructRefProxy):
     time per state, each robot's search stream, the step at which its current wait runs out of patience (``wait_until``), and
     the stream ``ostream`` from which each step's order of the robots is drawn (MODEL.md 14: no
     robot wins by its id), and the robots binned on their grid (``rgstart``, ``rgitems``,
-    ``rgfill``; see :mod:`rescuebots.engine.phases.spatial`).
+    ``rgfill``; see :mod:`rescuebots.engine.phases.spatial`), and, with ``knowledge: own``, each
+    robot's own view of the task graph (``vprio``, ``vrem`` (R, P): the priorities and which parts
+    it believes still to deliver; ``ndlv`` (R,): the deliveries it knows of; all empty otherwise);
+    where each robot believes a part it keeps in mind lies (``mem_x``, ``mem_y`` (R, P), with ``heard_free``).
 
     The coverage maps are stored in tiles (see :mod:`rescuebots.engine.phases.coverage`): ``vtile``
     (R, tiles) int32, each robot's tile in the pool or -1; ``vpool``, the tiles' counts; ``vused``
@@ -161,7 +167,7 @@ class Robots(structref.StructRefProxy):
     FIELDS = tuple([
     "x", "y", "hx", "hy", "state", "target", "wx", "wy", "wp_until", "best_d", "best_t", "fail_at", "recover_at",
     "vtile", "vpool", "vused", "ecur", "so_f", "sp_f", "sp_ver", "heard_free", "heard_any", "taken_until", "announced_at", "st_time", "search",
-    "wait_until", "ostream", "aim_x", "aim_y", "rgstart", "rgitems", "rgfill",
+    "wait_until", "ostream", "aim_x", "aim_y", "rgstart", "rgitems", "rgfill", "vprio", "vrem", "ndlv", "mem_x", "mem_y",
 ])
 
 
@@ -239,13 +245,17 @@ structref.define_proxy(Dynamic, DynamicType, list(Dynamic.FIELDS))
 
 
 class Nav(structref.StructRefProxy):
-    """The team's navigation: the debris map on the grid, the known obstacles, a distance field per
-    part (and the goal) with its trust and target cell, built lazily (its last complete level,
-    whether it is whole, whether cells it has not reached were blocked: see
-    :func:`rescuebots.model.grid.field_ready`), the BFS queue, and the steering caches."""
+    """Navigation: the debris maps on the grid (``blocked`` (K, ny, nx)) with their known obstacles
+    (``known`` (K, NO)) and versions (``mapver`` (K,), counting what each map has learnt): one map,
+    the team's, K = 1, or each robot's own with ``knowledge: own`` (K = R, MODEL.md 14); distance
+    fields with their trust and target cell, built lazily (the last complete level, whether whole,
+    whether cells not reached yet were blocked: see :func:`rescuebots.model.grid.field_ready`): on
+    the team's map one per part and one for the goal (P + 1 rows), on own maps one per robot, toward
+    wherever it heads (R rows; a pushed part steers on its lead pusher's); the BFS queue, and the
+    steering caches."""
 
     FIELDS = tuple(["blocked", "known", "fields", "field_trust", "field_tc", "field_level", "field_done", "field_pending",
-                    "queue", "nav_i", "nav_f"])
+                    "queue", "nav_i", "nav_f", "mapver"])
 
 
 @structref.register
@@ -400,6 +410,8 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         vmax = max(vmax, rf[ro + r, R_SPEED])
     rreach = max(vmax, 0.3 * (prmax + rrmax + 0.5)) + rrmax  # 0.5: transport.CONTACT
     rcell, rnx, rny = grid_shape(W, H, rreach + rrmax, R)
+    own = si[s, I_KNOW] != 0 and allocator != ORACLE  # the oracle knows everything (MODEL.md 15)
+    KR = R if own else 0
     x = rf[ro:ro + R, R_X].copy()
     y = rf[ro:ro + R, R_Y].copy()
     rb = Robots(
@@ -411,7 +423,8 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         np.full((R, P), -(1 << 40), dtype=np.int64), np.zeros((R, NSTATE), dtype=np.int32), search,
         np.zeros(R, dtype=np.int64), np.full(1, stream(root, STREAM_ORDER, 0), dtype=np.uint64),
         np.zeros(R), np.zeros(R), np.zeros(rnx * rny + 1, dtype=np.int64), np.zeros(max(R, 1), dtype=np.int64),
-        np.zeros(rnx * rny + 1, dtype=np.int64),
+        np.zeros(rnx * rny + 1, dtype=np.int64), np.full((KR, P), sf[s, F_P0]), np.ones((KR, P), dtype=np.bool_),
+        np.zeros(KR, dtype=np.int64), np.zeros((R, P)), np.zeros((R, P)),
     )
     book = min(R, BOOK) if allocator == AUCTION else 0
     L = si[s, I_BUNDLE] if allocator == CBBA else 0
@@ -445,16 +458,20 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         dc[k, 0] = math.cos(dh[k])
         dc[k, 1] = math.sin(dh[k])
     dyn = Dynamic(df[do:do + D, D_X].copy(), df[do:do + D, D_Y].copy(), dh, dc, env, np.zeros(2), np.zeros(D, dtype=np.bool_))
-    # navigation: field rows are part j, and the goal (row P)
+    # navigation: the team's map, field rows part j and the goal (row P); or each robot's own map,
+    # and a field row for each robot (knowledge own)
     gny = max(1, int(math.ceil(H / ncell)))
     gnx = max(1, int(math.ceil(W / ncell)))
+    K = R if own else 1
+    NFR = R if own else P + 1
     nav = Nav(
-        np.zeros((gny, gnx), dtype=np.bool_), np.zeros(NO, dtype=np.bool_), work[: (P + 1) * gny * gnx].reshape((P + 1, gny * gnx)),
-        -np.ones(P + 1, dtype=np.int64), -np.ones(P + 1, dtype=np.int64), np.zeros(P + 1, dtype=np.int64),
-        np.zeros(P + 1, dtype=np.bool_), np.zeros(P + 1, dtype=np.bool_), np.empty(gny * gnx, dtype=np.int64),
-        np.full((R + P, 4), -1, dtype=np.int64), np.zeros((R + P, 4)),
+        np.zeros((K, gny, gnx), dtype=np.bool_), np.zeros((K, NO), dtype=np.bool_), work[: NFR * gny * gnx].reshape((NFR, gny * gnx)),
+        -np.ones(NFR, dtype=np.int64), -np.ones(NFR, dtype=np.int64), np.zeros(NFR, dtype=np.int64),
+        np.zeros(NFR, dtype=np.bool_), np.zeros(NFR, dtype=np.bool_), np.empty(gny * gnx, dtype=np.int64),
+        np.full((R + P, 4), -1, dtype=np.int64), np.zeros((R + P, 4)), np.zeros(K, dtype=np.int64),
     )
-    MCAP = 4 * R + 2 * P + 16
+    # room for a step's messages: with own knowledge, every robot may tell of every obstacle at once
+    MCAP = 4 * R + 2 * P + 16 + (R * NO if own else 0)
     cm = new_comms(sf[s, F_RANGE], W, H, R, MCAP)
     count = np.zeros(out_count.shape[0], dtype=np.int64)
     relay = si[s, I_RELAY] != 0
@@ -471,7 +488,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         rcap[ro:ro + R].copy(), pf[po:po + P, P_RAD].copy(), pf[po:po + P, P_W].copy(), pf[po:po + P, P_EFF].copy(),
         pf[po:po + P, P_W] * pf[po:po + P, P_EFF], pcap[po:po + P].copy(), si[s, I_PATIENCE], df[do:do + D, D_RAD].copy(), df[do:do + D, D_WALK].copy(), df[do:do + D, D_SD].copy(),
         df[do:do + D, D_SPEED].copy(), ocell, onx, ony, ostart, oitems, pcell, pnx, pny, prmax, si[s, I_COLLIDE] != 0,
-        rcell, rnx, rny, rreach,
+        rcell, rnx, rny, rreach, own,
     )
     rows = si[s, I_STEPS] + 1 if trace else 1
     log = Log(trace, np.zeros((256 if trace else 1, 6)), 0, np.zeros((rows, R, 5)), np.zeros((rows, P, 4)), np.zeros((rows, D, 2)))
@@ -521,7 +538,7 @@ def copy_mission(m: Mission) -> Mission:
         c.spd.copy(), c.cturn.copy(), c.sturn.copy(), c.rrad.copy(), c.rcapy.copy(), c.rcost.copy(), c.rng.copy(), c.caps.copy(),
         c.prad.copy(), c.pw.copy(), c.peff.copy(), c.pload.copy(), c.pbit.copy(), c.patience,
         c.dr.copy(), c.dwalk.copy(), c.dsd.copy(), c.dspeed.copy(), c.ocell, c.onx, c.ony, c.ostart.copy(), c.oitems.copy(),
-        c.pcell, c.pnx, c.pny, c.prmax, c.collide, c.rcell, c.rnx, c.rny, c.rreach,
+        c.pcell, c.pnx, c.pny, c.prmax, c.collide, c.rcell, c.rnx, c.rny, c.rreach, c.own,
     )
     rb2 = Robots(
         rb.x.copy(), rb.y.copy(), rb.hx.copy(), rb.hy.copy(), rb.state.copy(), rb.target.copy(), rb.wx.copy(), rb.wy.copy(),
@@ -530,7 +547,7 @@ def copy_mission(m: Mission) -> Mission:
         rb.ecur.copy(), rb.so_f.copy(), rb.sp_f.copy(), rb.sp_ver.copy(), rb.heard_free.copy(), rb.heard_any.copy(),
         rb.taken_until.copy(), rb.announced_at.copy(), rb.st_time.copy(), rb.search.copy(),
         rb.wait_until.copy(), rb.ostream.copy(), rb.aim_x.copy(), rb.aim_y.copy(), rb.rgstart.copy(), rb.rgitems.copy(),
-        rb.rgfill.copy(),
+        rb.rgfill.copy(), rb.vprio.copy(), rb.vrem.copy(), rb.ndlv.copy(), rb.mem_x.copy(), rb.mem_y.copy(),
     )
     bd2 = Bids(bd.part.copy(), bd.cost.copy(), bd.round.copy(), bd.need.copy(), bd.better.copy(), bd.origin.copy(), bd.x.copy(),
                bd.y.copy(), bd.seller.copy(), bd.sent.copy(), bd.book_part.copy(), bd.book_round.copy(), bd.book_n.copy(), bd.book_who.copy(), bd.book_cost.copy(),
@@ -546,7 +563,7 @@ def copy_mission(m: Mission) -> Mission:
     nav2 = Nav(
         nav.blocked.copy(), nav.known.copy(), nav.fields.copy(), nav.field_trust.copy(), nav.field_tc.copy(), nav.field_level.copy(),
         nav.field_done.copy(), nav.field_pending.copy(), nav.queue.copy(),
-        nav.nav_i.copy(), nav.nav_f.copy(),
+        nav.nav_i.copy(), nav.nav_f.copy(), nav.mapver.copy(),
     )
     cm2 = Comms(cm.msg.copy(), cm.rec.copy(), cm.nmsg.copy(), cm.grid.copy(), cm.cellw.copy(), cm.cell_start.copy(),
                 cm.cell_items.copy(), cm.fill.copy(), cm.comp.copy(), cm.queue.copy(), cm.silent.copy())

@@ -44,6 +44,14 @@ MAX_CAPABILITIES = 62
 #: Cells of the navigation grid at most, and cells times (parts + 1): the engine keeps a distance
 #: field per part and one for the goal (4 bytes a cell), so this caps its memory (256 MiB a thread).
 MAX_NAV_CELLS, MAX_FIELD_CELLS = 4_000_000, 1 << 26
+
+
+def field_rows(robots: int, parts: int, knowledge: str) -> int:
+    """Distance fields the engine keeps: one per part and one for the goal; with ``knowledge: own``
+    also one per robot (each robot steers on its own map), whichever is more."""
+    return max(parts + 1, robots) if knowledge == "own" else parts + 1
+
+
 #: Cells of the exploration map at most (each robot keeps its own).
 MAX_EXPLORE_CELLS = 1_000_000
 #: Largest step count, interval or penalty: sums over many missions stay exact in 64 bits.
@@ -158,6 +166,10 @@ class Communication(_Strict):
     loss: float = Field(0.01, ge=0, le=1, description="Probability that a message misses a given recipient.")
     range: float | None = Field(None, gt=0, le=MAX_LENGTH, description="Ours: a message reaches only robots within this range (None: global).")
     relay: bool = Field(False, description="Ours: with a range, robots in range pass messages on (multi-hop, same step).")
+    knowledge: Literal["own", "team"] = Field("team", description=(
+        "Ours (MODEL.md 14). own: each robot keeps its own debris map and its own view of the deliveries and priorities, "
+        "and learns of the others' only through messages (map updates, delivery announcements) that go through the same "
+        "loss and range; team: one pooled map and the true deliveries, the idealised upper bound."))
 
 
 class Limits(_Strict):
@@ -186,7 +198,7 @@ class Protocol(_Strict):
         "The CBBA allocator's bundle length L: the most tasks a robot plans ahead (ours; MODEL.md 15)."))
     nav_cell: float = Field(2.0, gt=0, le=MAX_LENGTH, description=(
         "Cell size of the navigation grid over sensed debris (units); at most 4,000,000 cells over the world, "
-        "and 2**26 cells times (parts + 1)."))
+        "and 2**26 cells times the distance fields (parts + 1; with knowledge own, at least one per robot)."))
     explore_cell: float = Field(10.0, gt=0, le=MAX_LENGTH, description=(
         "Cell size of the team's exploration map (units); at most 1,000,000 cells over the world."))
 
@@ -317,10 +329,12 @@ class Scenario(_Strict):
         if nav > MAX_NAV_CELLS:
             raise _at(("protocol", "nav_cell"), f"gives {nav:,.0f} navigation cells over a {W:g} x {H:g} world (at most {MAX_NAV_CELLS:,}); "
                       f"use a cell of at least {math.sqrt(W * H / MAX_NAV_CELLS):.3g}")
-        if nav * (len(self.parts) + 1) > MAX_FIELD_CELLS:
-            least = math.sqrt(W * H * (len(self.parts) + 1) / MAX_FIELD_CELLS)
-            raise _at(("protocol", "nav_cell"), f"gives {nav:,.0f} navigation cells for {len(self.parts)} parts: the distance fields "
-                      f"would need {nav * (len(self.parts) + 1) * 4 / 2**20:,.0f} MiB (at most 256); use a cell of at least {least:.3g}")
+        rows = field_rows(len(self.robots), len(self.parts), self.communication.knowledge)
+        if nav * rows > MAX_FIELD_CELLS:
+            least = math.sqrt(W * H * rows / MAX_FIELD_CELLS)
+            whose = f"{len(self.parts)} parts" if rows == len(self.parts) + 1 else f"{len(self.robots)} robots' own maps"
+            raise _at(("protocol", "nav_cell"), f"gives {nav:,.0f} navigation cells for {whose}: the distance fields "
+                      f"would need {nav * rows * 4 / 2**20:,.0f} MiB (at most 256); use a cell of at least {least:.3g}")
         ex = cells(self.protocol.explore_cell)
         if ex > MAX_EXPLORE_CELLS:
             raise _at(("protocol", "explore_cell"), f"gives {ex:,.0f} exploration cells over a {W:g} x {H:g} world (at most "

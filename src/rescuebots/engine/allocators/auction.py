@@ -40,22 +40,22 @@ from numba import njit
 
 from rescuebots.engine.allocators.greedy import travel_time
 from rescuebots.engine.phases.common import (
-    DELIVERED,
     EV_BID,
     EV_CLAIM,
     FAILED,
     HELP,
+    MSG_AWARD,
+    MSG_BID,
     M_CAP,
     M_COST,
     M_ROUND,
     M_SUB,
     M_X,
     M_Y,
-    MSG_AWARD,
-    MSG_BID,
     SEARCH,
     event,
     go_for,
+    gone,
     hyp,
     post,
 )
@@ -69,7 +69,7 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, c, rb, bd, pt, cm) 
     """Robot ``r`` hears the announcement ``m`` of part ``j`` by ``sender``: a free, capable robot
     without a bid keeps the one it reaches soonest of this step's announcements. Nobody keeps the
     part in mind as free: only an award sends a robot to it."""
-    if ((c.caps[r] >> c.pbit[j]) & 1) == 0 or pt.status[j] == DELIVERED or rb.target[r] == j:
+    if ((c.caps[r] >> c.pbit[j]) & 1) == 0 or gone(r, j, c, rb, pt) or rb.target[r] == j:
         return
     if rb.state[r] == SEARCH and not bd.sent[r]:
         x = cm.msg[cur, m, M_X]
@@ -125,7 +125,7 @@ def hear_award(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm, log)
         if bd.sent[r] and bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]):
             bd.part[r] = -1
             bd.sent[r] = False
-            if rb.state[r] == SEARCH and pt.status[j] != DELIVERED:
+            if rb.state[r] == SEARCH and not gone(r, j, c, rb, pt):
                 go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
                 if log.on:
                     event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
@@ -143,7 +143,7 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
         if j < 0 or t < bd.book_round[a] + BID_DELAY:
             continue
         bd.book_part[a] = -1
-        if pt.status[j] == DELIVERED or rb.state[a] == FAILED:
+        if gone(a, j, c, rb, pt) or rb.state[a] == FAILED:
             bd.book_n[a] = 0
             continue
         need = c.pw[j] - pt.att_cap[j]
@@ -162,7 +162,7 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
             if t > bd.round[r] + BID_DELAY + 1:  # no award came
                 bd.part[r] = -1
                 bd.sent[r] = False
-        elif rb.state[r] != SEARCH or pt.status[j] == DELIVERED:
+        elif rb.state[r] != SEARCH or gone(r, j, c, rb, pt):
             bd.part[r] = -1
         else:
             bd.sent[r] = True

@@ -46,11 +46,11 @@ from numba import njit
 
 from rescuebots.engine.phases.common import (
     APPROACH,
-    DELIVERED,
     EV_BID,
     EV_CLAIM,
     FAILED,
     HELP,
+    MSG_ENTRY,
     M_CAP,
     M_COST,
     M_PART,
@@ -58,12 +58,12 @@ from rescuebots.engine.phases.common import (
     M_SUB,
     M_X,
     M_Y,
-    MSG_ENTRY,
     PUSH,
     SEARCH,
     WAIT,
     event,
     go_for,
+    gone,
     hyp,
     post_at,
 )
@@ -178,7 +178,7 @@ def _open(r: int, k: int, t: int, c, rb, bd, pt) -> bool:
     S = n_slots(c)
     j = k // S
     s = k - j * S
-    if not bd.cb_known[r, j] or pt.status[j] == DELIVERED or ((c.caps[r] >> c.pbit[j]) & 1) == 0 or rb.taken_until[r, j] > t:
+    if not bd.cb_known[r, j] or gone(r, j, c, rb, pt) or ((c.caps[r] >> c.pbit[j]) & 1) == 0 or rb.taken_until[r, j] > t:
         return False
     got = 0.0
     for q in range(S):
@@ -294,7 +294,7 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
         for q in range(bd.cb_nb[r]):
             k = bd.cb_bundle[r, q]
             j = k // S
-            if pt.status[j] == DELIVERED or bd.cb_z[r, k] != r or (rb.taken_until[r, j] > t and rb.target[r] != j):
+            if gone(r, j, c, rb, pt) or bd.cb_z[r, k] != r or (rb.taken_until[r, j] > t and rb.target[r] != j):
                 _release_from(r, q, t, bd)
                 break
         if bd.cb_dirty[r]:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from rescuebots.engine.phases.common import DELIVERED, EV_CLAIM, HELP, M_X, M_Y, SEARCH, event, go_for, hyp
+from rescuebots.engine.phases.common import EV_CLAIM, HELP, M_X, M_Y, SEARCH, event, go_for, gone, hyp, remember
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -31,7 +31,7 @@ def travel_time(r: int, dist: float, c) -> float:
 def hear_call(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm) -> None:
     """Robot ``r`` hears a call for part ``j``: if free and capable, it keeps the part it reaches soonest
     of this step's calls (in ``bd.part``, ``bd.cost``), and remembers the part as free."""
-    if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and pt.status[j] != DELIVERED and rb.target[r] != j:
+    if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and not gone(r, j, c, rb, pt) and rb.target[r] != j:
         if rb.state[r] == SEARCH:
             x = cm.msg[cur, m, M_X]  # where the call says the part is
             y = cm.msg[cur, m, M_Y]
@@ -42,8 +42,7 @@ def hear_call(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm) -> No
                 bd.round[r] = t
                 bd.x[r] = x
                 bd.y[r] = y
-        rb.heard_free[r, j] = True
-        rb.heard_any[r] = True
+        remember(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], rb)
 
 
 @njit(cache=True, error_model="numpy")
@@ -53,7 +52,7 @@ def settle(t: int, c, rb, bd, pt, log) -> None:
         j = bd.part[r]
         if j >= 0:
             bd.part[r] = -1
-            if rb.state[r] == SEARCH and pt.status[j] != DELIVERED:
+            if rb.state[r] == SEARCH and not gone(r, j, c, rb, pt):
                 go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
                 if log.on:
                     event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)

@@ -29,7 +29,6 @@ from rescuebots.engine.phases.common import (
     CONF_INPROCESS,
     C_DROPS,
     C_INPROCESS,
-    DELIVERED,
     EV_BID,
     EV_CALL,
     EV_CLAIM,
@@ -55,8 +54,10 @@ from rescuebots.engine.phases.common import (
     detach,
     event,
     go_for,
+    gone,
     hyp,
     post,
+    prio,
     put,
     remember,
     sent_as,
@@ -71,7 +72,7 @@ BID_DELAY = 2
 @njit(cache=True, error_model="numpy")
 def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log):
     """Robot ``r`` hears call ``m`` (about part ``j``) and bids, or keeps it in mind as a free part."""
-    if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and rb.target[r] != j and bd.part[r] < 0 and pt.status[j] != DELIVERED:
+    if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and rb.target[r] != j and bd.part[r] < 0 and not gone(r, j, c, rb, pt):
         msg = cm.msg
         jx = msg[cur, m, M_X]  # where the call says the part is
         jy = msg[cur, m, M_Y]
@@ -93,8 +94,7 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
             # broadcast the bid (into the buffer being filled)
             if post(nb, MSG_BID, 0, r, j, c3, c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
                 event(log, t, EV_BID, r, j, c3, msg[cur, m, M_ROUND])
-        rb.heard_free[r, j] = True
-        rb.heard_any[r] = True
+        remember(r, j, jx, jy, rb)
 
 
 @njit(cache=True, error_model="numpy")
@@ -120,9 +120,9 @@ def will_answer(r: int, j: int, jx: float, jy: float, sub: int, dist: float, the
         o1y = ay - y[r]
         b2 = crossing(x[r], y[r], jx, jy, c.rrad[r], c.rng[r], c, dyn)
         b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
-        c2 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b2, True)
+        c2 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], prio(r, j, c, rb, pt), c.rcost[r], b2, True)
         c1 = cost(c.w[r], c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
-                  c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
+                  c.pload[o1], prio(r, o1, c, rb, pt), c.rcost[r], b1, True)
         if c2 < c1:
             go = True
             origin = CONF_AID if sub == CALL_AID else CONF_INPROCESS
@@ -166,7 +166,8 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
     if log.on:
         event(log, t, EV_CONFLICT, r, j, float(bd.origin[r]), float(o1))
         event(log, t, EV_DROP, r, o1, 0.0, 0.0)
-    remember(r, o1, rb)  # the part it dropped
+    ax, ay = aim(r, c, rb, pt)
+    remember(r, o1, ax, ay, rb)  # the part it dropped, where it believes it lies
     announce_free(r, o1, nb, t, c, pt, cm, sc, count, log)
 
 
@@ -180,7 +181,7 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.n
         bd.part[r] = -1
         if rb.state[r] == FAILED:
             continue
-        won = bd.better[r] < bd.need[r] and pt.status[j] != DELIVERED
+        won = bd.better[r] < bd.need[r] and not gone(r, j, c, rb, pt)
         if not won:
             if log.on:
                 event(log, t, EV_SUPPRESS, r, j, bd.cost[r], 0.0)
@@ -205,7 +206,7 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
     b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
     o1x = ax - x[r]
     o1y = ay - y[r]
-    c1 = cost(c.w[r], c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.pload[o1], pt.prio[o1], c.rcost[r], b1, True)
+    c1 = cost(c.w[r], c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y), c.pload[o1], prio(r, o1, c, rb, pt), c.rcost[r], b1, True)
     rb.announced_at[r, best] = t
     if best_c < c1 and cm.nmsg[nb] + 1 < c.MCAP and not cm.silent[r]:  # a mute robot cannot call
         j = best

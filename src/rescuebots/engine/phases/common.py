@@ -12,6 +12,8 @@ import math
 import numpy as np
 from numba import njit
 
+from rescuebots.model.taskgraph import deliver as deliver_node
+
 # Robot states.
 SEARCH, APPROACH, HELP, WAIT, PUSH, FAILED = 0, 1, 2, 3, 4, 5
 NSTATE = 6
@@ -27,14 +29,17 @@ EXTERNAL = 5
 #: An order (``bd.order``): none this step; search (leave any task). An order >= 0 is a part to go for.
 NO_ORDER, ORDER_SEARCH = -2, -1
 # Message kinds and call subtypes. An award (the auction's) names its winner in ``M_SUB``; an entry
-# (CBBA's winning bid for a task) its slot and winner.
-MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY = 0, 1, 2, 3, 4
+# (CBBA's winning bid for a task) its slot and winner. With ``knowledge: own`` (MODEL.md 14) a map
+# update names an obstacle the sender sensed or bumped into (in ``M_PART``), and a delivery
+# announcement the part delivered.
+MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY, MSG_MAP, MSG_DELIVERED = 0, 1, 2, 3, 4, 5, 6
 #: Bytes on the air of one message of each kind (MSG_*), as a radio would carry it: a header of
 #: kind, sender and part (1 + 2 + 2 bytes) and the fields the kind uses, 4 bytes each: a call its
 #: subtype (1), round, capacity needed and the part's position; a bid cost, capacity, round and
 #: its position; a claim cost, capacity and round; an award its winner (2) and round; an entry its
-#: slot and winner (2), bid, capacity, step and the part's position.
-MSG_BYTES = (5 + 1 + 4 * 4, 5 + 4 * 5, 5 + 4 * 3, 5 + 2 + 4, 5 + 2 + 4 * 5)
+#: slot and winner (2), bid, capacity, step and the part's position; a map update and a delivery
+#: announcement the header alone (the obstacle's index, or the part, in its place).
+MSG_BYTES = (5 + 1 + 4 * 4, 5 + 4 * 5, 5 + 4 * 3, 5 + 2 + 4, 5 + 2 + 4 * 5, 5, 5)
 CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
 CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
 # Event kinds (trace): columns step, kind, robot, part, value, value2.
@@ -48,15 +53,16 @@ CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
 # Counters.
 # ``C_DEADLOCK`` and ``C_UNFOUND`` describe how a mission that did not complete ended (see .phases.outcome).
 (C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
- C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND, C_AWARDS, C_BYTES, C_SOLVES) = range(19)
-NCOUNT = 19
+ C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND, C_AWARDS, C_BYTES, C_SOLVES, C_MAPS, C_ANNOUNCED) = range(21)
+NCOUNT = 21
 #: The counter of each message kind (MSG_*): CBBA's entries count as bids.
-MSG_COUNTER = (C_CALLS, C_BIDS, C_CLAIMS, C_AWARDS, C_BIDS)
+MSG_COUNTER = (C_CALLS, C_BIDS, C_CLAIMS, C_AWARDS, C_BIDS, C_MAPS, C_ANNOUNCED)
 # ``C_BYTES``: bytes broadcast (MSG_BYTES of every message queued, once, whatever its recipients);
 # ``C_SOLVES``: the oracle's matchings solved.
 COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
                  "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built",
-                 "waits_abandoned", "ended_deadlocked", "parts_never_found", "awards", "bytes_sent", "matchings_solved")
+                 "waits_abandoned", "ended_deadlocked", "parts_never_found", "awards", "bytes_sent", "matchings_solved",
+                 "map_updates", "deliveries_announced")
 #: The counters whose sum is the messages broadcast (one per message queued, of any kind).
 MESSAGE_COUNTERS = tuple(COUNTER_NAMES[k] for k in sorted(set(MSG_COUNTER)))
 
@@ -67,8 +73,8 @@ NMF = 9
 
 # The mission's scalar variables, kept in one int64 array (``Mission.sc``) so that phases update them in place.
 # ``SC_BINNED``: 1 + the ``SC_LYINGVER`` at which the parts were last binned on their grid (0: never).
-SC_T, SC_DONE, SC_MAPVER, SC_LYINGVER, SC_CUR, SC_BINNED = range(6)
-NSC = 6
+SC_T, SC_DONE, SC_LYINGVER, SC_CUR, SC_BINNED = range(5)
+NSC = 5
 
 
 @njit(cache=True, inline="always")
@@ -154,10 +160,13 @@ def detach(r: int, j: int, c, pt) -> None:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def remember(r: int, j: int, rb) -> None:
-    """Robot ``r`` keeps part ``j`` in mind as free, to go for it when free itself (MODEL.md 14)."""
+def remember(r: int, j: int, x: float, y: float, rb) -> None:
+    """Robot ``r`` keeps part ``j`` in mind as free, believed at (x, y) (where it saw it, or a call
+    said it was), to go for it when free itself (MODEL.md 14)."""
     rb.heard_free[r, j] = True
     rb.heard_any[r] = True
+    rb.mem_x[r, j] = x
+    rb.mem_y[r, j] = y
 
 
 @njit(cache=True, error_model="numpy")
@@ -170,6 +179,34 @@ def announce_free(r: int, j: int, nb: int, t: int, c, pt, cm, sc: np.ndarray, co
             sc[SC_LYINGVER] += 1
         if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
+
+
+@njit(cache=True, inline="always")
+def map_of(r: int, c) -> int:
+    """The debris map robot ``r`` acts on (MODEL.md 14): its own with ``knowledge: own``, else the team's (0)."""
+    return r if c.own else 0
+
+
+@njit(cache=True, inline="always")
+def gone(r: int, j: int, c, rb, pt) -> bool:
+    """Whether robot ``r`` knows part ``j`` delivered: by its own view with ``knowledge: own``
+    (announcements heard, the goal seen, its own deliveries), else the truth."""
+    return not rb.vrem[r, j] if c.own else pt.status[j] == DELIVERED
+
+
+@njit(cache=True, inline="always")
+def prio(r: int, j: int, c, rb, pt) -> float:
+    """Part ``j``'s priority as robot ``r`` knows it (its own view by equation 1 with ``knowledge: own``)."""
+    return rb.vprio[r, j] if c.own else pt.prio[j]
+
+
+@njit(cache=True, error_model="numpy")
+def learn_delivery(r: int, j: int, c, rb) -> None:
+    """Robot ``r`` learns that part ``j`` is delivered (``knowledge: own``): its own view of the
+    priorities flows by equation 1, in the order it learns of the deliveries."""
+    if rb.vrem[r, j]:
+        deliver_node(rb.vprio[r], rb.vrem[r], c.ptr, c.aidx, j)
+        rb.ndlv[r] += 1
 
 
 @njit(cache=True, error_model="numpy", inline="always")

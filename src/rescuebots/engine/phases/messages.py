@@ -29,16 +29,22 @@ from rescuebots.engine.phases.common import (
     MSG_AWARD,
     MSG_CALL,
     MSG_CLAIM,
+    MSG_DELIVERED,
+    MSG_MAP,
     event,
     hyp,
+    learn_delivery,
 )
+from rescuebots.engine.phases.navigation import learn_obstacle
 from rescuebots.engine.phases.spatial import around, bin_points
 from rescuebots.engine.rng import link_draw_at, link_key
 
 
 @njit(cache=True, error_model="numpy")
-def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
-    """Step 1: every message of buffer ``cur`` reaches its recipients, in id order (replies go into buffer ``nb``)."""
+def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, count: np.ndarray, log) -> None:
+    """Step 1: every message of buffer ``cur`` reaches its recipients, in id order (replies go into buffer ``nb``).
+    A map update marks its obstacle on the recipient's own map; a delivery announcement updates its
+    view of the task graph (knowledge own, MODEL.md 14)."""
     msg = cm.msg
     rec = cm.rec
     R = c.R
@@ -60,6 +66,11 @@ def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray
                     hear_claim(r, j, t, c, rb)
                 elif kind == MSG_AWARD:
                     hear_award(r, m, j, cur, t, c, rb, bd, pt, cm, log)
+                elif kind == MSG_MAP:
+                    if not nav.known[r, j]:
+                        learn_obstacle(j, r, c, nav)
+                elif kind == MSG_DELIVERED:
+                    learn_delivery(r, j, c, rb)
                 else:  # MSG_ENTRY
                     hear_entry(r, m, cur, t, c, bd, cm)
 

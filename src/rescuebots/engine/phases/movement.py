@@ -35,13 +35,15 @@ from rescuebots.engine.phases.common import (
     MOVING,
     SC_BINNED,
     SC_LYINGVER,
-    SC_MAPVER,
     SEARCH,
     WAIT,
     announce_free,
     detach,
     event,
+    gone,
     hyp,
+    learn_delivery,
+    map_of,
     remember,
 )
 from rescuebots.engine.phases.coverage import enter, visits
@@ -55,7 +57,7 @@ from rescuebots.engine.phases.navigation import (
     turn_toward,
 )
 from rescuebots.engine.phases.spatial import bin_points
-from rescuebots.engine.phases.sensing import sense_debris, sense_parts
+from rescuebots.engine.phases.sensing import see_goal, sense_debris, sense_parts
 from rescuebots.engine.phases.transport import CONTACT, arrive
 from rescuebots.engine.rng import uniform, uniform_at
 from rescuebots.model.grid import cell_of
@@ -78,12 +80,14 @@ def search_target(r: int, t: int, c, rb, pt, nav):
     # a part heard of and not taken: search there first
     mem = -1
     md = np.inf
+    own = c.own
     for j in range(c.P if rb.heard_any[r] else 0):
         if rb.heard_free[r, j]:
-            if pt.status[j] != LYING or rb.taken_until[r, j] > t:
+            if (gone(r, j, c, rb, pt) if own else pt.status[j] != LYING) or rb.taken_until[r, j] > t:
                 rb.heard_free[r, j] = False
                 continue
-            dd = hyp(pt.px[j] - x[r], pt.py[j] - y[r])
+            # where it believes the part lies (knowledge own), or where it lies
+            dd = hyp(rb.mem_x[r, j] - x[r], rb.mem_y[r, j] - y[r]) if own else hyp(pt.px[j] - x[r], pt.py[j] - y[r])
             if dd < md:
                 md = dd
                 mem = j
@@ -91,9 +95,10 @@ def search_target(r: int, t: int, c, rb, pt, nav):
         rb.heard_any[r] = False
     if mem >= 0:
         if md - c.prad[mem] <= c.rng[r]:
-            rb.heard_free[r, mem] = False  # it was sensed above and not taken: forget it
-        tx = pt.px[mem]
-        ty = pt.py[mem]
+            # it sees the place: the part was sensed above and not taken, or it is not there: forget it
+            rb.heard_free[r, mem] = False
+        tx = rb.mem_x[r, mem] if own else pt.px[mem]
+        ty = rb.mem_y[r, mem] if own else pt.py[mem]
     else:
         tx, ty = waypoint(r, t, c, rb, nav)
     return tx, ty, mem
@@ -113,6 +118,7 @@ def waypoint(r: int, t: int, c, rb, nav):
         enter(rb, r, ec)
     wx = rb.wx
     wy = rb.wy
+    m = map_of(r, c)
     if rb.wp_until[r] <= t or hyp(wx[r] - x[r], wy[r] - y[r]) < max(1.5, c.spd[r]):
         bestc = -1
         bestv = 1 << 30
@@ -125,7 +131,7 @@ def waypoint(r: int, t: int, c, rb, nav):
             ccy = (ci + 0.5) * ecell
             dd = hyp(ccx - x[r], ccy - y[r])
             v = visits(rb, r, cc)
-            if not los(x[r], y[r], min(ccx, c.W - 1.0), min(ccy, c.H - 1.0), c.rrad[r], c, nav.known):
+            if not los(x[r], y[r], min(ccx, c.W - 1.0), min(ccy, c.H - 1.0), c.rrad[r], c, nav.known[m]):
                 v += HIDDEN_PENALTY
             if v < bestv or (v == bestv and dd < bestdd):
                 bestv = v
@@ -137,7 +143,7 @@ def waypoint(r: int, t: int, c, rb, nav):
             wx[r] = min(max((cj + uniform_at(rb.search, r)) * ecell, 1.0), c.W - 1.0)
             wy[r] = min(max((ci + uniform_at(rb.search, r)) * ecell, 1.0), c.H - 1.0)
             gc = cell_of(wx[r], wy[r], c.ncell, c.gny, c.gnx)
-            if not nav.blocked[gc // c.gnx, gc - (gc // c.gnx) * c.gnx]:
+            if not nav.blocked[m, gc // c.gnx, gc - (gc // c.gnx) * c.gnx]:
                 break
         rb.wp_until[r] = t + int(2.0 * hyp(wx[r] - x[r], wy[r] - y[r]) / c.spd[r]) + 20
     return wx[r], wy[r]
@@ -163,7 +169,7 @@ def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np
     detach(r, j, c, pt)
     count[C_ABANDONED] += 1
     _give_up(r, j, t, 2.0, c, rb, log)
-    remember(r, j, rb)  # it may come back once others could be free
+    remember(r, j, pt.px[j], pt.py[j], rb)  # it may come back once others could be free
     announce_free(r, j, nb, t, c, pt, cm, sc, count, log)
 
 
@@ -190,7 +196,9 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
             rb.aim_x[r] = pt.px[j]
             rb.aim_y[r] = pt.py[j]
         adist = hyp(rb.aim_x[r] - rb.x[r], rb.aim_y[r] - rb.y[r])  # to where it believes the part is
-        if pt.status[j] == DELIVERED:
+        if pt.status[j] == DELIVERED and c.own and seen:
+            learn_delivery(r, j, c, rb)  # it sees the part at the goal
+        if gone(r, j, c, rb, pt):
             rb.state[r] = SEARCH
             rb.target[r] = -1
             rb.wp_until[r] = 0
@@ -235,8 +243,9 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc: np.ndarray, count: np.ndarray) -> None:
-    """Robot ``r`` steers toward (tx, ty), turns at most its turn rate and moves (sliding along debris)."""
+def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray) -> None:
+    """Robot ``r`` steers toward (tx, ty), turns at most its turn rate and moves (sliding along debris):
+    by field row ``fi`` on the team's map, or by its own row on its own map (knowledge own)."""
     x = rb.x
     y = rb.y
     hx = rb.hx
@@ -245,7 +254,7 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc:
     ux = tx - x[r]
     uy = ty - y[r]
     if fi >= 0 and c.NO > 0:  # (only when a field can be needed)
-        ux, uy = steer(r, x[r], y[r], tx, ty, c.rrad[r], fi, sc[SC_MAPVER], t, c, nav, count)
+        ux, uy = steer(r, x[r], y[r], tx, ty, c.rrad[r], r if c.own else fi, map_of(r, c), t, c, nav, count)
     # turn (at most turn_rate) and move forward at speed * cos(remaining error)
     L = math.sqrt(ux * ux + uy * uy)
     if L >= 1e-12:
@@ -259,11 +268,11 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, sc:
                 ex = tx - x[r]
                 ey = ty - y[r]
                 v = min(v, max(math.sqrt(ex * ex + ey * ey) - c.rrad[r] - c.prad[rb.target[r]], 0.05))
-            forward(r, v, c, rb, pt, dyn, nav, sc)
+            forward(r, v, c, rb, pt, dyn, nav, cm, sc, count)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def forward(r: int, v: float, c, rb, pt, dyn, nav, sc: np.ndarray) -> None:
+def forward(r: int, v: float, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray) -> None:
     """Robot ``r`` moves ``v`` along its heading, or slides up to 70 degrees either way when debris,
     a wall, a moving obstacle or another body (a robot, a pushed part: :func:`.navigation.blocked_move`)
     is in the way at any point of the move (else it waits); debris it bumps into is revealed."""
@@ -285,8 +294,8 @@ def forward(r: int, v: float, c, rb, pt, dyn, nav, sc: np.ndarray) -> None:
             x[r] = nx_
             y[r] = ny_
             break
-        if hit >= 0 and not nav.known[hit]:
-            reveal(hit, c, nav, sc)  # bumped into it
+        if hit >= 0 and not nav.known[map_of(r, c), hit]:
+            reveal(hit, r, c, nav, cm, sc, count)  # bumped into it
 
 
 @njit(cache=True, error_model="numpy")
@@ -312,11 +321,13 @@ def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, cou
         r = r - c.R if r >= c.R else (r + c.R if r < 0 else r)
         if rb.state[r] == FAILED:
             continue
-        sense_debris(r, c, rb, nav, sc)
+        sense_debris(r, c, rb, nav, cm, sc, count)
+        if c.own:
+            see_goal(r, c, rb, pt, sc)
         sense_parts(r, t, nb, c, rb, bd, pt, dyn, cm, sc, count, log)
         moves, tx, ty, fi = heading(r, t, nb, c, rb, pt, cm, sc, count, log)
         if not moves:
             continue
         if fi == -2:
             tx, ty, fi = search_target(r, t, c, rb, pt, nav)
-        move(r, tx, ty, fi, t, c, rb, pt, dyn, nav, sc, count)
+        move(r, tx, ty, fi, t, c, rb, pt, dyn, nav, cm, sc, count)

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.common import C_FIELDS, MOVING, PUSH, SC_MAPVER, hyp
+from rescuebots.engine.phases.common import C_FIELDS, MOVING, MSG_MAP, PUSH, SC_CUR, SC_T, hyp, post_at
 from rescuebots.model.geometry import (
     point_obstacle_distance,
     point_segment_distance,
@@ -409,8 +409,9 @@ def descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndarr
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: int, map_ver: int, t: int, c, nav, count: np.ndarray):
-    """The direction (dx, dy), not normalised, for body ``i`` (a robot, or R + part) at (x, y) toward (tx, ty) using field row ``fi``.
+def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: int, m: int, t: int, c, nav, count: np.ndarray):
+    """The direction (dx, dy), not normalised, for body ``i`` (a robot, or R + part) at (x, y) toward (tx, ty) using field row ``fi``
+    on debris map ``m`` (:func:`rescuebots.engine.phases.common.map_of`).
 
     Straight while the line is clear of known debris; else down the field. The answer is cached
     (``nav.nav_i``, ``nav.nav_f``): a clear line stays clear while the body follows it, the map is
@@ -423,6 +424,8 @@ def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: in
     # the straight line by default; a cached sub-goal; else look again
     ux = tx - x
     uy = ty - y
+    map_ver = nav.mapver[m]
+    known = nav.known[m]
     cached = obs.shape[0] == 0 or fi < 0
     if not cached and nav_i[i, 0] == fi and nav_i[i, 1] == map_ver and abs(nav_f[i, 2] - tx) + abs(nav_f[i, 3] - ty) < 0.5:
         if nav_i[i, 2] == 0:
@@ -439,10 +442,10 @@ def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: in
         nav_i[i, 1] = map_ver
         nav_f[i, 2] = tx
         nav_f[i, 3] = ty
-        if los(x, y, tx, ty, clear, c, nav.known):
+        if los(x, y, tx, ty, clear, c, known):
             nav_i[i, 2] = 0
         else:
-            sx, sy = _down_field(x, y, tx, ty, clear, fi, c, nav, count)
+            sx, sy = _down_field(x, y, tx, ty, clear, fi, m, c, nav, count)
             nav_i[i, 2] = 1
             nav_i[i, 3] = t + 4
             nav_f[i, 0] = sx
@@ -453,21 +456,35 @@ def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: in
 
 
 @njit(cache=True, error_model="numpy")
-def _down_field(x: float, y: float, tx: float, ty: float, clear: float, fi: int, c, nav, count: np.ndarray):
-    """The sub-goal down distance field ``fi`` (rebuilt first when the map or its target cell changed;
+def _down_field(x: float, y: float, tx: float, ty: float, clear: float, fi: int, m: int, c, nav, count: np.ndarray):
+    """The sub-goal down distance field ``fi`` on map ``m`` (rebuilt first when the map or its target cell changed;
     built lazily, as far as this descent needs: :func:`rescuebots.model.grid.field_ready`)."""
     ncell = c.ncell
     tc = cell_of(tx, ty, ncell, c.gny, c.gnx)
     q = cell_of(x, y, ncell, c.gny, c.gnx)
-    if field_ready(nav.blocked, nav.fields, nav.field_trust, nav.field_tc, nav.field_level, nav.field_done, nav.field_pending,
+    if field_ready(nav.blocked[m], nav.fields, nav.field_trust, nav.field_tc, nav.field_level, nav.field_done, nav.field_pending,
                    fi, tc, q, nav.queue):
         count[C_FIELDS] += 1
-    return descend(x, y, tx, ty, clear, nav.fields[fi], c.gny, c.gnx, ncell, c, nav.known)
+    return descend(x, y, tx, ty, clear, nav.fields[fi], c.gny, c.gnx, ncell, c, nav.known[m])
 
 
 @njit(cache=True, error_model="numpy")
-def reveal(k: int, c, nav, sc: np.ndarray) -> None:
-    """Obstacle ``k`` becomes known to the team (sensed or bumped into): it is marked on the map."""
-    nav.known[k] = True
-    mark_obstacle(nav.blocked, c.obs[k], c.ncell, c.inflate, nav.fields, nav.field_trust, nav.field_pending)
-    sc[SC_MAPVER] += 1
+def learn_obstacle(k: int, m: int, c, nav) -> None:
+    """Obstacle ``k`` is marked on debris map ``m``; the fields built on that map learn what they may
+    no longer trust (the team's map: every field row; robot ``m``'s own map: its row)."""
+    nav.known[m, k] = True
+    lo = m if c.own else 0
+    hi = m + 1 if c.own else nav.fields.shape[0]
+    mark_obstacle(nav.blocked[m], c.obs[k], c.ncell, c.inflate, nav.fields[lo:hi], nav.field_trust[lo:hi], nav.field_pending[lo:hi])
+    nav.mapver[m] += 1
+
+
+@njit(cache=True, error_model="numpy")
+def reveal(k: int, r: int, c, nav, cm, sc: np.ndarray, count: np.ndarray) -> None:
+    """Robot ``r`` sensed or bumped into obstacle ``k``: it is marked on the map ``r`` acts on (the
+    team's, or its own); with ``knowledge: own`` it tells the others by a map update (MODEL.md 14),
+    which goes through the same loss and range as every message."""
+    m = r if c.own else 0
+    learn_obstacle(k, m, c, nav)
+    if c.own:
+        post_at(1 - sc[SC_CUR], MSG_MAP, 0, r, k, 0.0, 0.0, sc[SC_T], 0.0, 0.0, c, cm, count)

@@ -28,12 +28,16 @@ from rescuebots.engine.phases.common import (
     LYING,
     MSG_CALL,
     PUSH,
+    SC_DONE,
     SC_LYINGVER,
     SEARCH,
     WAIT,
     angle,
     event,
+    hyp,
+    learn_delivery,
     post,
+    prio,
     remember,
 )
 from rescuebots.engine.phases.navigation import crossing, reveal
@@ -43,8 +47,9 @@ from rescuebots.model.geometry import point_obstacle_distance
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
-    """Robot ``r`` adds the debris within its range to the team's map."""
+def sense_debris(r: int, c, rb, nav, cm, sc: np.ndarray, count: np.ndarray) -> None:
+    """Robot ``r`` adds the debris within its range to the map it acts on (the team's, or its own:
+    :func:`.navigation.reveal`)."""
     so_f = rb.so_f
     x = rb.x
     y = rb.y
@@ -53,11 +58,12 @@ def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
     if ex * ex + ey * ey < so_f[r, 2] * so_f[r, 2]:
         return
     margin = np.inf
+    known = nav.known[r if c.own else 0]
     if c.onx * c.ony == 1:
         # one cell (few obstacles): all of them, without the grid's indirection
         for k in range(c.NO):
-            if not nav.known[k]:
-                margin = _sense_obstacle(r, k, margin, c, rb, nav, sc)
+            if not known[k]:
+                margin = _sense_obstacle(r, k, margin, c, rb, nav, cm, sc, count)
     else:
         # the obstacles binned in the cells within range plus one cell: any other is farther than
         # the edge of that block, so out of range by at least the edge's distance less the range
@@ -73,19 +79,19 @@ def sense_debris(r: int, c, rb, nav, sc: np.ndarray) -> None:
                 g = gy * nx + gx
                 for e in range(start[g], start[g + 1]):
                     k = items[e]
-                    if not nav.known[k]:
-                        margin = _sense_obstacle(r, k, margin, c, rb, nav, sc)
+                    if not known[k]:
+                        margin = _sense_obstacle(r, k, margin, c, rb, nav, cm, sc, count)
     so_f[r, 0] = x[r]
     so_f[r, 1] = y[r]
     so_f[r, 2] = margin
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _sense_obstacle(r: int, k: int, margin: float, c, rb, nav, sc: np.ndarray) -> float:
-    """Robot ``r`` looks at unknown obstacle ``k``: within range it is revealed; the sensing margin, updated."""
+def _sense_obstacle(r: int, k: int, margin: float, c, rb, nav, cm, sc: np.ndarray, count: np.ndarray) -> float:
+    """Robot ``r`` looks at obstacle ``k``, unknown to it: within range it is revealed; the sensing margin, updated."""
     dd = point_obstacle_distance(rb.x[r], rb.y[r], c.obs[k]) - c.rng[r]
     if dd <= 0.0:
-        reveal(k, c, nav, sc)
+        reveal(k, r, c, nav, cm, sc, count)
         return margin
     return min(margin, dd)
 
@@ -182,7 +188,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         dist = math.sqrt(d2)
         capable = ((c.caps[r] >> c.pbit[j]) & 1) != 0
         if capable and st != SEARCH:
-            remember(r, j, rb)  # busy: it goes back for it when free
+            remember(r, j, px[j], py[j], rb)  # busy: it goes back for it when free
         if not capable:
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
@@ -202,7 +208,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             if not on_the_way(r, ddx, ddy, dist, c, rb, pt):
                 continue
             b = crossing(x[r], y[r], px[j], py[j], c.rrad[r], c.rng[r], c, dyn)
-            cst = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], pt.prio[j], c.rcost[r], b, True)
+            cst = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], prio(r, j, c, rb, pt), c.rcost[r], b, True)
         if cst < best_c:
             best_c = cst
             best = j
@@ -210,3 +216,19 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         found_by_search(r, best, best_c, t, rb, pt, log)
     elif best >= 0:
         compete(r, best, best_c, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+
+
+@njit(cache=True, error_model="numpy")
+def see_goal(r: int, c, rb, pt, sc: np.ndarray) -> None:
+    """With ``knowledge: own``: robot ``r`` within range of the goal sees the parts delivered there
+    and learns of those it had not heard of, in the order they were delivered (MODEL.md 14)."""
+    if rb.ndlv[r] >= sc[SC_DONE] or hyp(rb.x[r] - c.gx, rb.y[r] - c.gy) > c.rng[r] + c.gr:
+        return
+    while rb.ndlv[r] < sc[SC_DONE]:
+        first = -1
+        for j in range(c.P):
+            if rb.vrem[r, j] and pt.deliv[j] >= 0 and (first < 0 or pt.deliv[j] < pt.deliv[first]):
+                first = j
+        if first < 0:
+            return
+        learn_delivery(r, first, c, rb)

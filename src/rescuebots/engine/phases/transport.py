@@ -36,15 +36,18 @@ from rescuebots.engine.phases.common import (
     LYING,
     MOVING,
     MSG_CALL,
+    MSG_DELIVERED,
     PUSH,
     SC_DONE,
     SC_LYINGVER,
-    SC_MAPVER,
     SEARCH,
     WAIT,
     event,
     hyp,
+    learn_delivery,
+    map_of,
     post,
+    post_at,
 )
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
@@ -116,8 +119,9 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, pt, cm, count: np
 
 
 @njit(cache=True, error_model="numpy")
-def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav, sc: np.ndarray, count: np.ndarray):
-    """Part ``j`` and its pushers move toward the goal by up to ``v``: the part's heading turns at
+def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray):
+    """Part ``j`` and its pushers move toward the goal by up to ``v``, steered on the map of its lead
+    pusher ``lead`` (the team's, or the lead's own: knowledge own): the part's heading turns at
     most the turn rate of its slowest-turning pusher ``slow``, the move is ``v`` times the cosine of
     the heading error and never beyond the goal's centre, and it slides along debris like a robot.
     The part (a disc of clearance ``clear``) and every pusher are swept against the debris, the
@@ -130,7 +134,7 @@ def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav
     uy = c.gy - py[j]
     to_goal = hyp(ux, uy)
     if c.NO > 0:
-        ux, uy = steer(c.R + j, px[j], py[j], c.gx, c.gy, clear, c.P, sc[SC_MAPVER], t, c, nav, count)
+        ux, uy = steer(c.R + j, px[j], py[j], c.gx, c.gy, clear, lead if c.own else c.P, map_of(lead, c), t, c, nav, count)
     L = math.sqrt(ux * ux + uy * uy)
     if L <= 1e-12:
         return
@@ -169,8 +173,8 @@ def _push(j: int, v: float, clear: float, slow: int, t: int, c, rb, pt, dyn, nav
                 rb.x[r] += v * mx
                 rb.y[r] += v * my
             return
-        if hit >= 0 and not nav.known[hit]:
-            reveal(hit, c, nav, sc)
+        if hit >= 0 and not nav.known[map_of(lead, c), hit]:
+            reveal(hit, lead, c, nav, cm, sc, count)  # the lead feels the bump
     if stuck >= 0:
         _reseat(stuck, j, hx, hy, c, rb, pt, dyn)
 
@@ -208,8 +212,9 @@ def _reseat(r: int, j: int, hx: float, hy: float, c, rb, pt, dyn) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def _delivered(j: int, lead: int, capsum: float, t: int, c, rb, pt, sc: np.ndarray, count: np.ndarray, log):
-    """Part ``j`` entered the goal: it is delivered, priorities flow, its pushers search again."""
+def _delivered(j: int, lead: int, capsum: float, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.ndarray, log):
+    """Part ``j`` entered the goal: it is delivered, priorities flow, its pushers search again.
+    With ``knowledge: own`` its pushers know it, and the lead announces it (MODEL.md 14)."""
     pt.status[j] = DELIVERED
     pt.deliv[j] = t
     sc[SC_DONE] += 1
@@ -223,8 +228,12 @@ def _delivered(j: int, lead: int, capsum: float, t: int, c, rb, pt, sc: np.ndarr
                 event(log, t, EV_PRIORITY, -1, q, pt.prio[q], float(j))
     pt.att_cap[j] = 0.0
     pt.att_n[j] = 0
+    if c.own:
+        post_at(nb, MSG_DELIVERED, 0, lead, j, 0.0, 0.0, t, pt.px[j], pt.py[j], c, cm, count)
     for e in range(pt.pstart[j], pt.pstart[j + 1]):  # its pushers (see pushers)
         r = pt.pitems[e]
+        if c.own:
+            learn_delivery(r, j, c, rb)
         if rb.target[r] == j and rb.state[r] == PUSH:
             rb.state[r] = SEARCH
             rb.target[r] = -1
@@ -292,9 +301,9 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: 
             # a pusher pushes with difficulty (its speed below the threshold of its own maximum: the
             # fastest pusher's first) and more capacity would speed the part up: the lead calls for aid
             _aid(j, lead, capsum, t, nb, c, pt, cm, count, log)
-        _push(j, v, clear, slow, t, c, rb, pt, dyn, nav, sc, count)
+        _push(j, v, clear, slow, lead, t, c, rb, pt, dyn, nav, cm, sc, count)
         for e in range(start[j], start[j + 1]):  # the pushers turn, at their own rates, to face its way
             r = items[e]
             rb.hx[r], rb.hy[r] = turn_toward(rb.hx[r], rb.hy[r], pt.phx[j], pt.phy[j], c.cturn[r], c.sturn[r])
         if hyp(pt.px[j] - c.gx, pt.py[j] - c.gy) < c.gr:
-            _delivered(j, lead, capsum, t, c, rb, pt, sc, count, log)
+            _delivered(j, lead, capsum, t, nb, c, rb, pt, cm, sc, count, log)

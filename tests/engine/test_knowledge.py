@@ -1,0 +1,151 @@
+"""Knowledge through the channel (MODEL.md 14, ``communication.knowledge``): with ``own`` each robot
+keeps its own debris map and its own view of the deliveries and priorities, and learns the others'
+only by messages (map updates, delivery announcements) that go through the same loss and range;
+with ``team`` (the idealised alternative) the team shares one map and the true deliveries."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from rescuebots.engine.api import run_mission
+from rescuebots.engine.check import result_digest
+from rescuebots.engine.stepping import SteppedMission
+from rescuebots.model.io import scenario_from_data
+from rescuebots.model.weights import load_weights
+from tests.conftest import base_data
+
+INTUITIVE = load_weights("intuitive")
+
+
+@njit
+def _views(m):
+    """What the robots know of mission ``m`` (read inside compiled code: the proxies do not expose
+    the groups): the maps' known obstacles (K, NO); each robot's undelivered parts and priorities
+    (R, P); the true priorities (P,)."""
+    return m.nav.known.copy(), m.rb.vrem.copy(), m.rb.vprio.copy(), m.pt.prio.copy()
+
+
+def two_far_robots(knowledge: str, loss: float):
+    """Robot a starts 3 units from debris A, robot b 3 units from debris B, 100 units apart: each
+    senses its own at once and cannot come near the other's in 60 steps."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0}
+    d["goal"] = {"position": [50.0, 50.0], "radius": 4.0}
+    d["robots"] = [
+        {"id": "a", "position": [10.0, 10.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
+        {"id": "b", "position": [90.0, 90.0], "heading": np.pi, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
+    ]
+    d["parts"] = [{"id": "p", "position": [50.0, 10.0], "radius": 1.0, "weight": 1.0, "capability": "push"}]
+    d["obstacles"] = [
+        {"id": "A", "shape": "circle", "position": [10.0, 14.0], "radius": 1.0},
+        {"id": "B", "shape": "circle", "position": [90.0, 86.0], "radius": 1.0},
+    ]
+    d["communication"] = {"loss": loss, "knowledge": knowledge}
+    return scenario_from_data(d, "two-far")
+
+
+def _sensed_by(s, res, r: int) -> set[int]:
+    """The obstacles (circles) robot ``r`` came within its detection range of at some step."""
+    rob = res.trace.robots
+    out = set()
+    for k, ob in enumerate(s.obstacles):
+        gap = np.hypot(rob[:, r, 0] - ob.position[0], rob[:, r, 1] - ob.position[1]) - ob.radius
+        if (gap <= s.robots[r].detection_range + 1e-9).any():
+            out.add(k)
+    return out
+
+
+def _known_after(s, steps: int):
+    m = SteppedMission(s, INTUITIVE, trace=True)
+    m.step(steps)
+    return m, _views(m.state)[0]
+
+
+def test_own_maps_hold_only_what_was_sensed_or_heard():
+    """Every message lost: each robot knows only the debris it came within range of, so the two
+    maps differ. No message lost: each knows both (the other's by a map update). Team knowledge:
+    one map."""
+    deaf = two_far_robots("own", 1.0)
+    m, known = _known_after(deaf, 60)
+    res = m.result()
+    assert known.shape == (2, 2)
+    for r in range(2):
+        assert set(np.nonzero(known[r])[0]) == _sensed_by(deaf, res, r), r
+    assert known[0, 0] and not known[0, 1] and known[1, 1] and not known[1, 0]
+    assert res.counters["map_updates"] >= 2 and res.counters["messages_lost"] >= res.counters["map_updates"]
+
+    heard = two_far_robots("own", 0.0)
+    m, known = _known_after(heard, 60)
+    assert known.all()
+    assert _sensed_by(heard, m.result(), 0) == {0}  # a knows B only by b's map update
+    assert m.result().counters["map_updates"] >= 2
+
+    team = two_far_robots("team", 1.0)
+    m, known = _known_after(team, 60)
+    assert known.shape == (1, 2) and known.all()  # pooled outside the channel
+    assert m.result().counters["map_updates"] == 0
+
+
+def delivery_and_a_bystander(loss: float):
+    """Robot a delivers part p (in 60-odd steps); robot b, slow and far, cannot come within sight of
+    the goal; part q, behind p in the task graph, is far from both (nobody finds it soon)."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0}
+    d["robots"] = [
+        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
+        {"id": "b", "position": [10.0, 95.0], "heading": 0.0, "speed": 0.3, "capabilities": ["push"], "capacity": 2.0,
+         "detection_range": 1.0},
+    ]
+    d["parts"] = [
+        {"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+        {"id": "q", "position": [95.0, 5.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+    ]
+    d["edges"] = [["p", "q"]]
+    d["communication"] = {"loss": loss, "knowledge": "own"}
+    d["limits"] = {"step_limit": 150}
+    return scenario_from_data(d, "bystander")
+
+
+def test_a_delivery_is_known_only_to_those_who_delivered_it_heard_of_it_or_saw_it():
+    """With every message lost the bystander still believes p undelivered and q's priority
+    unchanged, while the pusher knows both; with none lost the bystander's view of the priorities
+    is the truth (equation 1)."""
+    for loss in (1.0, 0.0):
+        s = delivery_and_a_bystander(loss)
+        m = SteppedMission(s, INTUITIVE, trace=True)
+        m.step(120)
+        res = m.result()
+        assert res.delivered["p"] is not None and res.delivered["q"] is None, res.delivered
+        rob = res.trace.robots
+        assert (np.hypot(rob[:, 1, 0] - 80.0, rob[:, 1, 1] - 50.0) > 5.0 + 1.0).all()  # b never saw the goal
+        _, vrem, vprio, prio = _views(m.state)
+        assert prio[1] > s.priority  # p's priority flowed to q
+        assert not vrem[0, 0] and vprio[0, 1] == prio[1]  # the pusher knows
+        assert res.counters["deliveries_announced"] == 1
+        if loss == 1.0:
+            assert vrem[1, 0] and vprio[1, 1] == s.priority
+        else:
+            assert not vrem[1, 0] and vprio[1, 1] == prio[1]
+
+
+def test_own_knowledge_is_the_same_mission_on_any_grid_and_in_any_batch():
+    """The grids are ours (no answer may change); nor may the batch a mission runs in."""
+    from rescuebots.engine.api import evaluate
+    from rescuebots.scenarios.library import load_named_scenario
+
+    s0 = load_named_scenario("paper50-03")
+    s = s0.model_copy(update={"communication": s0.communication.model_copy(update={"knowledge": "own"})})
+    a = SteppedMission(s, INTUITIVE, seed=4, trace=True)
+    b = SteppedMission(s, INTUITIVE, seed=4, trace=True, grids=False)
+    a.step(s.limits.step_limit)
+    b.step(s.limits.step_limit)
+    assert result_digest(a.result()) == result_digest(b.result())
+    one = run_mission(s, INTUITIVE, seed=4)
+    assert one.steps == a.result().steps
+    assert one.counters["map_updates"] > 0
+    # in a batch, beside its team-knowledge twin
+    from rescuebots.scenarios.library import Suite
+
+    ev = evaluate(Suite(name="mix", scenarios=(s0, s)), INTUITIVE[None, :], trials=1, seed=4)
+    assert int(ev.steps[0, 0, 1]) == one.steps
