@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from rescuebots.engine import kernel as K
+from rescuebots.engine.phases.common import MSG_BYTES, MSG_DELIVERED
 from rescuebots.engine.allocators.oracle import linear_sum_assignment
 from rescuebots.engine.api import evaluate, run_mission
 from rescuebots.model.io import scenario_from_data
@@ -23,7 +24,12 @@ BASELINES = ("auction", "oracle")
 def test_each_baseline_delivers_a_lone_light_part(alloc):
     res = run_mission(scenario_from_data(base_data(), "lone"), INTUITIVE, allocator=alloc, trace=True)
     assert res.completed and res.allocator == alloc
-    assert res.counters["messages_sent"] == 0 and res.counters["bytes_sent"] == 0
+    # nobody hears anything; the lone robot's only broadcast is its delivery's announcement (knowledge
+    # own, the default), and the oracle sends nothing at all
+    announced = 0 if alloc == "oracle" else 1
+    assert res.counters["messages_sent"] == 0 and res.counters["deliveries_announced"] == announced
+    assert res.counters["bytes_sent"] == announced * MSG_BYTES[MSG_DELIVERED]
+    assert all(res.counters[k] == 0 for k in ("calls", "bids", "claims", "awards", "map_updates"))
 
 
 @pytest.mark.parametrize("alloc", BASELINES)

@@ -83,7 +83,9 @@ def test_the_addressing_grid_gives_the_recipients_a_look_at_everyone_gives(relay
     from rescuebots.model.io import to_data
 
     d = to_data(mission(100, 300))
-    d["communication"] = {"loss": 0.0, "range": 25.0, "relay": relay}
+    # pooled knowledge: map updates and delivery announcements leave no event in the trace, so the
+    # recipients are counted from the calls, bids and claims alone
+    d["communication"] = {"loss": 0.0, "range": 25.0, "relay": relay, "knowledge": "team"}
     s = scenario_from_data(d, "scale-100")
     res = run_mission(s, W, seed=2, trace=True)
     tr = res.trace.robots

@@ -137,7 +137,7 @@ def test_every_shipped_study_is_valid_and_has_a_quick_version(capsys):
     listed = capsys.readouterr().out
     names = set(shipped())
     assert all(n in listed for n in names)
-    for n in ("team-size", "composition", "comm-range", "failures", "patience"):
+    for n in ("team-size", "composition", "comm-range", "failures", "patience", "knowledge"):
         assert n in names and f"{n}-quick" in names
     for n in names:
         s = load_study(n)
@@ -187,7 +187,8 @@ def test_a_real_local_dask_cluster_gives_the_same_cells(small, tmp_path):
     assert json.dumps(st.experiments("study")[key], sort_keys=True) == json.dumps(st0.experiments("study")[key], sort_keys=True)
 
 
-@pytest.mark.parametrize("name", ["team-size-quick", "composition-quick", "comm-range-quick", "failures-quick", "patience-quick"])
+@pytest.mark.parametrize("name", ["team-size-quick", "composition-quick", "comm-range-quick", "failures-quick", "patience-quick",
+                                  "knowledge-quick"])
 def test_every_quick_study_runs_from_the_command_line(tmp_path, name):
     assert main(["study", name, "--out", str(tmp_path / "r")]) == 0
     answer = (tmp_path / "r" / "answer.md").read_text()

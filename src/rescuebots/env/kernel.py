@@ -25,7 +25,6 @@ from numba.typed import List
 from rescuebots.engine.borrowed import borrow
 from rescuebots.engine.mission import advance
 from rescuebots.engine.phases.common import (
-    DELIVERED,
     FAILED,
     M_CAP,
     M_COST,
@@ -43,6 +42,8 @@ from rescuebots.engine.phases.common import (
     SC_T,
     SEARCH,
     WAIT,
+    gone,
+    prio,
 )
 from rescuebots.engine.state import new_mission
 
@@ -111,9 +112,9 @@ def renew(missions, which: np.ndarray, scen: np.ndarray, trial: np.ndarray, w: n
 @njit(cache=True, error_model="numpy", inline="always")
 def _available(m, r: int, j: int) -> bool:
     """Whether robot ``r`` of mission ``m`` may be sent to part ``j``: it knows of it, can move it,
-    the part is not delivered and is not already its task."""
+    it does not know the part delivered, and the part is not already its task."""
     c = m.c
-    return (m.bd.cb_known[r, j] and m.pt.status[j] != DELIVERED and ((c.caps[r] >> c.pbit[j]) & 1) != 0
+    return (m.bd.cb_known[r, j] and not gone(r, j, c, m.rb, m.pt) and ((c.caps[r] >> c.pbit[j]) & 1) != 0
             and not (m.rb.target[r] == j and m.rb.state[r] != SEARCH))
 
 
@@ -249,7 +250,7 @@ def observe(e: int, m, decide: np.ndarray, msgs: np.ndarray, o_robot: np.ndarray
             po[PF_WEIGHT] = c.pw[j]
             capable = ((c.caps[r] >> c.pbit[j]) & 1) != 0
             po[PF_CAPABLE] = 1.0 if capable else 0.0
-            po[PF_PRIORITY] = pt.prio[j]
+            po[PF_PRIORITY] = prio(r, j, c, rb, pt)  # as it knows it (MODEL.md 14)
             po[PF_COMMITTED] = committed[j]
             po[PF_ATTACHED] = pt.att_cap[j]
             po[PF_MINE] = 1.0 if (rb.target[r] == j and rb.state[r] != SEARCH) else 0.0
@@ -258,7 +259,7 @@ def observe(e: int, m, decide: np.ndarray, msgs: np.ndarray, o_robot: np.ndarray
             gdx = c.gx - x
             gdy = c.gy - y
             po[PF_GOAL] = math.sqrt(gdx * gdx + gdy * gdy) / diag
-            o_pmask[e, r, j] = pt.status[j] != DELIVERED
+            o_pmask[e, r, j] = not gone(r, j, c, rb, pt)
             if decide[e, r] and _available(m, r, j):
                 o_amask[e, r, FIRST_PART + j] = True
         for k in range(msgs.shape[2]):

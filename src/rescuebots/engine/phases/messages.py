@@ -3,7 +3,8 @@ this step's recipients.
 
 Messages are broadcast. Those sent in a step are delivered at the start of the next: each
 recipient hears a call, a bid or a claim and the allocation policy decides what it does
-(:mod:`.allocation`). Recipients are every robot that is not failed (within ``range`` of the
+(:mod:`.allocation`); with ``communication.knowledge: own`` it also hears map updates and delivery
+announcements (MODEL.md 14). Recipients are every robot that is not failed (within ``range`` of the
 sender, or with ``relay`` connected to it through robots within range), kept as a bitset of any
 length (a team is not limited to 64 robots); within a finite range they are found on a grid of
 cells (:func:`neighbourhoods`), so addressing does not grow with the square of the team; each one then misses the

@@ -1,7 +1,9 @@
 """Navigation and the geometry of moving (MODEL.md 2 and 3; ours where the paper is silent).
 
 Straight at the target while the line is clear of known debris (inflated by the body's
-clearance); otherwise down a breadth-first distance field over the known debris on a grid of
+clearance); otherwise down a breadth-first distance field over the known debris (known to the
+team, or to the robot itself with ``communication.knowledge: own``: each map is a row of
+``nav.known`` and ``nav.blocked``) on a grid of
 ``nav_cell`` cells (inflated by the largest body radius plus half a cell), looking up to
 :data:`LOOKAHEAD` cells ahead. Fields are cached per target and rebuilt when the map or the
 target's cell changes (built lazily, as far as the robots ask: :func:`rescuebots.model.grid.field_ready`).

@@ -2,8 +2,10 @@
 where the parts are).
 
 A robot senses debris and parts within its detection range; a busy robot remembers the parts it
-could move that it senses, and goes for them when free (:func:`.movement.search_target`). The team pools the debris it has
-sensed into one map (ours). A part a robot cannot move is broadcast as a call (at most once per
+could move that it senses, and goes for them when free (:func:`.movement.search_target`). The debris
+it senses goes on the map it acts on: the team's pooled map (``communication.knowledge: team``), or
+its own, which it tells the others of by map updates (``own``, MODEL.md 14); with ``own`` a robot
+near the goal also sees the deliveries there (:func:`see_goal`). A part a robot cannot move is broadcast as a call (at most once per
 ``recall_interval``); a searching robot goes for the part it senses that costs it least (equation
 3); a busy one, with conflicts on, weighs a sensed part on its way against its own (the in-bound
 decision, :func:`rescuebots.engine.phases.allocation.inbound`; on its way: :func:`on_the_way`).
