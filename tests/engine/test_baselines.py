@@ -20,13 +20,16 @@ INTUITIVE = load_weights("intuitive")
 BASELINES = ("auction", "oracle")
 
 
+@pytest.mark.parametrize("knowledge", ["team", "own"])
 @pytest.mark.parametrize("alloc", BASELINES)
-def test_each_baseline_delivers_a_lone_light_part(alloc):
-    res = run_mission(scenario_from_data(base_data(), "lone"), INTUITIVE, allocator=alloc, trace=True)
+def test_each_baseline_delivers_a_lone_light_part(alloc, knowledge):
+    d = base_data()
+    d["communication"]["knowledge"] = knowledge
+    res = run_mission(scenario_from_data(d, "lone"), INTUITIVE, allocator=alloc, trace=True)
     assert res.completed and res.allocator == alloc
-    # nobody hears anything; the lone robot's only broadcast is its delivery's announcement (knowledge
-    # own, the default), and the oracle sends nothing at all
-    announced = 0 if alloc == "oracle" else 1
+    # nobody hears anything; with own knowledge the lone robot's only broadcast is its delivery's
+    # announcement, and the oracle (which knows everything) sends nothing at all
+    announced = 1 if knowledge == "own" and alloc != "oracle" else 0
     assert res.counters["messages_sent"] == 0 and res.counters["deliveries_announced"] == announced
     assert res.counters["bytes_sent"] == announced * MSG_BYTES[MSG_DELIVERED]
     assert all(res.counters[k] == 0 for k in ("calls", "bids", "claims", "awards", "map_updates"))

@@ -149,3 +149,24 @@ def test_own_knowledge_is_the_same_mission_on_any_grid_and_in_any_batch():
 
     ev = evaluate(Suite(name="mix", scenarios=(s0, s)), INTUITIVE[None, :], trials=1, seed=4)
     assert int(ev.steps[0, 0, 1]) == one.steps
+
+
+def test_a_searching_robot_forgets_a_remembered_part_it_sees_pushed_by_others():
+    """A robot keeps in mind where it saw a part; when it sees the part itself elsewhere, pushed by
+    others, it forgets it. Before this rule a robot in ``paper50-00`` (seed 11, trial 23) stood for
+    4,700 steps heading for the spot, held up by the very part, which it held up in turn: no
+    searching robot of these missions may stand still for 500 steps."""
+    from rescuebots.engine import kernel as K
+    from rescuebots.scenarios.library import load_named_scenario
+
+    for name, trial in (("paper50-00", 23), ("paper50-21", 24), ("paper50-03", 0), ("paper50-11", 1)):
+        s0 = load_named_scenario(name)
+        s = s0.model_copy(update={"communication": s0.communication.model_copy(update={"knowledge": "own"})})
+        res = run_mission(s, INTUITIVE, seed=11, trial=trial, trace=True)
+        rob = res.trace.robots
+        n = rob.shape[0]
+        for t in range(0, n - 500, 100):
+            still = np.hypot(rob[t + 500, :, 0] - rob[t, :, 0], rob[t + 500, :, 1] - rob[t, :, 1]) < 1e-9
+            searching = (rob[t:t + 501, :, 3] == K.SEARCH).all(axis=0)
+            assert not (still & searching).any(), (name, t, np.nonzero(still & searching)[0])
+        assert res.completed, name

@@ -86,6 +86,13 @@ def search_target(r: int, t: int, c, rb, pt, nav):
             if (gone(r, j, c, rb, pt) if own else pt.status[j] != LYING) or rb.taken_until[r, j] > t:
                 rb.heard_free[r, j] = False
                 continue
+            if own and hyp(pt.px[j] - x[r], pt.py[j] - y[r]) - c.prad[j] <= c.rng[r]:
+                # it sees the part itself, wherever it believed it: lying, it was sensed above and not
+                # taken; pushed by others, or delivered, it is not free: forget it either way
+                if pt.status[j] == DELIVERED:
+                    learn_delivery(r, j, c, rb)
+                rb.heard_free[r, j] = False
+                continue
             # where it believes the part lies (knowledge own), or where it lies
             dd = hyp(rb.mem_x[r, j] - x[r], rb.mem_y[r, j] - y[r]) if own else hyp(pt.px[j] - x[r], pt.py[j] - y[r])
             if dd < md:
