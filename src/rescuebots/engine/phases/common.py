@@ -188,6 +188,13 @@ def map_of(r: int, c) -> int:
 
 
 @njit(cache=True, inline="always")
+def field_row(r: int, fi: int, c) -> int:
+    """The distance-field row robot ``r`` (or the part it leads) steers by toward field ``fi`` of the
+    team's map (a part, or the goal): its own row with ``knowledge: own``."""
+    return r if c.own else fi
+
+
+@njit(cache=True, inline="always")
 def gone(r: int, j: int, c, rb, pt) -> bool:
     """Whether robot ``r`` knows part ``j`` delivered: by its own view with ``knowledge: own``
     (announcements heard, the goal seen, its own deliveries), else the truth."""
@@ -207,6 +214,13 @@ def learn_delivery(r: int, j: int, c, rb) -> None:
     if rb.vrem[r, j]:
         deliver_node(rb.vprio[r], rb.vrem[r], c.ptr, c.aidx, j)
         rb.ndlv[r] += 1
+
+
+@njit(cache=True, inline="always")
+def see_part(r: int, j: int, c, rb, pt) -> None:
+    """Robot ``r`` sees part ``j``: with ``knowledge: own``, a part it sees delivered it knows delivered."""
+    if c.own and pt.status[j] == DELIVERED:
+        learn_delivery(r, j, c, rb)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -27,7 +27,6 @@ from rescuebots.engine.phases.allocation import call_for_helpers
 from rescuebots.engine.phases.common import (
     APPROACH,
     C_ABANDONED,
-    DELIVERED,
     EV_LEAVE,
     FAILED,
     HELP,
@@ -40,11 +39,12 @@ from rescuebots.engine.phases.common import (
     announce_free,
     detach,
     event,
+    field_row,
     gone,
     hyp,
-    learn_delivery,
     map_of,
     remember,
+    see_part,
 )
 from rescuebots.engine.phases.coverage import enter, visits
 from rescuebots.engine.phases.navigation import (
@@ -89,8 +89,7 @@ def search_target(r: int, t: int, c, rb, pt, nav):
             if own and hyp(pt.px[j] - x[r], pt.py[j] - y[r]) - c.prad[j] <= c.rng[r]:
                 # it sees the part itself, wherever it believed it: lying, it was sensed above and not
                 # taken; pushed by others, or delivered, it is not free: forget it either way
-                if pt.status[j] == DELIVERED:
-                    learn_delivery(r, j, c, rb)
+                see_part(r, j, c, rb, pt)
                 rb.heard_free[r, j] = False
                 continue
             # where it believes the part lies (knowledge own), or where it lies
@@ -203,8 +202,8 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
             rb.aim_x[r] = pt.px[j]
             rb.aim_y[r] = pt.py[j]
         adist = hyp(rb.aim_x[r] - rb.x[r], rb.aim_y[r] - rb.y[r])  # to where it believes the part is
-        if pt.status[j] == DELIVERED and c.own and seen:
-            learn_delivery(r, j, c, rb)  # it sees the part at the goal
+        if seen:
+            see_part(r, j, c, rb, pt)  # at the goal, say
         if gone(r, j, c, rb, pt):
             rb.state[r] = SEARCH
             rb.target[r] = -1
@@ -261,7 +260,7 @@ def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, cm,
     ux = tx - x[r]
     uy = ty - y[r]
     if fi >= 0 and c.NO > 0:  # (only when a field can be needed)
-        ux, uy = steer(r, x[r], y[r], tx, ty, c.rrad[r], r if c.own else fi, map_of(r, c), t, c, nav, count)
+        ux, uy = steer(r, x[r], y[r], tx, ty, c.rrad[r], field_row(r, fi, c), map_of(r, c), t, c, nav, count)
     # turn (at most turn_rate) and move forward at speed * cos(remaining error)
     L = math.sqrt(ux * ux + uy * uy)
     if L >= 1e-12:

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.common import C_FIELDS, MOVING, MSG_MAP, PUSH, SC_CUR, SC_T, hyp, post_at
+from rescuebots.engine.phases.common import C_FIELDS, MOVING, MSG_MAP, PUSH, SC_CUR, SC_T, hyp, map_of, post_at
 from rescuebots.model.geometry import (
     point_obstacle_distance,
     point_segment_distance,
@@ -486,7 +486,6 @@ def reveal(k: int, r: int, c, nav, cm, sc: np.ndarray, count: np.ndarray) -> Non
     """Robot ``r`` sensed or bumped into obstacle ``k``: it is marked on the map ``r`` acts on (the
     team's, or its own); with ``knowledge: own`` it tells the others by a map update (MODEL.md 14),
     which goes through the same loss and range as every message."""
-    m = r if c.own else 0
-    learn_obstacle(k, m, c, nav)
+    learn_obstacle(k, map_of(r, c), c, nav)
     if c.own:
         post_at(1 - sc[SC_CUR], MSG_MAP, 0, r, k, 0.0, 0.0, sc[SC_T], 0.0, 0.0, c, cm, count)

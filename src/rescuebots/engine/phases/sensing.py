@@ -38,6 +38,7 @@ from rescuebots.engine.phases.common import (
     event,
     hyp,
     learn_delivery,
+    map_of,
     post,
     prio,
     remember,
@@ -60,7 +61,7 @@ def sense_debris(r: int, c, rb, nav, cm, sc: np.ndarray, count: np.ndarray) -> N
     if ex * ex + ey * ey < so_f[r, 2] * so_f[r, 2]:
         return
     margin = np.inf
-    known = nav.known[r if c.own else 0]
+    known = nav.known[map_of(r, c)]
     if c.onx * c.ony == 1:
         # one cell (few obstacles): all of them, without the grid's indirection
         for k in range(c.NO):

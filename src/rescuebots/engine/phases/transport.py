@@ -43,6 +43,7 @@ from rescuebots.engine.phases.common import (
     SEARCH,
     WAIT,
     event,
+    field_row,
     hyp,
     learn_delivery,
     map_of,
@@ -134,7 +135,7 @@ def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, p
     uy = c.gy - py[j]
     to_goal = hyp(ux, uy)
     if c.NO > 0:
-        ux, uy = steer(c.R + j, px[j], py[j], c.gx, c.gy, clear, lead if c.own else c.P, map_of(lead, c), t, c, nav, count)
+        ux, uy = steer(c.R + j, px[j], py[j], c.gx, c.gy, clear, field_row(lead, c.P, c), map_of(lead, c), t, c, nav, count)
     L = math.sqrt(ux * ux + uy * uy)
     if L <= 1e-12:
         return
