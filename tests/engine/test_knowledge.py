@@ -81,6 +81,9 @@ def test_own_maps_hold_only_what_was_sensed_or_heard():
     assert _sensed_by(heard, m.result(), 0) == {0}  # a knows B only by b's map update
     assert m.result().counters["map_updates"] >= 2
 
+    lost = [e for e in res.trace.event_records(deaf) if e["event"] == "lost" and e["message"] == "map update"]
+    assert lost and {e["obstacle"] for e in lost} == {"A", "B"}  # a trace names every kind of message lost
+
     team = two_far_robots("team", 1.0)
     m, known = _known_after(team, 60)
     assert known.shape == (1, 2) and known.all()  # pooled outside the channel
@@ -170,3 +173,67 @@ def test_a_searching_robot_forgets_a_remembered_part_it_sees_pushed_by_others():
             searching = (rob[t:t + 501, :, 3] == K.SEARCH).all(axis=0)
             assert not (still & searching).any(), (name, t, np.nonzero(still & searching)[0])
         assert res.completed, name
+
+
+@njit
+def _calls(m, r: int, j: int):
+    """The calls from robot ``r`` about part ``j`` in mission ``m``'s message buffers (both: the one
+    being delivered and the one being filled): their priority column (``M_COST``) and their step."""
+    out = []
+    for b in range(2):
+        for q in range(m.cm.nmsg[b]):
+            row = m.cm.msg[b, q]
+            if row[0] == 0 and int(row[2]) == r and int(row[3]) == j:  # M_KIND == MSG_CALL, M_FROM, M_PART
+                out.append((row[4], row[6]))  # M_COST, M_ROUND
+    return out
+
+
+def a_delivery_and_a_waiter(loss: float, knowledge: str = "own"):
+    """Robot a delivers part p (in 60-odd steps); robot b, slow and far from the goal, waits from the
+    start at part q, too heavy for it and behind p in the task graph, and calls for help every 20
+    steps."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0}
+    d["robots"] = [
+        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
+        {"id": "b", "position": [10.0, 95.0], "heading": 0.0, "speed": 0.3, "capabilities": ["push"], "capacity": 2.0,
+         "detection_range": 1.5},
+    ]
+    d["parts"] = [
+        {"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+        {"id": "q", "position": [12.0, 95.0], "radius": 1.0, "weight": 3.5, "capability": "push"},
+    ]
+    d["edges"] = [["p", "q"]]
+    d["communication"] = {"loss": loss, "knowledge": knowledge}
+    d["protocol"] = {"recall_interval": 20}
+    d["limits"] = {"step_limit": 200}
+    return scenario_from_data(d, "waiter")
+
+
+def test_a_call_carries_the_part_s_priority_as_the_caller_knows_it():
+    """b's calls for q carry q's priority as b knows it (issue 12: calls carry the priority at the
+    time of the call): with every message lost, b never hears that p was delivered, so its calls go
+    on carrying q's first priority after the truth has moved on; with none lost, and with the pooled
+    model, they carry the truth once p is delivered."""
+    for loss, knowledge in ((1.0, "own"), (0.0, "own"), (0.0, "team")):
+        s = a_delivery_and_a_waiter(loss, knowledge)
+        m = SteppedMission(s, INTUITIVE, trace=True)
+        seen = {}
+        for _ in range(180):
+            m.step(1)
+            _, vrem, vprio, prio = _views(m.state)
+            for cost, t in _calls(m.state, 1, 1):
+                seen[int(t)] = (cost, vprio[1, 1] if knowledge == "own" else None, prio[1])
+        res = m.result()
+        assert res.delivered["p"] is not None and res.delivered["q"] is None, (loss, knowledge, res.delivered)
+        after = {t: v for t, v in seen.items() if t > res.delivered["p"] + 1}
+        before = {t: v for t, v in seen.items() if t < res.delivered["p"]}
+        assert len(after) >= 3 and len(before) >= 1, (loss, knowledge, sorted(seen))
+        for t, (cost, view, truth) in before.items():
+            assert cost == s.priority, (loss, knowledge, t)
+        for t, (cost, view, truth) in after.items():
+            assert truth > s.priority
+            if knowledge == "own":
+                assert cost == view, (loss, t)  # what b knows
+            expect = s.priority if loss == 1.0 else truth
+            assert cost == expect, (loss, knowledge, t, cost, truth)

@@ -69,7 +69,9 @@ class Trace:
             rec: dict[str, object] = {"step": int(step), "event": K.EVENT_NAMES[k]}
             if r >= 0:
                 rec["robot"] = scenario.robots[int(r)].id
-            if j >= 0:
+            if j >= 0 and k == K.EV_LOST and int(v2) == K.MSG_MAP:  # a map update is about an obstacle
+                rec["obstacle"] = scenario.obstacles[int(j)].id
+            elif j >= 0:
                 rec["part"] = scenario.parts[int(j)].id
             if k == K.EV_CALL:
                 rec["call"] = K.CALL_NAMES[int(v1)]
@@ -84,9 +86,9 @@ class Trace:
                 rec["dropped"] = scenario.parts[int(v2)].id
             elif k in (K.EV_JOIN, K.EV_PUSH, K.EV_DELIVER):
                 rec["capacity"] = round(float(v1), 6)
-            elif k == K.EV_LOST:  # robot: the recipient; part: what the message was about
+            elif k == K.EV_LOST:  # robot: the recipient; part (or obstacle): what the message was about
                 rec["from"] = scenario.robots[int(v1)].id
-                rec["message"] = ("call", "bid", "claim")[int(v2)]
+                rec["message"] = K.MESSAGE_NAMES[int(v2)]
             elif k == K.EV_LEAVE:
                 rec["reason"] = ("not needed", "gave up", "out of patience", "not where announced")[int(v1)]
             out.append(rec)

@@ -48,7 +48,8 @@ cost weights (clipped to [-1, 1], the GA's range) of the immune protocol for the
 (``PART_FEATURES``; what robot ``r`` knows of each part: where it last sensed it or a call said it
 was, or where it is when in sight), ``part_mask`` bool (E, Rmax, Pmax) (known and not delivered),
 ``messages`` float32 (E, Rmax, L, NMSG) (``MESSAGE_FEATURES``: the last ``L`` messages it was
-sent, newest first; positions relative to it), ``action_mask`` bool (E, Rmax, 2 + Pmax),
+sent, newest first; positions relative to it; ``cost`` is a bid's cost, or a call's priority as
+the caller knew it), ``action_mask`` bool (E, Rmax, 2 + Pmax),
 ``robot_mask`` bool (E, Rmax), ``target`` int64 (E, Rmax) (its task's part, -1: none). Lengths
 are over the world's width and height (``dx``, ``dy``) or its diagonal (distances).
 

@@ -166,7 +166,7 @@ class Communication(_Strict):
     loss: float = Field(0.01, ge=0, le=1, description="Probability that a message misses a given recipient.")
     range: float | None = Field(None, gt=0, le=MAX_LENGTH, description="Ours: a message reaches only robots within this range (None: global).")
     relay: bool = Field(False, description="Ours: with a range, robots in range pass messages on (multi-hop, same step).")
-    knowledge: Literal["own", "team"] = Field("team", description=(
+    knowledge: Literal["own", "team"] = Field("own", description=(
         "Ours (MODEL.md 14). own: each robot keeps its own debris map and its own view of the deliveries and priorities, "
         "and learns of the others' only through messages (map updates, delivery announcements) that go through the same "
         "loss and range; team: one pooled map and the true deliveries, the idealised upper bound."))

@@ -80,7 +80,7 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
         ddy = jy - rb.y[r]
         dist = hyp(ddx, ddy)
         theta = angle(rb.hx[r], rb.hy[r], ddx, ddy)
-        go, origin = will_answer(r, j, jx, jy, int(msg[cur, m, M_SUB]), dist, theta, c, rb, pt, dyn)
+        go, origin = will_answer(r, j, jx, jy, int(msg[cur, m, M_SUB]), msg[cur, m, M_COST], dist, theta, c, rb, pt, dyn)
         if go:
             c3 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)
             bd.part[r] = j
@@ -98,10 +98,12 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt
 
 
 @njit(cache=True, error_model="numpy")
-def will_answer(r: int, j: int, jx: float, jy: float, sub: int, dist: float, theta: float, c, rb, pt, dyn):
+def will_answer(r: int, j: int, jx: float, jy: float, sub: int, pj: float, dist: float, theta: float, c, rb, pt, dyn):
     """Whether robot ``r`` answers a call (of subtype ``sub``) for part ``j``, said to be at (jx, jy),
-    ``dist`` away at angle ``theta``: a searching robot does; with conflicts on, a busy one does when the called part costs
-    it less than its own by equation 2 (the in-process decision, or the aiding one for an aid call).
+    ``dist`` away at angle ``theta``, with priority ``pj`` as the caller knew it: a searching robot does; with conflicts
+    on, a busy one does when the called part costs it less than its own by equation 2 (the in-process decision, or the
+    aiding one for an aid call). With ``knowledge: own`` the called part's priority is the call's (MODEL.md 14), its
+    own part's its own view; with ``team`` both are the pooled ones.
 
     Returns:
         ``(go, origin)``: the answer and the decision it comes from (``CONF_*``).
@@ -120,7 +122,7 @@ def will_answer(r: int, j: int, jx: float, jy: float, sub: int, dist: float, the
         o1y = ay - y[r]
         b2 = crossing(x[r], y[r], jx, jy, c.rrad[r], c.rng[r], c, dyn)
         b1 = crossing(x[r], y[r], ax, ay, c.rrad[r], c.rng[r], c, dyn)
-        c2 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], prio(r, j, c, rb, pt), c.rcost[r], b2, True)
+        c2 = cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], pj if c.own else pt.prio[j], c.rcost[r], b2, True)
         c1 = cost(c.w[r], c.norm, hyp(o1x, o1y), c.spd[r], angle(rb.hx[r], rb.hy[r], o1x, o1y),
                   c.pload[o1], prio(r, o1, c, rb, pt), c.rcost[r], b1, True)
         if c2 < c1:
@@ -168,7 +170,7 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
         event(log, t, EV_DROP, r, o1, 0.0, 0.0)
     ax, ay = aim(r, c, rb, pt)
     remember(r, o1, ax, ay, rb)  # the part it dropped, where it believes it lies
-    announce_free(r, o1, nb, t, c, pt, cm, sc, count, log)
+    announce_free(r, o1, nb, t, c, rb, pt, cm, sc, count, log)
 
 
 @njit(cache=True, error_model="numpy")
@@ -215,7 +217,7 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dy
         c3 = cost(c.w[r], c.norm, hyp(ddx, ddy), c.spd[r], angle(rb.hx[r], rb.hy[r], ddx, ddy), c.pload[j], 0.0, c.rcost[r], 0.0, False)
         q = cm.nmsg[nb]
         need = c.pw[j] - pt.att_cap[j]
-        put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, 0.0, need, t, pt.px[j], pt.py[j])
+        put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, prio(r, j, c, rb, pt), need, t, pt.px[j], pt.py[j])
         q += 1
         put(cm.msg[nb, q], MSG_BID, 0, r, j, c3, c.rcapy[r], t, pt.px[j], pt.py[j])
         cm.nmsg[nb] += 2

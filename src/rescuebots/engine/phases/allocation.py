@@ -72,6 +72,7 @@ from rescuebots.engine.phases.common import (
     event,
     go_for,
     post,
+    prio,
 )
 
 #: Allocation policies, by number (``c.allocator``: ``IMMUNE``, ``GREEDY``, ``AUCTION``, ``ORACLE``, ``CBBA``).
@@ -177,7 +178,7 @@ def obey(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, 
             detach(r, j0, c, pt)
             if log.on:
                 event(log, t, EV_DROP, r, j0, 0.0, 0.0)
-            announce_free(r, j0, nb, t, c, pt, cm, sc, count, log)
+            announce_free(r, j0, nb, t, c, rb, pt, cm, sc, count, log)
         if a == ORDER_SEARCH:
             rb.state[r] = SEARCH
             rb.target[r] = -1
@@ -237,5 +238,5 @@ def call_for_helpers(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, 
     if lowest and t - pt.last_call[j] >= c.recall:
         pt.last_call[j] = t
         need = c.pw[j] - pt.att_cap[j]
-        if post(nb, MSG_CALL, CALL_WAIT, r, j, 0.0, need, t, c, cm, count, pt) and log.on:
+        if post(nb, MSG_CALL, CALL_WAIT, r, j, prio(r, j, c, rb, pt), need, t, c, cm, count, pt) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_WAIT), need)

@@ -33,13 +33,14 @@ NO_ORDER, ORDER_SEARCH = -2, -1
 # update names an obstacle the sender sensed or bumped into (in ``M_PART``), and a delivery
 # announcement the part delivered.
 MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY, MSG_MAP, MSG_DELIVERED = 0, 1, 2, 3, 4, 5, 6
+MESSAGE_NAMES = ("call", "bid", "claim", "award", "entry", "map update", "delivered")
 #: Bytes on the air of one message of each kind (MSG_*), as a radio would carry it: a header of
 #: kind, sender and part (1 + 2 + 2 bytes) and the fields the kind uses, 4 bytes each: a call its
-#: subtype (1), round, capacity needed and the part's position; a bid cost, capacity, round and
+#: subtype (1), round, capacity needed, the part's priority and its position; a bid cost, capacity, round and
 #: its position; a claim cost, capacity and round; an award its winner (2) and round; an entry its
 #: slot and winner (2), bid, capacity, step and the part's position; a map update and a delivery
 #: announcement the header alone (the obstacle's index, or the part, in its place).
-MSG_BYTES = (5 + 1 + 4 * 4, 5 + 4 * 5, 5 + 4 * 3, 5 + 2 + 4, 5 + 2 + 4 * 5, 5, 5)
+MSG_BYTES = (5 + 1 + 4 * 5, 5 + 4 * 5, 5 + 4 * 3, 5 + 2 + 4, 5 + 2 + 4 * 5, 5, 5)
 CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
 CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
 # Event kinds (trace): columns step, kind, robot, part, value, value2.
@@ -68,6 +69,7 @@ MESSAGE_COUNTERS = tuple(COUNTER_NAMES[k] for k in sorted(set(MSG_COUNTER)))
 
 # Message record columns.
 # ``M_X``, ``M_Y``: where the sender knows the part to be (a call's "location of the screw").
+# ``M_COST``: a bid's cost; for a call, the part's priority as the caller knows it at the time of the call.
 M_KIND, M_SUB, M_FROM, M_PART, M_COST, M_CAP, M_ROUND, M_X, M_Y = 0, 1, 2, 3, 4, 5, 6, 7, 8
 NMF = 9
 
@@ -170,14 +172,14 @@ def remember(r: int, j: int, x: float, y: float, rb) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def announce_free(r: int, j: int, nb: int, t: int, c, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+def announce_free(r: int, j: int, nb: int, t: int, c, rb, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
     """Robot ``r`` has let go of part ``j``: if nobody holds it now (and it is not delivered) it lies
     where it is, and ``r`` announces it as free (a drop call, into buffer ``nb``)."""
     if pt.att_n[j] == 0 and pt.status[j] != DELIVERED:
         if pt.status[j] == MOVING:
             pt.status[j] = LYING
             sc[SC_LYINGVER] += 1
-        if post(nb, MSG_CALL, CALL_DROP, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
+        if post(nb, MSG_CALL, CALL_DROP, r, j, prio(r, j, c, rb, pt), c.pw[j], t, c, cm, count, pt) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
 
 

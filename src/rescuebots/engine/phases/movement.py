@@ -176,7 +176,7 @@ def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np
     count[C_ABANDONED] += 1
     _give_up(r, j, t, 2.0, c, rb, log)
     remember(r, j, pt.px[j], pt.py[j], rb)  # it may come back once others could be free
-    announce_free(r, j, nb, t, c, pt, cm, sc, count, log)
+    announce_free(r, j, nb, t, c, rb, pt, cm, sc, count, log)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

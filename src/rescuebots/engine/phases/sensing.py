@@ -196,7 +196,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
                 rb.announced_at[r, j] = t
-                if post(nb, MSG_CALL, CALL_FOUND, r, j, 0.0, c.pw[j], t, c, cm, count, pt) and log.on:
+                if post(nb, MSG_CALL, CALL_FOUND, r, j, prio(r, j, c, rb, pt), c.pw[j], t, c, cm, count, pt) and log.on:
                     event(log, t, EV_FOUND, r, j, 0.0, 0.0)
                     event(log, t, EV_CALL, r, j, float(CALL_FOUND), c.pw[j])
             continue

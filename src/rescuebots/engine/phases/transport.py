@@ -49,6 +49,7 @@ from rescuebots.engine.phases.common import (
     map_of,
     post,
     post_at,
+    prio,
 )
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
@@ -109,11 +110,11 @@ def arrive(r: int, j: int, t: int, c, rb, pt, log):
 
 
 @njit(cache=True, error_model="numpy")
-def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, pt, cm, count: np.ndarray, log):
+def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, log):
     """A push with difficulty: the lead pusher calls for aid."""
     pt.last_aid[j] = t
     pt.aid_open[j] = True
-    if post(nb, MSG_CALL, CALL_AID, lead, j, 0.0, c.pload[j] - capsum, t, c, cm, count, pt):
+    if post(nb, MSG_CALL, CALL_AID, lead, j, prio(lead, j, c, rb, pt), c.pload[j] - capsum, t, c, cm, count, pt):
         count[C_AIDS] += 1
         if log.on:
             event(log, t, EV_CALL, lead, j, float(CALL_AID), c.pload[j] - capsum)
@@ -301,7 +302,7 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: 
         elif v < c.thr * vmax and c.conflicts and t - pt.last_aid[j] >= c.aid_every:
             # a pusher pushes with difficulty (its speed below the threshold of its own maximum: the
             # fastest pusher's first) and more capacity would speed the part up: the lead calls for aid
-            _aid(j, lead, capsum, t, nb, c, pt, cm, count, log)
+            _aid(j, lead, capsum, t, nb, c, rb, pt, cm, count, log)
         _push(j, v, clear, slow, lead, t, c, rb, pt, dyn, nav, cm, sc, count)
         for e in range(start[j], start[j + 1]):  # the pushers turn, at their own rates, to face its way
             r = items[e]
