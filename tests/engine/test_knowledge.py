@@ -90,22 +90,27 @@ def test_own_maps_hold_only_what_was_sensed_or_heard():
     assert m.result().counters["map_updates"] == 0
 
 
-def delivery_and_a_bystander(loss: float):
-    """Robot a delivers part p (in 60-odd steps); robot b, slow and far, cannot come within sight of
-    the goal; part q, behind p in the task graph, is far from both (nobody finds it soon)."""
+def _two_parts_in_a_row(loss: float, knowledge: str, b_range: float, q: dict) -> dict:
+    """Robot a 10 units from part p, robot b slow and far at the top left; part ``q`` (its id, q)
+    behind p in the task graph."""
     d = base_data()
     d["world"] = {"width": 100.0, "height": 100.0}
     d["robots"] = [
         {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
         {"id": "b", "position": [10.0, 95.0], "heading": 0.0, "speed": 0.3, "capabilities": ["push"], "capacity": 2.0,
-         "detection_range": 1.0},
+         "detection_range": b_range},
     ]
-    d["parts"] = [
-        {"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
-        {"id": "q", "position": [95.0, 5.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
-    ]
+    d["parts"] = [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+                  {"id": "q", "radius": 1.0, "capability": "push", **q}]
     d["edges"] = [["p", "q"]]
-    d["communication"] = {"loss": loss, "knowledge": "own"}
+    d["communication"] = {"loss": loss, "knowledge": knowledge}
+    return d
+
+
+def delivery_and_a_bystander(loss: float):
+    """Robot a delivers part p (in 60-odd steps); robot b, slow and far, cannot come within sight of
+    the goal; part q, behind p in the task graph, is far from both (nobody finds it soon)."""
+    d = _two_parts_in_a_row(loss, "own", 1.0, {"position": [95.0, 5.0], "weight": 1.0})
     d["limits"] = {"step_limit": 150}
     return scenario_from_data(d, "bystander")
 
@@ -192,19 +197,7 @@ def a_delivery_and_a_waiter(loss: float, knowledge: str = "own"):
     """Robot a delivers part p (in 60-odd steps); robot b, slow and far from the goal, waits from the
     start at part q, too heavy for it and behind p in the task graph, and calls for help every 20
     steps."""
-    d = base_data()
-    d["world"] = {"width": 100.0, "height": 100.0}
-    d["robots"] = [
-        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
-        {"id": "b", "position": [10.0, 95.0], "heading": 0.0, "speed": 0.3, "capabilities": ["push"], "capacity": 2.0,
-         "detection_range": 1.5},
-    ]
-    d["parts"] = [
-        {"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
-        {"id": "q", "position": [12.0, 95.0], "radius": 1.0, "weight": 3.5, "capability": "push"},
-    ]
-    d["edges"] = [["p", "q"]]
-    d["communication"] = {"loss": loss, "knowledge": knowledge}
+    d = _two_parts_in_a_row(loss, knowledge, 1.5, {"position": [12.0, 95.0], "weight": 3.5})
     d["protocol"] = {"recall_interval": 20}
     d["limits"] = {"step_limit": 200}
     return scenario_from_data(d, "waiter")
