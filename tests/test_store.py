@@ -145,3 +145,29 @@ def test_an_experiment_is_not_resumed_on_another_model(tmp_path, capsys, monkeyp
     assert held() == before
     monkeypatch.setattr(store_mod, "versions", real)
     assert main([*OPT, "--store", str(path), "--resume"]) == 0
+
+
+def test_a_write_ahead_log_left_from_a_deleted_store_is_not_replayed_into_a_new_one(tmp_path, capsys):
+    """Deleting a store while its ``-wal`` file stays (a crash, or ``rm ga.db`` alone): SQLite would
+    replay that log into a new store of the same name, bringing the old experiments back. The
+    store refuses, in one line, and leaves the log and the place untouched."""
+    import shutil
+    import sqlite3
+
+    live = tmp_path / "live.db"
+    con = sqlite3.connect(live)
+    con.execute("PRAGMA journal_mode=WAL")
+    con.execute("CREATE TABLE t (x)")
+    con.execute("INSERT INTO t VALUES (1)")
+    con.commit()
+    wal = tmp_path / "ga.db-wal"
+    shutil.copyfile(tmp_path / "live.db-wal", wal)  # a log whose store is gone
+    con.close()
+    before = wal.read_bytes()
+    assert len(before) > 0
+    with pytest.raises(RescueError, match="write-ahead log ga.db-wal is left"):
+        Store(tmp_path / "ga.db")
+    assert main([*OPT, "--store", str(tmp_path / "ga.db")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "ga.db-wal" in err[0] and "Traceback" not in err[0], err
+    assert not (tmp_path / "ga.db").exists() and wal.read_bytes() == before

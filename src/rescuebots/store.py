@@ -140,7 +140,8 @@ class Store:
 
     Raises:
         RescueError: the file is missing (reading), not a rescuebots store, of another format,
-            being written by another process, or cannot be opened.
+            being written by another process, or cannot be opened; or missing, with the write-ahead
+            log of a deleted store left beside it (which SQLite would replay into a new one).
     """
 
     def __init__(self, path: str | Path, create: bool = True, *, readonly: bool = False, command: str | None = None) -> None:
@@ -155,6 +156,12 @@ class Store:
             self._check_file()
         elif not self.path.parent.is_dir():
             raise RescueError("its folder does not exist; create it first", source=str(self.path))
+        elif (wal := self.path.with_name(self.path.name + "-wal")).exists():
+            # SQLite would replay a log left by a deleted store into the new file: the old store's
+            # experiments would come back, half of them perhaps
+            raise RescueError(f"no store here, but its write-ahead log {wal.name} is left from one that was deleted: "
+                              "restore the store, or move the log (and any -shm file) away; both are left untouched",
+                              source=str(self.path))
         else:
             self._create()
             exists = True
