@@ -10,6 +10,7 @@ from numba import njit
 
 from rescuebots.engine.api import run_mission
 from rescuebots.engine.check import result_digest
+from rescuebots.engine.phases.common import M_COST, M_FROM, M_KIND, M_PART, M_ROUND, MSG_CALL
 from rescuebots.engine.stepping import SteppedMission
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
@@ -91,8 +92,8 @@ def test_own_maps_hold_only_what_was_sensed_or_heard():
 
 
 def _two_parts_in_a_row(loss: float, knowledge: str, b_range: float, q: dict) -> dict:
-    """Robot a 10 units from part p, robot b slow and far at the top left; part ``q`` (its id, q)
-    behind p in the task graph."""
+    """Robot a 10 units from part p, robot b slow and far at the top left, and part q (``q``: its
+    position and weight) behind p in the task graph."""
     d = base_data()
     d["world"] = {"width": 100.0, "height": 100.0}
     d["robots"] = [
@@ -188,8 +189,8 @@ def _calls(m, r: int, j: int):
     for b in range(2):
         for q in range(m.cm.nmsg[b]):
             row = m.cm.msg[b, q]
-            if row[0] == 0 and int(row[2]) == r and int(row[3]) == j:  # M_KIND == MSG_CALL, M_FROM, M_PART
-                out.append((row[4], row[6]))  # M_COST, M_ROUND
+            if row[M_KIND] == MSG_CALL and int(row[M_FROM]) == r and int(row[M_PART]) == j:
+                out.append((row[M_COST], row[M_ROUND]))
     return out
 
 
