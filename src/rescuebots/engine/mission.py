@@ -13,6 +13,11 @@
 :func:`advance` runs ``k`` steps of a :class:`~rescuebots.engine.state.Mission` in one compiled
 call (the run to the end is ``advance(m, limit)``); the state holds everything, so a mission
 advanced 1, 37 or all steps at a time is the same mission.
+
+The phases called every step (and the busiest of their callees) take the mission's handle ``mb``
+and read its counters (``mb.sc``, ``mb.count``) from it rather than taking them as arrays: an array
+argument is reference-counted at every call (a call to the runtime each way, the registers saved
+around it), a field read from a handle is not (:mod:`.borrowed`). Measured: 13% of the engine's time.
 """
 
 from __future__ import annotations
@@ -49,15 +54,15 @@ def advance(m, k: int) -> None:
         cm.nmsg[nb] = 0
         if c.fprob > 0.0:
             faults(t, c, rb, bd, pt, cm, log)
-        obey(nb, t, c, rb, bd, pt, cm, sc, count, log)
-        deliver(cur, nb, t, c, rb, bd, pt, dyn, nav, cm, count, log)
-        settle(nb, t, c, rb, bd, pt, cm, sc, count, log)
-        robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, sc, count, log)
-        parts_move(t, nb, c, rb, pt, dyn, nav, cm, sc, count, log)
+        obey(nb, t, c, rb, bd, pt, cm, b, log)
+        deliver(cur, nb, t, c, rb, bd, pt, dyn, nav, cm, b, log)
+        settle(nb, t, c, rb, bd, pt, cm, b, log)
+        robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, b, log)
+        parts_move(t, nb, c, rb, pt, dyn, nav, cm, b, log)
         move_obstacles(c, rb, pt, dyn)
         for r in range(c.R):
             rb.st_time[r, rb.state[r]] += 1
-        send(nb, t, c, rb, cm, count, log)
+        send(nb, t, c, rb, cm, b, log)
         cur = nb
         sc[SC_CUR] = cur
         if log.on:

@@ -174,8 +174,10 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
 
 
 @njit(cache=True, error_model="numpy")
-def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log):
+def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
     """Step 1b: the bids due now are resolved; winners claim their part and go to help."""
+    sc = mb.sc
+    count = mb.count
     for r in range(c.R):
         j = bd.part[r]
         if j < 0 or bd.round[r] + BID_DELAY > t:

@@ -134,8 +134,10 @@ def saw(r: int, j: int, c, bd, pt) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def settle(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+def settle(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
     """Step 1b: pending decisions are settled; winners go (messages into buffer ``nb``)."""
+    sc = mb.sc
+    count = mb.count
     if c.allocator == GREEDY:
         greedy.settle(t, c, rb, bd, pt, log)
     elif c.allocator == AUCTION:
@@ -145,11 +147,11 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray
     elif c.allocator == CBBA:
         cbba.settle(nb, t, c, rb, bd, pt, cm, count, log)
     elif c.allocator == IMMUNE:
-        immune.resolve_bids(nb, t, c, rb, bd, pt, cm, sc, count, log)
+        immune.resolve_bids(nb, t, c, rb, bd, pt, cm, mb, log)
 
 
 @njit(cache=True, error_model="numpy")
-def obey(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log) -> None:
+def obey(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
     """Step 0b, after the faults and before anything else: the orders given from outside (``bd.order``, set by
     :mod:`rescuebots.env` between two steps, on what the robots were doing then) are carried out,
     and cleared; messages go into buffer ``nb``, sent this step.
@@ -162,6 +164,8 @@ def obey(nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, 
     part it cannot move, or a failed robot. Without orders (every mission but a driven one) this
     is a loop over the robots that finds none.
     """
+    sc = mb.sc
+    count = mb.count
     for r in range(c.R):
         a = bd.order[r]
         if a == NO_ORDER:

@@ -42,10 +42,11 @@ from rescuebots.engine.rng import link_draw_at, link_key
 
 
 @njit(cache=True, error_model="numpy")
-def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, count: np.ndarray, log) -> None:
+def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, mb, log) -> None:
     """Step 1: every message of buffer ``cur`` reaches its recipients, in id order (replies go into buffer ``nb``).
     A map update marks its obstacle on the recipient's own map; a delivery announcement updates its
     view of the task graph (knowledge own, MODEL.md 14)."""
+    count = mb.count
     msg = cm.msg
     rec = cm.rec
     R = c.R
@@ -167,8 +168,9 @@ def address(sender: int, row: np.ndarray, c, rb, cm) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def send(nb: int, t: int, c, rb, cm, count: np.ndarray, log) -> None:
+def send(nb: int, t: int, c, rb, cm, mb, log) -> None:
     """Step 5: the recipients of every message of buffer ``nb`` (sent this step), after loss."""
+    count = mb.count
     msg = cm.msg
     rec = cm.rec
     loss = c.loss

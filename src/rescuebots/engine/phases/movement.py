@@ -33,6 +33,7 @@ from rescuebots.engine.phases.common import (
     LYING,
     MOVING,
     SC_BINNED,
+    SC_DONE,
     SC_LYINGVER,
     SEARCH,
     WAIT,
@@ -57,7 +58,7 @@ from rescuebots.engine.phases.navigation import (
     turn_toward,
 )
 from rescuebots.engine.phases.spatial import bin_points
-from rescuebots.engine.phases.sensing import see_goal, sense_debris, sense_parts
+from rescuebots.engine.phases.sensing import must_look, see_goal, sense_debris, sense_parts
 from rescuebots.engine.phases.transport import CONTACT, arrive
 from rescuebots.engine.rng import uniform, uniform_at
 from rescuebots.model.grid import cell_of
@@ -137,7 +138,7 @@ def waypoint(r: int, t: int, c, rb, nav):
             ccy = (ci + 0.5) * ecell
             dd = hyp(ccx - x[r], ccy - y[r])
             v = visits(rb, r, cc)
-            if not los(x[r], y[r], min(ccx, c.W - 1.0), min(ccy, c.H - 1.0), c.rrad[r], c, nav.known[m]):
+            if not los(x[r], y[r], min(ccx, c.W - 1.0), min(ccy, c.H - 1.0), c.rrad[r], c, nav, m):
                 v += HIDDEN_PENALTY
             if v < bestv or (v == bestv and dd < bestdd):
                 bestv = v
@@ -242,7 +243,7 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
             leave_wait(r, t, nb, c, rb, pt, cm, sc, count, log)
             moves = True
             fi = -2  # it searches at once
-        else:
+        elif t - pt.last_call[rb.target[r]] >= c.recall:  # (the call's own first test: no call in between)
             call_for_helpers(r, t, nb, c, rb, pt, cm, count, log)
     # WAIT, or PUSH: the part moves them
     return moves, tx, ty, fi
@@ -305,10 +306,15 @@ def forward(r: int, v: float, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np
 
 
 @njit(cache=True, error_model="numpy")
-def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
+def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
     """Step 2: robots act one after another, in an order drawn anew each step from the mission's
     order stream (MODEL.md 14: no robot wins a race by its id): the ids in turn from a random first
-    robot, upward or downward. Each senses, decides, then heads somewhere and moves."""
+    robot, upward or downward. Each senses, decides, then heads somewhere and moves.
+
+    ``mb`` is the mission's handle, for its counters (``sc``, ``count``): read here, they are no
+    array arguments, which every call would count (see :mod:`rescuebots.engine.borrowed`)."""
+    sc = mb.sc
+    count = mb.count
     if c.pnx * c.pny > 1 and sc[SC_BINNED] != sc[SC_LYINGVER] + 1:
         # only lying parts are sensed, and a part comes to lie somewhere new only with a new
         # SC_LYINGVER: binned then, the grid holds every lying part where it lies (the others,
@@ -328,9 +334,10 @@ def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, sc: np.ndarray, cou
         if rb.state[r] == FAILED:
             continue
         sense_debris(r, c, rb, nav, cm, sc, count)
-        if c.own:
+        if c.own and rb.ndlv[r] < sc[SC_DONE]:  # (see_goal's own first test)
             see_goal(r, c, rb, pt, sc)
-        sense_parts(r, t, nb, c, rb, bd, pt, dyn, cm, sc, count, log)
+        if must_look(r, rb, sc):
+            sense_parts(r, t, nb, c, rb, bd, pt, dyn, cm, mb, log)
         moves, tx, ty, fi = heading(r, t, nb, c, rb, pt, cm, sc, count, log)
         if not moves:
             continue

@@ -59,14 +59,15 @@ def far(x: float, y: float, margin: float, bb: np.ndarray, k: int) -> bool:
 
 
 @njit(cache=True, error_model="numpy")
-def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.ndarray) -> bool:
-    """Whether the segment keeps ``clear`` away from every known obstacle.
+def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, nav, m: int) -> bool:
+    """Whether the segment keeps ``clear`` away from every obstacle known on debris map ``m``.
 
     Only the obstacles binned in cells the segment's ``clear``-wide band crosses are looked at (row
     by row of the obstacles' grid), so a long line costs its length, not the number of obstacles.
     """
     obs = c.obs
     bb = c.bb
+    known = nav.known  # (read by row m: a row taken out would be an array argument, counted at every call)
     start = c.ostart
     items = c.oitems
     cell = c.ocell
@@ -80,7 +81,7 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.n
     clear_line = True
     if nx * ny == 1:  # one cell (few obstacles): all of them, without the grid's indirection
         for k in range(obs.shape[0]):
-            if _blocks_line(k, x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known):
+            if _blocks_line(k, x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known, m):
                 return False
         return True
     for gy in range(cell_index(ly, cell, ny), cell_index(hy, cell, ny) + 1):
@@ -101,7 +102,7 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.n
         for gx in range(cell_index(min(xa, xb) - clear, cell, nx), cell_index(max(xa, xb) + clear, cell, nx) + 1):
             g = gy * nx + gx
             for e in range(start[g], start[g + 1]):
-                if _blocks_line(items[e], x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known):
+                if _blocks_line(items[e], x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known, m):
                     clear_line = False
                     break
             if not clear_line:
@@ -113,9 +114,10 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, known: np.n
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _blocks_line(k: int, x0: float, y0: float, x1: float, y1: float, clear: float, lx: float, hx: float, ly: float, hy: float,
-                 obs: np.ndarray, bb: np.ndarray, known: np.ndarray) -> bool:
-    """Whether known obstacle ``k`` comes within ``clear`` of the segment (its box [lx, hx] x [ly, hy] first)."""
-    if not known[k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
+                 obs: np.ndarray, bb: np.ndarray, known: np.ndarray, m: int) -> bool:
+    """Whether obstacle ``k``, known on map ``m`` (of ``known``, (maps, obstacles)), comes within ``clear`` of the
+    segment (its box [lx, hx] x [ly, hy] first)."""
+    if not known[m, k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
         return False
     return segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear
 
@@ -359,8 +361,9 @@ def turn_toward(hx: float, hy: float, ux: float, uy: float, cturn: float, sturn:
 
 @njit(cache=True, error_model="numpy")
 def descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndarray, ny: int, nx: int, cell: float, c,
-             known: np.ndarray):
-    """The point to aim at down the distance field ``fv`` from (x, y), up to LOOKAHEAD cells ahead.
+             nav, m: int):
+    """The point to aim at down the distance field ``fv`` from (x, y), up to LOOKAHEAD cells ahead (the
+    lines of sight on debris map ``m``).
 
     Returns:
         ``(sub_x, sub_y)``: a cell centre, or the target itself when the field gives no way.
@@ -396,7 +399,7 @@ def descend(x: float, y: float, tx: float, ty: float, clear: float, fv: np.ndarr
         cc = nxt
         ci = cc // nx
         cj = cc - ci * nx
-        if step == 0 or los(x, y, (cj + 0.5) * cell, (ci + 0.5) * cell, clear, c, known):
+        if step == 0 or los(x, y, (cj + 0.5) * cell, (ci + 0.5) * cell, clear, c, nav, m):
             best = cc
         else:
             break
@@ -427,7 +430,6 @@ def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: in
     ux = tx - x
     uy = ty - y
     map_ver = nav.mapver[m]
-    known = nav.known[m]
     cached = obs.shape[0] == 0 or fi < 0
     if not cached and nav_i[i, 0] == fi and nav_i[i, 1] == map_ver and abs(nav_f[i, 2] - tx) + abs(nav_f[i, 3] - ty) < 0.5:
         if nav_i[i, 2] == 0:
@@ -444,7 +446,7 @@ def steer(i: int, x: float, y: float, tx: float, ty: float, clear: float, fi: in
         nav_i[i, 1] = map_ver
         nav_f[i, 2] = tx
         nav_f[i, 3] = ty
-        if los(x, y, tx, ty, clear, c, known):
+        if los(x, y, tx, ty, clear, c, nav, m):
             nav_i[i, 2] = 0
         else:
             sx, sy = _down_field(x, y, tx, ty, clear, fi, m, c, nav, count)
@@ -467,7 +469,7 @@ def _down_field(x: float, y: float, tx: float, ty: float, clear: float, fi: int,
     if field_ready(nav.blocked[m], nav.fields, nav.field_trust, nav.field_tc, nav.field_level, nav.field_done, nav.field_pending,
                    fi, tc, q, nav.queue):
         count[C_FIELDS] += 1
-    return descend(x, y, tx, ty, clear, nav.fields[fi], c.gny, c.gnx, ncell, c, nav.known[m])
+    return descend(x, y, tx, ty, clear, nav.fields[fi], c.gny, c.gnx, ncell, c, nav, m)
 
 
 @njit(cache=True, error_model="numpy")

@@ -144,10 +144,24 @@ def on_the_way(r: int, ddx: float, ddy: float, dist: float, c, rb, pt) -> bool:
     return L <= 0.0 or (wx * ddx + wy * ddy) >= c.cinbound * L
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def must_look(r: int, rb, sc: np.ndarray) -> bool:
+    """Whether robot ``r`` looks for parts this step (:func:`sense_parts`): a part has come to lie
+    somewhere new since it last looked, or it has moved farther than its margin since (else no lying
+    part can be in range, and a look would find nothing)."""
+    sp_f = rb.sp_f
+    ex = rb.x[r] - sp_f[r, 0]
+    ey = rb.y[r] - sp_f[r, 1]
+    return rb.sp_ver[r] != sc[SC_LYINGVER] or ex * ex + ey * ey >= sp_f[r, 2] * sp_f[r, 2]
+
+
 @njit(cache=True, error_model="numpy")
-def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray, count: np.ndarray, log):
-    """Robot ``r`` looks for lying parts within range; broadcasts those it cannot move, and decides
-    on the cheapest of the others (a searching robot goes for it; a busy one may compete)."""
+def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
+    """Robot ``r`` looks for lying parts within range (called when :func:`must_look`); broadcasts
+    those it cannot move, and decides on the cheapest of the others (a searching robot goes for it;
+    a busy one may compete)."""
+    sc = mb.sc
+    count = mb.count
     st = rb.state[r]
     x = rb.x
     y = rb.y
@@ -156,19 +170,14 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
     py = pt.py
     best = -1
     best_c = np.inf
-    ex = x[r] - sp_f[r, 0]
-    ey = y[r] - sp_f[r, 1]
-    sense = rb.sp_ver[r] != sc[SC_LYINGVER] or ex * ex + ey * ey >= sp_f[r, 2] * sp_f[r, 2]
-    if sense:
-        sp_f[r, 0] = x[r]
-        sp_f[r, 1] = y[r]
-        sp_f[r, 2] = np.inf
-        rb.sp_ver[r] = sc[SC_LYINGVER]
-    n = 0
+    sp_f[r, 0] = x[r]
+    sp_f[r, 1] = y[r]
+    sp_f[r, 2] = np.inf
+    rb.sp_ver[r] = sc[SC_LYINGVER]
     direct = c.pnx * c.pny == 1  # one cell: every part, in id order
-    if sense and direct:
+    if direct:
         n = c.P
-    elif sense:
+    else:
         n, edge = near_parts(r, x[r], y[r], c, pt)
         sp_f[r, 2] = max(0.0, edge - c.rng[r] - c.prmax)  # a part beyond those looked at is out of range by this at least
     cand = pt.cand
@@ -181,7 +190,9 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, sc: np.ndarray,
         rch = c.rng[r] + c.prad[j]
         d2 = ddx * ddx + ddy * ddy
         if d2 > rch * rch:
-            sp_f[r, 2] = min(sp_f[r, 2], math.sqrt(d2) - rch)
+            lim = sp_f[r, 2] + rch
+            if d2 < lim * lim * 1.000001:  # (else it is farther than the margin by far more than rounding: the margin stays)
+                sp_f[r, 2] = min(sp_f[r, 2], math.sqrt(d2) - rch)
             continue
         sp_f[r, 2] = 0.0
         pt.seen[j] = True

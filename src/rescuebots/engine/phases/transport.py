@@ -121,7 +121,7 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, rb, pt, cm, count
 
 
 @njit(cache=True, error_model="numpy")
-def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray):
+def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, pt, dyn, nav, cm, mb):
     """Part ``j`` and its pushers move toward the goal by up to ``v``, steered on the map of its lead
     pusher ``lead`` (the team's, or the lead's own: knowledge own): the part's heading turns at
     most the turn rate of its slowest-turning pusher ``slow``, the move is ``v`` times the cosine of
@@ -130,6 +130,8 @@ def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, p
     walls and the moving obstacles, and (each at its own radius) against the other bodies: robots
     not pushing it and other pushed parts (:func:`.navigation.blocked_move`); the pushers keep their
     places at the part (a rigid translation)."""
+    sc = mb.sc
+    count = mb.count
     px = pt.px
     py = pt.py
     ux = c.gx - px[j]
@@ -263,8 +265,11 @@ def pushers(c, rb, pt) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray, log):
-    """Step 3: every moving part moves with its pushers; a part in the goal is delivered."""
+def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, mb, log):
+    """Step 3: every moving part moves with its pushers; a part in the goal is delivered (``mb``: the
+    mission's handle, for its counters, as in :func:`.movement.robots_act`)."""
+    sc = mb.sc
+    count = mb.count
     pushers(c, rb, pt)
     if c.collide and c.rnx * c.rny > 1 and pt.pstart[c.P] > 0:
         bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)  # bodies (large teams)
@@ -303,7 +308,7 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: 
             # a pusher pushes with difficulty (its speed below the threshold of its own maximum: the
             # fastest pusher's first) and more capacity would speed the part up: the lead calls for aid
             _aid(j, lead, capsum, t, nb, c, rb, pt, cm, count, log)
-        _push(j, v, clear, slow, lead, t, c, rb, pt, dyn, nav, cm, sc, count)
+        _push(j, v, clear, slow, lead, t, c, rb, pt, dyn, nav, cm, mb)
         for e in range(start[j], start[j + 1]):  # the pushers turn, at their own rates, to face its way
             r = items[e]
             rb.hx[r], rb.hy[r] = turn_toward(rb.hx[r], rb.hy[r], pt.phx[j], pt.phy[j], c.cturn[r], c.sturn[r])
