@@ -64,7 +64,6 @@ from rescuebots.engine.phases.common import (
     EV_FOUND,
     GREEDY,
     IMMUNE,
-    MSG_CALL,
     ORACLE,
     WAIT,
     announce_free,
@@ -72,7 +71,7 @@ from rescuebots.engine.phases.common import (
     event,
     go_for,
     post,
-    prio,
+    post_call,
 )
 
 #: Allocation policies, by number (``c.allocator``: ``IMMUNE``, ``GREEDY``, ``AUCTION``, ``ORACLE``, ``CBBA``).
@@ -242,5 +241,5 @@ def call_for_helpers(r: int, t: int, nb: int, c, rb, pt, cm, count: np.ndarray, 
     if lowest and t - pt.last_call[j] >= c.recall:
         pt.last_call[j] = t
         need = c.pw[j] - pt.att_cap[j]
-        if post(nb, MSG_CALL, CALL_WAIT, r, j, prio(r, j, c, rb, pt), need, t, c, cm, count, pt) and log.on:
+        if post_call(nb, CALL_WAIT, r, j, need, t, c, rb, pt, cm, count) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_WAIT), need)

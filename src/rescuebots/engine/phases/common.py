@@ -130,6 +130,13 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def post_call(nb: int, sub: int, r: int, j: int, need: float, t: int, c, rb, pt, cm, count: np.ndarray) -> bool:
+    """Robot ``r`` calls for part ``j`` (a call of kind ``sub``, for capacity ``need``): :func:`post`
+    of a call, which carries the part's priority as ``r`` knows it (MODEL.md 14)."""
+    return post(nb, MSG_CALL, sub, r, j, prio(r, j, c, rb, pt), need, t, c, cm, count, pt)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, x: float, y: float, c, cm,
             count: np.ndarray) -> bool:
     """:func:`post`, the part said to be at (x, y) (where the sender believes it is)."""
@@ -179,7 +186,7 @@ def announce_free(r: int, j: int, nb: int, t: int, c, rb, pt, cm, sc: np.ndarray
         if pt.status[j] == MOVING:
             pt.status[j] = LYING
             sc[SC_LYINGVER] += 1
-        if post(nb, MSG_CALL, CALL_DROP, r, j, prio(r, j, c, rb, pt), c.pw[j], t, c, cm, count, pt) and log.on:
+        if post_call(nb, CALL_DROP, r, j, c.pw[j], t, c, rb, pt, cm, count) and log.on:
             event(log, t, EV_CALL, r, j, float(CALL_DROP), c.pw[j])
 
 

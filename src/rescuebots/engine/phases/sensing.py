@@ -28,7 +28,6 @@ from rescuebots.engine.phases.common import (
     EV_CALL,
     EV_FOUND,
     LYING,
-    MSG_CALL,
     PUSH,
     SC_DONE,
     SC_LYINGVER,
@@ -39,7 +38,7 @@ from rescuebots.engine.phases.common import (
     hyp,
     learn_delivery,
     map_of,
-    post,
+    post_call,
     prio,
     remember,
 )
@@ -207,7 +206,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
             # a part it cannot move: broadcast it (rule 2)
             if t - rb.announced_at[r, j] >= c.recall and pt.att_n[j] == 0:
                 rb.announced_at[r, j] = t
-                if post(nb, MSG_CALL, CALL_FOUND, r, j, prio(r, j, c, rb, pt), c.pw[j], t, c, cm, count, pt) and log.on:
+                if post_call(nb, CALL_FOUND, r, j, c.pw[j], t, c, rb, pt, cm, count) and log.on:
                     event(log, t, EV_FOUND, r, j, 0.0, 0.0)
                     event(log, t, EV_CALL, r, j, float(CALL_FOUND), c.pw[j])
             continue

@@ -35,7 +35,6 @@ from rescuebots.engine.phases.common import (
     EV_PUSH,
     LYING,
     MOVING,
-    MSG_CALL,
     MSG_DELIVERED,
     PUSH,
     SC_DONE,
@@ -47,9 +46,8 @@ from rescuebots.engine.phases.common import (
     hyp,
     learn_delivery,
     map_of,
-    post,
+    post_call,
     post_at,
-    prio,
 )
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
@@ -114,7 +112,7 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, rb, pt, cm, count
     """A push with difficulty: the lead pusher calls for aid."""
     pt.last_aid[j] = t
     pt.aid_open[j] = True
-    if post(nb, MSG_CALL, CALL_AID, lead, j, prio(lead, j, c, rb, pt), c.pload[j] - capsum, t, c, cm, count, pt):
+    if post_call(nb, CALL_AID, lead, j, c.pload[j] - capsum, t, c, rb, pt, cm, count):
         count[C_AIDS] += 1
         if log.on:
             event(log, t, EV_CALL, lead, j, float(CALL_AID), c.pload[j] - capsum)
