@@ -36,12 +36,23 @@ def mission(n: int, steps: int):  # noqa: ANN201 - a Scenario
     boxes: list[tuple[float, float, float, float]] = []
     gap = 3.0 + 2 * nav_cell  # clear of the debris as the navigation grid inflates it
 
-    def spot(margin: float) -> list[float]:
+    placed: dict[tuple[int, int], list[tuple[float, float, float]]] = {}  # bodies so far, binned in 2-unit cells
+
+    def spot(margin: float, radius: float = 0.0) -> list[float]:
+        """A point clear of the goal and the boxes and, for a body of ``radius``, of the bodies placed
+        so far (bodies never overlap: the validator refuses it, MODEL.md 2)."""
         while True:
             p = rng.uniform(margin, side - margin, 2)
             if math.dist(p, goal) > 20.0 and all(not (x0 - gap < p[0] < x1 + gap and y0 - gap < p[1] < y1 + gap)
                                                    for x0, y0, x1, y1 in boxes):
-                return [round(float(v), 2) for v in p]
+                x, y = (round(float(v), 2) for v in p)
+                if radius <= 0.0:
+                    return [x, y]
+                cx, cy = int(x // 2.0), int(y // 2.0)
+                near = [b for i in (-1, 0, 1) for j in (-1, 0, 1) for b in placed.get((cx + i, cy + j), [])]
+                if all((x - bx) ** 2 + (y - by) ** 2 >= (radius + br) ** 2 for bx, by, br in near):
+                    placed.setdefault((cx, cy), []).append((x, y, radius))
+                    return [x, y]
 
     obstacles = []
     for k in range(n // 2):  # small boxes, every one well clear of the goal and of one another
@@ -50,9 +61,9 @@ def mission(n: int, steps: int):  # noqa: ANN201 - a Scenario
         boxes.append((x, y, x + wd, y + ht))
         obstacles.append({"id": f"b{k}", "shape": "rect", "min": [x, y], "max": [round(x + wd, 2), round(y + ht, 2)]})
     caps = ["push", "grip"]
-    robots = [{"id": f"r{k}", "position": spot(2.0), "heading": round(float(rng.uniform(-3, 3)), 2), "speed": 1.0,
+    robots = [{"id": f"r{k}", "position": spot(2.0, 0.5), "heading": round(float(rng.uniform(-3, 3)), 2), "speed": 1.0,
                "capabilities": [caps[k % 2]], "capacity": 2.0, "detection_range": 10.0} for k in range(n)]
-    parts = [{"id": f"p{k}", "position": spot(3.0), "radius": 1.0, "weight": 3.0 if k % 10 == 0 else 1.5, "effort": 1.0,
+    parts = [{"id": f"p{k}", "position": spot(3.0, 1.0), "radius": 1.0, "weight": 3.0 if k % 10 == 0 else 1.5, "effort": 1.0,
               "capability": caps[k % 2]} for k in range(2 * n)]
     data = {"name": f"scale-{n}", "world": {"width": side, "height": side}, "goal": {"position": goal, "radius": 5.0},
             "robots": robots, "parts": parts, "obstacles": obstacles,

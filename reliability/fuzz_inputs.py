@@ -8,8 +8,15 @@ Kinds (round-robin over ``--kinds``): ``text`` (random YAML/JSON text), ``mutate
 scenario with random mutations), ``weights`` (random weight data), ``bounds`` (a scenario with one
 to three fields at or one step beyond a bound of the schema, plus a random mutation; a valid one is
 then run), ``structure`` (nesting, long literals, complex keys, aliases, non-text keys and tags,
-through the scenario, weight and preset readers) and ``run`` (mutated scenarios; every one that
-validates is run to the end).
+through the scenario, weight and preset readers), ``run`` (mutated scenarios; every one that
+validates is run to the end) and ``specs`` (the shipped quick studies and the compare and reproduce
+presets, mutated, written as a file and loaded by the loader the command line uses: it loads, or
+it gives our one-line error; a comparison that loads has distinct arms and condition labels, a
+study distinct cells; nothing is simulated) and ``outputs`` (a random output folder state beside a
+victim folder of the user's: foreign, edited, deleted and linked files, links out, forged and stale
+markers, nested outputs, ``.``; then an output folder of some kind is written over it; anything but
+the command's own unedited files changed or removed is a finding; see
+:mod:`reliability.output_attacks`).
 """
 
 from __future__ import annotations
@@ -38,7 +45,12 @@ WORDS = ["run", "evaluate", "scenarios", "validate", "show", "schema", "list", "
          "smoke", "nope", "--suite", "--weights", "--trials", "--seed", "--json", "--store", "--out", "--no-conflicts",
          "intuitive", "-1", "0", "2", "x.yaml", "--bogus", "--count", "--help", "generate", "export", "--no-python",
          "--trial", "2147483648", "9223372036854775808", "--dask", "nonsense", "--experiment"]
-KINDS = ("text", "mutated", "weights", "bounds", "structure", "run")
+KINDS = ("text", "mutated", "weights", "bounds", "structure", "run", "specs", "outputs")
+#: Values a study or preset file might plausibly hold by mistake (pairs out of order, empty lists,
+#: markup, names with spaces, the held-out suite, factor names as values).
+SPEC_ATOMS = ["abc", "x y", "[/b]", "[bold]x", [5, 2], [3, 3], [0, 0], [1, 1000], [], [None], [0.1, 0.1000001], ["chain"],
+              ["nosuch"], {"pusher": 1}, {"pusher": 1, "gripper": 0}, "smoke", "test50", "paper50", "cart", "intuitive", "greedy",
+              "team.size", "communication.range", "compare-paper", "quick", 10**6, 2**63, 1e6, 0.5, 25, 3]
 WEIGHT_BASE = {"distance": 1, "velocity": 0, "angle": 0, "effort": 0, "priority": 0, "cost": 0, "obstacles": 0}
 
 
@@ -53,7 +65,8 @@ def paths(d, prefix=()):
             yield from paths(v, (*prefix, i))
 
 
-def mutate(rng, d, all_paths, times=(1, 4)):
+def mutate(rng, d, all_paths, times=(1, 4), atoms=None):
+    atoms = atoms or ATOMS
     d = copy.deepcopy(d)
     for _ in range(rng.randint(*times)):
         path = rng.choice(all_paths)
@@ -65,14 +78,53 @@ def mutate(rng, d, all_paths, times=(1, 4)):
             if op < 0.3:
                 del node[path[-1]]
             elif op < 0.8:
-                node[path[-1]] = copy.deepcopy(rng.choice(ATOMS)) if rng.random() < 0.7 else rng.uniform(-1e3, 1e3)
+                node[path[-1]] = copy.deepcopy(rng.choice(atoms)) if rng.random() < 0.7 else rng.uniform(-1e3, 1e3)
             elif isinstance(node, list):
                 node.append(copy.deepcopy(node[path[-1]]))
             elif isinstance(node, dict):
-                node["extra" + str(rng.randint(0, 9))] = copy.deepcopy(rng.choice(ATOMS))
+                node["extra" + str(rng.randint(0, 9))] = copy.deepcopy(rng.choice(atoms))
         except (KeyError, IndexError, TypeError):
             pass
     return d
+
+
+def spec_bases():
+    """The spec files the ``specs`` kind mutates: (loader, data) for every shipped quick study (the
+    full ones hold the same fields, and take seconds to check) and every compare and reproduce preset
+    written out whole (the full presets on the smoke suite, and cart as the held-out suite, to keep
+    each load short)."""
+    from rescuebots.experiment import compare, reproduce, study
+
+    out = [("study", parse_text(p.read_text(), str(p))) for name, p in study.shipped().items() if name.endswith("-quick")]
+    out += [("compare", {"base": n, **v, "suite": "smoke"}) for n, v in compare.PRESETS.items()]
+    out += [("reproduce", {"base": n, **v, "suite": "smoke", "test_suite": "cart"}) for n, v in reproduce.PRESETS.items()]
+    return out
+
+
+def load_spec(loader, data, folder, rng):
+    """Write ``data`` as a YAML or JSON file and load it as the command line would; check what loads."""
+    import yaml
+
+    from rescuebots.experiment.compare import conditions, load_compare_preset
+    from rescuebots.experiment.reproduce import load_preset
+    from rescuebots.experiment.study import cells, load_study
+
+    if rng.random() < 0.5:
+        f = folder / f"{loader}.json"
+        f.write_text(json.dumps(data))
+    else:
+        f = folder / f"{loader}.yaml"
+        f.write_text(yaml.safe_dump(data, sort_keys=False))
+    if loader == "study":
+        st = load_study(str(f))
+        cl = cells(st)
+        assert len({json.dumps(c, sort_keys=True) for c in cl}) == len(cl), "a study accepted with two equal cells"
+    elif loader == "compare":
+        st = load_compare_preset(str(f))
+        labels = [c.label for c in conditions(st)]
+        assert len(set(labels)) == len(labels) and len(set(st["arms"])) == len(st["arms"]), "a comparison accepted with repeated levels"
+    else:
+        load_preset(str(f))
 
 
 def random_text(rng):
@@ -92,6 +144,7 @@ class Fuzzer:
         self.full_paths = list(paths(self.full))
         self.bounds = bounds()
         self.counts = {k: 0 for k in KINDS} | {"valid": 0, "ran": 0, "our_error": 0}
+        self._specs = None
         self.run_seconds = 0.0
 
     def _run(self, s) -> None:
@@ -152,6 +205,20 @@ class Fuzzer:
                     f.write_text(text)
                     load_preset(str(f))
                 self.counts["valid"] += 1
+            elif kind == "specs":
+                if self._specs is None:
+                    self._specs = [(loader, data, list(paths(data))) for loader, data in spec_bases()]
+                loader, data, all_paths = rng.choice(self._specs)
+                load_spec(loader, mutate(rng, data, all_paths, times=(1, 3), atoms=ATOMS + SPEC_ATOMS * 2), self.folder, rng)
+                self.counts["valid"] += 1
+            elif kind == "outputs":
+                from reliability.output_attacks import attack_write_folder, random_state
+
+                with tempfile.TemporaryDirectory(dir=self.folder) as d:
+                    if attack_write_folder(Path(d), **random_state(rng)):
+                        self.counts["our_error"] += 1
+                    else:
+                        self.counts["valid"] += 1
             else:  # run: whatever validates, runs
                 s = self._validate(mutate(rng, self.cart, self.cart_paths, times=(1, 3)), "r.yaml")
                 self._run(s)

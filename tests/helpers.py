@@ -73,9 +73,9 @@ def check_invariants(s, res) -> None:
     assert sum(sum(v.values()) for v in res.state_steps.values()) == res.steps * len(s.robots)
 
 
-def kill_after_generations(proc, db, n: int, timeout: float = 120.0, table: str = "generations") -> None:
-    """SIGKILL ``proc`` once the store ``db`` holds ``n`` committed rows of ``table`` (generations,
-    or a comparison's chunks), or fail."""
+def kill_after_generations(proc, db, n: int, timeout: float = 120.0, table: str = "generations", sig: int | None = None) -> None:
+    """SIGKILL ``proc`` (or send it ``sig``, and wait for it to end) once the store ``db`` holds
+    ``n`` committed rows of ``table`` (generations, or a comparison's chunks), or fail."""
     import os
     import signal
     import sqlite3
@@ -93,8 +93,8 @@ def kill_after_generations(proc, db, n: int, timeout: float = 120.0, table: str 
         if have >= n:
             break
     assert proc.poll() is None, "the run ended before it could be killed"
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
+    os.kill(proc.pid, signal.SIGKILL if sig is None else sig)
+    proc.wait(timeout=timeout)
 
 
 def read_csv(path) -> list[list[str]]:  # noqa: ANN001

@@ -149,7 +149,10 @@ class Store:
         self.readonly = readonly
         self._lock: Any = None
         self._session: tuple[int, float] | None = None
-        exists = self.path.exists()
+        if len(self.path.name.encode()) > 255 - len("-journal"):  # SQLite's journal beside it needs a name too
+            raise RescueError("has a name too long for a store (at most 247 bytes, for SQLite's journal files beside it); "
+                              "give a shorter --store name", source=str(self.path))
+        exists = os.path.lexists(self.path)
         if not exists and (readonly or not create):
             raise RescueError("no such store; check the path", source=str(self.path))
         if exists:
@@ -189,8 +192,17 @@ class Store:
 
     # ---- opening ----------------------------------------------------------------------------------
     def _check_file(self) -> None:
+        import stat
+
         if self.path.is_dir():
             raise RescueError("is a folder, not a store file", source=str(self.path))
+        try:
+            mode = os.stat(self.path).st_mode
+        except OSError as e:
+            raise RescueError(f"cannot be read ({e.strerror})", source=str(self.path)) from None
+        if not stat.S_ISREG(mode):
+            # a named pipe would block the open below for ever, a device would be read or written
+            raise RescueError("is not a regular file (a pipe, a device or a socket); give a store file name", source=str(self.path))
         try:
             with open(self.path, "rb") as f:
                 head = f.read(16)
@@ -207,7 +219,7 @@ class Store:
         import tempfile
 
         try:
-            fd, name = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".new", dir=self.path.parent)
+            fd, name = tempfile.mkstemp(prefix=".rescuebots-store-", suffix=".new", dir=self.path.parent)  # short: any store name fits
             os.close(fd)
             os.unlink(name)
             db = sqlite3.connect(name, isolation_level=None)

@@ -107,3 +107,15 @@ def test_the_installed_command_exits_2_without_a_traceback(tmp_path):
     p = subprocess.run([sys.executable, "-m", "rescuebots.cli.main", "run", str(tmp_path / "missing.yaml")], capture_output=True, text=True)
     assert p.returncode == 2
     assert p.stderr.strip().endswith("no such file; check the path") and "Traceback" not in p.stderr
+
+
+def test_validate_refuses_two_files_of_one_folder_with_the_same_name(tmp_path, capsys):
+    from rescuebots.cli.main import main as cli
+
+    assert cli(["scenarios", "export", "smoke", "--out", str(tmp_path / "s")]) == 0
+    (tmp_path / "s" / "copy.yaml").write_bytes((tmp_path / "s" / "smoke-00.yaml").read_bytes())
+    capsys.readouterr()
+    assert cli(["scenarios", "validate", str(tmp_path / "s")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "smoke-00" in err and "copy.yaml" in err and "distinct names" in err
+    assert cli(["scenarios", "validate", str(tmp_path / "s" / "smoke-00.yaml"), str(tmp_path / "s" / "copy.yaml")]) == 0  # files, not a suite

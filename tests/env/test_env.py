@@ -201,6 +201,80 @@ def test_bad_actions_are_refused_in_one_line():
         wenv.step(np.full((2, 7), np.nan))
 
 
+@pytest.mark.parametrize("bad, msg", [
+    ({"num_envs": 2.7}, "num_envs must be a whole number from 1"),
+    ({"num_envs": True}, "num_envs must be a whole number"),
+    ({"num_envs": 10**7}, "num_envs must be a whole number from 1 to 1,000,000"),
+    ({"decision_interval": 1.5}, "decision_interval must be a whole number"),
+    ({"max_skip": -1}, "max_skip must be a whole number from 0"),
+    ({"messages": 0}, "messages must be a whole number from 1"),
+    ({"threads": 0}, "threads must be a whole number from 1"),
+    ({"reward": "shaped", "delivery_bonus": float("nan")}, "delivery_bonus must be a finite number >= 0"),
+    ({"reward": "shaped", "delivery_bonus": float("inf")}, "delivery_bonus must be a finite number"),
+    ({"reward": "shaped", "delivery_bonus": -5.0}, "delivery_bonus must be a finite number >= 0"),
+    ({"delivery_bonus": "10"}, "delivery_bonus must be a finite number"),
+    ({"conflicts": "no"}, "conflicts must be True or False"),
+    ({"per_robot": None}, "per_robot must be True or False"),
+    ({"autoreset": 1}, "autoreset must be True or False"),
+    ({"weights": [1e308] + [0.0] * 6}, r"weights must lie in \[-1000, 1000\]"),
+    ({"weights": [float("nan")] * 7}, "weights must be finite"),
+    ({"allocator": 3}, "allocator must be a policy's name"),
+    ({"mode": ["allocation"]}, "unknown mode"),
+])
+def test_every_option_is_checked_for_type_finiteness_and_range(bad, msg):
+    with pytest.raises(ValueError, match=msg) as e:
+        BatchedRescueEnv(SMOKE, **bad)
+    assert "\n" not in str(e.value)
+
+
+def test_the_scenarios_must_be_scenarios():
+    with pytest.raises(ValueError, match=r"scenarios\[1\] must be a Scenario"):
+        BatchedRescueEnv([SMOKE[0], {"name": "x"}])
+    with pytest.raises(ValueError, match="scenarios must be a list of Scenario objects"):
+        BatchedRescueEnv(SMOKE[0])
+
+
+@pytest.mark.parametrize("kw, msg", [
+    ({"seed": 1.5}, "seed must be a whole number"),
+    ({"seed": -1}, "seed must be a whole number from 0"),
+    ({"seed": 2**64}, "seed must be a whole number"),
+    ({"seed": "3"}, "seed must be a whole number"),
+    ({"episode": 1.5}, "episode must be a whole number"),
+    ({"episode": -1}, "episode must be a whole number from 0"),
+    ({"episode": 2**63 - 1}, "episode must be a whole number from 0 to 9,223,372,036,854,775,806"),  # two envs: 2**63 - 1 is the last
+    ({"episodes": np.array([2**63, 0], dtype=np.uint64)}, "episodes must be 2 integers from 0 to 2\\*\\*63 - 1"),
+    ({"episodes": [0.5, 1.0]}, "episodes must be 2 integers"),
+    ({"episodes": [0, 1], "episode": 3}, "episode or episodes, not both"),
+])
+def test_every_reset_argument_is_checked_and_a_refused_reset_changes_nothing(kw, msg):
+    env = BatchedRescueEnv(SMOKE, num_envs=2)
+    env.reset(seed=3, episode=10)
+    with pytest.raises(ValueError, match=msg):
+        env.reset(**kw)
+    assert env._seed == 3 and env._info()["episode"].tolist() == [10, 11]
+
+
+def test_episode_numbers_never_wrap_to_negative():
+    """Episodes are int64 (the engine's trials): from 0 a run would need 9.2e18 of them to reach the
+    bound; started next to it, the last episodes play and the auto-reset past it is refused."""
+    from rescuebots.model.io import scenario_from_data, to_data
+
+    short = scenario_from_data(to_data(SMOKE[0]) | {"name": SMOKE[0].name, "limits": {"step_limit": 3, "penalty": 3}}, "short")
+    env = BatchedRescueEnv([short], num_envs=2)
+    top = 2**63 - 1
+    env.reset(seed=0, episode=top - 1)
+    assert env._info()["episode"].tolist() == [top - 1, top]
+    with pytest.raises(ValueError, match="would pass 2\\*\\*63 - 1"):
+        for _ in range(10):
+            _, _, term, _, info = env.step(np.zeros((2, env.max_robots), np.int64))
+            assert (info["episode"] >= 0).all()
+    assert env._info()["episode"].tolist() == [top - 1, top]  # refused before any episode moved on
+    with pytest.raises(ValueError, match="would pass 2\\*\\*63 - 1"):
+        env.reset()  # the next episodes would be 2**63 and on
+    env.reset(episode=top - 1)
+    assert env.result(1).trial == top  # the last trial the engine takes, played in full
+
+
 def test_the_core_imports_without_the_rl_extra():
     code = ("import sys; sys.modules['gymnasium'] = None; sys.modules['pettingzoo'] = None\n"
             "from rescuebots.env import BatchedRescueEnv\n"
@@ -312,6 +386,18 @@ def test_the_vector_face_keeps_its_spaces_and_reproduces_the_immune_missions():
     w.action_space.seed(0)
     obs, *_ = w.step(w.action_space.sample())
     assert w.observation_space.contains(obs)
+
+
+def test_the_faces_pass_the_episode_option_to_the_core_unchanged():
+    pytest.importorskip("gymnasium", reason="the rl extra (gymnasium) is not installed")
+    from rescuebots.env.parallel import RescueParallelEnv
+    from rescuebots.env.vector import RescueVectorEnv
+
+    for env in (RescueParallelEnv(SMOKE), RescueVectorEnv(SMOKE, num_envs=2)):
+        with pytest.raises(ValueError, match="episode must be a whole number"):
+            env.reset(seed=0, options={"episode": 1.5})  # refused, not truncated to 1
+        with pytest.raises(ValueError, match="seed must be a whole number"):
+            env.reset(seed=2.5)
 
 
 def test_the_checkers_environment_rows_pass():

@@ -69,9 +69,18 @@ HAND_MADE = {
                                       {"id": "w3", "shape": "rect", "min": [26.0, 59.0], "max": [34.0, 60.0]},
                                       {"id": "w4", "shape": "rect", "min": [26.0, 40.0], "max": [34.0, 41.0]}]}, "parts[0].position"),
     "goal too small to enter between debris": ({"goal": {"position": [80.0, 50.0], "radius": 0.3},
+                                                "parts": [{"id": "p", "position": [30.0, 50.0], "radius": 0.3, "weight": 1.0,
+                                                           "capability": "push"}],
                                                 "obstacles": [{"id": "a", "shape": "rect", "min": [76.0, 40.0], "max": [79.6, 60.0]},
                                                               {"id": "b", "shape": "rect", "min": [80.4, 40.0], "max": [84.0, 60.0]}]},
                                                "robots[0].position"),
+    "goal smaller than a part": ({"goal": {"position": [80.0, 50.0], "radius": 0.05}}, "goal.radius"),
+    "penalty below the step limit": ({"limits": {"penalty": 4000}}, "limits.penalty"),
+    "robots overlapping": ({"robots": [{"id": "a", "position": [20.0, 50.0], "capabilities": ["push"], "capacity": 2.0},
+                                       {"id": "b", "position": [20.5, 50.3], "capabilities": ["push"], "capacity": 2.0}]},
+                           "robots[1].position"),
+    "a robot on a part": ({"robots": [{"id": "a", "position": [30.5, 50.5], "capabilities": ["push"], "capacity": 2.0}]},
+                          "parts[0].position"),
 }
 
 
@@ -111,9 +120,9 @@ def test_distinct_capabilities_over_the_team_and_over_a_suite_are_bounded(tmp_pa
 
 
 def test_a_trace_that_cannot_fit_in_memory_is_refused_before_it_starts(tmp_path, capsys):
-    d = base_data(limits={"step_limit": 1_000_000})
-    d["robots"] = [dict(d["robots"][0], id=f"r{i}", position=[5.0 + i, 10.0]) for i in range(60)]
-    d["parts"] = [dict(d["parts"][0], id=f"p{i}", position=[5.0 + i, 30.0]) for i in range(60)]
+    d = base_data(limits={"step_limit": 1_000_000, "penalty": 10_000_000})
+    d["robots"] = [dict(d["robots"][0], id=f"r{i}", position=[5.0 + i, 10.0]) for i in range(60)]  # touching, not overlapping
+    d["parts"] = [dict(d["parts"][0], id=f"p{i}", position=[5.0 + i, 30.0], radius=0.5) for i in range(60)]
     f = tmp_path / "long.json"
     f.write_text(json.dumps(d))
     assert main(["run", str(f), "--trace", str(tmp_path / "t.jsonl")]) == 2

@@ -70,6 +70,49 @@ def test_bad_weight_files(tmp_path, text, expect):
     assert expect in str(e.value) and str(e.value).startswith(str(f))
 
 
+@pytest.mark.parametrize("text, field", [
+    ("distance: 1.0e+308\nvelocity: 0\nangle: 1\neffort: -1\npriority: 0\ncost: 0\nobstacles: 0\n", "distance"),
+    ("[0, 0, 0, 0, 0, 0, -1000.5]\n", "[6]"),
+    ("{weights: {distance: 1, velocity: 0, angle: 1, effort: 1001, priority: 0, cost: 0, obstacles: 0}}\n", "effort"),
+])
+def test_weights_beyond_the_bound_are_refused(tmp_path, text, field):
+    f = tmp_path / "big.yaml"
+    f.write_text(text)
+    with pytest.raises(RescueError) as e:
+        load_weights(f)
+    assert str(e.value).startswith(f"{f}: {field}: must be between -1000 and 1000") and "\n" not in str(e.value)
+    f.write_text("[1000, -1000, 0, 0, 0, 0, 0]\n")  # on the bound: accepted
+    assert load_weights(f).tolist() == [1000, -1000, 0, 0, 0, 0, 0]
+    assert all(abs(x) <= 1 for name in NAMED for x in NAMED[name].values())  # the paper's sets, in the optimisers' box
+
+
+def test_weights_named_in_presets_and_studies_are_bounded_too(tmp_path):
+    from rescuebots.experiment.compare import load_compare_preset
+    from rescuebots.experiment.study import load_study
+
+    w = tmp_path / "huge.yaml"
+    w.write_text("[1.0e+308, 0, 0, 0, 0, 0, 0]\n")
+    preset = tmp_path / "p.yaml"
+    preset.write_text(f"base: compare-quick\nga_weights: {w}\n")
+    with pytest.raises(RescueError) as e:
+        load_compare_preset(str(preset))
+    assert e.value.field == "ga_weights" and "between -1000 and 1000" in str(e.value)
+    study = tmp_path / "s.yaml"
+    study.write_text(f"name: s\nbase: {{suite: smoke, weights: {w}}}\nfactors: {{conflicts: [true, false]}}\ntrials: 1\n")
+    with pytest.raises(RescueError) as e:
+        load_study(str(study))
+    assert e.value.field == "base.weights" and "between -1000 and 1000" in str(e.value)
+
+
 def test_unknown_weight_name():
     with pytest.raises(RescueError, match="unknown weight set"):
         load_weights("best-ever")
+
+
+def test_the_python_api_bounds_weights_as_the_files_do():
+    from rescuebots.engine.api import run_mission
+    from rescuebots.scenarios.library import load_suite
+
+    sc = load_suite("smoke").scenarios[0]
+    with pytest.raises(ValueError, match=r"\[-1000, 1000\]"):
+        run_mission(sc, [1e308] + [0.0] * 6)

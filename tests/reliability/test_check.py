@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from rescuebots.cli.main import main
@@ -22,6 +24,8 @@ def test_check_command(capsys):
     assert main(["check", "smoke-00", "--no-python"]) == 0
     out = capsys.readouterr().out
     assert "0 failed" in out and "FAIL" not in out
+    rows = [ln for ln in out.splitlines() if ln.startswith("pass")]
+    assert rows and all(re.fullmatch(r"[0-9a-f]{16}", ln.split()[-1]) for ln in rows), rows  # a digest in every row
     assert main(["check", "nope"]) == 2
 
 

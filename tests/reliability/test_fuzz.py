@@ -114,3 +114,21 @@ def test_bounds_structure_attacks_and_validated_files_that_run(tmp_path, kind):
     assert fz.counts["our_error"] > 0
     if kind != "structure":
         assert fz.counts["ran"] > 0, "no input validated, so none was run"
+
+
+def test_mutated_study_and_preset_files_load_or_give_our_one_line_error(tmp_path):
+    """The hand-run fuzzer's ``specs`` class, 200 inputs: the shipped quick studies and the compare and
+    reproduce presets, mutated, written as files and loaded as the command line loads them (nothing
+    is simulated). A finding is any other exception, a multi-line error, or a comparison or study
+    accepted with a level twice. Each spec unmutated must load: a loader that refuses everything
+    would pass the rest."""
+    import random
+
+    from reliability.fuzz_inputs import Fuzzer, load_spec, spec_bases
+
+    for loader, data in spec_bases():
+        load_spec(loader, data, tmp_path, random.Random(0))
+    fz = Fuzzer(seed=5, folder=tmp_path)
+    findings = [f for f in (fz.one("specs") for _ in range(200)) if f is not None]
+    assert findings == []
+    assert fz.counts["our_error"] > 0 and fz.counts["valid"] > 0

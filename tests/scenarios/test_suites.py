@@ -73,3 +73,24 @@ def test_test50_is_held_out_fifty_from_another_seed_with_the_same_generator():
     assert manifest("test50")["seed"] != manifest("paper50")["seed"]
     # no scenario of the held-out suite is one of the training suite's, in any part
     assert not any(a.robots == b.robots or a.parts == b.parts for a in test for b in train)
+
+
+def test_a_folder_whose_files_share_a_scenario_name_is_refused_naming_both(tmp_path):
+    """Two files of one suite with one name: an export would keep one of them, and both would share
+    their random streams (MODEL.md 16)."""
+    import json
+
+    import pytest
+
+    from rescuebots.errors import RescueError
+    from tests.conftest import base_data
+
+    (tmp_path / "a.yaml").write_text(json.dumps(base_data(name="same")))
+    (tmp_path / "b.json").write_text(json.dumps(base_data(name="other")))
+    (tmp_path / "c.yml").write_text(json.dumps(base_data(name="same")))
+    with pytest.raises(RescueError) as e:
+        load_suite(tmp_path)
+    msg = str(e.value)
+    assert msg.startswith(f"{tmp_path / 'c.yml'}: name: scenario name 'same' is also the name in {tmp_path / 'a.yaml'}") and "\n" not in msg
+    (tmp_path / "c.yml").write_text(json.dumps(base_data(name="third")))
+    assert load_suite(tmp_path).names == ["same", "other", "third"]

@@ -53,6 +53,21 @@ def prepare_engine(quiet: bool = False) -> None:
         out.print(f"compiled in {time.perf_counter() - t0:.0f} s")
 
 
+def default_store(out: Any) -> Any:
+    """The store of an experiment written to the folder ``out`` when no ``--store`` is given:
+    ``OUT.db`` beside the folder (for ``--out .``, beside the working folder, named after it; a
+    name too long for that is shortened)."""
+    from pathlib import Path
+
+    p = Path(out)
+    if p.name in ("", ".", ".."):
+        p = p.resolve()
+    name = p.name
+    while len(name.encode()) > 244:  # a store's name leaves room for SQLite's "-journal" (255 bytes in all)
+        name = name[:-1]
+    return p.with_name(name + ".db")
+
+
 #: Largest seed or trial number the command line takes (SQLite's and the engine's integers).
 MAX_SEED = 2**63 - 1
 #: Largest trial number: the engine takes trials as 64-bit integers, and a value this size never
@@ -69,6 +84,65 @@ def check_dask(address: str | None) -> None:
     if not re.fullmatch(r"(?:(tcp|tls|inproc|ucx)://)?[A-Za-z0-9._\-\[\]:]+:\d{1,5}", address) or int(address.rsplit(":", 1)[1]) > 65535:
         raise fail("is not a Dask scheduler address; give tcp://HOST:PORT (e.g. tcp://127.0.0.1:8786) or 'local'",
                    source=address, field="--dask")
+    reach_dask(address)
+
+
+def reach_dask(address: str, wait: float = 20.0) -> None:
+    """Connect to the Dask scheduler at ``address`` and leave again, so that one that cannot be
+    reached is refused before any store is created (a closed port fails at once, not after Dask's
+    ten-second wait; a port where something else listens, after ``wait`` seconds, where Dask's
+    own handshake would wait for ever)."""
+    import socket
+    import threading
+
+    scheme, _, rest = address.rpartition("://")
+    if scheme in ("", "tcp", "tls"):
+        host, _, port = rest.rpartition(":")
+        try:
+            socket.create_connection((host.strip("[]"), int(port)), timeout=10).close()
+        except OSError as e:
+            raise fail(f"cannot reach the Dask scheduler ({e.strerror or e}); start it, or check the address",
+                       source=address, field="--dask") from None
+    try:
+        from dask.distributed import Client
+    except ImportError:  # pragma: no cover - depends on the install
+        raise fail("Dask is not installed: pip install 'rescuebots[dask]'", field="--dask") from None
+    failed: list[BaseException] = []
+
+    def connect() -> None:
+        try:
+            Client(address, timeout=10).close()
+        except Exception as e:  # noqa: BLE001 - whatever stops the connection (a timeout, no TLS settings), said in one line
+            failed.append(e)
+
+    probe = threading.Thread(target=connect, name="dask-probe", daemon=True)  # left behind if it hangs: the command exits
+    probe.start()
+    probe.join(wait)
+    if probe.is_alive():
+        raise fail(f"no Dask scheduler answered there within {wait:g} s (is something else listening at that port?); "
+                   "check the address", source=address, field="--dask")
+    if failed:
+        raise fail(f"cannot reach the Dask scheduler ({' '.join(str(failed[0]).split())}); start it, or check the address",
+                   source=address, field="--dask")
+
+
+def experiment_store(store: Any, out: Any) -> Any:
+    """The store of an experiment reported to the folder ``out``: ``--store``, or :func:`default_store`.
+
+    Raises:
+        RescueError: the store lies inside the report folder (or is it): the folder is written
+            whole, so the report would be refused at the end, after the whole run.
+    """
+    import os
+    from pathlib import Path
+
+    if store is None:
+        return default_store(out)
+    s, o = Path(os.path.realpath(store)), Path(os.path.realpath(out))  # through links; never raises
+    if s == o or o in s.parents:
+        raise fail(f"is inside the report folder {out}, which holds only the report; put the store elsewhere "
+                   f"(e.g. {default_store(out)}, the default)", source=str(store), field="--store")
+    return Path(store)
 
 
 def run_stored_experiment(store_path: Any, command: str, run: Any, build: Any) -> None:
@@ -83,26 +157,139 @@ def run_stored_experiment(store_path: Any, command: str, run: Any, build: Any) -
     """
     import time
 
+    from rich.markup import escape
     from rich.progress import Progress
 
     from rescuebots.experiment.reproduce import Progress as Hooks
     from rescuebots.store import Store
 
     st = Store(store_path, command=command)
+    note_writing(store_path)
     t0 = time.perf_counter()
     try:
         prepare_engine()
-        with Progress(*progress_columns(), console=console) as bar:
+        lines = PlainProgress() if plain_output() else None  # rich draws no bar off a terminal: lines instead
+        with Progress(*progress_columns(), console=console, disable=lines is not None) as bar:
             tasks: dict[str, Any] = {}
 
             def step(label: str, total: int) -> None:
-                tasks[label] = bar.add_task(label, total=total)
+                tasks[label] = bar.add_task(escape(label), total=total)  # a label may hold a study's name
+                if lines is not None:
+                    lines.start(label, total)
 
             def advance(label: str, n: int) -> None:
                 bar.advance(tasks[label], n)
+                if lines is not None:
+                    lines.advance(label, n)
 
             key = run(st, Hooks(step, advance), command)
         path = build(st, key)
     finally:
         st.close()
-    console.print(f"report written to {path} ({time.perf_counter() - t0:.0f} s); experiment {key} in store {store_path}")
+    console.print(f"report written to {escape(str(path))} ({time.perf_counter() - t0:.0f} s); experiment {key} in store "
+                  f"{escape(str(store_path))}")
+
+
+# ---- interrupts: a command writing a store names it when stopped (see rescuebots.cli.main) -------
+
+_writing: list[Any] = []
+
+
+def note_writing(store_path: Any) -> None:
+    """Note that this command has the store ``store_path`` open for writing: stopped by Ctrl-C or
+    SIGTERM, it names the store and the command that resumes it."""
+    _writing[:] = [store_path]
+
+
+def store_being_written() -> Any:
+    """The store noted by :func:`note_writing` in this command, or None."""
+    return _writing[0] if _writing else None
+
+
+def forget_writing() -> None:
+    """Start a command with no store noted (``main`` may run many commands in one process)."""
+    _writing.clear()
+
+
+# ---- progress off a terminal ----------------------------------------------------------------------
+
+#: Seconds at least between two progress lines of one task when the output is not a terminal.
+PLAIN_EVERY = 5.0
+
+
+def plain_output() -> bool:
+    """Whether standard output is not a terminal (a pipe, a file under nohup, a CI log): rich draws
+    no progress bar there, so :class:`PlainProgress` prints lines instead."""
+    return not console.is_terminal and not console.is_jupyter
+
+
+def clock(seconds: float) -> str:
+    """``1:02:03``: a duration as hours, minutes and seconds."""
+    s = max(0, int(seconds + 0.5))
+    return f"{s // 3600}:{s % 3600 // 60:02d}:{s % 60:02d}"
+
+
+class PlainProgress:
+    """Progress as plain lines on standard output, for output that is not a terminal.
+
+    A line when a task starts, at most one every ``every`` seconds while it moves, and one when it
+    ends; each with the time elapsed and the time remaining, estimated from this session's pace
+    (work found already done, in a store being resumed, does not count toward the pace).
+
+    Args:
+        every: Seconds at least between two lines of one task (its first and last always print).
+        bound: The remaining time is an upper bound (an optimiser may stop before its cap).
+    """
+
+    def __init__(self, every: float = PLAIN_EVERY, bound: bool = False) -> None:
+        self.every = every
+        self.bound = bound
+        self._tasks: dict[str, dict[str, Any]] = {}
+
+    def start(self, label: str, total: int) -> None:
+        """Begin the task ``label`` of ``total`` units, with a line."""
+        import time
+
+        self._tasks[label] = {"total": int(total), "done": 0, "t0": time.monotonic(), "base": None, "text": None, "ended": False}
+        self._print(label, time.monotonic(), end=False)
+
+    def advance(self, label: str, n: int) -> None:
+        """Move the task ``label`` on by ``n`` units."""
+        self.update(label, self._tasks[label]["done"] + n)
+
+    def update(self, label: str, done: int, *, total: int | None = None, text: str | None = None, end: bool = False) -> None:
+        """Set the task ``label`` (started here if new, of ``total`` units) to ``done`` units, shown as
+        ``text`` when given; ``end``: it is over (the last line), whether or not ``done`` reached the total."""
+        import time
+
+        now = time.monotonic()
+        if label not in self._tasks:
+            self._tasks[label] = {"total": int(total or 0), "done": 0, "t0": now, "base": None, "text": None, "ended": False,
+                                  "last": -float("inf")}
+        t = self._tasks[label]
+        if t["ended"]:
+            return
+        if total is not None:
+            t["total"] = int(total)
+        t["done"], t["text"] = int(done), text
+        if t["base"] is None:  # the pace is measured from the first move on (the work before it was done earlier)
+            t["base"] = (now, t["done"])
+        end = end or (t["total"] > 0 and t["done"] >= t["total"])
+        if end or now - t["last"] >= self.every:
+            self._print(label, now, end=end)
+
+    def _print(self, label: str, now: float, end: bool) -> None:
+        t = self._tasks[label]
+        t["last"] = now
+        what = t["text"] or f"{min(t['done'], t['total']):,}/{t['total']:,}"
+        if end:
+            t["ended"] = True
+            line = f"{label}: {what}; done in {clock(now - t['t0'])}"
+        else:
+            left = "unknown"
+            if t["base"] is not None and t["done"] > t["base"][1] and t["total"] > t["done"]:
+                pace = (now - t["base"][0]) / (t["done"] - t["base"][1])
+                left = ("at most " if self.bound else "") + clock(pace * (t["total"] - t["done"]))
+            line = f"{label}: {what}; elapsed {clock(now - t['t0'])}, remaining {left}"
+        sys.stdout.write(line + "\n")
+        sys.stdout.flush()

@@ -17,18 +17,21 @@ def compare(
     resume: bool = typer.Option(False, "--resume", help="Continue the comparison stored in --store."),
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
 ) -> None:
-    """Run every allocation policy (immune with intuitive and GA weights, greedy, auction, and the oracle as
-    an upper bound) on one suite at several message-loss levels and ranges, into the store; then write the report."""
-    from rescuebots.cli.common import check_dask, run_stored_experiment
+    """Run every allocation policy of the engine ({policies}) on one suite at several message-loss levels and
+    communication ranges, into the store; then write the report.
+
+    The arms: {arms}. The immune protocol runs with the intuitive and with the GA weights; the oracle knows every
+    part, an upper bound rather than a competitor."""
+    from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
     from rescuebots.experiment.compare import load_compare_preset, run_compare
     from rescuebots.experiment.compare_report import build_compare_report
     from rescuebots.fileio import check_output_folder
 
     settings = load_compare_preset(preset)  # bad input is refused before anything is written
     check_dask(dask)
-    check_output_folder(out)
+    check_output_folder(out, kind="report")
     command = f"rescuebots compare --preset {preset} --out {out}" + (" --resume" if resume else "")
-    run_stored_experiment(store or out.with_name(out.name + ".db"), command,
+    run_stored_experiment(experiment_store(store, out), command,
                           lambda st, hooks, cmd: run_compare(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
                           lambda st, key: build_compare_report(st, out, key))
 

@@ -9,7 +9,10 @@ from typing import Optional
 import numpy as np
 import typer
 
-from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine, print_json, progress_columns
+from rich.markup import escape
+
+from rescuebots.cli.common import (MAX_SEED, MAX_TRIAL, PlainProgress, console, fail, plain_output, prepare_engine, print_json,
+                                   progress_columns)
 from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
@@ -80,7 +83,7 @@ def run(
         return
     status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red]: {res.failure} (penalty {sc.limits.penalty})"
     console.print(f"[bold]{sc.name}[/bold]: {status} in {res.steps} steps; score {res.score}  "
-                  f"(seed {seed}, trial {trial}, allocator {allocator_label(allocator)}, conflicts {'on' if not no_conflicts else 'off'}, weights {weights})")
+                  f"(seed {seed}, trial {trial}, allocator {allocator_label(allocator)}, conflicts {'on' if not no_conflicts else 'off'}, weights {escape(weights)})")
     done = sorted((d, pid) for pid, d in res.delivered.items() if d is not None)
     console.print("delivered: " + (", ".join(f"{pid}@{d}" for d, pid in done) or "none"))
     missing = [pid for pid, d in res.delivered.items() if d is None]
@@ -94,9 +97,9 @@ def run(
                   f"claims {c['claims']}, aid calls {c['aid_calls']}; conflicts: in-process {c['conflicts_in_process']}, "
                   f"in-bound {c['conflicts_in_bound']}, aiding {c['conflicts_aiding']}; waits abandoned {c['waits_abandoned']}")
     if trace is not None:
-        console.print(f"trace written to {trace}")
+        console.print(f"trace written to {trace}", markup=False)
     if timeline is not None:
-        console.print(f"timeline drawn to {timeline}")
+        console.print(f"timeline drawn to {timeline}", markup=False)
 
 
 def summary(S: np.ndarray, completed: np.ndarray, failures: np.ndarray) -> dict[str, float]:
@@ -133,11 +136,20 @@ def evaluate(
     packed = pack(list(s.scenarios))
     prepare_engine(quiet=as_json)
     t0 = time.perf_counter()
+    lines = PlainProgress() if plain_output() and not as_json else None  # rich draws no bar off a terminal: lines instead
     with Progress(*progress_columns("evaluating missions"), console=console if not as_json else None, transient=as_json,
-                  disable=as_json) as bar:
+                  disable=as_json or lines is not None) as bar:
         task = bar.add_task("missions", total=trials * len(s))
+        if lines is not None:
+            lines.start("evaluating missions", trials * len(s))
+
+        def moved(done: int, total: int) -> None:  # noqa: ARG001
+            bar.update(task, completed=done)
+            if lines is not None:
+                lines.update("evaluating missions", done)
+
         ev = evaluate_packed(packed, w, conflicts=not no_conflicts, trials=trials, seed=seed, allocator=allocator,
-                             chunk=max(len(s), 512), progress=lambda done, total: bar.update(task, completed=done))
+                             chunk=max(len(s), 512), progress=moved)
     dt = time.perf_counter() - t0
     S = ev.suite_scores[0]
     stats = summary(S, ev.completed[0], ev.failures[0])
@@ -145,7 +157,7 @@ def evaluate(
         print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "allocator": allocator, "seed": seed,
                     "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
         return
-    console.print(f"[bold]{s.name}[/bold] ({len(s)} scenarios), allocator {allocator_label(allocator)}, weights {weights}, "
+    console.print(f"[bold]{escape(s.name)}[/bold] ({len(s)} scenarios), allocator {allocator_label(allocator)}, weights {escape(weights)}, "
                   f"conflicts {'on' if not no_conflicts else 'off'}, "
                   f"seed {seed}, {trials} trials in {dt:.1f} s")
     console.print(f"suite score S: mean {stats['mean']:.1f}, median {stats['median']:.1f}, std {stats['std']:.1f}, "

@@ -7,7 +7,8 @@ from typing import Optional
 
 import typer
 
-from rescuebots.cli.common import MAX_SEED, check_dask, console, fail, print_json, prepare_engine
+from rescuebots.cli.common import (MAX_SEED, PlainProgress, check_dask, console, fail, note_writing, plain_output, print_json,
+                                   prepare_engine)
 
 runs_app = typer.Typer(help="Read an experiment store: list runs, show one, export the tables as CSV.", no_args_is_help=True)
 
@@ -77,23 +78,26 @@ def optimize(
                                             ("validation_trials", validation_trials, 0)) if v != default}
     packed = pack(list(s.scenarios))
     st = Store(store)
-    try:
+    note_writing(store)
+    runner = None
+    try:  # the store is closed however this ends (an interrupt included): committed generations stay
         st.add_suite(settings["suite_hash"], s.scenarios)
         prepare_engine(quiet=as_json)
-    except BaseException:
-        st.close()
-        raise
-    runner = DaskRunner(packed, not no_conflicts, dask) if dask else LocalRunner(packed, not no_conflicts)
-    try:
-        with Progress(TextColumn("{task.description}"), console=console, disable=as_json, transient=False) as bar:
+        runner = DaskRunner(packed, not no_conflicts, dask) if dask else LocalRunner(packed, not no_conflicts)
+        lines = PlainProgress(bound=True) if plain_output() and not as_json else None  # no bar off a terminal: lines
+        with Progress(TextColumn("{task.description}"), console=console, disable=as_json or lines is not None, transient=False) as bar:
             task = bar.add_task("starting", total=None)
 
             def show(k: int, g: int, best: float, term) -> None:  # noqa: ANN001
                 bar.update(task, description=f"run {k + 1}/{runs}  {term.progress()}  best so far {best:,.1f}")
+                if lines is not None:
+                    lines.update(f"run {k + 1}/{runs}", len(term.history), total=max_generations,
+                                 text=f"{term.progress()}, best so far {best:,.1f}", end=term.done)
 
             results = run_optimize(settings, st, runner, resume=resume, on_generation=show)
     finally:
-        runner.close()
+        if runner is not None:
+            runner.close()
         st.close()
     best = min(results, key=lambda r: r.best_score)
     if as_json:
@@ -103,10 +107,11 @@ def optimize(
                              for r in results]})
         return
     console.print(f"{len(results)} run(s) of {optimizer} on {s.name} (conflicts {'on' if not no_conflicts else 'off'}); "
-                  f"best {'validated ' if validation_trials else ''}score {best.best_score:,.1f} (run {best.index + 1}, {best.generations} generations, {best.reason})")
+                  f"best {'validated ' if validation_trials else ''}score {best.best_score:,.1f} (run {best.index + 1}, {best.generations} generations, {best.reason})",
+                  markup=False)
     for name, value in as_mapping(best.best_weights).items():
         console.print(f"  {name:<10} {value:+.3f}")
-    console.print(f"stored in {store}")
+    console.print(f"stored in {store}", markup=False)
 
 
 @runs_app.command("list")
@@ -168,7 +173,7 @@ def runs_export(
     with Store(store, readonly=True) as st:
         names: list[str] = []
         write_folder(out, lambda tmp: names.extend(f.name for f in st.export_csv(tmp)), kind="tables")
-    console.print(f"wrote {', '.join(names)} to {out}")
+    console.print(f"wrote {', '.join(names)} to {out}", markup=False)
 
 
 def register(app: typer.Typer) -> None:

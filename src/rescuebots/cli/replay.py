@@ -50,7 +50,7 @@ def replay(
         with Progress(TextColumn("rendering"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"), console=console) as bar:
             task = bar.add_task("frames", total=None)
             write_animation(scene(res, sc, GIF_FRAMES), out, progress=lambda d, n: bar.update(task, completed=d, total=n))
-    console.print(f"{sc.name}: {res.steps} steps, score {res.score}; written to {out}")
+    console.print(f"{sc.name}: {res.steps} steps, score {res.score}; written to {out}", markup=False)
 
 
 def register(app: typer.Typer) -> None:

@@ -18,7 +18,7 @@ def reproduce(
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
 ) -> None:
     """Run the paper's six-step experiment into the store, then write its report from the store."""
-    from rescuebots.cli.common import check_dask, run_stored_experiment
+    from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
     from rescuebots.experiment.report import build_report
     from rescuebots.experiment.reproduce import load_preset, run_reproduce
     from rescuebots.fileio import check_output_folder
@@ -26,17 +26,18 @@ def reproduce(
     # Bad input is refused before anything is written or simulated.
     settings = load_preset(preset)
     check_dask(dask)
-    check_output_folder(out)
+    check_output_folder(out, kind="report")
     command = f"rescuebots reproduce --preset {preset} --out {out}" + (" --resume" if resume else "")
-    run_stored_experiment(store or out.with_name(out.name + ".db"), command,
+    run_stored_experiment(experiment_store(store, out), command,
                           lambda st, hooks, cmd: run_reproduce(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
                           lambda st, key: build_report(st, out, key))
 
 
 def report(
-    store: Path = typer.Option(..., "--store", help="The experiment store of a reproduction (opened read-only)."),
+    store: Path = typer.Option(..., "--store", help="The experiment store of a reproduction, a comparison or a study (opened read-only)."),
     out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced)."),
-    experiment: Optional[str] = typer.Option(None, "--experiment", help="The reproduction's id (or its start), when the store holds several; see 'runs list'."),
+    experiment: Optional[str] = typer.Option(None, "--experiment", help="The experiment's id (or its start), when the store holds several; "
+                                                                         "see 'rescuebots runs list --store STORE'."),
 ) -> None:
     """Rebuild the report from a store alone, without simulating again: of a reproduction, a
     comparison or a study (the kind the store holds, or the one --experiment names)."""
@@ -46,17 +47,50 @@ def report(
     from rescuebots.fileio import check_output_folder
     from rescuebots.store import Store
 
-    check_output_folder(out)
+    check_output_folder(out, kind="report")
     builders = {"reproduce": build_report, "compare": build_compare_report, "study": build_study_report}
     st = Store(store, readonly=True)
     try:
-        kinds = {e["kind"] for e in st.experiment_list() if e["kind"] in builders
-                 and (experiment is None or e["key"].startswith(experiment))}
-        kind = kinds.pop() if len(kinds) == 1 else "reproduce"  # none or several kinds: the reproduction's error names them
-        path = builders[kind](st, out, experiment)
+        listed = st.experiment_list()
+        chosen = [e for e in listed if e["kind"] in builders and (experiment is None or e["key"].startswith(experiment))]
+        if len(chosen) != 1:  # none, or several: say exactly what the store holds
+            raise _not_one_report(store, listed, chosen, experiment)
+        path = builders[chosen[0]["kind"]](st, out, chosen[0]["key"])
     finally:
         st.close()
-    console.print(f"report written to {path}")
+    console.print(f"report written to {path}", markup=False)
+
+
+#: What ``report`` calls each kind of experiment: one, several.
+_KINDS = {"reproduce": ("reproduction", "reproductions"), "compare": ("comparison", "comparisons"), "study": ("study", "studies"),
+          "optimize": ("optimisation", "optimisations")}
+
+
+def _holdings(exps: list[dict]) -> str:
+    """``a comparison (dd963193ff36b4a2) and 2 studies (…, …)``: the experiments ``exps`` in words."""
+    parts = []
+    for kind, (one, many) in _KINDS.items():
+        keys = [e["key"] for e in exps if e["kind"] == kind]
+        if keys:
+            parts.append(f"{('an' if one[0] in 'aeiou' else 'a') if len(keys) == 1 else len(keys)} {one if len(keys) == 1 else many} "
+                         f"({', '.join(keys)})")
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def _not_one_report(store: Path, listed: list[dict], chosen: list[dict], experiment: str | None) -> Exception:
+    """The error of ``report`` when the store (or ``--experiment``) picks no report, or reports of several kinds."""
+    from rescuebots.cli.common import fail
+
+    if chosen:
+        return fail(f"holds {_holdings(chosen)}; choose one with --experiment ID", source=str(store),
+                    field=None if experiment is None else "--experiment")
+    top = [e for e in listed if e["kind"] in _KINDS]  # not the parts of a reproduction (its GA runs)
+    held = f"it holds {_holdings(top)}" if top else "it holds no experiment yet"
+    runs = f"; see 'rescuebots runs list --store {store}'" if top else ""
+    if experiment is not None:
+        return fail(f"holds no reproduction, comparison or study with an id starting {experiment!r} ({held}){runs}",
+                    source=str(store), field="--experiment")
+    return fail(f"holds no reproduction, comparison or study to report ({held}){runs}", source=str(store))
 
 
 def register(app: typer.Typer) -> None:

@@ -9,6 +9,8 @@ from typing import List, Optional
 
 import typer
 
+from rich.markup import escape
+
 from rescuebots.cli.common import console, err_console, fail, print_json
 from rescuebots.errors import RescueError
 
@@ -39,7 +41,7 @@ def export(
 
     if fmt not in ("yaml", "json"):
         raise fail("must be yaml or json", field="--format")
-    check_output_folder(out)
+    check_output_folder(out, kind="scenarios")
     s = load_suite(suite)
 
     def fill(tmp: Path) -> None:
@@ -47,29 +49,34 @@ def export(
             save_scenario(sc, tmp / f"{sc.name}.{fmt}")
 
     write_folder(out, fill, kind="scenarios")
-    console.print(f"wrote {len(s)} scenario files to {out}")
+    console.print(f"wrote {len(s)} scenario files to {out}", markup=False)
 
 
 @app.command("validate")
 def validate(paths: List[Path] = typer.Argument(..., help="Scenario files or folders of them.")) -> None:
     """Check scenario files; print one line per file. Exit code 2 if any is invalid."""
     from rescuebots.model.io import load_scenario
-    from rescuebots.scenarios.library import SCENARIO_SUFFIXES
+    from rescuebots.scenarios.library import SCENARIO_SUFFIXES, check_distinct_names
 
-    files: list[Path] = []
+    files: list[tuple[Path, Path | None]] = []  # (file, the suite folder it was found in)
     for p in paths:
         if p.is_dir():
             found = sorted(f for f in p.iterdir() if f.suffix.lower() in SCENARIO_SUFFIXES and f.stem != "suite")
             if not found:
                 raise fail("folder holds no .yaml, .yml or .json scenario files", source=str(p))
-            files += found
+            files += [(f, p) for f in found]
         else:
-            files.append(p)
+            files.append((p, None))
     bad = 0
-    for f in files:
+    named: dict[tuple[Path, str], Path] = {}  # the files of one folder are one suite: their names must differ
+    for f, folder in files:
         try:
             s = load_scenario(f)
-            console.print(f"ok: {f} ({s.name}: {len(s.robots)} robots, {len(s.parts)} parts)")
+            if folder is not None and (folder, s.name) in named:
+                check_distinct_names([named[(folder, s.name)], f], [s, s])
+            if folder is not None:
+                named[(folder, s.name)] = f
+            console.print(f"ok: {f} ({s.name}: {len(s.robots)} robots, {len(s.parts)} parts)", markup=False)
         except RescueError as e:
             bad += 1
             err_console.print(f"invalid: {e}", markup=False)
@@ -95,13 +102,13 @@ def generate(
     cfg = SUITES["smoke"][2] if small else SUITES["paper50"][2]
 
     def fill(tmp: Path) -> None:
-        (tmp / "suite.yaml").write_text(yaml.safe_dump({"name": out.name, "seed": seed, "count": count, "generator": cfg.to_dict()},
+        (tmp / "suite.yaml").write_text(yaml.safe_dump({"name": out.resolve().name, "seed": seed, "count": count, "generator": cfg.to_dict()},
                                                        sort_keys=False))
         for s in generate_suite(seed, count, cfg, prefix=f"gen-{seed}"):
             save_scenario(s, tmp / f"{s.name}.yaml")
 
     write_folder(out, fill, kind="scenarios")
-    console.print(f"wrote {count} scenarios (seed {seed}) to {out}")
+    console.print(f"wrote {count} scenarios (seed {seed}) to {out}", markup=False)
 
 
 @app.command("show")
@@ -117,7 +124,7 @@ def show(
     if as_json:
         print_json(to_data(s) | {"name": s.name})
         return
-    console.print(f"[bold]{s.name}[/bold]  {s.description}")
+    console.print(f"[bold]{s.name}[/bold]  {escape(s.description)}")
     console.print(f"world {s.world.width:g} x {s.world.height:g}; goal at ({s.goal.position[0]:g}, {s.goal.position[1]:g}) radius {s.goal.radius:g}")
     console.print(f"debris: {len(s.obstacles)} static, {len(s.dynamic_obstacles)} moving; messages lost with p={s.communication.loss:g}"
                   + (f", range {s.communication.range:g}" if s.communication.range else ", global"))
@@ -145,6 +152,6 @@ def schema(out: Optional[Path] = typer.Option(None, "--out", help="Write to this
     if out is None:
         typer.echo(json.dumps(scenario_schema(), indent=2) + "\n", nl=False)
         return
-    text = json.dumps(scenario_schema() | {"$comment": f"written by {signature()}"}, indent=2) + "\n"
+    text = json.dumps({"$comment": f"written by {signature()}"} | scenario_schema(), indent=2) + "\n"  # the seal opens the file
     atomic_write(out, lambda tmp: tmp.write_text(text, encoding="utf-8"), option="--out")
-    console.print(f"wrote {out}")
+    console.print(f"wrote {out}", markup=False)

@@ -9,8 +9,8 @@ import typer
 
 
 def study(
-    spec: str = typer.Argument(..., metavar="STUDY", help="A shipped study (team-size, composition, comm-range, failures, patience, "
-                               "and their -quick versions; see 'rescuebots studies') or a study .yaml/.json file."),
+    spec: str = typer.Argument(..., metavar="STUDY", help="A shipped study ({studies}; see 'rescuebots studies') or a study "
+                               ".yaml/.json file."),
     out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced); anything else is refused."),
     store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the study stored in --store."),
@@ -18,16 +18,16 @@ def study(
 ) -> None:
     """Run a study (the factors it varies, every combination of their levels, on common random numbers) into
     the store, a chunk of trials at a time; then write its report: a figure per factor, a table, the answer in words."""
-    from rescuebots.cli.common import check_dask, run_stored_experiment
+    from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
     from rescuebots.experiment.study import load_study, run_study
     from rescuebots.experiment.study_report import build_study_report
     from rescuebots.fileio import check_output_folder
 
     settings = load_study(spec)  # bad input is refused before anything is written
     check_dask(dask)
-    check_output_folder(out)
+    check_output_folder(out, kind="report")
     command = f"rescuebots study {spec} --out {out}" + (" --resume" if resume else "")
-    run_stored_experiment(store or out.with_name(out.name + ".db"), command,
+    run_stored_experiment(experiment_store(store, out), command,
                           lambda st, hooks, cmd: run_study(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
                           lambda st, key: build_study_report(st, out, key))
 
@@ -40,7 +40,7 @@ def study_list() -> None:
 
     for name, path in shipped().items():
         s = parse_text(read_text(path), str(path))  # the question only: `rescuebots study NAME` checks the whole file
-        console.print(f"{name:<22} {' '.join(str(s.get('question') or s.get('description', '')).split())}")
+        console.print(f"{name:<22} {' '.join(str(s.get('question') or s.get('description', '')).split())}", markup=False)
 
 
 def register(app: typer.Typer) -> None:

@@ -28,6 +28,10 @@ def _weights(w: WeightsLike) -> np.ndarray:
         raise ValueError(f"weights must have shape (7,) or (n, 7), got {arr.shape}")
     if not np.all(np.isfinite(arr)):
         raise ValueError("weights must be finite")
+    from rescuebots.model.weights import MAX_WEIGHT
+
+    if np.any(np.abs(arr) > MAX_WEIGHT):
+        raise ValueError(f"weights must lie in [-{MAX_WEIGHT:g}, {MAX_WEIGHT:g}] (the optimisers search [-1, 1]; only their ratios matter)")
     return np.ascontiguousarray(arr)
 
 

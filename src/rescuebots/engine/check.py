@@ -93,7 +93,7 @@ def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker
 
 def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str, batch: bool,
                   threads: int) -> str:
-    """Digest of the score of a mission computed by the batch call (alone, or among others)."""
+    """SHA-256 of the score, steps and counters of a mission computed by the batch call (alone, or among others)."""
     import numba
 
     from rescuebots.engine.api import evaluate
@@ -108,7 +108,8 @@ def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, co
                       allocator=allocator)
     finally:
         numba.set_num_threads(before)
-    return f"{int(ev.scores[0, trial, 0])}:{int(ev.steps[0, trial, 0])}:{ev.counters[0, trial, 0].tolist()}"
+    seen = [int(ev.scores[0, trial, 0]), int(ev.steps[0, trial, 0]), [int(v) for v in ev.counters[0, trial, 0]]]
+    return hashlib.sha256(json.dumps(seen).encode()).hexdigest()
 
 
 def _subprocess_digest(args: tuple, env: dict[str, str]) -> str:
@@ -130,6 +131,7 @@ def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: 
 
         def add(check_name: str, got: str, expect: str = ref) -> None:
             out.append(CheckResult(name, check_name, got == expect, got[:16] if got == expect else f"{got[:60]} != {expect[:16]}"))
+            # a digest shows as its first 16 hex digits; an error (a failed worker) as its first 60 characters
 
         add("repeat", digest(*args))
         add("stepped, 37 steps at a time", stepped_digest(*args))

@@ -62,8 +62,12 @@ returns' scale, not which missions are faster).
 
 from __future__ import annotations
 
+import math
+import operator
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
+from numbers import Real
+from pathlib import Path
 
 import numpy as np
 
@@ -79,10 +83,41 @@ from rescuebots.model.weights import as_mapping, load_weights
 KEEP, SEARCH, FIRST_PART = EK.KEEP, EK.SEARCH_ACTION, EK.FIRST_PART
 MODES = ("allocation", "weights")
 REWARDS = ("paper", "shaped")
+#: Largest episode number: episodes are the engine's trials, int64 (``run_mission``'s trial range).
+MAX_EPISODE = 2**63 - 1
+#: Bounds of the constructor's whole-number options: (least, most).
+LIMITS: dict[str, tuple[int, int]] = {"num_envs": (1, 1_000_000), "decision_interval": (1, 10**9), "max_skip": (0, 10**9),
+                                      "messages": (1, 1000), "threads": (1, 4096)}
+
+
+def _whole(name: str, value: object, lo: int, hi: int) -> int:
+    """``value`` as an int when it is a whole number (an int or a numpy integer, not a bool) in
+    ``[lo, hi]``; else a one-line ValueError (a float such as 2.7 is refused, never truncated)."""
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a whole number from {lo} to {hi:,}, got {value!r}")
+    try:
+        v = operator.index(value)
+    except TypeError:
+        raise ValueError(f"{name} must be a whole number from {lo} to {hi:,}, got {value!r}") from None
+    if not lo <= v <= hi:
+        raise ValueError(f"{name} must be a whole number from {lo} to {hi:,}, got {v}")
+    return int(v)
+
+
+def _flag(name: str, value: object) -> bool:
+    """``value`` when it is True or False (a numpy bool too); else a one-line ValueError."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
 
 
 class BatchedRescueEnv:
     """``num_envs`` missions stepped together in compiled code (see the module's docstring).
+
+    Every argument is checked here (and :meth:`reset`'s there), with a one-line ValueError: whole
+    numbers must be whole (2.7 is refused, not truncated) and within :data:`LIMITS`, switches
+    must be True or False, ``delivery_bonus`` a finite number >= 0, the weights finite and within
+    [-1000, 1000] (:data:`~rescuebots.model.weights.MAX_WEIGHT`).
 
     Args:
         scenarios: The scenarios episodes cycle through (at least one).
@@ -105,32 +140,53 @@ class BatchedRescueEnv:
                  weights: object = "intuitive", conflicts: bool = True, per_robot: bool = False, decision_interval: int = 25,
                  max_skip: int = 0, messages: int = 4, reward: str = "paper", delivery_bonus: float | None = None,
                  autoreset: bool = True, threads: int | None = None) -> None:
-        scenarios = list(scenarios)
+        try:
+            if isinstance(scenarios, (str, bytes, Scenario)):
+                raise TypeError
+            scenarios = list(scenarios)
+        except TypeError:
+            raise ValueError("scenarios must be a list of Scenario objects (e.g. load_suite(...).scenarios), "
+                             f"got {type(scenarios).__name__}") from None
         if not scenarios:
             raise ValueError("BatchedRescueEnv needs at least one scenario")
-        if int(num_envs) < 1:
-            raise ValueError(f"num_envs must be at least 1, got {num_envs}")
-        if mode not in MODES:
+        for i, s in enumerate(scenarios):
+            if not isinstance(s, Scenario):
+                raise ValueError(f"scenarios[{i}] must be a Scenario (load it with load_scenario or load_suite), got {type(s).__name__}")
+        num_envs = _whole("num_envs", num_envs, *LIMITS["num_envs"])
+        if not isinstance(mode, str) or mode not in MODES:
             raise ValueError(f"unknown mode {mode!r}: choose one of {', '.join(MODES)}")
-        if reward not in REWARDS:
+        if not isinstance(reward, str) or reward not in REWARDS:
             raise ValueError(f"unknown reward {reward!r}: choose one of {', '.join(REWARDS)}")
+        if allocator is not None and not isinstance(allocator, str):
+            raise ValueError(f"allocator must be a policy's name or None, got {allocator!r}")
         allocator = allocator or ("none" if mode == "allocation" else "immune")
         if mode == "weights" and allocator != "immune":
             raise ValueError(f"the weights mode drives the immune protocol (the only policy that reads weights), not {allocator!r}")
         if allocator != "none":
             allocator_index(allocator)  # a clear error for an unknown name
-        if int(decision_interval) < 1 or int(max_skip) < 0 or int(messages) < 1:
-            raise ValueError("decision_interval and messages must be at least 1, max_skip at least 0")
+        decision_interval = _whole("decision_interval", decision_interval, *LIMITS["decision_interval"])
+        max_skip = _whole("max_skip", max_skip, *LIMITS["max_skip"])
+        messages = _whole("messages", messages, *LIMITS["messages"])
+        if threads is not None:
+            threads = _whole("threads", threads, *LIMITS["threads"])
+        if delivery_bonus is not None:
+            if isinstance(delivery_bonus, (bool, np.bool_)) or not isinstance(delivery_bonus, Real) \
+                    or not math.isfinite(float(delivery_bonus)) or float(delivery_bonus) < 0:
+                raise ValueError("delivery_bonus must be a finite number >= 0 (or None: the step limit over the parts), "
+                                 f"got {delivery_bonus!r}")
         self.scenarios = scenarios
-        self.num_envs = int(num_envs)
+        self.num_envs = num_envs
         self.mode = mode
         self.allocator = allocator
         self._alloc = EXTERNAL if allocator == "none" else allocator_index(allocator)
-        self.weights = _weights(load_weights(weights) if isinstance(weights, str) else weights)[0]
-        self.conflicts = bool(conflicts)
-        self.per_robot = bool(per_robot)
-        self.decision_interval = int(decision_interval)
-        self.max_skip = int(max_skip)
+        w = _weights(load_weights(weights) if isinstance(weights, (str, Path)) else weights)  # (shape, finiteness, bounds)
+        if w.shape[0] != 1:
+            raise ValueError(f"weights must be one set of 7 numbers, got {w.shape[0]} sets")
+        self.weights = w[0]
+        self.conflicts = _flag("conflicts", conflicts)
+        self.per_robot = _flag("per_robot", per_robot)
+        self.decision_interval = decision_interval
+        self.max_skip = max_skip
         self.reward_mode = reward
         self.packed = pack(scenarios)
         self.max_robots = max(len(s.robots) for s in scenarios)
@@ -138,7 +194,7 @@ class BatchedRescueEnv:
         self.capabilities = list(self.packed.capabilities)
         limit = max(s.limits.step_limit for s in scenarios)
         self.delivery_bonus = 0.0 if reward == "paper" else float(limit / self.max_parts if delivery_bonus is None else delivery_bonus)
-        self.autoreset = bool(autoreset)
+        self.autoreset = _flag("autoreset", autoreset)
         self.n_actions = FIRST_PART + self.max_parts
         self.threads = threads
         E, R, P, L = self.num_envs, self.max_robots, self.max_parts, int(messages)
@@ -186,27 +242,39 @@ class BatchedRescueEnv:
         (int (num_envs,)) gives each environment its episode instead (several may play the same
         one: common random numbers for comparing policies); auto-reset then adds ``num_envs``.
 
+        ``seed`` is a whole number in [0, 2**64), episodes whole numbers in [0, 2**63) (the engine's
+        trials; a float such as 1.5 is refused, never truncated). Episode numbers never wrap: a
+        start, or an auto-reset, that would pass 2**63 - 1 is refused with a ValueError (a run from
+        episode 0 reaches it after 9.2e18 episodes).
+
         Returns:
             The observations (a dict of arrays; see the module's docstring). They are the
             environment's own buffers, overwritten by the next step: copy what you keep.
         """
+        E = self.num_envs
         if seed is not None:
-            self._seed = int(_seed(seed))
+            seed = _whole("seed", seed, 0, 2**64 - 1)
         if episodes is not None:
+            if episode is not None:
+                raise ValueError("give episode or episodes, not both")
             eps = np.asarray(episodes)
-            if eps.shape != (self.num_envs,) or not np.issubdtype(eps.dtype, np.integer) or (eps < 0).any():
-                raise ValueError(f"episodes must be {self.num_envs} integers >= 0 (one per environment), got {eps.dtype} {eps.shape}")
-            self._episode = eps.astype(np.int64)
+            if eps.shape != (E,) or not np.issubdtype(eps.dtype, np.integer) or (eps < 0).any() \
+                    or (eps.size and int(eps.max()) > MAX_EPISODE):
+                raise ValueError(f"episodes must be {E} integers from 0 to 2**63 - 1 (one per environment), got {eps.dtype} {eps.shape}")
+            episode_arr = eps.astype(np.int64)
         else:
             if episode is not None:
-                base = int(episode)
+                base = _whole("episode", episode, 0, MAX_EPISODE - (E - 1))
             elif seed is not None or self._missions is None:
                 base = 0
             else:
                 base = int(self._episode.max()) + 1
-            if base < 0:
-                raise ValueError(f"episode must be at least 0, got {episode}")
-            self._episode = base + np.arange(self.num_envs, dtype=np.int64)
+                if base > MAX_EPISODE - (E - 1):
+                    raise ValueError("the next episodes would pass 2**63 - 1 (the engine's largest trial); reset(episode=...) lower")
+            episode_arr = base + np.arange(E, dtype=np.int64)
+        if seed is not None:
+            self._seed = int(_seed(seed))
+        self._episode = episode_arr
         p = self.packed
         self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self.conflicts,
                                          self._alloc, *p.arrays(), K.NCOUNT, self._work)
@@ -282,6 +350,9 @@ class BatchedRescueEnv:
             wts = np.ascontiguousarray(w if self.per_robot else w[:, None, :])
         if self.autoreset and self._done.any():  # the missions that ended last step start their next
             ended = self._done.copy()
+            if int(self._episode[ended].max()) > MAX_EPISODE - E:  # (never in a run begun below 2**62: 4.6e18 episodes)
+                raise ValueError("an ended environment's next episode would pass 2**63 - 1 (the engine's largest trial); "
+                                 "reset(episode=...) lower")
             self._episode[ended] += E
             p = self.packed
             EK.renew(self._missions, ended, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),

@@ -114,7 +114,7 @@ class RescueParallelEnv(ParallelEnv):
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         """Start a mission: with a seed, episode 0 of that seed (or ``options["episode"]``); without, the next one."""
-        episode = None if not options or "episode" not in options else int(options["episode"])
+        episode = None if not options or "episode" not in options else options["episode"]  # checked by the core
         self._obs = self.core.reset(seed=seed, episode=episode)
         n = int(self.core.robots_per_env[0])
         self.agents = [a for a in self.possible_agents[:n] if self._obs["robot_mask"][0, self._index[a]]]

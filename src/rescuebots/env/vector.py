@@ -75,11 +75,13 @@ class RescueVectorEnv(VectorEnv):
         """Start every environment's mission: with a seed, episodes 0 .. num_envs - 1 of that seed
         (or from ``options["episode"]``); without, the next episodes."""
         if isinstance(seed, list):
+            if not seed:
+                raise ValueError("seed must be a whole number, a list of them (the first is used) or None, got []")
             seed = seed[0]
+        episode = None if not options or "episode" not in options else options["episode"]  # checked by the core
+        obs = self.core.reset(seed=seed, episode=episode)
         if seed is not None:
             self._np_random, self._np_random_seed = np.random.default_rng(seed), seed
-        episode = None if not options or "episode" not in options else int(options["episode"])
-        obs = self.core.reset(seed=seed, episode=episode)
         return self._out(obs), {}
 
     def step(self, actions: Any):

@@ -21,6 +21,7 @@ import numpy as np
 
 from rescuebots.engine.pack import pack, suite_hash
 from rescuebots.errors import RescueError
+from rescuebots.model.scenario import MAX_LENGTH
 from rescuebots.experiment.reproduce import Progress
 from rescuebots.scenarios.library import Suite, load_suite
 from rescuebots.store import Store
@@ -72,7 +73,8 @@ def load_compare_preset(spec: str) -> dict[str, Any]:
     here, before anything runs.
 
     Raises:
-        RescueError: naming the file and the field, for an unknown name or key or a bad value.
+        RescueError: naming the file and the field, for an unknown name or key, a bad value, or a
+            loss, range or arm listed twice (or two that the report writes alike).
     """
     from rescuebots.experiment.reproduce import read_preset
     from rescuebots.model.weights import load_weights
@@ -90,9 +92,10 @@ def load_compare_preset(spec: str) -> dict[str, Any]:
                 raise RescueError("must be a list of loss probabilities from 0 to 1, e.g. [0, 0.01, 0.1]", source=spec, field=k)
             v = [float(x) for x in v]
         elif k == "ranges":
-            if not isinstance(v, list) or not v or not all(x is None or (isinstance(x, (int, float)) and not isinstance(x, bool) and x > 0)
-                                                            for x in v):
-                raise RescueError("must be a list of ranges: positive numbers, or null for global messaging", source=spec, field=k)
+            if not isinstance(v, list) or not v or not all(x is None or (isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                                         and 0 < x <= MAX_LENGTH) for x in v):
+                raise RescueError(f"must be a list of ranges: numbers above 0 and at most {MAX_LENGTH:,g}, or null for global messaging",
+                                  source=spec, field=k)
             v = [None if x is None else float(x) for x in v]
         elif k == "arms":
             if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in ARMS for x in v):
@@ -101,6 +104,8 @@ def load_compare_preset(spec: str) -> dict[str, Any]:
                 raise RescueError(f"must include {REFERENCE}, the arm the others are measured against", source=spec, field=k)
         elif not isinstance(v, str) or not 0 < len(v) <= 4096:
             raise RescueError("must be a name or a path", source=spec, field=k)
+        if k in ("losses", "ranges", "arms"):
+            _once(v, k, spec)  # a level twice would run, then stop on the store's unique key
         out[k] = v
     try:
         load_suite(out["suite"])
@@ -112,6 +117,18 @@ def load_compare_preset(spec: str) -> dict[str, Any]:
         except RescueError as e:
             raise RescueError(e.detail, source=spec, field="ga_weights") from None
     return out
+
+
+def _once(levels: list[Any], key: str, spec: str) -> None:
+    """Refuse a level listed twice, or two that read the same in the report (a condition is stored by its label)."""
+    seen: dict[str, Any] = {}
+    for i, x in enumerate(levels):
+        text = x if key == "arms" else "global" if x is None else f"{x:g}"
+        if text in seen:
+            same = "is listed twice" if seen[text] == x else f"repeats {seen[text]!r}: both are {text} in the report"
+            raise RescueError(f"{'null' if x is None else repr(x)} {same}; list each {dict(losses='loss', ranges='range', arms='arm')[key]} once",
+                              source=spec, field=f"{key}[{i}]")
+        seen[text] = x
 
 
 def compare_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:

@@ -13,11 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from rescuebots.errors import RescueError
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import wall_text, write_table
+from rescuebots.experiment.report import unfinished, wall_text, write_table
 from rescuebots.experiment.stats import bootstrap_median, compare, magnitude
 from rescuebots.store import Store
+
+#: The presets whose report opens with the warning that it is a smoke test, not a result.
+SMOKE_PRESETS = ("compare-quick",)
 
 #: Significance level of the words of the report.
 ALPHA = 0.05
@@ -55,7 +57,7 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
         for cond in conditions(settings):
             got = sorted(chunks.get((arm, cond.label), []), key=lambda c: c["chunk"])
             if sum(c["trials"] for c in got) != settings["trials"]:
-                raise RescueError(f"its comparison is not finished ({arm}, {cond.label}); add --resume to finish it", source=str(store.path))
+                raise unfinished(store, key, "compare", f"{arm}, {cond.label}")
             data.missions[(arm, cond.label)] = {k: np.concatenate([np.asarray(c[k], dtype=np.int64) for c in got])
                                                 for k in ("scores", "steps", "done", "failures", "messages", "bytes")}
             data.wall[(arm, cond.label)] = float(sum(c["wall_s"] for c in got))
@@ -169,8 +171,12 @@ def _write(data: CompareData, tmp: Path) -> None:
     f1 = compare_figures.score_against_loss(fig / "score_vs_loss", rows, s["arms"], s["ranges"], s["losses"])
     f2 = compare_figures.messages_against_score(fig / "messages_vs_score", rows, s["arms"], s["n_scenarios"])
     wall = wall_text(data.wall_s, data.sessions)
-    text = [f"# Allocation policies compared ({s['preset']} preset)", "",
-            f"Experiment `{data.key}`. Suite `{s['suite']}` ({s['n_scenarios']} scenarios, hash {s['suite_hash']}, kept in the store); "
+    text = [f"# Allocation policies compared ({s['preset']} preset)", ""]
+    if s["preset"] in SMOKE_PRESETS:
+        text += [f"> **A smoke test, not a result.** The {s['preset']} preset runs {s['trials']} trials on {s['n_scenarios']} small "
+                 f"scenarios (`{s['suite']}`), to show that every policy and condition runs in seconds. Its rankings, tests "
+                 "and effect sizes mean nothing; run compare-paper for results.", ""]
+    text += [f"Experiment `{data.key}`. Suite `{s['suite']}` ({s['n_scenarios']} scenarios, hash {s['suite_hash']}, kept in the store); "
             f"{s['trials']} trials of every arm under every condition, on common random numbers (seed {s['seed']}, trials "
             f"0 to {s['trials'] - 1}); message loss {', '.join(f'{x:g}' for x in s['losses'])}; communication range "
             f"{', '.join('global' if r is None else f'{r:g}' for r in s['ranges'])}; {wall}; "

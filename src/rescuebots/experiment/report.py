@@ -77,6 +77,29 @@ class ReportData:
         return bool(self.settings.get("test_suite"))
 
 
+def unfinished(store: Store, key: str, kind: str, what: str) -> RescueError:
+    """The error for the experiment ``key`` (of ``kind``: reproduce, compare or study) not stored in
+    full (``what`` is missing), with the command that finishes it: the last one that worked on it,
+    with ``--store`` and ``--resume`` (``report`` itself only reads)."""
+    import shlex
+
+    name = {"reproduce": "reproduction", "compare": "comparison"}.get(kind, kind)
+    sessions = store.sessions(key)
+    if not sessions:
+        return RescueError(f"its {name} is not finished ({what}); finish it with 'rescuebots {kind}', its settings, "
+                           f"--store {shlex.quote(str(store.path))} and --resume", source=str(store.path))
+    cmd = " ".join(sessions[-1]["command"].split())
+    try:
+        words = shlex.split(cmd)
+    except ValueError:
+        words = cmd.split()
+    if "--store" not in words and not any(w.startswith("--store=") for w in words):
+        cmd += f" --store {shlex.quote(str(store.path))}"
+    if "--resume" not in words:
+        cmd += " --resume"
+    return RescueError(f"its {name} is not finished ({what}); finish it with '{cmd}'", source=str(store.path))
+
+
 def _runs(store: Store, key: str, kind: str, expect: int, what: str) -> list[dict[str, Any]]:
     runs = []
     for exp_key, exp in store.experiments(kind).items():
@@ -84,15 +107,14 @@ def _runs(store: Store, key: str, kind: str, expect: int, what: str) -> list[dic
             continue
         for r in store.runs(exp_key):
             if r["status"] != "finished":
-                raise RescueError(f"its reproduction is not finished ({what} run {r['idx'] + 1}); add --resume to finish it",
-                                  source=str(store.path))
+                raise unfinished(store, key, "reproduce", f"{what} run {r['idx'] + 1}")
             r["history"] = store.generations(r["id"])
             r["validations"] = store.validations(r["id"])
             r["last_state"] = store.last_generation(r["id"])["state"]
             r["experiment_settings"] = exp
             runs.append(r)
     if len(runs) != expect:
-        raise RescueError(f"its reproduction is not finished ({what}); add --resume to finish it", source=str(store.path))
+        raise unfinished(store, key, "reproduce", what)
     return runs
 
 
@@ -125,7 +147,7 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
         chunks = store.evaluation_chunks(key, label)
         S = [v for c in chunks for v in c["suite_scores"]]
         if len(S) != settings["final_trials"]:
-            raise RescueError(f"its reproduction is not finished (evaluation {label}); add --resume to finish it", source=str(store.path))
+            raise unfinished(store, key, "reproduce", f"evaluation {label}")
         data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
                              "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"],
                              "failures": np.array([v for c in chunks for v in c["failures"]], dtype=np.int64)}

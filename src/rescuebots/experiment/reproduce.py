@@ -99,6 +99,8 @@ def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str
     p = Path(spec)
     if not p.exists() and p.suffix.lower() not in (".yaml", ".yml", ".json"):
         raise RescueError(f"unknown preset; use one of {', '.join(presets)} or a .yaml/.json file", source=spec, field="--preset")
+    if p.exists() and not p.is_file() and not p.is_dir():  # a named pipe would hang the read
+        raise RescueError("is not a regular file (a pipe, a device or a socket); give a preset file", source=spec, field="--preset")
     data = parse_text(read_text(p), spec)
     if not isinstance(data, dict):
         raise RescueError("a preset file is a mapping of settings", source=spec)
@@ -118,11 +120,12 @@ def load_preset(spec: str) -> dict[str, Any]:
     settings can fail once the simulation has started.
 
     Raises:
-        RescueError: for an unknown name, a missing file, an unknown key, a bad value or an unknown
-            suite, naming the file and the field.
+        RescueError: for an unknown name, a missing file, an unknown key, a bad value, an unknown
+            suite, a held-out suite (test50) to train on, or a population the optimisers would
+            refuse, naming the file and the field.
     """
     from rescuebots.errors import RescueError
-    from rescuebots.scenarios.library import load_suite
+    from rescuebots.scenarios.library import held_out_hashes, load_suite
 
     from rescuebots.optim.objectives import OBJECTIVES
 
@@ -142,14 +145,26 @@ def load_preset(spec: str) -> dict[str, Any]:
             if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
                 raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
         out[k] = v
+    # what the optimisers themselves would refuse, minutes into the run
+    if option(out, "reevaluate") and out["population"] <= 5:
+        raise RescueError(f"must exceed the GA's five parents with reevaluate: 1 (got {out['population']})", source=spec, field="population")
+    if option(out, "optimizer_runs") and out["population"] < 4:
+        raise RescueError(f"must be at least 4 for NSGA-II in the optimiser comparison (optimizer_runs; got {out['population']})",
+                          source=spec, field="population")
+    hashes: dict[str, str] = {}
     for k in ("suite", "test_suite"):
         if not out.get(k):
             continue
         try:
-            load_suite(out[k])
+            hashes[k] = suite_hash(load_suite(out[k]).scenarios)
         except RescueError as e:
             raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != out[k] else e.detail, source=spec, field=k) from None
-    if out.get("test_suite") and suite_hash(load_suite(out["test_suite"]).scenarios) == suite_hash(load_suite(out["suite"]).scenarios):
+    held = held_out_hashes()
+    if hashes["suite"] in held:  # refused here, not by the first optimiser after minutes of simulation
+        name = held[hashes["suite"]]
+        raise RescueError(f"{out['suite']} is " + ("a held-out suite" if out["suite"] == name else f"the held-out suite {name}")
+                          + ", kept for testing: no optimiser trains on it; train on paper50 or your own suite", source=spec, field="suite")
+    if hashes.get("test_suite") == hashes["suite"]:
         raise RescueError("is the training suite itself; a held-out suite must be another (e.g. test50)", source=spec, field="test_suite")
     return out
 

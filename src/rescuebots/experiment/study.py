@@ -90,7 +90,9 @@ def load_study(spec: str) -> dict[str, Any]:
 
     Raises:
         RescueError: one line naming the file and the field (``factors.team.size[3]``): an unknown
-            key or factor, an empty level list, a level outside its field's bounds, a cell whose
+            key or factor, an empty level list, a level outside its field's bounds, a level listed
+            twice (or two the report writes alike), generator settings out of their bounds or that
+            the generator cannot meet, a name that cannot name the generated scenarios, a cell whose
             scenarios are not valid.
     """
     from rescuebots.model.io import parse_text, read_text
@@ -99,6 +101,8 @@ def load_study(spec: str) -> dict[str, Any]:
     source = spec if spec not in shipped() else f"{spec} (shipped study {path.name})"
     if not path.exists() and path.suffix.lower() not in (".yaml", ".yml", ".json"):
         raise _err(f"unknown study; use one of {', '.join(shipped())} or a .yaml/.json file", spec, "STUDY")
+    if path.exists() and not path.is_file() and not path.is_dir():  # a named pipe would hang the read
+        raise _err("is not a regular file (a pipe, a device or a socket); give a study file", spec, "STUDY")
     data = parse_text(read_text(path), str(path))
     if not isinstance(data, dict):
         raise _err("a study file is a mapping with name, base, factors and trials", source)
@@ -111,8 +115,11 @@ def load_study(spec: str) -> dict[str, Any]:
     name = data.get("name", path.stem)
     if not isinstance(name, str) or not 0 < len(name) <= 100:
         raise _err("must be a short name", source, "name")
+    for k in ("description", "question"):
+        if not isinstance(data.get(k, ""), (str, type(None))):
+            raise _err("must be text", source, k)
     st: dict[str, Any] = {
-        "name": name, "description": str(data.get("description", "")), "question": str(data.get("question", "")),
+        "name": name, "description": data.get("description") or "", "question": data.get("question") or "",
         "trials": _int(data.get("trials", 10), 1, 100_000, source, "trials"),
         "seed": _int(data.get("seed", 2027), 0, 2**63 - 1, source, "seed"),
         "analysis": data.get("analysis", "none"),
@@ -130,12 +137,14 @@ def load_study(spec: str) -> dict[str, Any]:
         raise _err(f"must be a list of measures from {', '.join(MEASURES)}", source, "measures")
     st["measures"] = list(dict.fromkeys(["time", "completed", "messages", *measures]))
     st["base"] = _check_base(data["base"], source)
+    if "generate" in st["base"]:
+        _check_prefix(st, source, "name" in data)
     st["factors"] = _check_factors(data["factors"], st["base"], source)
     st["order"] = list(st["factors"])  # the store sorts mapping keys: the factors' order is kept as a list
     if st["base"]["team"] is None and any(f.startswith("team.") for f in st["factors"]):
         st["base"]["team"] = copy.deepcopy(DEFAULT_TEAM)  # a team factor rebuilds the teams
     st["series"] = data.get("series")
-    if st["series"] is not None and st["series"] not in st["factors"]:
+    if st["series"] is not None and (not isinstance(st["series"], str) or st["series"] not in st["factors"]):
         raise _err("must be one of the factors: the one drawn as a line of its own in every other factor's figure", source, "series")
     if st["analysis"] == "team-size" and "team.size" not in st["factors"]:
         raise _err("the team-size analysis needs the factor team.size", source, "analysis")
@@ -150,6 +159,50 @@ def load_study(spec: str) -> dict[str, Any]:
     for levels in cells(st):  # every cell's scenarios are valid, or the study is refused here
         cell_scenarios(st, base, levels, source, cache)
     return st
+
+
+def _check_prefix(st: dict[str, Any], source: str, named: bool) -> None:
+    """A generated suite's scenarios are named ``NAME-SEED-NN`` (their luck comes from the name):
+    the study's name must make valid scenario names, or the generator could make none."""
+    import re
+
+    g = st["base"]["generate"]
+    longest = f"{st['name']}-{g['seed']}-{g['count'] - 1:02d}"
+    if not re.fullmatch(r"[A-Za-z0-9_.:-]+", st["name"]) or len(longest) > 64:
+        room = 64 - len(f"-{g['seed']}-{g['count'] - 1:02d}")
+        raise _err(f"{st['name']!r} names the generated scenarios ({longest[:80]}), so it must be at most {room} letters, digits "
+                   "and _ . : - (no spaces)" + ("" if named else "; the study has no name, so its file's name is used: add one"),
+                   source, "name")
+
+
+#: Bounds of the generator settings a study may give: pairs (least, most) of each range.
+_GENERATE_RANGES: dict[str, tuple[type, float, float]] = {
+    "team": (int, 1, 1000), "parts": (int, 1, 200), "obstacles": (int, 0, 200), "dynamic": (int, 0, 100),
+    "world": (float, 20, 2000), "detection": (float, 0, 1000),
+}
+
+
+def _check_generate(g: dict[str, Any], source: str) -> None:
+    """Every generator setting of ``base.generate`` is of its type and within its bounds."""
+    from rescuebots.scenarios.generator import SHAPES
+
+    for k, v in g.items():
+        at = f"base.generate.{k}"
+        if k in _GENERATE_RANGES:
+            kind, lo, hi = _GENERATE_RANGES[k]
+            types = (int,) if kind is int else (int, float)
+            what = "whole numbers" if kind is int else "numbers"
+            pair = "[width, height]" if k == "world" else "[least, most]"
+            if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, types) and not isinstance(x, bool) and lo <= x <= hi for x in v)
+                    and (k == "world" or v[0] <= v[1])):
+                raise _err(f"must be {pair}, two {what} from {lo:g} to {hi:g}" + ("" if k == "world" else ", the least first")
+                           + f" (got {v!r})", source, at)
+        elif k in ("heavy_share", "hard_share", "concave_share"):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= 1:
+                raise _err(f"must be a share from 0 to 1 (got {v!r})", source, at)
+        elif k == "shapes":
+            if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in SHAPES for x in v):
+                raise _err(f"must be a non-empty list of task-graph shapes from {', '.join(SHAPES)} (got {v!r})", source, at)
 
 
 def _check_base(b: Any, source: str) -> dict[str, Any]:
@@ -180,6 +233,7 @@ def _check_base(b: Any, source: str) -> dict[str, Any]:
                 raise _err(f"unknown generator setting; use seed, count or one of {', '.join(sorted(fields))}", source, f"base.generate.{k}")
         _int(g["seed"], 0, 2**63 - 1, source, "base.generate.seed")
         _int(g["count"], 1, 1000, source, "base.generate.count")
+        _check_generate(g, source)
         try:
             GeneratorConfig.from_dict({k: v for k, v in g.items() if k not in ("seed", "count")})
         except (TypeError, ValueError) as e:
@@ -195,6 +249,7 @@ def _check_base(b: Any, source: str) -> dict[str, Any]:
         raise _err(e.detail, source, "base.weights") from None
     if not isinstance(out["scenario"], dict) or any(k not in SECTIONS for k in out["scenario"]):
         raise _err(f"must be a mapping of scenario sections ({', '.join(SECTIONS)}) to their settings", source, "base.scenario")
+    _check_sections(out["scenario"], source)
     if "team" in b:
         t = b["team"]
         if not isinstance(t, dict):
@@ -214,6 +269,23 @@ def _check_base(b: Any, source: str) -> dict[str, Any]:
         team["detection"] = [float(x) for x in d]
         out["team"] = team
     return out
+
+
+def _check_sections(sections: dict[str, Any], source: str) -> None:
+    """Each section of ``base.scenario`` is a mapping its own bounds allow (so that a level is never blamed for it)."""
+    from pydantic import ValidationError
+
+    from rescuebots.model import scenario as model
+
+    classes = {"communication": model.Communication, "limits": model.Limits, "protocol": model.Protocol, "faults": model.Faults}
+    for name, values in sections.items():
+        if not isinstance(values, dict):
+            raise _err(f"must be a mapping of {name} settings, e.g. {{loss: 0.1}} for communication", source, f"base.scenario.{name}")
+        try:
+            classes[name].model_validate(values)
+        except ValidationError as e:  # its first error, on one line
+            err = e.errors()[0]
+            raise _err(f"is not allowed ({err['msg']})", source, ".".join(["base.scenario", name, *map(str, err["loc"])])) from None
 
 
 def _composition(v: Any, source: str, field: str) -> dict[str, float]:
@@ -279,12 +351,23 @@ def _check_factors(f: Any, base: dict[str, Any], source: str) -> dict[str, list[
                     raise _err(f"level {v!r} is not allowed ({e.errors()[0]['msg']})", source, at) from None
             if v in checked:
                 raise _err(f"level {v!r} is listed twice", source, at)
+            prev = next((c for c in checked if _level_key(name, c) == _level_key(name, v)), None)
+            if prev is not None:  # two levels the report (and a team) cannot tell apart
+                raise _err(f"level {v!r} repeats level {prev!r}: both are {_level_key(name, v)} in the report"
+                           + ("; a share of 0 adds no robot" if name == "team.composition" else "") + "; list each level once", source, at)
             checked.append(v)
         out[name] = checked
         n_cells *= len(checked)
     if n_cells > 10_000:
         raise _err(f"{n_cells:,} cells (the product of the level counts); a study takes at most 10,000", source, "factors")
     return out
+
+
+def _level_key(factor: str, v: Any) -> str:
+    """A level as the report writes it, a composition without its zero shares: two levels alike here are one."""
+    if factor == "team.composition":
+        v = {k: share for k, share in v.items() if share}
+    return level_text(v, factor)
 
 
 def factor_names(settings: dict[str, Any]) -> list[str]:
@@ -329,7 +412,11 @@ def base_suite(settings: dict[str, Any], source: str = "<study>") -> list[Scenar
             raise _err(e.detail, source, "base.suite") from None
     g = dict(b["generate"])
     seed, count = g.pop("seed"), g.pop("count")
-    return generate_suite(seed, count, GeneratorConfig.from_dict(g), prefix=f"{settings['name']}-{seed}")
+    try:
+        return generate_suite(seed, count, GeneratorConfig.from_dict(g), prefix=f"{settings['name']}-{seed}")
+    except (RuntimeError, ValueError) as e:  # no room for everything it must place, say
+        raise _err(f"the generator cannot make these scenarios ({e}); give a larger world, or fewer robots, parts or obstacles",
+                   source, "base.generate") from None
 
 
 def run_of(settings: dict[str, Any], levels: dict[str, Any]) -> tuple[str, list[float], bool]:
@@ -373,8 +460,8 @@ def build_team(scenario: Scenario, index: int, team: dict[str, Any], size: int, 
     and the capacity of the heaviest part, so that every team, down to one robot, can complete
     the mission (slowly: a part heavy or awkward for it moves at ``capacity / (weight x effort)``);
     the shares set the other robots. Places are drawn anew (up to 200 times) until the robot is
-    clear of the debris, the parts and the moving obstacles and can reach the goal on the
-    navigation grid.
+    clear of the debris, the parts, the moving obstacles and the team's earlier robots (bodies
+    never overlap) and can reach the goal on the navigation grid.
     """
     from rescuebots.model.geometry import pack_obstacles, point_obstacle_distance
     from rescuebots.model.grid import cell_of, goal_field
@@ -408,6 +495,10 @@ def build_team(scenario: Scenario, index: int, team: dict[str, Any], size: int, 
             # clear of the moving obstacles too: one that starts overlapping a robot is held by it
             # for ever, and can wedge a pushed part against it (the validator does not refuse that)
             if any(math.hypot(x - d.position[0], y - d.position[1]) < d.radius + 1.5 for d in scenario.dynamic_obstacles):
+                continue
+            # clear of the team's earlier robots (bodies never overlap, MODEL.md 2; the validator refuses it): robot i's
+            # place depends on robots 0 .. i-1 only, the same in every team that has it, so the teams stay nested
+            if any(math.hypot(x - r["position"][0], y - r["position"][1]) < 1.0 for r in robots):
                 continue
             if fieldv[cell_of(x, y, gcell, gny, gnx)] >= 0:
                 pos = [x, y]
@@ -569,7 +660,9 @@ def load_cells(store: Any, key: str, settings: dict[str, Any]) -> list[Cell]:
     for i, levels in enumerate(cells(settings)):
         got = sorted(chunks.get(i, []), key=lambda c: c["chunk"])
         if sum(c["trials"] for c in got) != settings["trials"]:
-            raise RescueError(f"its study is not finished (cell {cell_label(levels)}); add --resume to finish it", source=str(store.path))
+            from rescuebots.experiment.report import unfinished
+
+            raise unfinished(store, key, "study", f"cell {cell_label(levels)}")
         arr = {k: np.concatenate([np.asarray(c[k], dtype=np.int64) for c in got]) for k in ("scores", "steps", "done", "failures", "counters")}
         out.append(Cell(i, levels, arr["scores"], arr["steps"], arr["done"].astype(bool), arr["failures"], arr["counters"],
                         float(sum(c["wall_s"] for c in got))))

@@ -115,8 +115,45 @@ def pack_obstacles(scenario: "Scenario") -> np.ndarray:
     return rows
 
 
+def first_overlap(x: np.ndarray, y: np.ndarray, r: np.ndarray, exempt: np.ndarray | None = None) -> tuple[int, int] | None:
+    """The first pair of discs that overlap: ``(i, j)`` with ``i < j`` and the smallest ``j``, then
+    the smallest ``i``; None when no two overlap.
+
+    Two discs overlap when their centres are closer than the sum of their radii (squared, as the
+    engine's body test :func:`rescuebots.engine.phases.navigation.bodies_hit` compares them):
+    discs that only touch do not. ``exempt`` (bool, one per disc) marks discs that may overlap one
+    another (not the others). Vectorised in blocks of rows, so a few thousand bodies take a
+    fraction of a second whatever their layout.
+    """
+    n = x.shape[0]
+    best: tuple[int, int] | None = None
+    rows = max(1, 2_000_000 // max(n, 1))
+    cols = np.arange(n)
+    for lo in range(0, n - 1, rows):
+        hi = min(n - 1, lo + rows)
+        i = np.arange(lo, hi)[:, None]
+        dx = x[lo:hi, None] - x[None, :]
+        dy = y[lo:hi, None] - y[None, :]
+        rr = r[lo:hi, None] + r[None, :]
+        hit = (dx * dx + dy * dy < rr * rr) & (cols[None, :] > i)
+        if exempt is not None:
+            hit &= ~(exempt[lo:hi, None] & exempt[None, :])
+        if best is not None:
+            hit &= cols[None, :] < best[1]  # only an earlier second disc can do better
+        if hit.any():
+            j = int(np.flatnonzero(hit.any(axis=0))[0])
+            best = (lo + int(np.flatnonzero(hit[:, j])[0]), j)
+    return best
+
+
 def check_scenario_geometry(s: "Scenario", error: Callable[[tuple[object, ...], str], Exception]) -> None:
-    """Refuse bodies outside the world or overlapping static debris, and moving obstacles that start on a robot or a part.
+    """Refuse bodies outside the world or overlapping static debris, bodies overlapping one another
+    at the start, and moving obstacles that start on a robot or a part.
+
+    Bodies (MODEL.md 2): robots and parts are discs, and two bodies never overlap (closer than the
+    sum of their radii; touching is allowed). Two parts never overlap, lying or pushed; a robot
+    never stands on a part. Only with ``world.robot_collisions`` off (robots pass through one
+    another, an idealised run) may two robots start overlapping; they still may not stand on a part.
 
     Args:
         s: The scenario (already checked field by field).
@@ -146,6 +183,20 @@ def check_scenario_geometry(s: "Scenario", error: Callable[[tuple[object, ...], 
                         (group, i, "position"),
                         f"{what} {it.id!r} at [{x:g}, {y:g}] overlaps static obstacle {s.obstacles[k].id!r}; move one of them",
                     )
+    nr = len(s.robots)
+    bodies = [*s.robots, *s.parts]
+    pair = first_overlap(np.array([b.position[0] for b in bodies]), np.array([b.position[1] for b in bodies]),
+                         np.array([b.radius for b in bodies]), None if s.world.robot_collisions else np.arange(len(bodies)) < nr)
+    if pair is not None:
+        i, j = pair
+        a, b = bodies[i], bodies[j]
+        group, what = ("robots", "robot") if j < nr else ("parts", "part")
+        other = "robot" if i < nr else "part"
+        gap = math.hypot(a.position[0] - b.position[0], a.position[1] - b.position[1])
+        raise error((group, j - (0 if j < nr else nr), "position"),
+                    f"{what} {b.id!r} at [{b.position[0]:g}, {b.position[1]:g}] overlaps {other} {a.id!r} at [{a.position[0]:g}, "
+                    f"{a.position[1]:g}] (centres {gap:.3g} apart, radii {b.radius:g} + {a.radius:g}); bodies may not overlap: "
+                    f"move one so that their centres are at least {a.radius + b.radius:g} apart")
     for k, d in enumerate(s.dynamic_obstacles):
         # a body under a moving obstacle at the start would turn it round, and hold it still, for ever
         for group, items, what in groups[:2]:

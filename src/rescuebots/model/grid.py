@@ -278,7 +278,7 @@ def blocked_grid(obs: np.ndarray, width: float, height: float, cell: float, infl
     return blocked
 
 
-def unreachable(s: "Scenario") -> tuple[str, int] | None:
+def unreachable(s: "Scenario", *, back_out: bool = True) -> tuple[str, int] | None:
     """The first robot or part of ``s`` that cannot reach the goal through the static debris.
 
     Reachability is on the navigation grid the engine itself uses (cell ``protocol.nav_cell``,
@@ -286,15 +286,46 @@ def unreachable(s: "Scenario") -> tuple[str, int] | None:
     cut off here is cut off in every mission. The validator refuses such a scenario, and the
     generator never makes one.
 
+    A body reaches the goal when its own cell does, or, with ``back_out`` (the validator's rule),
+    when its own cell is blocked (it stands in the inflated margin of debris, though clear of the
+    debris itself) and one of its eight neighbouring cells reaches the goal: the engine's
+    navigation treats such a body's own cell as free and steps out to the best neighbour
+    (MODEL.md 2; :func:`field_ready` grows a field to every neighbour of a blocked cell, and
+    :func:`rescuebots.engine.phases.navigation.descend` goes down from it to any neighbour the
+    field reaches). A free cell cut off from the goal stays cut off. Without ``back_out`` (the
+    generator's stricter placement) the body's own cell must reach the goal.
+
     Returns:
         ``("robots", i)`` or ``("parts", j)``, or None when every body can reach the goal.
     """
-    fieldv, cell, ny, nx = goal_field(s)
+    blocked, fieldv, cell = _goal_grid(s, None)
+    ny, nx = blocked.shape
     for group, bodies in (("robots", s.robots), ("parts", s.parts)):
         for i, body in enumerate(bodies):
-            if fieldv[cell_of(body.position[0], body.position[1], cell, ny, nx)] < 0:
-                return group, i
+            q = cell_of(body.position[0], body.position[1], cell, ny, nx)
+            if fieldv[q] >= 0:
+                continue
+            qi, qj = divmod(q, nx)
+            if back_out and blocked[qi, qj] and (fieldv.reshape(ny, nx)[max(0, qi - 1):qi + 2, max(0, qj - 1):qj + 2] >= 0).any():
+                continue
+            return group, i
     return None
+
+
+def _goal_grid(s: "Scenario", clearance: float | None) -> tuple[np.ndarray, np.ndarray, float]:
+    """The blocked cells (ny, nx) of the navigation grid over all the static debris of ``s``, the
+    distance field to the goal on it (ny * nx,), and the cell size (see :func:`goal_field`)."""
+    from rescuebots.model.geometry import pack_obstacles
+
+    obs = pack_obstacles(s)
+    if clearance is None:
+        clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
+    cell = s.protocol.nav_cell
+    blocked = blocked_grid(obs, s.world.width, s.world.height, cell, clearance + 0.5 * cell)
+    ny, nx = blocked.shape
+    fieldv = np.empty(ny * nx, dtype=np.int32)
+    bfs_field(blocked, cell_of(s.goal.position[0], s.goal.position[1], cell, ny, nx), fieldv, np.empty(ny * nx, dtype=np.int64))
+    return blocked, fieldv, cell
 
 
 def goal_field(s: "Scenario", clearance: float | None = None) -> tuple[np.ndarray, float, int, int]:
@@ -308,14 +339,6 @@ def goal_field(s: "Scenario", clearance: float | None = None) -> tuple[np.ndarra
         ``(field, cell, ny, nx)``: steps in cells from each cell (ny * nx,), -1 where cut off; look
         a point up with :func:`cell_of`.
     """
-    from rescuebots.model.geometry import pack_obstacles
-
-    obs = pack_obstacles(s)
-    if clearance is None:
-        clearance = max([r.radius for r in s.robots] + [p.radius for p in s.parts])
-    cell = s.protocol.nav_cell
-    blocked = blocked_grid(obs, s.world.width, s.world.height, cell, clearance + 0.5 * cell)
+    blocked, fieldv, cell = _goal_grid(s, clearance)
     ny, nx = blocked.shape
-    fieldv = np.empty(ny * nx, dtype=np.int32)
-    bfs_field(blocked, cell_of(s.goal.position[0], s.goal.position[1], cell, ny, nx), fieldv, np.empty(ny * nx, dtype=np.int64))
     return fieldv, cell, ny, nx

@@ -186,6 +186,8 @@ def read_text(path: str | Path) -> str:
     """Read a text file, turning I/O problems into a one-line :class:`RescueError`."""
     p = Path(path)
     try:
+        if p.exists() and not p.is_file() and not p.is_dir():  # a named pipe would hang the read
+            raise RescueError("is not a regular file (a pipe, a device or a socket); give a file", source=str(p))
         if p.is_file() and p.stat().st_size > MAX_BYTES:
             raise RescueError(f"is larger than {MAX_BYTES >> 20} MiB; a rescuebots file is far smaller", source=str(p))
         return p.read_text(encoding="utf-8")

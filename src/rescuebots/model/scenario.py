@@ -2,9 +2,11 @@
 
 A scenario is everything one mission needs (MODEL.md sections 2 to 6 and 11). It is a strict,
 validated pydantic model: unknown keys, NaN or infinite numbers, wrong types, duplicate ids, edges
-to unknown parts, robots or parts outside the world or inside a static obstacle, a part whose
-capability no robot has and a part heavier than all capable robots together are all refused with
-a :class:`~rescuebots.errors.RescueError` naming the field path.
+to unknown parts, robots or parts outside the world or inside a static obstacle, bodies (robots
+and parts) that overlap at the start, a goal too small to hold the largest part, a penalty below
+the step limit, a body that cannot reach the goal, a part whose capability no robot has and a part
+heavier than all capable robots together are all refused with a
+:class:`~rescuebots.errors.RescueError` naming the field path.
 
 Units: lengths in world units, time in steps, angles in radians (heading 0 points along +x,
 counter-clockwise positive), speeds in units per step, turn rates in radians per step.
@@ -77,7 +79,12 @@ class World(_Strict):
 
 
 class Goal(_Strict):
-    """The assembly area: a circle. A part is delivered when its centre is inside it."""
+    """The assembly area: a circle. A part is delivered when its centre is inside it.
+
+    Its radius is at least the largest part's (checked with the parts, :class:`Scenario`): a
+    delivered part lies inside the assembly area (MODEL.md 2), and a goal narrower than a part
+    would ask the engine to steer the part's centre into a circle smaller than the part itself.
+    """
 
     position: Vec2 = Field(description="Centre [x, y] (units).")
     radius: float = Field(6.0, gt=0, le=MAX_LENGTH, description="Radius (units).")
@@ -176,7 +183,9 @@ class Limits(_Strict):
     """Mission limits and the push-with-difficulty threshold (MODEL.md sections 4 and 10)."""
 
     step_limit: int = Field(5000, ge=1, le=1_000_000, description="A mission not done by this step scores the penalty.")
-    penalty: int = Field(50000, ge=1, le=MAX_STEPS_VALUE, description="Score of a mission that did not end in time (the paper's 50000).")
+    penalty: int = Field(50000, ge=1, le=MAX_STEPS_VALUE, description=(
+        "Score of a mission that did not end in time (the paper's 50000); at least step_limit, so that a failed mission "
+        "never scores better than a completed one."))
     difficulty_threshold: float = Field(
         0.5, gt=0, le=1, description="A push slower than this fraction of the pusher's own speed is a push with difficulty."
     )
@@ -260,6 +269,14 @@ class Scenario(_Strict):
     def _consistent(self) -> "Scenario":
         from rescuebots.model.geometry import check_scenario_geometry
 
+        if self.limits.penalty < self.limits.step_limit:
+            raise _at(("limits", "penalty"), f"penalty {self.limits.penalty} is below step_limit {self.limits.step_limit}: a failed "
+                      f"mission would score better than one completed at the limit; make the penalty at least {self.limits.step_limit}")
+        widest = max(range(len(self.parts)), key=lambda j: self.parts[j].radius)
+        if self.goal.radius < self.parts[widest].radius:
+            p = self.parts[widest]
+            raise _at(("goal", "radius"), f"goal radius {self.goal.radius:g} is smaller than part {p.id!r} (radius {p.radius:g}): a "
+                      f"delivered part must fit inside the goal; make the radius at least {p.radius:g}")
         for group in ("obstacles", "dynamic_obstacles", "robots", "parts"):
             seen: dict[str, int] = {}
             for i, item in enumerate(getattr(self, group)):

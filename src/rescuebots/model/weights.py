@@ -3,6 +3,16 @@
 A weight set is seven numbers in :data:`~rescuebots.model.cost.TERMS` order. A weight file is YAML
 or JSON: either a mapping of the seven names to numbers (all seven, nothing else), or a list of
 seven numbers in that order, or a mapping ``{weights: ...}`` of either form.
+
+Every weight lies in ``[-MAX_WEIGHT, MAX_WEIGHT]`` (1000), whatever its source: a weight file, a
+named set, or a file named in a preset or a study (they all go through :func:`load_weights`).
+The GA and the other optimisers search ``[-1, 1]`` (the paper's range; the terms are normalised so
+that weights there are comparable, MODEL.md 7), and the paper's sets lie there. Hand-made sets may
+go wider, up to 1000 in magnitude: the protocol compares costs only with one another, so scaling
+all seven weights by one positive factor ranks every choice the same, and within 1000 every cost
+(the largest term is a few thousand: a late priority in a mission of many parts) stays a finite,
+exact float64, and a finite float32 in the learning environment's observations. Beyond it a
+weight such as 1e308 overflows the cost to infinity, and a robot never bids.
 """
 
 from __future__ import annotations
@@ -15,6 +25,9 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.model.cost import TERMS
+
+#: The largest magnitude of a weight (see the module docstring); the optimisers search [-1, 1].
+MAX_WEIGHT = 1000.0
 
 #: The paper's weight sets (Tables 1, 2 and 4), by name.
 NAMED: dict[str, dict[str, float]] = {
@@ -64,6 +77,10 @@ def weights_from_data(data: Any, source: str) -> np.ndarray:
             raise RescueError(f"must be a number (got {x!r})", source=source, field=t if isinstance(data, dict) else f"[{i}]")
         if not math.isfinite(x):
             raise RescueError(f"must be a finite number (got {x!r})", source=source, field=t if isinstance(data, dict) else f"[{i}]")
+        if abs(x) > MAX_WEIGHT:
+            raise RescueError(f"must be between {-MAX_WEIGHT:g} and {MAX_WEIGHT:g} (got {x!r}); the optimisers search [-1, 1], and "
+                              "dividing all seven by one positive number changes no decision", source=source,
+                              field=t if isinstance(data, dict) else f"[{i}]")
     return as_vector(values)
 
 

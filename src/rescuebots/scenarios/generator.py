@@ -139,12 +139,17 @@ def _graph(shape: str, ids: list[str], rng: np.random.Generator) -> list[list[st
 
 
 def _solvable(data: dict[str, Any]) -> bool:
-    """Whether a draft is a valid scenario (validation refuses any body cut off from the goal)."""
+    """Whether a draft is a valid scenario (validation refuses any body cut off from the goal) in
+    which every body's own cell reaches the goal: stricter than validation, which also lets a body
+    standing in the inflated margin of debris back out (:func:`rescuebots.model.grid.unreachable`),
+    so that the generator's scenarios, and the shipped suites, are what they always were."""
+    from rescuebots.model.grid import unreachable
+
     try:
-        scenario_from_data(data, "<generated>")
+        s = scenario_from_data(data, "<generated>")
     except RescueError:
         return False
-    return True
+    return unreachable(s, back_out=False) is None
 
 
 def generate_scenario(seed: int, index: int, config: GeneratorConfig | None = None, name: str | None = None) -> Scenario:

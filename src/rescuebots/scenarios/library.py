@@ -12,6 +12,7 @@ that records the generator's seed and configuration:
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,9 +38,15 @@ HELD_OUT = ("test50",)
 
 def held_out_hashes() -> dict[str, str]:
     """The suite hashes of the held-out suites, by hash: their names."""
+    return dict(_held_out_hashes())
+
+
+@functools.lru_cache(maxsize=1)
+def _held_out_hashes() -> tuple[tuple[str, str], ...]:
+    # once a process: loading test50 takes a second, and a reproduction asks before every optimiser
     from rescuebots.engine.pack import suite_hash
 
-    return {suite_hash(load_suite(name).scenarios): name for name in HELD_OUT}
+    return tuple((suite_hash(load_suite(name).scenarios), name) for name in HELD_OUT)
 
 
 @dataclass(frozen=True)
@@ -75,12 +82,41 @@ def _suite_files(folder: Path) -> list[Path]:
     return sorted(p for p in folder.iterdir() if p.suffix.lower() in SCENARIO_SUFFIXES and p.stem != "suite")
 
 
+def check_distinct_names(files: "list[Path] | tuple[Path, ...]", scenarios: "list[Scenario] | tuple[Scenario, ...]") -> None:
+    """Refuse two scenario files of one suite that give the same scenario ``name``.
+
+    A suite's scenarios are told apart by name: an export writes one file per name (one of the two
+    would be lost), and a mission's random streams are keyed by it (MODEL.md 16: the two would
+    share their luck). ``files[i]`` holds ``scenarios[i]``.
+
+    Raises:
+        RescueError: naming the second file, its ``name`` field and the first file.
+    """
+    seen: dict[str, Path] = {}
+    for f, s in zip(files, scenarios):
+        if s.name in seen:
+            raise RescueError(f"scenario name {s.name!r} is also the name in {seen[s.name]}; the scenarios of a suite need distinct "
+                              "names (an export writes one file per name, and names key the random streams): rename one",
+                              source=str(f), field="name")
+        seen[s.name] = f
+
+
+def _folder_suite(name: str, folder: Path, source: str) -> Suite:
+    files = _suite_files(folder)
+    if not files:
+        raise RescueError("folder holds no .yaml, .yml or .json scenario files", source=source)
+    scenarios = tuple(load_scenario(f) for f in files)
+    check_distinct_names(files, scenarios)
+    return Suite(name, scenarios)
+
+
 def load_suite(spec: str | Path) -> Suite:
     """A suite by shipped name (``paper50``, ``smoke``, ``cart``), folder of scenario files, or one file.
 
     Raises:
-        RescueError: when ``spec`` is neither a shipped suite nor a readable file or folder, or
-            when its scenarios together cannot run in one batch (too many capabilities).
+        RescueError: when ``spec`` is neither a shipped suite nor a readable file or folder, when
+            two files of a folder give the same scenario name, or when its scenarios together
+            cannot run in one batch (too many capabilities).
     """
     from rescuebots.model.scenario import check_suite_capabilities
 
@@ -94,14 +130,10 @@ def _load_suite(spec: str | Path) -> Suite:
     if name == "cart":
         return Suite("cart", (load_scenario(DATA / "cart.yaml"),))
     if name in SUITES:
-        folder = DATA / name
-        return Suite(name, tuple(load_scenario(p) for p in _suite_files(folder)))
+        return _folder_suite(name, DATA / name, name)
     p = Path(name)
     if p.is_dir():
-        files = _suite_files(p)
-        if not files:
-            raise RescueError("folder holds no .yaml, .yml or .json scenario files", source=name)
-        return Suite(p.name, tuple(load_scenario(f) for f in files))
+        return _folder_suite(p.name, p, name)
     if p.is_file():
         s = load_scenario(p)
         return Suite(s.name, (s,))

@@ -2,8 +2,10 @@
 
 Every frame shows the world, static and moving obstacles, the goal, each part (size by weight,
 colour by current priority, a cross once delivered), each robot (heading, colour by state, a line
-to its target, its label), the messages of that step (calls as rings, bids and claims as ticks on
-the bidder), and a header with the step, the parts delivered and the score so far.
+to its target, its label), the messages of that step (calls as rings, bids and claims as words by
+the bidder), and a header with the step, the parts delivered and the score so far; beside the site,
+a key to every colour and mark. Labels never overlap: each takes the first free place around its
+robot, and one with no free place is left out of that frame.
 """
 
 from __future__ import annotations
@@ -36,12 +38,109 @@ def _background(ax: Any, sc: dict[str, Any]) -> None:
     ax.set_yticks([])
     ax.add_patch(patches.Rectangle((0, 0), W, H, fill=False, lw=1.2))
     gx, gy, gr = sc["goal"]
-    ax.add_patch(patches.Circle((gx, gy), gr, color="#b8e6b8", zorder=0))
+    ax.add_patch(patches.Circle((gx, gy), gr, color=GOAL, zorder=0))
     for o in sc["obstacles"]:
         if o["shape"] == "circle":
-            ax.add_patch(patches.Circle((o["x"], o["y"]), o["r"], color="#8c6d46", zorder=1))
+            ax.add_patch(patches.Circle((o["x"], o["y"]), o["r"], color=DEBRIS, zorder=1))
         else:
-            ax.add_patch(patches.Rectangle((o["x0"], o["y0"]), o["x1"] - o["x0"], o["y1"] - o["y0"], color="#8c6d46", zorder=1))
+            ax.add_patch(patches.Rectangle((o["x0"], o["y0"]), o["x1"] - o["x0"], o["y1"] - o["y0"], color=DEBRIS, zorder=1))
+    _key(ax, sc)
+
+
+#: Colours of the site and the messages (the robots' come with the scene: ``state_colours``).
+GOAL, DEBRIS, MOVING, CALL, AID, WORDS = "#b8e6b8", "#8c6d46", "#555555", "#ff7f0e", "#d62728", "#9467bd"
+#: Size of the robots' labels and of the messages' words (points).
+LABEL_SIZE = 6.0
+#: A part's colour is viridis at its priority over twice the frame's highest: at most this.
+PRIORITY_TOP = 0.5
+
+
+def _key(ax: Any, sc: dict[str, Any]) -> None:
+    """The key beside the site: the robots' states by colour, then what every other mark is."""
+    from matplotlib.lines import Line2D
+
+    cmap = plt.get_cmap("viridis")
+
+    def mark(label: str, **kw: Any) -> Any:
+        return Line2D([], [], ls=kw.pop("ls", "none"), label=label, **kw)
+
+    states = [mark(name, marker=">", ms=7, color=colour) for name, colour in zip(sc["states"], sc["state_colours"])]
+    first = ax.legend(handles=states, title="robot states", loc="upper left", bbox_to_anchor=(1.03, 1.0), fontsize=7,
+                      title_fontsize=7, frameon=False, alignment="left", handletextpad=0.4, borderaxespad=0.0)
+    ax.add_artist(first)
+    site = [
+        mark("part, low priority", marker="o", ms=7, mfc=cmap(0.0), mec="k", mew=0.5),
+        mark("part, high priority", marker="o", ms=7, mfc=cmap(PRIORITY_TOP), mec="k", mew=0.5),
+        mark("part delivered (crossed)", marker="o", ms=7, mfc="#cccccc", mec="k", mew=0.5),
+        mark("goal", marker="o", ms=9, color=GOAL),
+        mark("debris", marker="s", ms=7, color=DEBRIS),
+        mark("moving obstacle", marker="o", ms=7, color=MOVING, alpha=0.6),
+        mark("line to a robot's target", color="k", lw=0.8, ls=":"),
+        mark("call for help", marker="o", ms=9, mfc="none", mec=CALL, mew=1.2),
+        mark("call for aid", marker="o", ms=9, mfc="none", mec=AID, mew=1.2),
+        mark("bid or claim", marker="$b$", ms=6, color=WORDS),
+    ]
+    below = ax.transAxes.inverted().transform(first.get_window_extent(ax.figure.canvas.get_renderer()).p0)[1]
+    ax.legend(handles=site, title="parts, site, messages", loc="upper left", bbox_to_anchor=(1.03, below - 0.05), fontsize=7,
+              title_fontsize=7, frameon=False, alignment="left", handletextpad=0.4, borderaxespad=0.0)
+
+
+#: Where a label may go around its point, in the order tried: (horizontal and vertical alignment,
+#: offset in points): above right, above left, below right, below left, above, below, right, left.
+_PLACES = (("left", "bottom", 3, 3), ("right", "bottom", -3, 3), ("left", "top", 3, -3), ("right", "top", -3, -3),
+           ("center", "bottom", 0, 6), ("center", "top", 0, -6), ("left", "center", 7, 0), ("right", "center", -7, 0))
+
+
+class Labels:
+    """Places the labels of one frame so that none overlaps another (nor the marks given to avoid)."""
+
+    def __init__(self, ax: Any) -> None:
+        self.ax = ax
+        self.renderer = ax.figure.canvas.get_renderer()
+        self.taken: list[tuple[float, float, float, float]] = []  # labels' boxes in pixels: x0, y0, x1, y1
+        self.marks: list[tuple[float, float, float, float]] = []  # the boxes of marks better left uncovered
+        self._sizes: dict[tuple[str, float], tuple[float, float]] = {}
+
+    def avoid(self, x: float, y: float, radius_px: float) -> None:
+        """Keep labels off a mark of ``radius_px`` pixels at the data point (x, y), where there is room."""
+        px, py = self.ax.transData.transform((x, y))
+        self.marks.append((px - radius_px, py - radius_px, px + radius_px, py + radius_px))
+
+    def _size(self, text: str, size: float) -> tuple[float, float]:
+        """Width and height in pixels of the label as matplotlib lays it out (its line's full height)."""
+        from matplotlib.text import Text
+
+        if (text, size) not in self._sizes:
+            t = Text(0, 0, text, fontsize=size)
+            t.set_figure(self.ax.figure)
+            bb = t.get_window_extent(self.renderer)
+            self._sizes[text, size] = (bb.width, bb.height)
+        return self._sizes[text, size]
+
+    def place(self, x: float, y: float, text: str, size: float = LABEL_SIZE, places: tuple = _PLACES, cover: bool = True,
+              **kw: Any) -> Any:
+        """The label ``text`` at the first place around the data point (x, y) that is free of labels
+        and marks, else (with ``cover``) of labels; None (left out) when there is no such place."""
+        w, h = self._size(text, size)
+        px, py = self.ax.transData.transform((x, y))
+        scale = self.ax.figure.dpi / 72.0
+        x0_ax, y0_ax, x1_ax, y1_ax = self.ax.bbox.extents
+        boxes = []
+        for ha, va, dx, dy in places:
+            left = px + dx * scale - {"left": 0.0, "center": w / 2, "right": w}[ha]
+            bottom = py + dy * scale - {"bottom": 0.0, "center": h / 2, "top": h}[va]
+            box = (left - 1, bottom - 1, left + w + 1, bottom + h + 1)
+            if x0_ax <= box[0] and box[2] <= x1_ax and y0_ax <= box[1] and box[3] <= y1_ax:  # inside the site
+                boxes.append((box, ha, va, dx, dy))
+        for avoid in (self.taken + self.marks, self.taken) if cover else (self.taken + self.marks,):
+            for box, ha, va, dx, dy in boxes:
+                if not any(box[0] < b[2] and b[0] < box[2] and box[1] < b[3] and b[1] < box[3] for b in avoid):
+                    self.taken.append(box)
+                    over = {} if avoid is not self.taken else {"bbox": {"boxstyle": "square,pad=0.05", "fc": "white", "ec": "none",
+                                                                        "alpha": 0.75}}  # over a mark: on white, to be read
+                    return self.ax.annotate(text, (x, y), xytext=(dx, dy), textcoords="offset points", ha=ha, va=va, fontsize=size,
+                                            annotation_clip=False, **over, **kw)
+        return None
 
 
 def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
@@ -56,16 +155,20 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
         out.append(ax.add_artist(a))
 
     for (x, y), r in zip(fr["dynamic"], sc["dynamic_radius"]):
-        add(patches.Circle((x, y), r, color="#555555", alpha=0.6, zorder=2))
+        add(patches.Circle((x, y), r, color=MOVING, alpha=0.6, zorder=2))
+    labels = Labels(ax)
+    px_per_unit = ax.transData.transform((1.0, 0.0))[0] - ax.transData.transform((0.0, 0.0))[0]
     cmap = plt.get_cmap("viridis")
     pmax = max([p[3] for p in fr["parts"]] + [sc["initial_priority"]])
     for (x, y, status, prio), meta in zip(fr["parts"], sc["parts"]):
         size = meta["radius"] * (0.8 + 0.2 * min(meta["weight"], 8.0))
-        colour = "#cccccc" if status == 2 else cmap(min(1.0, prio / (2 * pmax)) if pmax > 0 else 0.0)
+        colour = "#cccccc" if status == 2 else cmap(min(1.0, PRIORITY_TOP * prio / pmax) if pmax > 0 else 0.0)
         add(patches.Circle((x, y), size, color=colour, ec="k", lw=0.5, zorder=3))
+        labels.avoid(x, y, size * px_per_unit)
         if status == 2:
-            add(Line2D([x - size, x + size], [y - size, y + size], color="k", lw=0.8, zorder=4))
-            add(Line2D([x - size, x + size], [y + size, y - size], color="k", lw=0.8, zorder=4))
+            c = 0.7 * size  # the cross inside the disc
+            add(Line2D([x - c, x + c], [y - c, y + c], color="k", lw=0.8, zorder=4))
+            add(Line2D([x - c, x + c], [y + c, y - c], color="k", lw=0.8, zorder=4))
     for (x, y, h, state, target), meta in zip(fr["robots"], sc["robots"]):
         c = sc["state_colours"][state]
         if target >= 0:
@@ -75,7 +178,12 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
         tri = np.array([[L, 0], [-0.6 * L, 0.5 * L], [-0.6 * L, -0.5 * L]])
         rot = np.array([[np.cos(h), -np.sin(h)], [np.sin(h), np.cos(h)]])
         add(patches.Polygon(tri @ rot.T + [x, y], color=c, zorder=5))
-        out.append(ax.text(x + 1.2, y + 1.2, meta["id"], fontsize=5, zorder=6))
+        labels.avoid(x, y, 0.6 * L * px_per_unit)  # no label over a robot
+    for (x, y, *_), meta in zip(fr["robots"], sc["robots"]):
+        t = labels.place(x, y, meta["id"], zorder=6)
+        if t is not None:
+            out.append(t)
+    words: dict[int, list[str]] = {}  # by robot: its bids and claims of the step
     for i in fr["events"]:
         e = sc["events"][i]
         r = next((k for k, m in enumerate(sc["robots"]) if m["id"] == e.get("robot")), None)
@@ -83,9 +191,14 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
             continue
         x, y = fr["robots"][r][:2]
         if e["event"] == "call":
-            add(patches.Circle((x, y), 4.0, fill=False, ec="#d62728" if e["call"] == "aid" else "#ff7f0e", lw=1.2, ls="--", zorder=6))
-        elif e["event"] in ("bid", "claim"):
-            out.append(ax.text(x, y - 2.5, e["event"], fontsize=5, color="#9467bd", zorder=6))
+            add(patches.Circle((x, y), 4.0, fill=False, ec=AID if e["call"] == "aid" else CALL, lw=1.2, ls="--", zorder=6))
+        elif e["event"] in ("bid", "claim") and e["event"] not in words.setdefault(r, []):
+            words[r].append(e["event"])
+    for r, said in words.items():  # after the names, and only where they cover nothing: left out first
+        x, y = fr["robots"][r][:2]
+        t = labels.place(x, y, "/".join(said), size=LABEL_SIZE - 0.5, cover=False, color=WORDS, zorder=6)
+        if t is not None:
+            out.append(t)
     status = "done" if fr["delivered"] == len(sc["parts"]) else "running"
     ax.set_title(f"{sc['scenario']}  step {fr['step']}  delivered {fr['delivered']}/{len(sc['parts'])}  "
                  f"score so far {fr['step']}  ({status})", fontsize=8)
@@ -93,17 +206,25 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
 
 
 def render_frames(sc: dict[str, Any], progress: Callable[[int, int], None] | None = None, size: float = 5.0) -> list[Any]:
-    """Every frame of a scene as a PIL image (RGB): the background drawn once, each frame's
-    bodies, links and messages over it."""
+    """Every frame of a scene as a PIL image (RGB): the background (the site and the key) drawn
+    once, and each frame's bodies, links, labels, messages and header drawn over a copy of it."""
     from PIL import Image
 
-    fig, ax = plt.subplots(figsize=(size, size * sc["world"][1] / sc["world"][0] + 0.3), dpi=100)
+    key = 1.9  # inches beside the site for the key
+    height = size * sc["world"][1] / sc["world"][0]
+    fig = plt.figure(figsize=(size + key, height + 0.35), dpi=100)
+    ax = fig.add_axes((0.01 * size / (size + key), 0.01, 0.98 * size / (size + key), height / (height + 0.35) - 0.02))
     _background(ax, sc)
+    ax.set_title(" ", fontsize=8)  # the header is drawn with each frame
+    fig.canvas.draw()
+    base = fig.canvas.copy_from_bbox(fig.bbox)
     images = []
     n = len(sc["frames"])
     for k in range(n):
+        fig.canvas.restore_region(base)
         artists = _draw(ax, sc, k)
-        fig.canvas.draw()
+        for a in sorted([*artists, ax.title], key=lambda a: a.get_zorder()):  # every one lies above the background
+            ax.draw_artist(a)
         images.append(Image.frombuffer("RGBA", fig.canvas.get_width_height(), fig.canvas.buffer_rgba()).convert("RGB"))
         for a in artists:
             a.remove()
