@@ -361,6 +361,11 @@ class Marker:
     kind: str
     files: dict[str, tuple[int, str]]
 
+    @property
+    def dirs(self) -> set[str]:
+        """The folders on the way to the listed files (relative, '/'-separated)."""
+        return {p.as_posix() for rel in self.files for p in PurePosixPath(rel).parents if str(p) != "."}
+
 
 def _file_hash(path: Path) -> tuple[int, str] | None:
     """``(size, sha256)`` of a regular file (not a link), or None."""
@@ -465,7 +470,7 @@ def foreign_entry(folder: Path, kind: str | None = None, *, skip: str | None = N
     if isinstance(marker, str):
         first = next((rel for rel, _ in _entries(folder, skip) if rel != MARKER), MARKER)
         return f"holds files rescuebots did not write there ({first!r}: {marker})"
-    dirs = {p.as_posix() for rel in marker.files for p in PurePosixPath(rel).parents if str(p) != "."}
+    dirs = marker.dirs
     for rel, what in _entries(folder, skip):
         if rel == MARKER:
             continue
@@ -526,8 +531,7 @@ def _remove_listed(folder: Path, marker: Marker | str) -> None:
     m = folder / MARKER
     if os.path.isfile(m) and not os.path.islink(m):
         m.unlink()
-    dirs = {p.as_posix() for rel in marker.files for p in PurePosixPath(rel).parents if str(p) != "."}
-    for rel in sorted(dirs, key=lambda r: -r.count("/")):
+    for rel in sorted(marker.dirs, key=lambda r: -r.count("/")):
         d = folder / rel
         try:
             if d.is_dir() and not d.is_symlink() and not any(d.iterdir()):

@@ -66,6 +66,14 @@ def test_a_compare_preset_that_overrides_plain_settings_still_loads(tmp_path):
     assert (got["trials"], got["losses"], got["ranges"]) == (3, [0.0, 0.25], [None, 30.0])
 
 
+def study_refused(tmp_path, capsys, text, field, said):
+    """A study file holding ``text`` is refused with one line naming ``field``, and nothing is written."""
+    f = tmp_path / "s.yaml"
+    f.write_text(text)
+    refused(capsys, ["study", str(f), "--out", str(tmp_path / "r")], f"s.yaml: {field}: ", said)
+    assert listing(tmp_path) == ["s.yaml"]
+
+
 STUDY_REPEATS = [
     ("communication.loss: [0, 0.0]", "factors.communication.loss[1]", "listed twice"),
     ("communication.loss: [0.1, 0.1000001]", "factors.communication.loss[1]", "both are 0.1 in the report"),
@@ -76,10 +84,7 @@ STUDY_REPEATS = [
 
 @pytest.mark.parametrize("factors,field,said", STUDY_REPEATS, ids=[c[1] for c in STUDY_REPEATS])
 def test_a_level_listed_twice_in_a_study_is_refused_on_loading(tmp_path, capsys, factors, field, said):
-    f = tmp_path / "s.yaml"
-    f.write_text(f"name: d\nbase: {{suite: smoke}}\nfactors: {{{factors}}}\ntrials: 1\n")
-    refused(capsys, ["study", str(f), "--out", str(tmp_path / "r")], f"s.yaml: {field}: ", said)
-    assert listing(tmp_path) == ["s.yaml"]
+    study_refused(tmp_path, capsys, f"name: d\nbase: {{suite: smoke}}\nfactors: {{{factors}}}\ntrials: 1\n", field, said)
 
 
 @pytest.mark.parametrize("how", ["by name", "a copy"])
@@ -159,10 +164,8 @@ GENERATE = [
 
 @pytest.mark.parametrize("setting,field,said", GENERATE, ids=[g[0] for g in GENERATE])
 def test_generator_settings_the_generator_cannot_use_are_refused_with_one_line(tmp_path, capsys, setting, field, said):
-    f = tmp_path / "s.yaml"
-    f.write_text(f"name: g\nbase:\n  generate: {{seed: 1, count: 2, {setting}}}\nfactors: {{communication.loss: [0, 0.1]}}\ntrials: 1\n")
-    refused(capsys, ["study", str(f), "--out", str(tmp_path / "r")], f"s.yaml: {field}: ", said)
-    assert listing(tmp_path) == ["s.yaml"]
+    study_refused(tmp_path, capsys, f"name: g\nbase:\n  generate: {{seed: 1, count: 2, {setting}}}\n"
+                  "factors: {communication.loss: [0, 0.1]}\ntrials: 1\n", field, said)
 
 
 @pytest.mark.parametrize("file,body,field,said", [

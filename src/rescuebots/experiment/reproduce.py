@@ -99,8 +99,6 @@ def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str
     p = Path(spec)
     if not p.exists() and p.suffix.lower() not in (".yaml", ".yml", ".json"):
         raise RescueError(f"unknown preset; use one of {', '.join(presets)} or a .yaml/.json file", source=spec, field="--preset")
-    if p.exists() and not p.is_file() and not p.is_dir():  # a named pipe would hang the read
-        raise RescueError("is not a regular file (a pipe, a device or a socket); give a preset file", source=spec, field="--preset")
     data = parse_text(read_text(p), spec)
     if not isinstance(data, dict):
         raise RescueError("a preset file is a mapping of settings", source=spec)

@@ -101,8 +101,6 @@ def load_study(spec: str) -> dict[str, Any]:
     source = spec if spec not in shipped() else f"{spec} (shipped study {path.name})"
     if not path.exists() and path.suffix.lower() not in (".yaml", ".yml", ".json"):
         raise _err(f"unknown study; use one of {', '.join(shipped())} or a .yaml/.json file", spec, "STUDY")
-    if path.exists() and not path.is_file() and not path.is_dir():  # a named pipe would hang the read
-        raise _err("is not a regular file (a pipe, a device or a socket); give a study file", spec, "STUDY")
     data = parse_text(read_text(path), str(path))
     if not isinstance(data, dict):
         raise _err("a study file is a mapping with name, base, factors and trials", source)
