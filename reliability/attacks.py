@@ -117,6 +117,10 @@ def beyond(d, path, kw, limit, kind, at=False):
             items = [f"c{i}" for i in range(n)]
         elif path[-1] == "window":
             items = [1] * n
+        elif path == ("protocol", "conflicts"):
+            from rescuebots.model.scenario import CONFLICT_DECISIONS
+
+            items = [CONFLICT_DECISIONS[i % len(CONFLICT_DECISIONS)] for i in range(n)]
         elif path[-1] in ("edges",) or (len(path) == 2 and path[0] == "edges"):
             items = [["p", "q"]] * n if path == ("edges",) else ["p"] * n
         elif path[:1] == ("obstacles",) and len(path) == 1:

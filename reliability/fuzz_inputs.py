@@ -97,7 +97,7 @@ def spec_bases():
 
     out = [("study", parse_text(p.read_text(), str(p))) for name, p in study.shipped().items() if name.endswith("-quick")]
     out += [("compare", {"base": n, **v, "suite": "smoke"}) for n, v in compare.PRESETS.items()]
-    out += [("reproduce", {"base": n, **v, "suite": "smoke", "test_suite": "cart"}) for n, v in reproduce.PRESETS.items()]
+    out += [("reproduce", {"base": n, **v, "suite": "smoke", "test_suites": ["cart"]}) for n, v in reproduce.PRESETS.items()]
     return out
 
 

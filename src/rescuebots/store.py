@@ -119,6 +119,19 @@ def _writes(method):  # noqa: ANN001, ANN201
     return wrapper
 
 
+def _conflicts_column(conflicts: Any) -> int | str:
+    """The conflict switch as stored: 1 or 0 for all or none (as before the decisions were taken
+    apart), else the names of the decisions that are on, joined by ``+``."""
+    if isinstance(conflicts, (bool, int)):
+        return int(bool(conflicts))
+    return "+".join(conflicts)
+
+
+def _conflicts_value(column: int | str) -> bool | list[str]:
+    """What :func:`_conflicts_column` stored, back: True, False, or the list of decisions on."""
+    return bool(column) if isinstance(column, int) else [d for d in column.split("+") if d]
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -542,7 +555,7 @@ class Store:
         fl = np.asarray(failures, dtype=np.int64)
         with self._transaction():
             self.db.execute("INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                            (experiment, label, chunk, json.dumps(weights), int(conflicts), seed, trial_offset, int(sc.shape[0]),
+                            (experiment, label, chunk, json.dumps(weights), _conflicts_column(conflicts), seed, trial_offset, int(sc.shape[0]),
                              _dumps(sc.sum(axis=1).tolist()), _dumps(dn.sum(axis=1).tolist()), _dumps(sc.tolist()),
                              _dumps(st.tolist()), _dumps(dn.astype(int).tolist()), _dumps(fl.tolist()), wall_s))
             self._tick()
@@ -552,7 +565,7 @@ class Store:
         cur = self.db.execute("SELECT chunk, weights, conflicts, seed, trial_offset, trials, suite_scores, completed, mission_scores, "
                               "mission_steps, mission_done, mission_failures, wall_s FROM evaluations WHERE experiment=? AND label=? ORDER BY chunk",
                               (experiment, label))
-        return [{"chunk": c, "weights": json.loads(w), "conflicts": bool(cf), "seed": sd, "trial_offset": to, "trials": n,
+        return [{"chunk": c, "weights": json.loads(w), "conflicts": _conflicts_value(cf), "seed": sd, "trial_offset": to, "trials": n,
                  "suite_scores": json.loads(ss), "completed": json.loads(cp), "scores": json.loads(ms), "steps": json.loads(mt),
                  "done": json.loads(md), "failures": json.loads(mf), "wall_s": ws}
                 for c, w, cf, sd, to, n, ss, cp, ms, mt, md, mf, ws in cur]

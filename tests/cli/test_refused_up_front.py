@@ -88,15 +88,17 @@ def test_a_level_listed_twice_in_a_study_is_refused_on_loading(tmp_path, capsys,
 
 
 @pytest.mark.parametrize("how", ["by name", "a copy"])
-def test_the_held_out_suite_as_a_reproductions_training_suite_is_refused_before_anything_runs(tmp_path, capsys, how):
-    from rescuebots.scenarios.library import DATA
+@pytest.mark.parametrize("held", ["test50", "test50b", "test50c", "test50d", "test50e"])
+def test_every_held_out_suite_as_a_reproductions_training_suite_is_refused_before_anything_runs(tmp_path, capsys, how, held):
+    from rescuebots.scenarios.library import DATA, HELD_OUT
 
-    suite = "test50"
+    assert held in HELD_OUT
+    suite = held
     if how == "a copy":
-        shutil.copytree(DATA / "test50", tmp_path / "mine")
+        shutil.copytree(DATA / held, tmp_path / "mine")
         suite = str(tmp_path / "mine")
     f = tmp_path / "p.yaml"
-    f.write_text(f"base: robust-quick\nsuite: {suite}\ntest_suite: smoke\n")  # robust-quick: a trials study would run first
+    f.write_text(f"base: robust-quick\nsuite: {suite}\ntest_suites: [smoke]\n")  # robust-quick: a trials study would run first
     before = listing(tmp_path)
     refused(capsys, ["reproduce", "--preset", str(f), "--out", str(tmp_path / "r")], "p.yaml: suite: ", "held-out suite")
     assert listing(tmp_path) == before, "refused only after the store was made"

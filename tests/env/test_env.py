@@ -69,6 +69,24 @@ def test_the_result_of_an_environment_is_run_missions_result():
         assert (a.steps, a.delivered, a.state_steps, a.counters) == (b.steps, b.delivered, b.state_steps, b.counters)
 
 
+def test_the_regime_is_applied_to_the_scenarios_and_its_missions_are_run_missions_under_it():
+    from rescuebots.scenarios.regimes import get_regime
+    from tests.engine.test_second_edition import two_heavy_parts
+
+    sc = two_heavy_parts(100, step_limit=1500)  # with patience the robots give up waiting; in the paper regime, a deadlock
+    assert BatchedRescueEnv([sc]).regime == "extended" and BatchedRescueEnv([sc]).scenarios == [sc]
+    env = BatchedRescueEnv([sc], num_envs=2, allocator="immune", weights=W, conflicts=False, autoreset=False, regime="paper")
+    assert env.regime == "paper" and env.scenarios[0].protocol.wait_patience is None
+    env.reset(seed=4)
+    while True:
+        _, _, term, _, _ = env.step(np.zeros((2, env.max_robots), dtype=np.int64))
+        if term.all():
+            break
+    for e in range(2):
+        a, b = env.result(e), run_mission(get_regime("paper").apply(sc), W, conflicts=False, seed=4, trial=e)
+        assert a.failure == b.failure == "deadlock" and (a.steps, a.counters) == (b.steps, b.counters)
+
+
 def test_constant_weights_actions_are_the_ga_setting():
     w = load_weights("paper-ga")
     for per_robot in (False, True):
@@ -180,6 +198,7 @@ def test_an_ended_environment_without_autoreset_stays_ended():
     ({"mode": "weights", "allocator": "greedy"}, "weights mode"),
     ({"allocator": "psychic"}, "unknown allocator"),
     ({"num_envs": 0}, "num_envs"),
+    ({"regime": "papr"}, "unknown regime 'papr': choose one of paper, extended"),
 ])
 def test_bad_options_are_refused_in_one_line(bad, msg):
     with pytest.raises(ValueError, match=msg):

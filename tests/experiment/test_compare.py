@@ -1,6 +1,7 @@
 """The comparison of allocation policies end to end on a small preset: the report's files and
-numbers against the store and the engine, repeatability under the seed, a killed run resumed to
-the same report, a real local Dask cluster, and bad presets refused."""
+numbers against the store and the engine (its paired, Holm-corrected comparisons against
+``stats.paired_finding`` on the stored missions), repeatability under the seed, a killed run
+resumed to the same report, a real local Dask cluster, and bad presets refused."""
 
 from __future__ import annotations
 
@@ -11,7 +12,8 @@ import pytest
 
 from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
-from rescuebots.experiment.compare import ARMS, Condition, condition_suite, conditions, run_compare
+from rescuebots.experiment import stats
+from rescuebots.experiment.compare import ARMS, REFERENCE, Condition, condition_suite, conditions, run_compare
 from rescuebots.experiment.compare_report import build_compare_report, load_compare_data
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_suite
@@ -34,17 +36,44 @@ def tiny(tmp_path_factory):
 def test_every_table_and_figure_is_written_and_the_oracle_is_marked_an_upper_bound(tiny):
     st, d, path, _ = tiny
     text = path.read_text()
-    for t in ("results", "speed", "arms"):
+    for t in ("results", "comparisons", "speed", "arms"):
         assert len(rows(d / "report" / "tables" / f"{t}.csv")) >= 2
     for f in ("score_vs_loss", "messages_vs_score"):
         assert (d / "report" / "figures" / f"{f}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"figures/{f}.png" in text
-    for heading in ("Who wins where", "Results", "Mann-Whitney", "Cliff's delta", "Speed"):
+    for heading in ("Who wins where", "Results", f"Against {REFERENCE}, paired", "Speed"):
         assert heading in text
+    assert "Mann-Whitney" not in text and "Cliff" not in text
     results = rows(d / "report" / "tables" / "results.csv")
     oracle = [r for r in results[1:] if r[1].startswith("oracle")]
     assert oracle and all(r[1] == "oracle (upper bound)" for r in oracle)
     assert len(results) - 1 == len(ARMS) * 4  # every arm under every condition
+
+
+def test_each_arm_is_compared_with_the_reference_paired_and_holm_corrected(tiny):
+    st, d, path, key = tiny
+    data = load_compare_data(st, key)
+    table = rows(d / "report" / "tables" / "comparisons.csv")
+    head, body = table[0], table[1:]
+    col = {h: i for i, h in enumerate(head)}
+    assert len(body) == (len(ARMS) - 1) * 4  # every other arm under every condition: the Holm family
+    text = path.read_text()
+    assert "**paired**" in text and f"Holm correction over the report's {len(body)} tests" in text
+    raw, adjusted = (np.array([float(r[col[k]]) for r in body]) for k in ("signed-rank p across scenarios", "Holm-adjusted p"))
+    assert np.all(adjusted >= raw) and np.allclose(adjusted, stats.holm(raw), rtol=1e-2)
+    for r in body:
+        label, arm = r[0], r[1].removesuffix(" (upper bound)")
+        a, b = ({k: data.missions[(x, label)][k] for k in ("scores", "steps", "done")} for x in (arm, REFERENCE))
+        want = stats.paired_finding(a, b, names=data.names, seed=TINY["seed"])
+        assert r[col["signed-rank p across scenarios"]] == f"{want['scenario_p']:.3g}", (label, arm)
+        assert r[col["signed-rank p across trials (for comparison)"]] == f"{want['trial_p']:.3g}", (label, arm)
+        ci = [i for i, h in enumerate(head) if h == "95% CI (two-level)"][1]  # that of the mean paired difference
+        assert r[ci] == f"[{want['mean_diff_low']:+,.0f}, {want['mean_diff_high']:+,.0f}]", (label, arm)
+        assert r[col["mean paired difference"]] == f"{want['mean_diff']:+,.0f}"
+        assert r[col["McNemar p"]] == f"{want['mcnemar_p']:.3g}"
+        assert r[col["call"]] in ("first better", "second better", "no difference")
+    # the smoke suite's 4 scenarios: the test across scenarios cannot reach 0.05, and the report says so
+    assert "cannot give p below 0.125" in text and all(r[col["call"]] == "no difference" for r in body)
 
 
 def test_the_stored_missions_are_the_engines_on_common_random_numbers(tiny):

@@ -14,7 +14,8 @@ from rescuebots.experiment.report import load_report_data
 from rescuebots.store import Store
 from tests.helpers import kill_after_generations
 
-TINY = "base: quick\nga_runs: 1\npopulation: 4\nmax_generations: 2\nfinal_trials: 6\nchunk_trials: 3\n"
+TINY = ("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\nmax_generations: 2\n"
+        "final_trials: 6\nchunk_trials: 3\n")
 
 
 def files(folder):
@@ -76,12 +77,13 @@ def test_a_report_rebuilt_after_the_suite_files_are_gone_is_identical(tmp_path, 
     assert files(tmp_path / "r1") == files(tmp_path / "r2")
     with Store(moved / "s.db", readonly=True) as st:
         data = load_report_data(st)
-    assert data.scenarios == ["smoke-00", "smoke-01", "smoke-02", "smoke-03"]
+    assert data.scenarios == {"train": ["smoke-00", "smoke-01", "smoke-02", "smoke-03"]}
 
 
 def test_wall_time_survives_a_resume_and_the_report_says_so(tmp_path):
     preset = tmp_path / "mid.yaml"
-    preset.write_text("base: quick\nsuite: paper50\nga_runs: 2\npopulation: 6\nmax_generations: 6\nfinal_trials: 30\nchunk_trials: 10\n")
+    preset.write_text("base: quick\nsuite: paper50\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 2\npopulation: 6\n"
+                      "max_generations: 6\nfinal_trials: 30\nchunk_trials: 10\n")
     cmd = [sys.executable, "-m", "rescuebots.cli.main", "reproduce", "--preset", str(preset)]
     db = tmp_path / "k.db"
     proc = subprocess.Popen([*cmd, "--out", str(tmp_path / "r"), "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -37,7 +37,7 @@ def robust(tmp_path_factory):
 def test_no_optimiser_ever_touches_the_test_suite(robust):
     st, _, key, _ = robust
     train, test = suite_hash(load_suite("smoke").scenarios), suite_hash(load_suite("test50").scenarios)
-    assert train != test and st.experiments("reproduce")[key]["test_suite_hash"] == test
+    assert train != test and st.experiments("reproduce")[key]["test_suite_hashes"] == [test]
     # every optimiser run of the store belongs to an experiment on the training suite ...
     runs = st.runs()
     assert len(runs) == 2 * TINY["ga_runs"] + 3 * TINY["optimizer_runs"]
@@ -57,15 +57,16 @@ def test_no_optimiser_ever_touches_the_test_suite(robust):
     assert again.tolist() == json.loads(ts)
     # the test suite is scored only in the final evaluations, each weight set on both suites
     labels = [lab for (lab,) in st.db.execute("SELECT DISTINCT label FROM evaluations")]
-    tested = sorted(lab for lab in labels if lab.startswith("test:"))
-    assert tested == sorted(f"test:{lab}" for lab, _, _, which in evaluation_plan(TINY) if which == "train")
-    assert sorted(lab for lab in labels if not lab.startswith("test:")) == sorted(
-        [lab for lab, _, _, which in evaluation_plan(TINY) if which == "train"] + [STUDY_LABEL])
+    plan = evaluation_plan(TINY)
+    tested = sorted(lab for lab in labels if "/test-" in lab)
+    assert tested == sorted(lab.replace("/train/", "/test-1/") for lab, _, _, which, _ in plan if which == "train")
+    assert sorted(lab for lab in labels if "/test-" not in lab) == sorted(
+        [lab for lab, _, _, which, _ in plan if which == "train"] + [f"extended/{STUDY_LABEL}"])
 
 
 def test_the_trials_study_chooses_the_trials_the_ga_uses(robust):
     st, _, key, _ = robust
-    chunks = st.evaluation_chunks(key, STUDY_LABEL)
+    chunks = st.evaluation_chunks(key, f"extended/{STUDY_LABEL}")
     assert len(chunks) == STUDY_SETS
     figures = reliability(np.array([c["suite_scores"] for c in chunks]))
     for kind in ("reproduce-ga-cr", "reproduce-ga-nocr", "reproduce-opt-cma", "reproduce-opt-random", "reproduce-opt-nsga2"):
@@ -101,19 +102,20 @@ def test_the_report_shows_the_robust_sections(robust):
                     "Pareto front", "Why missions failed"):
         assert heading in text, heading
     header = read_csv(d / "report" / "tables" / "paper_vs_run.csv")[0]
-    assert "on test50 (held out)" in header and header.count("holds") == 2
+    assert header[-2:] == ["on smoke", "on test50 (held out)"] and "regime" in header
+    assert text.index("**Regime:** extended") < text.index("## What holds")
     gap = read_csv(d / "report" / "tables" / "train_test_gap.csv")
-    assert len(gap) == 1 + 7  # the paper's four weight sets and the three optimisers' winners
-    opt = {row[0]: row for row in read_csv(d / "report" / "tables" / "optimizers.csv")[1:]}
-    assert set(opt) == {"GA (robust)", "CMA-ES", "random search", "NSGA-II"} and len({row[2] for row in opt.values()}) == 1
+    assert len(gap) == 1 + 5  # the GA's two weight sets and the three optimisers' winners, against the intuitive ones
+    opt = {row[1]: row for row in read_csv(d / "report" / "tables" / "optimizers.csv")[1:]}
+    assert set(opt) == {"GA (robust)", "CMA-ES", "random search", "NSGA-II"} and len({row[3] for row in opt.values()}) == 1
     # the front in the table is non-dominated
     front = read_csv(d / "report" / "tables" / "pareto_front.csv")[1:]
     F = np.array([[float(r[1]), float(r[2])] for r in front])
     assert len(F) >= 1 and not any(dominates(F[i], F[j]) for i in range(len(F)) for j in range(len(F)) if i != j)
     for f in ("fig2", "fig3", "optimizers", "pareto"):
-        assert (d / "report" / "figures" / f"{f}.png").stat().st_size > 0
+        assert (d / "report" / "figures" / f"extended_{f}.png").stat().st_size > 0
     data = load_report_data(st)
-    assert data.validated and data.test and set(data.opt) == {"cma", "random", "nsga2"}
+    assert data.validated and data.held_out == ["test-1"] and data.optimizers == ["cma", "random", "nsga2"]
 
 
 def test_bad_robust_settings_are_refused_in_one_line(tmp_path, capsys):

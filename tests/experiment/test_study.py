@@ -1,6 +1,7 @@
 """Studies (``rescuebots study``): the cells are the engine's missions on common random numbers,
 stored as they finish; bad study files are refused with one line; a study repeats under its seed,
-and a killed one resumes to the same report; the team builder and the analyses are sound."""
+and a killed one resumes to the same report; the team builder and the analyses are sound; each
+level is compared with its factor's reference paired (``stats.paired_finding``), Holm-corrected."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import pytest
 
 from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
+from rescuebots.experiment import stats
 from rescuebots.experiment.study import base_suite, build_team, cell_scenarios, cells, load_study, run_of, run_study, shipped
 from rescuebots.experiment.study_report import build_study_report, load_study_data, usl_fit, wilson
 from rescuebots.store import Store
@@ -66,6 +68,32 @@ def test_the_report_has_a_figure_per_factor_the_table_and_the_answer(small):
     assert (d / "report" / "figures" / "factor_team_size.svg").exists()
 
 
+def test_each_level_is_compared_with_the_reference_paired_and_holm_corrected(small):
+    _, st, key, d = small
+    data = load_study_data(st, key)
+    report = (d / "report" / "report.md").read_text()
+    table = read_csv(d / "report" / "tables" / "comparisons.csv")
+    head, body = table[0], table[1:]
+    col = {h: i for i, h in enumerate(head)}
+    # no series: each factor pooled over the other's levels, each level against the first: 2 sizes + 1 loss
+    assert [(r[0], r[2], r[3]) for r in body] == [("team.size", "3", "1"), ("team.size", "6", "1"), ("communication.loss", "0.3", "0")]
+    assert "**paired**" in report and "Holm correction over the study's 3 tests" in report
+    raw, adjusted = (np.array([float(r[col[k]]) for r in body]) for k in ("signed-rank p across scenarios", "Holm-adjusted p"))
+    assert np.all(adjusted >= raw) and np.allclose(adjusted, stats.holm(raw), rtol=1e-2)
+    # team.size 6 against 1: the cells at each loss stacked as trials of the same scenarios, in the same order
+    a, b = ({k: np.concatenate([getattr(c, k) for c in data.cells if c.levels["team.size"] == n]) for k in ("scores", "steps", "done")}
+            for n in (6, 1))
+    assert a["scores"].shape == (6, 3)
+    want = stats.paired_finding(a, b, names=data.names, seed=data.settings["seed"])
+    r = body[1]
+    assert r[col["signed-rank p across scenarios"]] == f"{want['scenario_p']:.3g}"
+    ci = [i for i, h in enumerate(head) if h == "95% CI (two-level)"][1]  # that of the mean paired difference
+    assert r[col["mean paired difference"]] == f"{want['mean_diff']:+,.0f}"
+    assert r[ci] == f"[{want['mean_diff_low']:+,.0f}, {want['mean_diff_high']:+,.0f}]"
+    assert r[col["missions completed (first / second)"]] == f"{100 * want['completion_a']:.1f}% / {100 * want['completion_b']:.1f}%"
+    assert "Paired against 1 (Holm-corrected" in (d / "report" / "answer.md").read_text()
+
+
 def test_the_report_command_rebuilds_a_study_from_its_store_byte_for_byte(small, tmp_path):
     f, st, key, d = small
     assert main(["report", "--store", str(st.path), "--out", str(tmp_path / "again")]) == 0
@@ -79,7 +107,7 @@ def test_a_study_repeats_under_its_seed_and_a_finished_one_only_rebuilds_its_rep
     st2 = Store(tmp_path / "again.db")
     assert run_study(str(f), st2) == key
     build_study_report(st2, tmp_path / "again", key)
-    for t in ("cells.csv", "team_size.csv"):
+    for t in ("cells.csv", "team_size.csv", "comparisons.csv"):
         assert (tmp_path / "again" / "tables" / t).read_text() == (d / "report" / "tables" / t).read_text()
     n = len(st2.study_chunks(key, arrays=False))
     assert run_study(str(f), st2) == key and len(st2.study_chunks(key, arrays=False)) == n
@@ -198,3 +226,13 @@ def test_every_quick_study_runs_from_the_command_line(tmp_path, name):
     assert len(rows) == 1 + len(cells(s))
     want = {"team-size": "Team size", "composition": "Composition", "failures": "Failures"}.get(s["analysis"])
     assert want is None or f"**{want}**" in answer
+    table = read_csv(tmp_path / "r" / "tables" / "comparisons.csv")
+    col = {h: i for i, h in enumerate(table[0])}
+    assert len(table) > 1 and f"over the study's {len(table) - 1} tests" in (tmp_path / "r" / "report.md").read_text()
+    assert all(float(r[col["Holm-adjusted p"]]) >= float(r[col["signed-rank p across scenarios"]]) for r in table[1:])
+    if s["analysis"] == "failures":  # the time lost per mission is the paired comparison's mean difference over the scenarios
+        lost = read_csv(tmp_path / "r" / "tables" / "failures_stop.csv")
+        row = next(r for r in table[1:] if r[:2] == ["faults.count", "faults.kind=stop"] and r[2] == lost[-1][0])
+        diff = float(row[col["mean paired difference"]].replace(",", ""))
+        assert float(lost[-1][4]) == pytest.approx(diff / s["base"]["generate"]["count"], abs=0.6)
+        assert lost[-1][6] == row[col["Holm-adjusted p"]]

@@ -75,6 +75,26 @@ def test_test50_is_held_out_fifty_from_another_seed_with_the_same_generator():
     assert not any(a.robots == b.robots or a.parts == b.parts for a in test for b in train)
 
 
+def test_the_other_held_out_suites_are_fifty_each_from_their_own_seeds_and_share_nothing():
+    """test50b to test50e: four more draws of fifty from the same generator, each seed its own, no
+    scenario shared with the training suite or another held-out one."""
+    from rescuebots.scenarios.library import HELD_OUT
+
+    assert HELD_OUT[0] == "test50" and len(HELD_OUT) == 5
+    seeds = {manifest(n)["seed"] for n in HELD_OUT} | {manifest("paper50")["seed"]}
+    assert len(seeds) == 6
+    layouts: set[str] = set()
+    for name in ("paper50",) + HELD_OUT:
+        suite = load_suite(name).scenarios
+        assert len(suite) == 50 and manifest(name)["generator"] == manifest("paper50")["generator"]
+        if name != "paper50" and name != "test50":
+            assert list(suite) == build_suite(name)  # the files are what the recorded seed generates
+        for s in suite:
+            layout = repr((s.robots, s.parts))
+            assert layout not in layouts, f"{s.name} repeats a scenario of another suite"
+            layouts.add(layout)
+
+
 def test_a_folder_whose_files_share_a_scenario_name_is_refused_naming_both(tmp_path):
     """Two files of one suite with one name: an export would keep one of them, and both would share
     their random streams (MODEL.md 16)."""

@@ -68,6 +68,75 @@ def default_store(out: Any) -> Any:
     return p.with_name(name + ".db")
 
 
+# ---- regimes (MODEL.md 17): one option for every command that runs missions ---------------------
+
+#: The regime of a command not given ``--regime``: our defaults, as before regimes were named.
+DEFAULT_REGIME = "extended"
+
+
+def _regimes_help() -> str:
+    from rescuebots.scenarios.regimes import get_regime, regime_names
+
+    return "; ".join(get_regime(n).describe() for n in regime_names())
+
+
+def regime_option(file_key: str | None = None) -> Any:
+    """The ``--regime`` option every command that runs missions shares.
+
+    Its help lists the registered regimes (:func:`rescuebots.scenarios.regimes.regime_names`), each
+    with what it does, when the help is shown (so that loading the command line does not load the
+    scenario model); an unknown name is refused with one line naming it, before anything runs.
+
+    Args:
+        file_key: For a command whose settings file has a ``regime:`` key (``"preset"``,
+            ``"study"``): the option defaults to None (the file's regime, else ``extended``) and
+            overrides the file's. Otherwise it defaults to ``extended``.
+    """
+    import typer
+
+    _add_help_list("{regimes}", _regimes_help)
+    what = "The regime every scenario runs in (MODEL.md 17), over what its file says: {regimes}."
+    if file_key is None:
+        return typer.Option(DEFAULT_REGIME, "--regime", callback=check_regime, help=what)
+    return typer.Option(None, "--regime", callback=check_regime, show_default=False,
+                        help=f"{what} Overrides the {file_key}'s regime: key [default: that key, else {DEFAULT_REGIME}].")
+
+
+def _add_help_list(token: str, make: Any) -> None:
+    """Add ``token`` to the lists the command line's help fills in when it is shown
+    (:data:`rescuebots.cli.main.HELP_LISTS`; also that of ``python -m rescuebots.cli.main``)."""
+    found = False
+    for name in ("rescuebots.cli.main", "__main__"):
+        lists = getattr(sys.modules.get(name), "HELP_LISTS", None)
+        if isinstance(lists, dict):
+            lists.setdefault(token, make)
+            found = True
+    if not found:
+        from rescuebots.cli import main
+
+        main.HELP_LISTS.setdefault(token, make)
+
+
+def check_regime(value: str | None) -> str | None:
+    """``value`` when it names a registered regime (or is None: not given, where that is allowed);
+    else the one-line error naming it (``--regime``)."""
+    from rescuebots.scenarios.regimes import get_regime
+
+    return None if value is None else get_regime(value).name
+
+
+def regime_text(settings: dict[str, Any]) -> str:
+    """The regime a stored experiment ran in, as a report or a listing writes it: ``paper``, a
+    list's names joined (``paper, extended``), or ``extended (recorded before regimes were named)``
+    for one stored before regimes were named."""
+    from rescuebots.scenarios.regimes import stored_regime
+
+    if "regime" not in settings:
+        return f"{stored_regime(settings)} (recorded before regimes were named)"
+    r = settings["regime"]
+    return ", ".join(map(str, r)) if isinstance(r, list) else str(r)
+
+
 #: Largest seed or trial number the command line takes (SQLite's and the engine's integers).
 MAX_SEED = 2**63 - 1
 #: Largest trial number: the engine takes trials as 64-bit integers, and a value this size never

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 import typer
@@ -12,7 +13,7 @@ import typer
 from rich.markup import escape
 
 from rescuebots.cli.common import (MAX_SEED, MAX_TRIAL, PlainProgress, console, fail, plain_output, prepare_engine, print_json,
-                                   progress_columns)
+                                   progress_columns, regime_option)
 from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
@@ -48,6 +49,7 @@ def run(
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
     allocator: str = allocator_option(),
+    regime: str = regime_option(),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed; with the trial it fixes every random draw."),
     trial: int = typer.Option(0, "--trial", min=0, max=MAX_TRIAL, help="The trial number."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON."),
@@ -58,8 +60,9 @@ def run(
     from rescuebots.engine.api import run_mission
     from rescuebots.model.weights import load_weights
     from rescuebots.scenarios.library import load_named_scenario
+    from rescuebots.scenarios.regimes import get_regime
 
-    sc = load_named_scenario(scenario)
+    sc = get_regime(regime).apply(load_named_scenario(scenario))
     w = load_weights(weights)
     if trace is not None:
         check_output_file(trace, "--trace")
@@ -70,7 +73,7 @@ def run(
     prepare_engine(quiet=as_json)
     res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None,
                       allocator=allocator)
-    if trace is not None:
+    if trace is not None:  # its header does not name the regime: the trace writer takes no extra fields
         from rescuebots.engine.tracefile import write_trace
 
         write_trace(res, sc, trace)
@@ -79,11 +82,12 @@ def run(
 
         draw_timeline(res, sc, timeline)
     if as_json:
-        print_json(res.to_dict())
+        print_json(res.to_dict() | {"regime": regime})
         return
     status = "[green]completed[/green]" if res.completed else f"[red]not completed[/red]: {res.failure} (penalty {sc.limits.penalty})"
     console.print(f"[bold]{sc.name}[/bold]: {status} in {res.steps} steps; score {res.score}  "
-                  f"(seed {seed}, trial {trial}, allocator {allocator_label(allocator)}, conflicts {'on' if not no_conflicts else 'off'}, weights {escape(weights)})")
+                  f"(seed {seed}, trial {trial}, allocator {allocator_label(allocator)}, conflicts {'on' if not no_conflicts else 'off'}, weights {escape(weights)}, "
+                  f"regime {regime})")
     done = sorted((d, pid) for pid, d in res.delivered.items() if d is not None)
     console.print("delivered: " + (", ".join(f"{pid}@{d}" for d, pid in done) or "none"))
     missing = [pid for pid, d in res.delivered.items() if d is None]
@@ -120,6 +124,7 @@ def evaluate(
     trials: int = typer.Option(10, "--trials", min=1, max=1_000_000, help="Trials (whole runs of the suite)."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
     allocator: str = allocator_option(),
+    regime: str = regime_option(),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON, with every trial's score."),
 ) -> None:
@@ -130,10 +135,11 @@ def evaluate(
     from rescuebots.engine.pack import pack
     from rescuebots.model.weights import as_mapping, load_weights
     from rescuebots.scenarios.library import load_suite
+    from rescuebots.scenarios.regimes import get_regime
 
     s = load_suite(suite)
     w = load_weights(weights)
-    packed = pack(list(s.scenarios))
+    packed = pack(list(get_regime(regime).apply_all(s.scenarios)))
     prepare_engine(quiet=as_json)
     t0 = time.perf_counter()
     lines = PlainProgress() if plain_output() and not as_json else None  # rich draws no bar off a terminal: lines instead
@@ -154,11 +160,11 @@ def evaluate(
     S = ev.suite_scores[0]
     stats = summary(S, ev.completed[0], ev.failures[0])
     if as_json:
-        print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "allocator": allocator, "seed": seed,
-                    "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
+        print_json({"suite": s.name, "scenarios": len(s), "weights": as_mapping(w), "conflicts": not no_conflicts, "allocator": allocator, "regime": regime,
+                    "seed": seed, "trials": trials, **stats, "scores": [int(v) for v in S], "seconds": round(dt, 3)})
         return
     console.print(f"[bold]{escape(s.name)}[/bold] ({len(s)} scenarios), allocator {allocator_label(allocator)}, weights {escape(weights)}, "
-                  f"conflicts {'on' if not no_conflicts else 'off'}, "
+                  f"conflicts {'on' if not no_conflicts else 'off'}, regime {regime}, "
                   f"seed {seed}, {trials} trials in {dt:.1f} s")
     console.print(f"suite score S: mean {stats['mean']:.1f}, median {stats['median']:.1f}, std {stats['std']:.1f}, "
                   f"min {stats['min']:.0f}, max {stats['max']:.0f}")
@@ -169,16 +175,25 @@ def evaluate(
 
 def bench(
     trials: int = typer.Option(20, "--trials", min=1, help="Trials of paper50 to time."),
+    regime: str = regime_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
 ) -> None:
     """Measure this machine: robot-steps and missions per second on paper50 (intuitive weights)."""
-    from rescuebots.engine.bench import measure
+    import tempfile
 
-    r = measure(trials=trials)
+    from rescuebots.engine.bench import measure
+    from rescuebots.scenarios.library import load_suite
+    from rescuebots.scenarios.regimes import get_regime
+
+    reg = get_regime(regime)
+    with tempfile.TemporaryDirectory(prefix="rescuebots-bench-") as tmp:
+        # the timer loads its suite by name: under a regime that changes the scenarios, from their files
+        suite = "paper50" if not reg.settings else str(regime_folder(load_suite("paper50").scenarios, reg, Path(tmp)))
+        r = measure(trials=trials, suite=suite) | {"suite": "paper50", "regime": regime}
     if as_json:
         print_json(r)
         return
-    console.print(f"paper50, intuitive weights, {r['trials']} trials ({r['missions']} missions) on {r['threads']} threads:")
+    console.print(f"paper50, intuitive weights, regime {regime}, {r['trials']} trials ({r['missions']} missions) on {r['threads']} threads:")
     console.print(f"  {r['robot_steps_per_s']:,.0f} robot-steps/s, {r['missions_per_s']:,.0f} missions/s")
     console.print(f"  first call (compilation, or loading the compiled cache): {r['first_call_s']:.1f} s")
 
@@ -199,30 +214,55 @@ def check_cmd(
     dask: bool = typer.Option(False, "--dask", help="Also compare with a local Dask cluster."),
     env: bool = typer.Option(False, "--env", help="Also check the learning environment (rescuebots.env): repeats, threads, the immune choice."),
     allocator: str = allocator_option(),
+    regime: str = regime_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the results as JSON."),
 ) -> None:
     """Check that results are bit-identical across repeats, batches, threads, processes and modes.
 
     Exit code 0 when every check passes, 1 when one fails, 2 for bad input.
     """
+    import tempfile
+
     from rescuebots.engine.check import check
     from rescuebots.model.weights import load_weights
     from rescuebots.scenarios.library import load_named_scenario
+    from rescuebots.scenarios.regimes import get_regime
 
     names = scenarios or ["cart", "smoke-00"]
-    for n in names:
-        load_named_scenario(n)
+    loaded = [load_named_scenario(n) for n in names]
+    reg = get_regime(regime)
     prepare_engine(quiet=as_json)
-    res = check(names, load_weights(weights), seed=seed, python=not no_python, dask=dask, allocator=allocator)
-    if env:
-        from rescuebots.env.check import env_checks
+    with tempfile.TemporaryDirectory(prefix="rescuebots-check-") as tmp:
+        # the checks load each scenario by name, in this process and in others: under a regime that
+        # changes the scenarios, from files of them under the regime (named back in the results)
+        specs = names if not reg.settings else [str(p) for p in regime_files(loaded, reg, Path(tmp))]
+        res = check(specs, load_weights(weights), seed=seed, python=not no_python, dask=dask, allocator=allocator)
+        if env:
+            from rescuebots.env.check import env_checks
 
-        res += env_checks(names, load_weights(weights), seed=seed)
+            res += env_checks(specs, load_weights(weights), seed=seed)
+    named = dict(zip(specs, names))
+    for r in res:
+        r.scenario = named.get(r.scenario, r.scenario)
     if as_json:
-        print_json([r.__dict__ for r in res])
+        print_json([r.__dict__ | {"regime": regime} for r in res])
     else:
         for r in res:
             console.print(f"{'[green]pass[/green]' if r.passed else '[red]FAIL[/red]'}  {r.scenario:<12} {r.check:<36} {r.detail}")
-        console.print(f"{sum(r.passed for r in res)} passed, {sum(not r.passed for r in res)} failed")
+        console.print(f"{sum(r.passed for r in res)} passed, {sum(not r.passed for r in res)} failed (regime {regime})")
     if not all(r.passed for r in res):
         raise typer.Exit(1)
+
+
+def regime_files(scenarios: Sequence[Any], regime: Any, folder: Path) -> list[Path]:
+    """Write each of ``scenarios`` under ``regime`` to a file of its own in ``folder`` (in order,
+    names kept: a mission's luck comes from its name); returns the files."""
+    from rescuebots.model.io import save_scenario
+
+    return [save_scenario(regime.apply(s), folder / f"{i:04d}.yaml") for i, s in enumerate(scenarios)]
+
+
+def regime_folder(scenarios: Sequence[Any], regime: Any, folder: Path) -> Path:
+    """``folder`` holding ``scenarios`` under ``regime``, one file each in suite order (a suite folder)."""
+    regime_files(scenarios, regime, folder)
+    return folder

@@ -8,7 +8,7 @@ from typing import Optional
 import typer
 
 from rescuebots.cli.common import (MAX_SEED, PlainProgress, check_dask, console, fail, note_writing, plain_output, print_json,
-                                   prepare_engine)
+                                   prepare_engine, regime_option, regime_text)
 
 runs_app = typer.Typer(help="Read an experiment store: list runs, show one, export the tables as CSV.", no_args_is_help=True)
 
@@ -16,6 +16,7 @@ runs_app = typer.Typer(help="Read an experiment store: list runs, show one, expo
 def optimize(
     suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart; not the held-out test50), a folder or a scenario file."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Optimise for robots without conflict resolution."),
+    regime: str = regime_option(),
     optimizer: str = typer.Option("ga", "--optimizer", help="ga (the paper's), cma (CMA-ES), random, or nsga2 (time and messages together)."),
     runs: int = typer.Option(1, "--runs", min=1, max=1000, help="Independent runs (the paper: fifteen)."),
     population: int = typer.Option(20, "--population", min=2, max=10000, help="Weight sets per generation."),
@@ -37,7 +38,9 @@ def optimize(
     """Tune the seven weights (the paper's GA by default), checkpointing every generation.
 
     The robust options (--reevaluate, --validation-trials, --objective q90, --fixed-budget) are
-    off by default: without them this is the paper's GA, scored on one trial per weight set."""
+    off by default: without them this is the paper's GA, scored on one trial per weight set. The
+    regime is part of the experiment's settings: two regimes are two experiments, and one is
+    never resumed in another."""
     from rich.progress import Progress, TextColumn
 
     from rescuebots.engine.pack import pack, suite_hash
@@ -47,6 +50,7 @@ def optimize(
     from rescuebots.optim.objectives import OBJECTIVES
     from rescuebots.optim.runners import DaskRunner, LocalRunner
     from rescuebots.scenarios.library import load_suite
+    from rescuebots.scenarios.regimes import get_regime
 
     if optimizer not in OPTIMIZERS:
         raise fail(f"unknown optimizer; use one of {', '.join(OPTIMIZERS)}", field="--optimizer")
@@ -71,12 +75,12 @@ def optimize(
         "suite": s.name, "suite_hash": suite_hash(s.scenarios),
         "conflicts": not no_conflicts, "optimizer": optimizer, "runs": runs, "population": population,
         "max_generations": max_generations, "trials": trials, "elitism": elitism, "mutation": mutation, "mutation_rate": 0.1,
-        "rel_tol": 0.0 if fixed_budget else 0.01, "window": 3, "seed": seed,
+        "rel_tol": 0.0 if fixed_budget else 0.01, "window": 3, "seed": seed, "regime": regime,
     }
     # the robust settings only where asked for: the paper's GA keeps its settings (and its id)
     settings |= {k: v for k, v, default in (("objective", objective, "mean"), ("reevaluate", reevaluate, False),
                                             ("validation_trials", validation_trials, 0)) if v != default}
-    packed = pack(list(s.scenarios))
+    packed = pack(list(get_regime(regime).apply_all(s.scenarios)))  # the store keeps the suite as its files give it
     st = Store(store)
     note_writing(store)
     runner = None
@@ -101,12 +105,12 @@ def optimize(
         st.close()
     best = min(results, key=lambda r: r.best_score)
     if as_json:
-        print_json({"best_weights": as_mapping(best.best_weights), "best_score": best.best_score, "store": str(store),
+        print_json({"best_weights": as_mapping(best.best_weights), "best_score": best.best_score, "regime": regime, "store": str(store),
                     "runs": [{"run_id": r.run_id, "index": r.index, "seed": r.seed, "best_score": r.best_score,
                               "best_weights": as_mapping(r.best_weights), "generations": r.generations, "stopped": r.reason}
                              for r in results]})
         return
-    console.print(f"{len(results)} run(s) of {optimizer} on {s.name} (conflicts {'on' if not no_conflicts else 'off'}); "
+    console.print(f"{len(results)} run(s) of {optimizer} on {s.name} (conflicts {'on' if not no_conflicts else 'off'}, regime {regime}); "
                   f"best {'validated ' if validation_trials else ''}score {best.best_score:,.1f} (run {best.index + 1}, {best.generations} generations, {best.reason})",
                   markup=False)
     for name, value in as_mapping(best.best_weights).items():
@@ -125,14 +129,14 @@ def runs_list(store: Path = typer.Option(..., "--store", help="The experiment st
         sessions = {e["key"]: st.sessions(e["key"]) for e in exps}
     for e in exps:
         se = e["settings"]
-        what = ", ".join(f"{k} {se[k]}" for k in ("preset", "suite", "optimizer", "seed", "parent") if k in se)
+        what = ", ".join([f"{k} {se[k]}" for k in ("preset", "suite", "optimizer", "seed", "parent") if k in se] + [f"regime {regime_text(se)}"])
         ses = sessions[e["key"]]
         wall = f"; {sum(x['elapsed'] for x in ses):,.0f} s in {len(ses)} session{'s' if len(ses) != 1 else ''}" if ses else ""
         console.print(f"experiment {e['key']}  {e['kind']:<20} {what}{wall}", markup=False)
     for r in runs:
         se = r["settings"]
         best = "" if r["best_score"] is None else f"best {r['best_score']:,.1f}"
-        console.print(f"{r['id']:>4}  {se['optimizer']:<6} {se['suite']:<10} conflicts {'on ' if se['conflicts'] else 'off'}  "
+        console.print(f"{r['id']:>4}  {se['optimizer']:<6} {se['suite']:<10} conflicts {'on ' if se['conflicts'] else 'off'}  regime {regime_text(se)}  "
                       f"run {r['idx'] + 1}/{se['runs']}  {r['status']:<8} {r['generations']:>4} generations  {best}  "
                       f"(experiment {r['experiment']})", markup=False)
 
@@ -145,15 +149,17 @@ def runs_show(
 ) -> None:
     """A run's settings, seed, versions, result and score by generation."""
     from rescuebots.model.weights import as_mapping
+    from rescuebots.scenarios.regimes import stored_regime
     from rescuebots.store import Store
 
     with Store(store, readonly=True) as st:
         r = st.get_run(run_id)
         gens = st.generations(run_id)
     if as_json:
-        print_json(r | {"generations_detail": gens})
+        print_json(r | {"regime": stored_regime(r["settings"]), "generations_detail": gens})
         return
     console.print(f"run {r['id']} ({r['status']}), seed {r['seed']}, versions {r['versions']}", markup=False)
+    console.print(f"regime: {regime_text(r['settings'])}", markup=False)
     console.print(f"settings: {r['settings']}", markup=False)
     for g in gens:
         console.print(f"  generation {g['gen']:>3}: best {g['best']:,.1f}  mean {g['mean']:,.1f}  ({g['wall_s']:.2f} s)")

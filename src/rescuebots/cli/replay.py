@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine
+from rescuebots.cli.common import MAX_SEED, MAX_TRIAL, console, fail, prepare_engine, regime_option
 from rescuebots.cli.engine import WEIGHTS_HELP, allocator_option
 from rescuebots.fileio import check_output_file
 
@@ -17,6 +17,7 @@ def replay(
     weights: str = typer.Option("intuitive", "--weights", help=WEIGHTS_HELP),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Busy robots never leave their task; no aid calls."),
     allocator: str = allocator_option(),
+    regime: str = regime_option(),
     seed: int = typer.Option(0, "--seed", min=0, max=MAX_SEED, help="The seed."),
     trial: int = typer.Option(0, "--trial", min=0, max=MAX_TRIAL, help="The trial number."),
 ) -> None:
@@ -26,12 +27,13 @@ def replay(
     from rescuebots.engine.api import run_mission
     from rescuebots.model.weights import load_weights
     from rescuebots.scenarios.library import load_named_scenario
+    from rescuebots.scenarios.regimes import get_regime
 
     suffix = out.suffix.lower()
     if suffix not in (".gif", ".mp4", ".html"):
         raise fail("must end in .gif, .mp4 or .html", source=str(out), field="--out")
     check_output_file(out, "--out")
-    sc = load_named_scenario(scenario)
+    sc = get_regime(regime).apply(load_named_scenario(scenario))
     prepare_engine()
     res = run_mission(sc, load_weights(weights), conflicts=not no_conflicts, seed=seed, trial=trial, trace=True, allocator=allocator)
     from rescuebots.viz.scene import scene
@@ -50,7 +52,7 @@ def replay(
         with Progress(TextColumn("rendering"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"), console=console) as bar:
             task = bar.add_task("frames", total=None)
             write_animation(scene(res, sc, GIF_FRAMES), out, progress=lambda d, n: bar.update(task, completed=d, total=n))
-    console.print(f"{sc.name}: {res.steps} steps, score {res.score}; written to {out}", markup=False)
+    console.print(f"{sc.name} (regime {regime}): {res.steps} steps, score {res.score}; written to {out}", markup=False)
 
 
 def register(app: typer.Typer) -> None:

@@ -16,18 +16,23 @@ def reproduce(
     store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the reproduction stored in --store."),
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
+    regime: Optional[str] = typer.Option(None, "--regime", help="Run only this regime (paper: robots wait for helpers for ever, the "
+                                                                 "paper's protocol; extended: our defaults); default: the preset's "
+                                                                 "(paper and quick run both, paper first)."),
 ) -> None:
-    """Run the paper's six-step experiment into the store, then write its report from the store."""
+    """Run the paper's six-step experiment into the store, in each regime of the preset, then
+    write its report from the store."""
     from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
     from rescuebots.experiment.report import build_report
     from rescuebots.experiment.reproduce import load_preset, run_reproduce
     from rescuebots.fileio import check_output_folder
 
     # Bad input is refused before anything is written or simulated.
-    settings = load_preset(preset)
+    settings = load_preset(preset, regime)
     check_dask(dask)
     check_output_folder(out, kind="report")
-    command = f"rescuebots reproduce --preset {preset} --out {out}" + (" --resume" if resume else "")
+    command = (f"rescuebots reproduce --preset {preset} --out {out}" + (f" --regime {regime}" if regime else "")
+               + (" --resume" if resume else ""))
     run_stored_experiment(experiment_store(store, out), command,
                           lambda st, hooks, cmd: run_reproduce(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
                           lambda st, key: build_report(st, out, key))

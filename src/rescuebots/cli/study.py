@@ -7,26 +7,32 @@ from typing import Optional
 
 import typer
 
+from rescuebots.cli.common import regime_option
+
 
 def study(
     spec: str = typer.Argument(..., metavar="STUDY", help="A shipped study ({studies}; see 'rescuebots studies') or a study "
                                ".yaml/.json file."),
     out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced); anything else is refused."),
     store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
+    regime: Optional[str] = regime_option("study file"),
     resume: bool = typer.Option(False, "--resume", help="Continue the study stored in --store."),
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
 ) -> None:
     """Run a study (the factors it varies, every combination of their levels, on common random numbers) into
-    the store, a chunk of trials at a time; then write its report: a figure per factor, a table, the answer in words."""
+    the store, a chunk of trials at a time; then write its report: a figure per factor, a table, the answer in words.
+
+    Every cell runs in one regime (the study file's regime: key, or --regime), applied first, the study's own
+    settings and levels after: a study of patience in the paper regime still varies patience."""
     from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
     from rescuebots.experiment.study import load_study, run_study
     from rescuebots.experiment.study_report import build_study_report
     from rescuebots.fileio import check_output_folder
 
-    settings = load_study(spec)  # bad input is refused before anything is written
+    settings = load_study(spec, regime)  # bad input is refused before anything is written
     check_dask(dask)
     check_output_folder(out, kind="report")
-    command = f"rescuebots study {spec} --out {out}" + (" --resume" if resume else "")
+    command = f"rescuebots study {spec} --out {out}" + (f" --regime {regime}" if regime else "") + (" --resume" if resume else "")
     run_stored_experiment(experiment_store(store, out), command,
                           lambda st, hooks, cmd: run_study(settings, st, resume=resume, dask=dask, progress=hooks, command=cmd),
                           lambda st, key: build_study_report(st, out, key))

@@ -2,9 +2,11 @@
 
 import rescuebots._jitcache  # noqa: F401 - before anything compiled is imported: the cache folder
 from rescuebots.engine.api import (
+    CONFLICT_DECISIONS,
     Evaluation,
     MissionResult,
     Trace,
+    conflict_mask,
     evaluate,
     evaluate_packed,
     run_mission,
@@ -12,4 +14,4 @@ from rescuebots.engine.api import (
 from rescuebots.engine.kernel import COUNTER_NAMES, EVENT_NAMES, STATE_NAMES
 from rescuebots.engine.pack import PackedSuite, pack
 
-__all__ = ["COUNTER_NAMES", "EVENT_NAMES", "STATE_NAMES", "Evaluation", "MissionResult", "PackedSuite", "Trace", "evaluate", "evaluate_packed", "pack", "run_mission"]
+__all__ = ["CONFLICT_DECISIONS", "COUNTER_NAMES", "EVENT_NAMES", "STATE_NAMES", "Evaluation", "MissionResult", "PackedSuite", "Trace", "conflict_mask", "evaluate", "evaluate_packed", "pack", "run_mission"]

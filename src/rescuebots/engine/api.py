@@ -1,10 +1,16 @@
 """The engine's Python API: :func:`run_mission` (one mission, optionally traced) and
 :func:`evaluate` (a suite under one or more weight sets, many trials, in parallel).
+
+The conflict switch ``conflicts`` (MODEL.md 9) of each call is True (every decision of
+:data:`CONFLICT_DECISIONS`), False (none) or an iterable of decision names; the engine takes it as
+a bit mask (:func:`conflict_mask`) and intersects it with each scenario's ``protocol.conflicts``.
+Results record it as True or False for all or none (as before the decisions were split), else as
+the list of names (:func:`conflict_label`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -12,10 +18,17 @@ import numpy as np
 from rescuebots.engine import kernel as K
 from rescuebots.engine.pack import I_NP, I_NR, PackedSuite, pack
 from rescuebots.engine.phases.outcome import CAUSES
-from rescuebots.model.scenario import Scenario
+from rescuebots.model.scenario import (  # noqa: F401 - the API's names too
+    CONFLICT_DECISIONS,
+    Scenario,
+    conflict_label,
+    conflict_mask,
+)
 from rescuebots.model.weights import as_mapping
 
 WeightsLike = np.ndarray | Sequence[float] | Sequence[Sequence[float]]
+#: A conflict switch: True (all decisions), False (none), or decision names of :data:`CONFLICT_DECISIONS`.
+ConflictsLike = bool | Iterable[str]
 #: Largest trace kept in memory (bytes): a trace holds every step of every robot and part.
 MAX_TRACE_BYTES = 4 << 30
 
@@ -111,7 +124,8 @@ class MissionResult:
         delivered: Each part's delivery step (None: not delivered), by part id.
         state_steps: Steps each robot spent in each state, by robot id then state name.
         counters: Message and decision counters (see :data:`~rescuebots.engine.kernel.COUNTER_NAMES`).
-        seed, trial, conflicts, weights: The inputs.
+        seed, trial, conflicts, weights: The inputs (``conflicts``: True or False for all or none of the
+            decisions, else the list of those on: :func:`conflict_label`).
         trace: With ``trace=True``, the :class:`Trace`.
         allocator: The allocation policy's name (:data:`ALLOCATORS`).
     """
@@ -125,7 +139,7 @@ class MissionResult:
     counters: dict[str, int]
     seed: int
     trial: int
-    conflicts: bool
+    conflicts: bool | list[str]
     weights: dict[str, float]
     trace: Trace | None = None
     allocator: str = "immune"
@@ -181,7 +195,7 @@ def allocator_index(name: str) -> int:
 
 
 def run_mission(
-    scenario: Scenario, weights: WeightsLike, *, conflicts: bool = True, seed: int = 0, trial: int = 0, trace: bool = False,
+    scenario: Scenario, weights: WeightsLike, *, conflicts: ConflictsLike = True, seed: int = 0, trial: int = 0, trace: bool = False,
     allocator: str = "immune",
 ) -> MissionResult:
     """Run one mission.
@@ -189,7 +203,9 @@ def run_mission(
     Args:
         scenario: The scenario.
         weights: The seven weights, shape (7,).
-        conflicts: Whether busy robots make the conflict decisions (MODEL.md section 9).
+        conflicts: Which conflict decisions busy robots make (MODEL.md section 9): True (all), False
+            (none) or a list of names of :data:`CONFLICT_DECISIONS`; intersected with the scenario's
+            ``protocol.conflicts``. An unknown name is a :class:`~rescuebots.errors.RescueError`.
         seed: The experiment's seed; with ``trial`` and the scenario, it fixes every random draw.
         trial: The trial number (a mission of :func:`evaluate` uses trials 0 .. trials - 1).
         trace: Record every step and event (returned as ``result.trace``).
@@ -198,6 +214,7 @@ def run_mission(
     """
     w = _weights(weights)[0]
     a = allocator_index(allocator)
+    mask = conflict_mask(conflicts)
     p = pack([scenario])
     R, P = len(scenario.robots), len(scenario.parts)
     if trace:
@@ -212,11 +229,11 @@ def run_mission(
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
     steps, _score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
-        0, w, _seed(seed), np.int64(_trial(trial)), bool(conflicts), a, bool(trace), *p.arrays(), deliv, states, counts, work
+        0, w, _seed(seed), np.int64(_trial(trial)), np.int64(mask), a, bool(trace), *p.arrays(), deliv, states, counts, work
     )
     trace_arrays = (tr_r, tr_p, tr_d, ev, nev) if trace else None
     return mission_result(scenario, int(steps), bool(done), deliv, states, counts, trace_arrays,
-                          seed=int(seed), trial=int(trial), conflicts=bool(conflicts), weights=as_mapping(w), allocator=ALLOCATORS[a])
+                          seed=int(seed), trial=int(trial), conflicts=conflict_label(mask), weights=as_mapping(w), allocator=ALLOCATORS[a])
 
 
 def mission_result(scenario: Scenario, steps: int, done: bool, deliv: np.ndarray, states: np.ndarray, counts: np.ndarray,
@@ -247,7 +264,7 @@ class Evaluation:
         steps: int64 (n_sets, trials, n_scenarios): steps simulated per mission.
         completed: bool (n_sets, trials, n_scenarios).
         robot_steps: Robots x steps summed over all missions (the benchmark's unit of work).
-        seed, conflicts, allocator: The inputs.
+        seed, conflicts, allocator: The inputs (``conflicts`` as :class:`MissionResult` records it).
     """
 
     scenarios: list[str]
@@ -256,7 +273,7 @@ class Evaluation:
     completed: np.ndarray
     robot_steps: int
     seed: int
-    conflicts: bool
+    conflicts: bool | list[str]
     counters: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
     allocator: str = "immune"
 
@@ -275,7 +292,7 @@ def evaluate_packed(
     packed: PackedSuite,
     weights: WeightsLike,
     *,
-    conflicts: bool = True,
+    conflicts: ConflictsLike = True,
     trials: int = 1,
     seed: int = 0,
     trial_offset: int = 0,
@@ -286,6 +303,7 @@ def evaluate_packed(
     """:func:`evaluate` on an already packed suite (see there)."""
     W = _weights(weights)
     alloc = np.full(1, allocator_index(allocator), dtype=np.int64)
+    mask = conflict_mask(conflicts)
     if trials < 1:
         raise ValueError("trials must be at least 1")
     nS, nW = packed.n, W.shape[0]
@@ -305,7 +323,7 @@ def evaluate_packed(
     deliv = np.zeros(int(off_p[-1]), dtype=np.int32)
     states = np.zeros((int(off_r[-1]), K.NSTATE), dtype=np.int32)
     counts = np.zeros((M, K.NCOUNT), dtype=np.int64)
-    conf = np.full(M, bool(conflicts))
+    conf = np.full(M, mask, dtype=np.int64)
     alloc = np.full(M, alloc[0], dtype=np.int64)
     sd = _seed(seed)
     step = M if chunk is None else max(1, int(chunk))
@@ -320,7 +338,7 @@ def evaluate_packed(
     shape = (nW, trials, nS)
     return Evaluation(
         scenarios=list(packed.names), scores=score.reshape(shape), steps=steps.reshape(shape), completed=done.reshape(shape),
-        robot_steps=int((steps * nR).sum()), seed=int(seed), conflicts=bool(conflicts), counters=counts.reshape(*shape, K.NCOUNT),
+        robot_steps=int((steps * nR).sum()), seed=int(seed), conflicts=conflict_label(mask), counters=counts.reshape(*shape, K.NCOUNT),
         allocator=allocator,
     )
 
@@ -329,7 +347,7 @@ def evaluate(
     suite: Sequence[Scenario] | PackedSuite | object,
     weights: WeightsLike,
     *,
-    conflicts: bool = True,
+    conflicts: ConflictsLike = True,
     trials: int = 1,
     seed: int = 0,
     progress: Callable[[int, int], None] | None = None,
@@ -344,7 +362,7 @@ def evaluate(
     Args:
         suite: A :class:`~rescuebots.scenarios.library.Suite`, a list of scenarios, or a packed suite.
         weights: Shape (7,) or (n_sets, 7).
-        conflicts: The conflict-resolution switch.
+        conflicts: The conflict-resolution switch (see :func:`run_mission`): True, False or decision names.
         trials: Trials per scenario (numbered 0 .. trials - 1).
         seed: The experiment's seed.
         progress: Called as ``progress(done, total)`` after each chunk of missions.

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from rescuebots.engine.api import Evaluation, MissionResult
+    from rescuebots.engine.api import ConflictsLike, Evaluation, MissionResult
 
 
 @dataclass
@@ -59,7 +59,7 @@ def evaluation_digest(ev: Evaluation) -> str:
     return h.hexdigest()
 
 
-def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str = "immune") -> str:
+def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str = "immune") -> str:
     """:func:`result_digest` of one traced mission of the scenario ``name`` under the policy ``allocator``."""
     import warnings
 
@@ -73,7 +73,7 @@ def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts
     return result_digest(r)
 
 
-def stepped_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str = "immune",
+def stepped_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str = "immune",
                    k: int = 37, grids: bool = True) -> str:
     """:func:`digest` of the same mission run as a :class:`~rescuebots.engine.stepping.SteppedMission`,
     ``k`` steps at a time, with or without the spatial grids."""
@@ -91,7 +91,7 @@ def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker
     return digest(*args)
 
 
-def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: bool, allocator: str, batch: bool,
+def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str, batch: bool,
                   threads: int) -> str:
     """SHA-256 of the score, steps and counters of a mission computed by the batch call (alone, or among others)."""
     import numba
@@ -120,7 +120,7 @@ def _subprocess_digest(args: tuple, env: dict[str, str]) -> str:
     return p.stdout.strip()
 
 
-def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: int = 0, conflicts: bool = True,
+def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: int = 0, conflicts: ConflictsLike = True,
           python: bool = True, dask: bool = False, allocator: str = "immune") -> list[CheckResult]:
     """Run every check on every scenario, under the allocation policy ``allocator``; see the module docstring."""
     out: list[CheckResult] = []

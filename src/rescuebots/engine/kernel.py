@@ -80,7 +80,7 @@ from rescuebots.engine.state import new_mission
 
 @njit(cache=True, error_model="numpy")
 def simulate(
-    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: bool, allocator: int, trace: bool,
+    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool,
     sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
     obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
     out_deliv: np.ndarray, out_state: np.ndarray, out_count: np.ndarray, work: np.ndarray,
@@ -92,7 +92,9 @@ def simulate(
         w: The seven weights, shape (7,).
         seed: The experiment's seed (uint64).
         trial: The trial number.
-        conflicts: Whether busy robots make the three conflict decisions (MODEL.md section 9).
+        conflicts: The conflict decisions busy robots make (MODEL.md section 9): an int64 bit mask,
+            in-process 1, in-bound 2, aiding 4 (:func:`rescuebots.model.scenario.conflict_mask`),
+            intersected with the scenario's ``protocol.conflicts``. Always an int64: one compiled signature.
         allocator: The allocation policy (an index of ``ALLOCATOR_NAMES``; 0: immune).
         trace: Whether to record every step and every event.
         sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx: The packed suite (:mod:`.pack`).
@@ -145,7 +147,7 @@ def run_batch(
 
     Args:
         m_scen, m_weight, m_trial: int64 (M,): each mission's scenario, weight-set row and trial.
-        m_conf: bool (M,): each mission's conflict switch.
+        m_conf: int64 (M,): each mission's conflict switch, a bit mask (see :func:`simulate`).
         m_alloc: int64 (M,): each mission's allocation policy (an index of ``ALLOCATOR_NAMES``).
         weights: float64 (n_sets, 7).
         seed: The experiment's seed.

@@ -18,7 +18,7 @@ from rescuebots.engine.rng import scenario_key
 from rescuebots.model.cost import normalisation
 from rescuebots.model.geometry import pack_obstacles
 from rescuebots.model.io import to_data
-from rescuebots.model.scenario import FAULT_KINDS, Scenario
+from rescuebots.model.scenario import FAULT_KINDS, Scenario, conflict_mask
 from rescuebots.model.taskgraph import adjacency
 
 # Scenario float columns.
@@ -29,9 +29,10 @@ F_INFLATE = F_NORM_END  # navigation grid inflation: largest body radius plus ha
 F_INBOUND = F_INFLATE + 1  # cosine of the in-bound angle
 NF = F_INBOUND + 1
 # Scenario int columns.
+# ``I_CONFLICTS``: the conflict decisions the scenario lists (``protocol.conflicts``), as the engine's bit mask.
 (I_STEPS, I_PENALTY, I_RECALL, I_AID, I_RELAY, I_FW0, I_FW1, I_FDUR, I_ROFF, I_NR, I_POFF, I_NP, I_OOFF, I_NO,
- I_DOFF, I_ND, I_AOFF, I_PATIENCE, I_BUNDLE, I_FCOUNT, I_FKIND, I_COLLIDE, I_KNOW) = range(23)
-NI = 23
+ I_DOFF, I_ND, I_AOFF, I_PATIENCE, I_BUNDLE, I_FCOUNT, I_FKIND, I_COLLIDE, I_KNOW, I_CONFLICTS) = range(24)
+NI = 24
 # Robot columns.
 R_X, R_Y, R_H, R_SPEED, R_TURN, R_RAD, R_CAP, R_COST, R_RANGE = range(9)
 NRF = 9
@@ -123,7 +124,7 @@ def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
             r_off, len(s.robots), p_off, len(s.parts), o_off, len(s.obstacles), d_off, len(s.dynamic_obstacles), p_off + k,
             -1 if s.protocol.wait_patience is None else s.protocol.wait_patience, s.protocol.bundle_length,
             -1 if f.count is None else f.count, FAULT_KINDS.index(f.kind), int(s.world.robot_collisions),
-            int(c.knowledge == "own"),
+            int(c.knowledge == "own"), conflict_mask(s.protocol.conflicts),
         )
         skey[k] = scenario_key(s.name)  # the name only: settings a study varies leave the luck alone
         for r in s.robots:

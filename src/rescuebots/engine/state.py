@@ -66,6 +66,7 @@ from rescuebots.engine.pack import (
     I_OOFF,
     I_FCOUNT,
     I_COLLIDE,
+    I_CONFLICTS,
     I_KNOW,
     I_FKIND,
     I_PATIENCE,
@@ -330,7 +331,7 @@ if numba_config.DISABLE_JIT:  # plain Python (the determinism checker's referenc
 
 
 @njit(cache=True, error_model="numpy")
-def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: bool, allocator: int, trace: bool,
+def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool,
                 sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
                 obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
                 out_count: np.ndarray, work: np.ndarray) -> Mission:
@@ -340,7 +341,9 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
         s: Scenario index in the packed arrays (:mod:`rescuebots.engine.pack`).
         w: The seven weights, shape (7,).
         seed, trial: With the scenario's key, they fix every random draw (:mod:`rescuebots.engine.rng`).
-        conflicts: Whether busy robots make the three conflict decisions (MODEL.md 9; immune only).
+        conflicts: The run's conflict switch, an int64 bit mask (in-process 1, in-bound 2, aiding 4:
+            :func:`rescuebots.model.scenario.conflict_mask`); the mission makes the decisions both it and the
+            scenario's ``protocol.conflicts`` name (MODEL.md 9; immune only).
         allocator: The allocation policy, an index of
             :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES` (0 is the immune protocol).
         trace: Whether the mission records every step and event in its :class:`Log`.
@@ -478,7 +481,9 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: b
     wr = np.empty((R, 7))  # each robot's weights (the same for all, unless a driven mission sets them: rescuebots.env)
     for r in range(R):
         wr[r, :] = w
-    decide = conflicts and allocator == IMMUNE  # the conflict decisions are the immune protocol's (MODEL.md 9)
+    decide = conflicts & si[s, I_CONFLICTS]  # the run's switch and the scenario's list (MODEL.md 9)
+    if allocator != IMMUNE:
+        decide = 0  # the conflict decisions are the immune protocol's
     c = Scen(
         W, H, sf[s, F_GX], sf[s, F_GY], sf[s, F_GR], sf[s, F_LOSS], sf[s, F_RANGE], sf[s, F_THR], sf[s, F_INBOUND], ncell, ecell, sf[s, F_INFLATE], fprob,
         si[s, I_FKIND], si[s, I_STEPS], si[s, I_PENALTY], si[s, I_RECALL], si[s, I_AID], relay, decide, allocator, R, P, D, NO, enx, eny, gny,

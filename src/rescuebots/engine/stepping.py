@@ -16,7 +16,18 @@ from __future__ import annotations
 import numpy as np
 
 from rescuebots.engine import kernel as K
-from rescuebots.engine.api import ALLOCATORS, MissionResult, _seed, _trial, _weights, allocator_index, mission_result
+from rescuebots.engine.api import (
+    ALLOCATORS,
+    ConflictsLike,
+    MissionResult,
+    _seed,
+    _trial,
+    _weights,
+    allocator_index,
+    conflict_label,
+    conflict_mask,
+    mission_result,
+)
 from rescuebots.engine.mission import advance, finished
 from rescuebots.engine.pack import pack
 from rescuebots.engine.state import copy_mission, new_mission, outputs, without_grids
@@ -30,7 +41,8 @@ class SteppedMission:
     Args:
         scenario: The scenario.
         weights: The seven weights, shape (7,).
-        conflicts: Whether busy robots make the conflict decisions (MODEL.md 9).
+        conflicts: Which conflict decisions busy robots make (MODEL.md 9): True, False or decision names
+            (see :func:`rescuebots.engine.api.run_mission`).
         seed, trial: As for :func:`rescuebots.engine.api.run_mission`.
         trace: Record every step and event (see :class:`rescuebots.engine.api.Trace`).
         allocator: The allocation policy (see :func:`rescuebots.engine.api.run_mission`).
@@ -41,15 +53,16 @@ class SteppedMission:
         state: The :class:`~rescuebots.engine.state.Mission` (read it; the arrays are live).
     """
 
-    def __init__(self, scenario: Scenario, weights, *, conflicts: bool = True, seed: int = 0, trial: int = 0,
+    def __init__(self, scenario: Scenario, weights, *, conflicts: ConflictsLike = True, seed: int = 0, trial: int = 0,
                  trace: bool = False, allocator: str = "immune", grids: bool = True) -> None:
         self.scenario = scenario
-        self.seed, self.trial, self.conflicts, self.trace_on = int(seed), int(trial), bool(conflicts), bool(trace)
+        mask = conflict_mask(conflicts)
+        self.seed, self.trial, self.conflicts, self.trace_on = int(seed), int(trial), conflict_label(mask), bool(trace)
         self.weights = _weights(weights)[0]
         self.allocator = ALLOCATORS[allocator_index(allocator)]
         p = pack([scenario])
         work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
-        self.state = new_mission(0, self.weights, _seed(seed), np.int64(_trial(trial)), self.conflicts,
+        self.state = new_mission(0, self.weights, _seed(seed), np.int64(_trial(trial)), np.int64(mask),
                                  allocator_index(allocator), self.trace_on, *p.arrays(),
                                  np.zeros(K.NCOUNT, dtype=np.int64), work)
         if not grids:

@@ -1,8 +1,9 @@
 """Writing a mission's trace as JSON Lines (one header, then one record per step).
 
-Format: the first line is ``{"type": "header", ...}`` (scenario, seed, trial, conflicts,
-weights, states, result); then one ``{"type": "step", "step": t, ...}`` line per step with the
-robots ``[x, y, heading, state, target]``, parts ``[x, y, status, priority]``, moving obstacles
+Format: the first line is ``{"type": "header", ...}`` (scenario, seed, trial, conflicts (true or
+false for all or none of the conflict decisions, else the list of those on), weights, states,
+result); then one ``{"type": "step", "step": t, ...}`` line per step with the robots
+``[x, y, heading, state, target]``, parts ``[x, y, status, priority]``, moving obstacles
 ``[x, y]`` and the events of that step (readable records, see
 :meth:`~rescuebots.engine.api.Trace.event_records`).
 """

@@ -17,6 +17,11 @@ the engine's (MODEL.md 16), so episode ``g`` with the same actions is the same m
 ``run_mission(scenarios[g % S], weights, seed=seed, trial=g)``, whatever ``num_envs`` or the
 thread count; with ``allocator="immune"`` and every action ``KEEP`` it is that mission exactly.
 
+**Regimes** (MODEL.md 17): ``regime`` (default ``"extended"``, each scenario's own settings) is
+applied to the scenarios when the environment is built, as ``rescuebots run --regime`` applies it:
+under ``"paper"`` a waiting robot waits for ever (``protocol.wait_patience`` None). The scenarios
+above are then the regime's (``env.scenarios``; ``env.regime`` names it).
+
 **Auto-reset** (Gymnasium's ``next-step`` mode): a mission that ends returns its last observation
 with ``terminated``; the next :meth:`step` ignores that environment's actions, starts its next
 mission and returns its first observation with reward 0. ``autoreset=False`` leaves an ended
@@ -72,13 +77,24 @@ from pathlib import Path
 import numpy as np
 
 from rescuebots.engine import kernel as K
-from rescuebots.engine.api import MissionResult, _seed, _weights, allocator_index, mission_result
+from rescuebots.engine.api import (
+    ConflictsLike,
+    MissionResult,
+    _seed,
+    _weights,
+    allocator_index,
+    conflict_label,
+    conflict_mask,
+    mission_result,
+)
 from rescuebots.engine.pack import pack
 from rescuebots.engine.phases.common import EXTERNAL
 from rescuebots.engine.state import outputs
 from rescuebots.env import kernel as EK
+from rescuebots.errors import RescueError
 from rescuebots.model.scenario import Scenario
 from rescuebots.model.weights import as_mapping, load_weights
+from rescuebots.scenarios.regimes import get_regime, regime_names
 
 KEEP, SEARCH, FIRST_PART = EK.KEEP, EK.SEARCH_ACTION, EK.FIRST_PART
 MODES = ("allocation", "weights")
@@ -104,6 +120,14 @@ def _whole(name: str, value: object, lo: int, hi: int) -> int:
     return int(v)
 
 
+def _conflicts(value: object) -> np.int64:
+    """The conflict switch as the engine's bit mask (:func:`rescuebots.engine.api.conflict_mask`); else a one-line ValueError."""
+    try:
+        return np.int64(conflict_mask(value))
+    except RescueError as e:
+        raise ValueError(f"conflicts {e.detail}") from None
+
+
 def _flag(name: str, value: object) -> bool:
     """``value`` when it is True or False (a numpy bool too); else a one-line ValueError."""
     if not isinstance(value, (bool, np.bool_)):
@@ -126,7 +150,8 @@ class BatchedRescueEnv:
         allocator: What robots do between orders (allocation mode): ``"none"`` or a policy of
             ``ALLOCATORS``; the weights mode needs ``"immune"`` (the only policy that reads weights).
         weights: The seven weights the immune protocol starts from (a name or an array (7,)).
-        conflicts: The conflict switch (MODEL.md 9).
+        conflicts: The conflict switch (MODEL.md 9): True, False, or the names of the decisions on
+            (``CONFLICT_DECISIONS``); intersected with each scenario's ``protocol.conflicts``.
         per_robot: Weights mode: one weight vector per robot instead of one for the team.
         decision_interval: Weights mode: engine steps per environment step.
         max_skip: Allocation mode: at most this many engine steps per environment step (0: none).
@@ -134,12 +159,16 @@ class BatchedRescueEnv:
         reward: ``"paper"`` or ``"shaped"``; ``delivery_bonus`` its bonus per part delivered.
         autoreset: Start an ended environment's next mission on the next step (``next-step`` mode).
         threads: Threads that step the batch (default: numba's thread count).
+        regime: The regime the scenarios run in (MODEL.md 17; a name of
+            :func:`rescuebots.scenarios.regimes.regime_names`): ``"extended"`` (the default, each
+            scenario's own settings) or ``"paper"`` (the paper's protocol: a waiting robot waits
+            for ever), applied to every scenario here, over what its file says.
     """
 
     def __init__(self, scenarios: Sequence[Scenario], num_envs: int = 1, *, mode: str = "allocation", allocator: str | None = None,
-                 weights: object = "intuitive", conflicts: bool = True, per_robot: bool = False, decision_interval: int = 25,
+                 weights: object = "intuitive", conflicts: ConflictsLike = True, per_robot: bool = False, decision_interval: int = 25,
                  max_skip: int = 0, messages: int = 4, reward: str = "paper", delivery_bonus: float | None = None,
-                 autoreset: bool = True, threads: int | None = None) -> None:
+                 autoreset: bool = True, threads: int | None = None, regime: str = "extended") -> None:
         try:
             if isinstance(scenarios, (str, bytes, Scenario)):
                 raise TypeError
@@ -169,12 +198,16 @@ class BatchedRescueEnv:
         messages = _whole("messages", messages, *LIMITS["messages"])
         if threads is not None:
             threads = _whole("threads", threads, *LIMITS["threads"])
+        if not isinstance(regime, str) or regime not in regime_names():
+            raise ValueError(f"unknown regime {regime!r}: choose one of {', '.join(regime_names())}")
+        scenarios = list(get_regime(regime).apply_all(scenarios))
         if delivery_bonus is not None:
             if isinstance(delivery_bonus, (bool, np.bool_)) or not isinstance(delivery_bonus, Real) \
                     or not math.isfinite(float(delivery_bonus)) or float(delivery_bonus) < 0:
                 raise ValueError("delivery_bonus must be a finite number >= 0 (or None: the step limit over the parts), "
                                  f"got {delivery_bonus!r}")
         self.scenarios = scenarios
+        self.regime = regime
         self.num_envs = num_envs
         self.mode = mode
         self.allocator = allocator
@@ -183,7 +216,8 @@ class BatchedRescueEnv:
         if w.shape[0] != 1:
             raise ValueError(f"weights must be one set of 7 numbers, got {w.shape[0]} sets")
         self.weights = w[0]
-        self.conflicts = _flag("conflicts", conflicts)
+        self._conf = _conflicts(conflicts)  # the engine's bit mask (always an int64: one compiled signature)
+        self.conflicts = conflict_label(self._conf)
         self.per_robot = _flag("per_robot", per_robot)
         self.decision_interval = decision_interval
         self.max_skip = max_skip
@@ -276,7 +310,7 @@ class BatchedRescueEnv:
             self._seed = int(_seed(seed))
         self._episode = episode_arr
         p = self.packed
-        self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self.conflicts,
+        self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self._conf,
                                          self._alloc, *p.arrays(), K.NCOUNT, self._work)
         self._fresh[:] = True
         self._run(np.zeros((self.num_envs, self.max_robots), dtype=np.int64), None)
@@ -356,7 +390,7 @@ class BatchedRescueEnv:
             self._episode[ended] += E
             p = self.packed
             EK.renew(self._missions, ended, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
-                     self.conflicts, self._alloc, *p.arrays(), K.NCOUNT, self._work)
+                     self._conf, self._alloc, *p.arrays(), K.NCOUNT, self._work)
             self._fresh[ended] = True
         self._run(alloc, wts)  # (an ended environment not renewed runs nothing: reward 0, terminated again)
         info = self._info()

@@ -83,7 +83,7 @@ def _knowing(m) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: bool, allocator: int,
+def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int, allocator: int,
                  sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx, ncount: int, work: np.ndarray):
     """The missions at step 0 of environments 0 .. E-1 (scenario ``scen[e]``, trial ``trial[e]``), in a typed list."""
     out = List()
@@ -97,7 +97,7 @@ def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.ui
 
 
 @njit(cache=True, error_model="numpy")
-def renew(missions, which: np.ndarray, scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: bool,
+def renew(missions, which: np.ndarray, scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int,
           allocator: int, sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx, ncount: int, work: np.ndarray) -> None:
     """Environments ``e`` with ``which[e]`` start a new mission (scenario ``scen[e]``, trial ``trial[e]``)."""
     counts = np.zeros(ncount, dtype=np.int64)

@@ -49,7 +49,9 @@ class RescueParallelEnv(ParallelEnv):
         scenarios: The scenarios episodes cycle through.
         **kwargs: :class:`~rescuebots.env.BatchedRescueEnv`'s options (``mode``, ``allocator``,
             ``weights``, ``conflicts``, ``decision_interval``, ``max_skip``, ``messages``,
-            ``reward``, ``delivery_bonus``); the weights mode is per robot.
+            ``reward``, ``delivery_bonus``, ``regime``: ``"extended"``, the default, or
+            ``"paper"``, the regime applied to every scenario, MODEL.md 17); the weights mode is
+            per robot.
     """
 
     metadata = {"name": "rescuebots_v0", "render_modes": []}

@@ -41,7 +41,9 @@ class RescueVectorEnv(VectorEnv):
     Args:
         scenarios: The scenarios episodes cycle through.
         num_envs: Environments in the batch.
-        **kwargs: :class:`~rescuebots.env.BatchedRescueEnv`'s options.
+        **kwargs: :class:`~rescuebots.env.BatchedRescueEnv`'s options, ``regime`` among them
+            (``"extended"``, the default, or ``"paper"``: the regime applied to every scenario,
+            MODEL.md 17).
     """
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}

@@ -9,6 +9,10 @@ comes from its name, the seed and the trial, never from the loss or the range, M
 Every chunk of ``chunk_trials`` trials of an arm under a condition is committed to the store
 before the next begins, so a killed run resumes where it stopped and finishes with the same
 numbers. The report is built from the store alone (:mod:`rescuebots.experiment.compare_report`).
+
+A comparison runs in one regime (MODEL.md 17; the setting ``regime``, default ``extended``):
+applied to every scenario first, the condition's loss and range after. The regime is part of the
+settings, so a comparison in another regime is another experiment.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ from rescuebots.errors import RescueError
 from rescuebots.model.scenario import MAX_LENGTH
 from rescuebots.experiment.reproduce import Progress
 from rescuebots.scenarios.library import Suite, load_suite
+from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
 from rescuebots.store import Store
 
 #: The arms, by label: (policy, weights: ``intuitive`` or ``ga``, what it is).
@@ -41,9 +46,9 @@ REFERENCE = "immune-intuitive"
 
 PRESETS: dict[str, dict[str, Any]] = {
     "compare-paper": {"suite": "paper50", "trials": 200, "chunk_trials": 50, "seed": 2013, "losses": [0.0, 0.01, 0.1, 0.3],
-                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga"},
+                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga", "regime": "extended"},
     "compare-quick": {"suite": "smoke", "trials": 8, "chunk_trials": 4, "seed": 2013, "losses": [0.0, 0.3],
-                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga"},
+                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga", "regime": "extended"},
 }
 _INTS = {"trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1)}
 
@@ -65,16 +70,17 @@ def conditions(settings: dict[str, Any]) -> list[Condition]:
     return [Condition(float(loss), None if r is None else float(r)) for r in settings["ranges"] for loss in settings["losses"]]
 
 
-def load_compare_preset(spec: str) -> dict[str, Any]:
+def load_compare_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
     """A comparison preset by name (``compare-paper``, ``compare-quick``) or from a YAML/JSON file.
 
     A file holds ``base`` (a preset name, default ``compare-quick``) and any keys of :data:`PRESETS`
-    to override, e.g. ``{base: compare-paper, trials: 50, losses: [0, 0.1]}``. Everything is checked
+    to override, e.g. ``{base: compare-paper, trials: 50, losses: [0, 0.1], regime: paper}``.
+    ``regime`` (a regime's name, from ``--regime``) replaces the preset's. Everything is checked
     here, before anything runs.
 
     Raises:
-        RescueError: naming the file and the field, for an unknown name or key, a bad value, or a
-            loss, range or arm listed twice (or two that the report writes alike).
+        RescueError: naming the file and the field, for an unknown name, key or regime, a bad
+            value, or a loss, range or arm listed twice (or two that the report writes alike).
     """
     from rescuebots.experiment.reproduce import read_preset
     from rescuebots.model.weights import load_weights
@@ -102,11 +108,17 @@ def load_compare_preset(spec: str) -> dict[str, Any]:
                 raise RescueError(f"must be a list of arms from {', '.join(ARMS)}", source=spec, field=k)
             if REFERENCE not in v:
                 raise RescueError(f"must include {REFERENCE}, the arm the others are measured against", source=spec, field=k)
+        elif k == "regime":
+            if not isinstance(v, str):
+                raise RescueError(f"must name one regime ({', '.join(regime_names())}): a comparison runs in one", source=spec, field=k)
+            v = get_regime(v, source=spec, field=k).name
         elif not isinstance(v, str) or not 0 < len(v) <= 4096:
             raise RescueError("must be a name or a path", source=spec, field=k)
         if k in ("losses", "ranges", "arms"):
             _once(v, k, spec)  # a level twice would run, then stop on the store's unique key
         out[k] = v
+    if regime is not None:
+        out["regime"] = get_regime(regime).name
     try:
         load_suite(out["suite"])
     except RescueError as e:
@@ -136,6 +148,7 @@ def compare_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suit
     p = load_compare_preset(preset) if isinstance(preset, str) else dict(preset)
     suite = load_suite(p["suite"])
     p.setdefault("preset", "custom")
+    p["regime"] = get_regime(p.get("regime", LEGACY), field="regime").name
     p["suite_hash"] = suite_hash(suite.scenarios)
     p["n_scenarios"] = len(suite)
     return p, suite
@@ -149,10 +162,11 @@ def arm_weights(settings: dict[str, Any], arm: str) -> list[float]:
     return [float(v) for v in load_weights(source)]
 
 
-def condition_suite(suite: Suite, cond: Condition) -> list[Any]:
-    """The suite's scenarios with the condition's message loss and range (everything else as it is)."""
+def condition_suite(suite: Suite, cond: Condition, regime: str = LEGACY) -> list[Any]:
+    """The suite's scenarios in ``regime``, then with the condition's message loss and range
+    (everything else as it is)."""
     return [s.model_copy(update={"communication": s.communication.model_copy(update={"loss": cond.loss, "range": cond.crange})})
-            for s in suite.scenarios]
+            for s in get_regime(regime).apply_all(suite.scenarios)]
 
 
 def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
@@ -185,7 +199,7 @@ def run_compare(preset: str | dict[str, Any], store: Store, *, resume: bool = Fa
     n_chunks = (total + step - 1) // step
     try:
         for cond in conditions(settings):
-            packed = pack(condition_suite(suite, cond))
+            packed = pack(condition_suite(suite, cond, settings["regime"]))
             progress.step(cond.label, len(settings["arms"]) * total)
             for arm in settings["arms"]:
                 allocator = ARMS[arm][0]

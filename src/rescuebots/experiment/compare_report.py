@@ -3,6 +3,14 @@
 Writes ``report.md`` (figures embedded), ``tables/`` (Markdown and CSV) and ``figures/`` (PNG and
 SVG), all at once (:func:`rescuebots.fileio.write_folder`): a failed report leaves no half-written
 one, and a folder holding anything this program did not write is refused, untouched.
+
+Every arm runs the same missions as the reference arm under every condition (one seed, the same
+trials, a scenario's luck from its name: common random numbers), so each arm is compared with the
+reference, condition by condition, paired mission by mission, with the scenario as the unit of
+inference (:func:`rescuebots.experiment.stats.paired_finding`, MODEL.md 18), and the report's
+whole family of those tests is Holm-corrected together (:func:`findings`). A comparison's call is
+the reproduction's (:class:`rescuebots.experiment.report.Finding`), and its table has the
+reproduction's columns (:func:`finding_cells`).
 """
 
 from __future__ import annotations
@@ -13,16 +21,14 @@ from typing import Any
 
 import numpy as np
 
+from rescuebots.experiment import stats
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import unfinished, wall_text, write_table
-from rescuebots.experiment.stats import bootstrap_median, compare, magnitude
+from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust, unfinished,
+                                          wall_text, write_table)
 from rescuebots.store import Store
 
 #: The presets whose report opens with the warning that it is a smoke test, not a result.
 SMOKE_PRESETS = ("compare-quick",)
-
-#: Significance level of the words of the report.
-ALPHA = 0.05
 
 
 @dataclass
@@ -35,6 +41,7 @@ class CompareData:
     missions: dict[tuple[str, str], dict[str, np.ndarray]] = field(default_factory=dict)
     wall: dict[tuple[str, str], float] = field(default_factory=dict)
     robots: np.ndarray = field(default_factory=lambda: np.zeros(0))  # robots per scenario
+    names: list[str] = field(default_factory=list)  # the suite's scenarios, in order
     wall_s: float = 0.0
     sessions: int = 0
     versions: dict[str, str] = field(default_factory=dict)
@@ -49,7 +56,9 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     key = store.find_experiment("compare", key)
     settings = store.experiments("compare")[key]
     data = CompareData(key=key, settings=settings)
-    data.robots = np.array([len(sc.robots) for sc in store.suite(settings["suite_hash"])], dtype=np.int64)
+    suite = store.suite(settings["suite_hash"])
+    data.robots = np.array([len(sc.robots) for sc in suite], dtype=np.int64)
+    data.names = [sc.name for sc in suite]
     chunks: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for c in store.comparison_chunks(key):
         chunks.setdefault((c["arm"], c["condition"]), []).append(c)
@@ -66,26 +75,88 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     return data
 
 
+def regime_sentence(settings: dict[str, Any]) -> str:
+    """The report's line naming the regime its results hold in (MODEL.md 17): the stored one, or
+    ``extended`` for an experiment stored before regimes were named, said so."""
+    from rescuebots.errors import RescueError
+    from rescuebots.scenarios.regimes import get_regime, stored_regime
+
+    name = stored_regime(settings)
+    try:
+        reg = get_regime(name)
+        what = reg.summary + "".join(f"; {k} {'none' if v is None else v}" for k, v in reg.settings.items())
+    except RescueError:  # a regime this version does not know
+        what = "a regime this version of rescuebots does not know"
+    legacy = "recorded before regimes were named; " if "regime" not in settings else ""
+    return f"Regime **{name}** ({legacy}{what}): every result below holds in this regime (MODEL.md 17)."
+
+
+#: A call in words of the arm against the reference.
+_AGAINST = {"first better": "better", "second better": "worse", "no difference": "no difference"}
+
+
 def _name(arm: str) -> str:
     return f"{arm} (upper bound)" if ARMS[arm][0] == "oracle" else arm
 
 
-def results(data: CompareData) -> list[dict[str, Any]]:
-    """One row per condition and arm: S's median and interval, completion, messages, and the test against the reference."""
+# --- the family of tests ------------------------------------------------------------------------
+
+
+def scenario_floor(n_scenarios: int) -> str:
+    """A sentence for suites too small for the test across scenarios to reach ``ALPHA`` (its
+    smallest two-sided p is 2 / 2^n), else the empty string."""
+    if 2.0 / 2**n_scenarios < ALPHA:
+        return ""
+    return (f" With {n_scenarios} scenario{'s' if n_scenarios != 1 else ''} the signed-rank test across scenarios cannot give "
+            f"p below {2.0 / 2**n_scenarios:.3g}, so no comparison here can hold, whatever the trials say.")
+
+
+def _evaluation(data: CompareData, arm: str, label: str) -> dict[str, np.ndarray]:
+    m = data.missions[(arm, label)]
+    return {"scores": m["scores"], "steps": m["steps"], "done": m["done"].astype(bool)}
+
+
+def findings(data: CompareData) -> list[Finding]:
+    """Every test of the report, Holm-corrected together: each arm against the reference arm under
+    each condition (the oracle's included), paired mission by mission."""
+    from rescuebots.scenarios.regimes import stored_regime
+
+    s = data.settings
+    out = []
+    for cond in conditions(s):
+        ref = _evaluation(data, REFERENCE, cond.label)
+        for arm in s["arms"]:
+            if arm != REFERENCE:
+                r = stats.paired_finding(_evaluation(data, arm, cond.label), ref, names=data.names, seed=s["seed"], alpha=ALPHA)
+                out.append(Finding("compare", stored_regime(s), cond.label, arm, arm, REFERENCE,
+                                   f"{_name(arm)} against {REFERENCE}", r))
+    return holm_adjust(out)
+
+
+def results(data: CompareData, family: list[Finding]) -> list[dict[str, Any]]:
+    """One row per condition and arm: S's median (distribution-free 95% interval over trials) and
+    mean (two-level 95% interval), completion, messages, and the arm's finding against the
+    reference (None for the reference)."""
+    by = {(f.tag, f.first): f for f in family}
     rows = []
     for cond in conditions(data.settings):
-        ref = data.missions[(REFERENCE, cond.label)]["scores"].sum(axis=1)
         for arm in data.settings["arms"]:
             m = data.missions[(arm, cond.label)]
             S = m["scores"].sum(axis=1)
-            med, lo, hi = bootstrap_median(S)
-            row = {"condition": cond.label, "loss": cond.loss, "range": cond.crange, "arm": arm, "median": med, "low": lo, "high": hi,
-                   "completed": float(m["done"].mean()), "messages": float(m["messages"].sum(axis=1).mean()),
-                   "bytes": float(m["bytes"].sum(axis=1).mean()), "p": None, "delta": None}
-            if arm != REFERENCE:
-                st = compare(S, ref)
-                row["p"], row["delta"] = st["p"], st["cliffs_delta"]
-            rows.append(row)
+            f = by.get((cond.label, arm))
+            med, lo, hi = stats.median_interval(S, 1.0 - ALPHA)
+            f0 = next((g for g in family if g.tag == cond.label), None)
+            if f is not None:
+                mean = (f.result["mean_a"], f.result["mean_a_low"], f.result["mean_a_high"])
+            elif f0 is not None:  # the reference: any finding of the condition has its interval (the same replicates)
+                mean = (f0.result["mean_b"], f0.result["mean_b_low"], f0.result["mean_b_high"])
+            else:  # the reference alone
+                k = m["scores"].shape[1]
+                mean = tuple(k * v for v in stats.two_level_mean(m["scores"], level=1.0 - ALPHA, seed=data.settings["seed"]))
+            rows.append({"condition": cond.label, "loss": cond.loss, "range": cond.crange, "arm": arm, "median": med, "low": lo,
+                         "high": hi, "mean": mean[0], "mean_low": mean[1], "mean_high": mean[2],
+                         "completed": float(m["done"].mean()), "messages": float(m["messages"].sum(axis=1).mean()),
+                         "bytes": float(m["bytes"].sum(axis=1).mean()), "finding": f})
     return rows
 
 
@@ -99,8 +170,9 @@ def speeds(data: CompareData) -> dict[str, float]:
     return out
 
 
-def summary(rows: list[dict[str, Any]], settings: dict[str, Any]) -> list[str]:
-    """The findings in words: per range and loss who scores best, and how each policy stands against the reference."""
+def summary(rows: list[dict[str, Any]], settings: dict[str, Any], n_tests: int) -> list[str]:
+    """The findings in words: per range and loss who scores best, and how each policy stands against
+    the reference (the call of its paired comparison, Holm-corrected over the report's ``n_tests``)."""
     lines = []
     arms = [a for a in settings["arms"] if ARMS[a][0] != "oracle"]
     for crange in settings["ranges"]:
@@ -110,25 +182,26 @@ def summary(rows: list[dict[str, Any]], settings: dict[str, Any]) -> list[str]:
         for loss in settings["losses"]:
             cand = [r for r in sub if r["loss"] == loss and r["arm"] in arms]
             b = min(cand, key=lambda r: r["median"])
-            best.append(f"{b['arm']} at loss {loss:g} (median S {b['median']:,.0f})")
+            best.append(f"{b['arm']} at loss {loss:g} (median S {b['median']:,.0f}, mean {b['mean']:,.0f})")
         lines.append(f"- With {where}, the lowest median suite score among the competitors: " + "; ".join(best) + ".")
         for arm in settings["arms"]:
             if arm == REFERENCE:
                 continue
             vs = [r for r in sub if r["arm"] == arm]
-            better = [f"{r['loss']:g}" for r in vs if r["p"] < ALPHA and r["delta"] < 0]
-            worse = [f"{r['loss']:g}" for r in vs if r["p"] < ALPHA and r["delta"] > 0]
-            tie = [f"{r['loss']:g}" for r in vs if r["p"] >= ALPHA]
+            by_call: dict[str, list[str]] = {}
+            for r in vs:
+                by_call.setdefault(r["finding"].call, []).append(f"{r['loss']:g}")
             parts = []
-            if better:
-                parts.append(f"better than {REFERENCE} at loss {', '.join(better)}")
-            if worse:
-                parts.append(f"worse at loss {', '.join(worse)}")
-            if tie:
-                parts.append(f"not distinguishable at loss {', '.join(tie)}")
-            deltas = ", ".join(f"{r['delta']:+.2f} ({magnitude(r['delta'])})" for r in vs)
-            lines.append(f"  - {_name(arm)}: {'; '.join(parts)} (two-sided Mann-Whitney test at the {100 * ALPHA:g}% level); "
-                         f"Cliff's delta by loss {deltas}.")
+            for call, words in _AGAINST.items():
+                if call in by_call:
+                    parts.append(f"{words}{f' than {REFERENCE}' if call == 'first better' else ''} at loss {', '.join(by_call[call])}")
+            diffs = ", ".join(f"{_signed(r['finding'].result['mean_diff'])} "
+                              f"{_interval(r['finding'].result['mean_diff_low'], r['finding'].result['mean_diff_high'])}" for r in vs)
+            hinge = [f"at loss {r['loss']:g} without {', '.join(r['finding'].result['leave_one_out']['flip_names'])}" for r in vs
+                     if r["finding"].call != "no difference" and r["finding"].result["leave_one_out"]["flip_names"]]
+            lines.append(f"  - {_name(arm)}: {'; '.join(parts)} (paired, Holm-corrected over the report's {n_tests} tests); "
+                         f"mean paired difference in S by loss {diffs}"
+                         + (f"; the call would flip {'; '.join(hinge)}" if hinge else "") + ".")
     return lines
 
 
@@ -152,15 +225,19 @@ def _write(data: CompareData, tmp: Path) -> None:
     from rescuebots.viz import compare_figures
 
     s = data.settings
-    rows = results(data)
+    family = findings(data)
+    rows = results(data, family)
+    n_tests = len(family)
     (tmp / "tables").mkdir(parents=True)
-    header = ["condition", "policy", "median S", "95% interval", "completed", "messages / mission", "bytes / mission",
-              f"p vs {REFERENCE}", "Cliff's delta", "effect"]
-    body = [[r["condition"], _name(r["arm"]), r["median"], f"[{r['low']:,.0f}, {r['high']:,.0f}]", f"{100 * r['completed']:.1f}%",
+    header = ["condition", "policy", "median S", "95% interval (over trials)", "mean S", "95% interval (two-level)", "completed",
+              "messages / mission", "bytes / mission", f"call against {REFERENCE} (paired, Holm-corrected)"]
+    body = [[r["condition"], _name(r["arm"]), r["median"], f"[{r['low']:,.0f}, {r['high']:,.0f}]", round(r["mean"], 1),
+             _interval(r["mean_low"], r["mean_high"]).replace("+", ""), f"{100 * r['completed']:.1f}%",
              round(r["messages"] / s["n_scenarios"], 1), round(r["bytes"] / s["n_scenarios"], 1),
-             "" if r["p"] is None else f"{r['p']:.3g}", "" if r["delta"] is None else f"{r['delta']:+.2f}",
-             "" if r["delta"] is None else magnitude(r["delta"])] for r in rows]
+             "(the reference)" if r["finding"] is None else _AGAINST[r["finding"].call]] for r in rows]
     md_results = write_table(tmp / "tables" / "results", header, body)
+    md_paired = write_table(tmp / "tables" / "comparisons", ["condition", "first (the policy)", "second (the reference)"]
+                            + FINDING_HEADER[5:], [[f.tag, _name(f.first), f.second, *finding_cells(f)] for f in family])
     sp = speeds(data)
     md_speed = write_table(tmp / "tables" / "speed", ["policy", "robot-steps per second"], [[_name(a), round(v)] for a, v in sp.items()])
     arms_md = write_table(tmp / "tables" / "arms", ["arm", "policy", "weights", "what it is"],
@@ -171,7 +248,9 @@ def _write(data: CompareData, tmp: Path) -> None:
     f1 = compare_figures.score_against_loss(fig / "score_vs_loss", rows, s["arms"], s["ranges"], s["losses"])
     f2 = compare_figures.messages_against_score(fig / "messages_vs_score", rows, s["arms"], s["n_scenarios"])
     wall = wall_text(data.wall_s, data.sessions)
-    text = [f"# Allocation policies compared ({s['preset']} preset)", ""]
+    n_other = len(s["arms"]) - 1
+    n_cond = len(conditions(s))
+    text = [f"# Allocation policies compared ({s['preset']} preset)", "", regime_sentence(s), ""]
     if s["preset"] in SMOKE_PRESETS:
         text += [f"> **A smoke test, not a result.** The {s['preset']} preset runs {s['trials']} trials on {s['n_scenarios']} small "
                  f"scenarios (`{s['suite']}`), to show that every policy and condition runs in seconds. Its rankings, tests "
@@ -184,12 +263,32 @@ def _write(data: CompareData, tmp: Path) -> None:
             "The suite score S of a trial is the sum of its missions' scores (steps to deliver every part, or the penalty); "
             "lower is better. The oracle knows every part and sends no messages: it is an upper bound on what allocation "
             "can do in this world, not a competitor.", "",
-            "## Who wins where", "", *summary(rows, s), "",
+            "Every comparison is **paired**: each arm runs the same missions as the reference arm, "
+            f"{REFERENCE}, under each condition (the same scenarios, seed and trials: common random numbers), and is compared "
+            "with it mission by mission. **The unit of inference is the scenario**: the suite is a sample of scenarios, and a "
+            "finding should hold on scenarios of the kind, not only on these. An arm is *better* (or *worse*) than the "
+            "reference when the mean paired difference in S (arm minus reference) has a 95% interval from a two-level bootstrap "
+            "(scenarios, then trials within them) wholly below (above) zero, and the signed-rank test across scenarios (of the "
+            "per-scenario mean differences) gives p < 0.05 after a **Holm correction over the report's "
+            f"{n_tests} tests** ({n_other} arm{'s' if n_other != 1 else ''} against the reference under each of {n_cond} "
+            f"condition{'s' if n_cond != 1 else ''}, the oracle's included); *no difference* otherwise."
+            + scenario_floor(s["n_scenarios"]), "",
+            "## Who wins where", "", *summary(rows, s, n_tests), "",
             "## The arms", "", arms_md, "",
             "## Results", "",
-            f"Median S with a 95% bootstrap interval, the share of missions finished within the step limit, messages and "
-            f"bytes broadcast per mission, and the two-sided Mann-Whitney U test and Cliff's delta of each arm against "
-            f"{REFERENCE} (negative delta: the arm scores lower, i.e. better).", "", md_results, "",
+            "Per condition and arm: the median S with its 95% distribution-free interval (order statistics over the trials), "
+            "the mean S with its two-level 95% interval, the share of missions finished within the step limit, messages and "
+            f"bytes broadcast per mission, and the call of the arm's paired comparison with {REFERENCE} (below).", "",
+            md_results, "",
+            f"## Against {REFERENCE}, paired", "",
+            "Per condition, each arm (first) against the reference (second): medians and means of S; the median of the trials' "
+            "paired differences and the mean paired difference, each with its two-level 95% interval; in how many scenarios each "
+            "side is better on average; the signed-rank test across scenarios (the test that decides, Holm-adjusted beside it) "
+            "and, for comparison, across trials (which treats the trials of these fixed scenarios as the sample, and so "
+            "overstates what is known); missions completed on each side with McNemar's test (paired by mission; exact when "
+            "fewer than 25 missions differ); the ratio of steps on the missions both sides complete (geometric mean, two-level "
+            "interval; below 1: the arm is faster); and the scenarios without which the call would flip (leave-one-scenario-out).",
+            "", md_paired, "",
             "## Speed", "", "Robot-steps simulated per second of wall time over this run, on every core of the machine that ran it.",
             "", md_speed, "",
             "## Figures", "", f"![Median S against message loss](figures/{f1.name})", "",

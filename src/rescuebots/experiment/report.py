@@ -6,9 +6,16 @@ written to a folder beside it first and renamed into place at the end
 (:func:`rescuebots.fileio.write_folder`), so a failed report never leaves a half-written one, and
 a folder holding anything this program did not write there is refused, untouched.
 
-Everything comes from the store: the settings, the scenarios (their full data), every mission's
-result and the time of every session. Moving or deleting the suite's files changes nothing in a
-rebuilt report.
+Everything comes from the store: the settings, the regimes, the scenarios (their full data), every
+mission's result and the time of every session. Moving or deleting the suite's files changes
+nothing in a rebuilt report. Every finding is stated per regime and per suite, with the scenario
+as the unit of inference (:mod:`rescuebots.experiment.stats`): per-scenario paired effects, a
+two-level bootstrap interval, the signed-rank test across scenarios beside the trial-level one,
+a Holm correction over the report's whole family of tests, missions completed and the time of the
+missions both sides complete beside S, and a leave-one-scenario-out check.
+
+A reproduction stored before regimes were named (one regime, labels without one) is read as the
+``extended`` regime, which is what it ran, and the report says so.
 """
 
 from __future__ import annotations
@@ -22,10 +29,11 @@ from typing import Any
 import numpy as np
 
 from rescuebots.errors import RescueError
-from rescuebots.experiment.stats import compare, magnitude, paired
-from rescuebots.store import Store
+from rescuebots.experiment import stats
 from rescuebots.model.cost import TERMS
 from rescuebots.model.weights import NAMED, as_mapping, as_vector
+from rescuebots.scenarios.regimes import LEGACY, get_regime
+from rescuebots.store import Store
 
 #: The paper's reported figures (Table 3 and the findings of section 5).
 PAPER_TABLE3 = {"std": 1368.7, "median": 90623.0, "mean": 90535.63}
@@ -38,15 +46,24 @@ COMPARISONS = (
 LABELS = {"ga-cr": "GA weights, conflict resolution", "ga-nocr": "GA weights, no conflict resolution",
           "intuitive-cr": "intuitive weights, conflict resolution", "intuitive-nocr": "intuitive weights, no conflict resolution",
           "opt-cma": "CMA-ES weights, conflict resolution", "opt-random": "random-search weights, conflict resolution",
-          "opt-nsga2": "NSGA-II weights (fastest of its front), conflict resolution"}
+          "opt-nsga2": "NSGA-II weights (fastest of its front), conflict resolution",
+          "intuitive-only-in-process": "intuitive weights, the in-process decision alone",
+          "intuitive-only-in-bound": "intuitive weights, the in-bound decision alone",
+          "intuitive-only-aiding": "intuitive weights, the aiding decision alone"}
 SHORT = {"ga-cr": "GA (CR)", "ga-nocr": "GA (no CR)", "intuitive-cr": "intuitive (CR)", "intuitive-nocr": "intuitive (no CR)",
-         "opt-cma": "CMA-ES (CR)", "opt-random": "random search (CR)", "opt-nsga2": "NSGA-II (CR)"}
+         "opt-cma": "CMA-ES (CR)", "opt-random": "random search (CR)", "opt-nsga2": "NSGA-II (CR)",
+         "intuitive-only-in-process": "in-process only", "intuitive-only-in-bound": "in-bound only",
+         "intuitive-only-aiding": "aiding only"}
 #: Figures 6 to 11 of the paper, then ours for obstacles.
 WEIGHT_FIGURES = (("Figure 6", "angle"), ("Figure 7", "distance"), ("Figure 8", "velocity"), ("Figure 9", "priority"),
                   ("Figure 10", "cost"), ("Figure 11", "effort"), ("Figure 12 (ours)", "obstacles"))
 #: Terms the cost never uses without conflict resolution: equation 3 (the bid) has neither.
 UNUSED_WITHOUT_CR = ("priority", "obstacles")
 ARM_NAMES = {"ga": "GA (robust)", "cma": "CMA-ES", "random": "random search", "nsga2": "NSGA-II"}
+#: The tag of the held-out suites pooled (their scenarios taken together).
+POOLED = "pooled"
+#: The level of every test and interval.
+ALPHA = 0.05
 
 
 @dataclass
@@ -55,15 +72,18 @@ class ReportData:
 
     key: str
     settings: dict[str, Any]
-    ga: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # label -> runs (with "history", "validations")
-    evals: dict[str, dict[str, Any]] = field(default_factory=dict)  # label -> weights, S, completed, failures
-    opt: dict[str, list[dict[str, Any]]] = field(default_factory=dict)  # optimiser arm -> runs (as ga), with their settings
-    study: dict[str, Any] | None = None  # the trials study's figures
+    regimes: list[str] = field(default_factory=list)
+    legacy: bool = False  # stored before regimes were named
+    tags: list[str] = field(default_factory=list)  # train, test-1, ...
+    suites: dict[str, str] = field(default_factory=dict)  # tag -> suite name
+    scenarios: dict[str, list[str]] = field(default_factory=dict)  # tag -> scenario names
+    ga: dict[tuple[str, str], list[dict[str, Any]]] = field(default_factory=dict)  # (regime, label) -> runs
+    opt: dict[tuple[str, str], list[dict[str, Any]]] = field(default_factory=dict)  # (regime, arm) -> runs
+    study: dict[str, dict[str, Any]] = field(default_factory=dict)  # regime -> the trials study's figures
+    evals: dict[str, dict[str, Any]] = field(default_factory=dict)  # REGIME/TAG/ARM -> weights, S, scores, steps, done, failures
     wall_s: float = 0.0
     sessions: int = 0
-    scenarios: list[str] = field(default_factory=list)
-    test_scenarios: list[str] = field(default_factory=list)
-    patience: list[int] = field(default_factory=list)  # the suite's wait_patience values (0: none, wait for ever)
+    patience: dict[str, list[int]] = field(default_factory=dict)  # regime -> the wait_patience values in effect (0: none)
     versions: dict[str, str] = field(default_factory=dict)
 
     @property
@@ -72,9 +92,37 @@ class ReportData:
         return bool(self.settings.get("validation_trials", 0))
 
     @property
-    def test(self) -> bool:
-        """Whether the experiment has a held-out test suite."""
-        return bool(self.settings.get("test_suite"))
+    def held_out(self) -> list[str]:
+        """The tags of the held-out suites."""
+        return [t for t in self.tags if t != "train"]
+
+    @property
+    def optimizers(self) -> list[str]:
+        """The other optimisers' arms, in order."""
+        return list(dict.fromkeys(arm for _, arm in self.opt))
+
+    def ev(self, regime: str, tag: str, arm: str) -> dict[str, Any]:
+        """One evaluation; ``tag`` :data:`POOLED` joins the held-out suites' scenarios."""
+        if tag != POOLED:
+            return self.evals[f"{regime}/{tag}/{arm}"]
+        parts = [self.evals[f"{regime}/{t}/{arm}"] for t in self.held_out]
+        out = {k: np.concatenate([p[k] for p in parts], axis=1) for k in ("scores", "steps", "done", "failures")}
+        return out | {"S": out["scores"].sum(axis=1), "weights": parts[0]["weights"], "conflicts": parts[0]["conflicts"]}
+
+    def names(self, tag: str) -> list[str]:
+        """The scenarios of a suite tag (or of the held-out suites pooled)."""
+        return [n for t in self.held_out for n in self.scenarios[t]] if tag == POOLED else self.scenarios[tag]
+
+    def suite_label(self, tag: str) -> str:
+        """``paper50`` or ``test50 (held out)`` or ``the 5 held-out suites pooled``."""
+        if tag == POOLED:
+            return f"the {len(self.held_out)} held-out suites pooled"
+        return self.suites[tag] + ("" if tag == "train" else " (held out)")
+
+    @property
+    def finding_tags(self) -> list[str]:
+        """The suites each finding is stated on: training, each held-out one, and their pool."""
+        return self.tags + ([POOLED] if len(self.held_out) > 1 else [])
 
 
 def unfinished(store: Store, key: str, kind: str, what: str) -> RescueError:
@@ -100,10 +148,10 @@ def unfinished(store: Store, key: str, kind: str, what: str) -> RescueError:
     return RescueError(f"its {name} is not finished ({what}); finish it with '{cmd}'", source=str(store.path))
 
 
-def _runs(store: Store, key: str, kind: str, expect: int, what: str) -> list[dict[str, Any]]:
+def _runs(store: Store, key: str, kind: str, regime: str, expect: int, what: str) -> list[dict[str, Any]]:
     runs = []
     for exp_key, exp in store.experiments(kind).items():
-        if exp.get("parent") != key:
+        if exp.get("parent") != key or exp.get("regime", LEGACY) != regime:
             continue
         for r in store.runs(exp_key):
             if r["status"] != "finished":
@@ -118,39 +166,60 @@ def _runs(store: Store, key: str, kind: str, expect: int, what: str) -> list[dic
     return runs
 
 
+def _stored_label(data: ReportData, label: str) -> str:
+    """The label an evaluation is stored under: as given, or, in a store from before regimes, the
+    earlier ``ARM`` (training) and ``test:ARM`` (its one held-out suite)."""
+    if not data.legacy:
+        return label
+    _, tag, arm = label.split("/")
+    return arm if tag == "train" else f"test:{arm}"
+
+
 def load_report_data(store: Store, key: str | None = None) -> ReportData:
     """Read the reproduction ``key`` (an id or its prefix; the only one when None) from ``store``.
 
     Raises:
         RescueError: when the store holds no such finished reproduction, or several and no key.
     """
-    from rescuebots.experiment.reproduce import evaluation_plan, option
-    from rescuebots.experiment.robust import OPTIMIZER_ARMS, study_figures
+    from rescuebots.experiment.reproduce import evaluation_plan, option, suite_name, suite_tags, trials_of
+    from rescuebots.experiment.robust import OPTIMIZER_ARMS, STUDY_LABEL, study_figures
 
     key = store.find_experiment("reproduce", key)
-    settings = store.experiments("reproduce")[key]
-    data = ReportData(key=key, settings=settings)
-    suite = store.suite(settings["suite_hash"])
-    data.scenarios = [sc.name for sc in suite]
-    if data.test:
-        data.test_scenarios = [sc.name for sc in store.suite(settings["test_suite_hash"])]
-    data.patience = sorted({sc.protocol.wait_patience or 0 for sc in suite})
-    if settings["ga_trials"] == 0:
-        data.study = study_figures(store, key)
-    for label in ("ga-cr", "ga-nocr"):
-        data.ga[label] = _runs(store, key, f"reproduce-{label}", settings["ga_runs"], label)
-        data.versions = data.ga[label][0]["versions"]
-    if option(settings, "optimizer_runs"):
-        for arm in OPTIMIZER_ARMS:
-            data.opt[arm] = _runs(store, key, f"reproduce-opt-{arm}", settings["optimizer_runs"], f"optimiser {arm}")
-    for label, *_ in evaluation_plan(settings):
-        chunks = store.evaluation_chunks(key, label)
-        S = [v for c in chunks for v in c["suite_scores"]]
-        if len(S) != settings["final_trials"]:
+    settings = dict(store.experiments("reproduce")[key])
+    legacy = "regime" not in settings
+    if legacy:  # stored before regimes and several held-out suites: what it ran, in today's terms
+        settings["regime"] = [LEGACY]
+        settings["test_suites"] = [settings["test_suite"]] if settings.get("test_suite") else []
+        settings["test_suite_hashes"] = [settings["test_suite_hash"]] if settings.get("test_suite") else []
+    for r in settings["regime"]:
+        get_regime(r, source=str(store.path), field="regime")  # a regime this version does not know is refused, not guessed
+    data = ReportData(key=key, settings=settings, regimes=list(settings["regime"]), legacy=legacy, tags=suite_tags(settings))
+    hashes = [settings["suite_hash"]] + list(settings["test_suite_hashes"])
+    for tag, h in zip(data.tags, hashes):
+        suite = store.suite(h)
+        data.suites[tag] = suite_name(settings, tag)
+        data.scenarios[tag] = [sc.name for sc in suite]
+        if tag == "train":
+            for regime in data.regimes:
+                data.patience[regime] = sorted({sc.protocol.wait_patience or 0 for sc in get_regime(regime).apply_all(suite)})
+    for regime in data.regimes:
+        if settings["ga_trials"] == 0:
+            data.study[regime] = study_figures(store, key, STUDY_LABEL if legacy else f"{regime}/trials-study")
+        for label in ("ga-cr", "ga-nocr"):
+            data.ga[regime, label] = _runs(store, key, f"reproduce-{label}", regime, settings["ga_runs"], f"{regime}: {label}")
+            data.versions = data.ga[regime, label][0]["versions"]
+        if option(settings, "optimizer_runs"):
+            for arm in OPTIMIZER_ARMS:
+                data.opt[regime, arm] = _runs(store, key, f"reproduce-opt-{arm}", regime, settings["optimizer_runs"],
+                                              f"{regime}: optimiser {arm}")
+    for label, _, _, tag, _ in evaluation_plan(settings):
+        chunks = store.evaluation_chunks(key, _stored_label(data, label))
+        if sum(c["trials"] for c in chunks) != trials_of(settings, tag):
             raise unfinished(store, key, "reproduce", f"evaluation {label}")
-        data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "S": np.array(S),
-                             "completed": np.array([v for c in chunks for v in c["completed"]]), "seed": chunks[0]["seed"],
-                             "failures": np.array([v for c in chunks for v in c["failures"]], dtype=np.int64)}
+        arrays = {k: np.array([row for c in chunks for row in c[k]]) for k in ("scores", "steps", "done", "failures")}
+        arrays["done"] = arrays["done"].astype(bool)
+        data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "seed": chunks[0]["seed"],
+                             "S": arrays["scores"].sum(axis=1)} | arrays
     data.wall_s, data.sessions = store.wall_time(key)
     return data
 
@@ -176,145 +245,263 @@ def write_table(path: Path, header: list[str], rows: list[list[Any]]) -> str:
     return md
 
 
-def _verdict(data: ReportData, prefix: str, fig: str, better: str, other: str) -> dict[str, Any]:
-    """One of the paper's comparisons on one suite (``prefix`` "" or "test:"): the two medians in
-    the finding's order, the paired test and Cliff's delta, and whether the finding holds."""
-    a, b = data.evals[prefix + better]["S"], data.evals[prefix + other]["S"]
-    c = compare(a, b, seed=data.settings["seed"])
-    pr = paired(a, b, seed=data.settings["seed"])
-    holds = pr["median_diff"] < 0 and pr["p"] < 0.05
-    text = (f"{SHORT[better]} {c['median_a']:,.0f} vs {SHORT[other]} {c['median_b']:,.0f} (median S); paired difference "
-            f"{pr['median_diff']:+,.0f} [{pr['low']:+,.0f}, {pr['high']:+,.0f}], Wilcoxon p = {pr['p']:.3g}; "
-            f"lower in {100 * pr['share_lower']:.0f}% of trials; Cliff's delta {c['cliffs_delta']:+.2f} ({magnitude(c['cliffs_delta'])})")
-    return {"c": c, "paired": pr, "holds": holds, "text": text}
+# ---------------------------------------------------------------------------------------------
+# The family of tests
 
 
-def tables(data: ReportData, folder: Path) -> dict[str, str]:
+@dataclass
+class Finding:
+    """One paired comparison of the report: ``first`` against ``second`` on one suite in one regime."""
+
+    kind: str  # "paper" (one of the paper's findings) or "decision" (conflict resolution taken apart)
+    regime: str
+    tag: str
+    name: str  # the figure (Figure 3 ...) or the decision's label
+    first: str
+    second: str
+    text: str
+    result: dict[str, Any]
+    p_adjusted: float = float("nan")
+
+    @property
+    def call(self) -> str:
+        """What the data say: ``first better``, ``second better`` or ``no difference`` (Holm-corrected)."""
+        c = stats.call(self.result, self.p_adjusted, alpha=ALPHA)
+        return {"a better": "first better", "b better": "second better"}.get(c, c)
+
+
+def _pair(data: ReportData, regime: str, tag: str, first: str, second: str) -> dict[str, Any]:
+    a, b = data.ev(regime, tag, first), data.ev(regime, tag, second)
+    return stats.paired_finding({k: a[k] for k in ("scores", "steps", "done")}, {k: b[k] for k in ("scores", "steps", "done")},
+                                names=data.names(tag), seed=data.settings["seed"])
+
+
+def findings(data: ReportData) -> list[Finding]:
+    """Every test of the report, Holm-corrected together: the paper's three findings in each regime
+    on each suite (and the held-out suites pooled), then, with ``decisions: 1``, each conflict
+    decision alone against none and all three against none (intuitive weights, training suite)."""
+    from rescuebots.experiment.reproduce import DECISION_ARMS, option
+
+    out = []
+    for regime in data.regimes:
+        for tag in data.finding_tags:
+            for fig, better, other, text in COMPARISONS:
+                out.append(Finding("paper", regime, tag, fig, better, other, text, _pair(data, regime, tag, better, other)))
+        if option(data.settings, "decisions"):
+            for arm in ["intuitive-cr", *DECISION_ARMS]:
+                what = "all three decisions" if arm == "intuitive-cr" else SHORT[arm]
+                out.append(Finding("decision", regime, "train", arm, arm, "intuitive-nocr", f"{what} against none",
+                                   _pair(data, regime, "train", arm, "intuitive-nocr")))
+    return holm_adjust(out)
+
+
+def _signed(v: float) -> str:
+    return "nan" if not np.isfinite(v) else f"{v:+,.0f}"
+
+
+def _interval(lo: float, hi: float) -> str:
+    return f"[{_signed(lo)}, {_signed(hi)}]"
+
+
+def _short_cell(f: Finding) -> str:
+    """A finding in a cell of the 'what holds' table: the call and the mean paired difference."""
+    r = f.result
+    word = {"first better": "holds", "second better": "reversed", "no difference": "no"}[f.call]
+    return f"{word}: {_signed(r['mean_diff'])} {_interval(r['mean_diff_low'], r['mean_diff_high'])}, p(Holm) {f.p_adjusted:.2g}"
+
+
+def holm_adjust(family: list[Finding]) -> list[Finding]:
+    """Set every finding's ``p_adjusted``: its scenario-level p, Holm-corrected over ``family``
+    (a report's whole family of tests, :func:`rescuebots.experiment.stats.holm`), and redo its
+    leave-one-scenario-out check against the corrected call (:func:`~rescuebots.experiment.stats.holm_leave_one_out`)."""
+    adjusted = stats.holm([f.result["scenario_p"] for f in family])
+    for f, p in zip(family, adjusted):
+        f.p_adjusted = float(p)
+    stats.holm_leave_one_out([f.result for f in family], adjusted, ALPHA)
+    return family
+
+
+def finding_cells(f: Finding) -> list[Any]:
+    """A finding's cells under ``FINDING_HEADER[5:]`` (from the medians of S to the call): the
+    columns every report's comparison table shares."""
+    r = f.result
+    flips = r["leave_one_out"]["flip_names"]
+    eff = np.asarray(r["scenario_effects"])
+    return [round(r["median_a"], 1), round(r["median_b"], 1), round(r["mean_a"], 1), round(r["mean_b"], 1),
+            _signed(r["median_diff"]), _interval(r["median_diff_low"], r["median_diff_high"]),
+            _signed(r["mean_diff"]), _interval(r["mean_diff_low"], r["mean_diff_high"]),
+            f"{int((eff < 0).sum())} / {int((eff > 0).sum())}",
+            f"{r['scenario_p']:.3g}", f"{f.p_adjusted:.3g}", f"{r['trial_p']:.3g}",
+            f"{100 * r['completion_a']:.1f}% / {100 * r['completion_b']:.1f}%", f"{r['mcnemar_p']:.3g}",
+            "nan" if not np.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.3f} [{r['time_ratio_low']:.3f}, {r['time_ratio_high']:.3f}]",
+            ", ".join(flips) if flips else "none", f.call]
+
+
+def _finding_row(data: ReportData, f: Finding) -> list[Any]:
+    return [f.regime, data.suite_label(f.tag), f.name, LABELS[f.first], LABELS[f.second]] + finding_cells(f)
+
+
+FINDING_HEADER = ["regime", "suite", "comparison", "first", "second", "median S (first)", "median S (second)", "mean S (first)",
+                  "mean S (second)", "median paired difference (trials)", "95% CI (two-level)", "mean paired difference",
+                  "95% CI (two-level)", "scenarios where first / second is better", "signed-rank p across scenarios",
+                  "Holm-adjusted p", "signed-rank p across trials (for comparison)", "missions completed (first / second)",
+                  "McNemar p", "time ratio on missions both complete [95% CI]", "leave-one-scenario-out: the call flips without",
+                  "call"]
+
+
+# ---------------------------------------------------------------------------------------------
+# Tables
+
+
+def _penalised(e: dict[str, Any]) -> np.ndarray:
+    """Whether some mission of each trial failed, (trials,)."""
+    return ~np.asarray(e["done"], dtype=bool).all(axis=1)
+
+
+def tables(data: ReportData, folder: Path, family: list[Finding]) -> dict[str, str]:
     """Write every table; returns their Markdown by name."""
     from rescuebots.engine.api import FAILURE_CAUSES
 
     folder.mkdir(parents=True, exist_ok=True)
     out: dict[str, str] = {}
     s = data.settings
-    n_scen = len(data.scenarios)
-    runs = data.ga["ga-cr"]
-    best_run = min(runs, key=lambda r: r["best_score"])
-    out["table2"] = write_table(folder / "table2", ["weight", "value"], [[t, round(v, 4)] for t, v in as_mapping(best_run["best_weights"]).items()])
-    bests = np.array([r["best_score"] for r in runs])
-    what = "validated" if data.validated else "best training"
-    t3 = [["standard deviation", float(np.std(bests, ddof=1)) if bests.size > 1 else 0.0],
-          ["median", float(np.median(bests))], ["mean", float(np.mean(bests))], ["runs", len(bests)]]
-    out["table3"] = write_table(folder / "table3", [f"statistic of the GA runs' {what} scores", "value"], t3)
-    intuitive = as_mapping(as_vector(NAMED["intuitive"]))
-    ga_cr = as_mapping(data.evals["ga-cr"]["weights"])
-    ga_nocr = as_mapping(data.evals["ga-nocr"]["weights"])
-    out["table4"] = write_table(folder / "table4", ["weight", "CR: intuitive", "CR: GA", "no CR: intuitive", "no CR: GA"],
-                                [[t, intuitive[t], round(ga_cr[t], 4), intuitive[t],
-                                  round(ga_nocr[t], 4) if t not in UNUSED_WITHOUT_CR else f"{ga_nocr[t]:.4f} (never used)"] for t in TERMS])
-    prefixes = [""] + (["test:"] if data.test else [])
-    verdicts = {(pre, fig): _verdict(data, pre, fig, a, b) for pre in prefixes for fig, a, b, _ in COMPARISONS}
+    # the paper's findings, a row per finding and regime, a column per suite
+    paper = [f for f in family if f.kind == "paper"]
+    by = {(f.regime, f.tag, f.name): f for f in paper}
     rows = []
-    for pre in prefixes:
-        for fig, a, b, _ in COMPARISONS:
-            v = verdicts[pre, fig]
-            c, pr = v["c"], v["paired"]
-            rows.append([s["test_suite"] if pre else s["suite"], fig, LABELS[a], LABELS[b], round(c["median_a"], 1),
-                         f"[{c['low_a']:,.0f}, {c['high_a']:,.0f}]", round(c["median_b"], 1), f"[{c['low_b']:,.0f}, {c['high_b']:,.0f}]",
-                         round(pr["median_diff"], 1), f"[{pr['low']:,.0f}, {pr['high']:,.0f}]", f"{pr['p']:.3g}", f"{c['p']:.3g}",
-                         round(c["cliffs_delta"], 3), magnitude(c["cliffs_delta"]),
-                         f"{100 * data.evals[pre + a]['completed'].mean() / max(1, len(data.test_scenarios) if pre else n_scen):.1f}%",
-                         f"{100 * data.evals[pre + b]['completed'].mean() / max(1, len(data.test_scenarios) if pre else n_scen):.1f}%"])
-    out["stats"] = write_table(folder / "comparisons", ["suite", "comparison", "first (the finding's better)", "second",
-                                                        "median S (first)", "95% CI", "median S (second)", "95% CI",
-                                                        "median paired difference", "95% CI", "Wilcoxon p (paired)",
-                                                        "Mann-Whitney p", "Cliff's delta", "effect",
-                                                        "missions completed (first)", "missions completed (second)"], rows)
-    head = ["where", "the paper's finding", "the paper", f"on {s['suite']} (training)", "holds"]
-    if data.test:
-        head += [f"on {s['test_suite']} (held out)", "holds"]
-    verdict = []
-    for fig, a, b, finding in COMPARISONS:
-        row = [fig, finding, "holds (from a figure of single trials; no test)", verdicts["", fig]["text"],
-               "yes" if verdicts["", fig]["holds"] else "no"]
-        if data.test:
-            row += [verdicts["test:", fig]["text"], "yes" if verdicts["test:", fig]["holds"] else "no"]
-        verdict.append(row)
-    blank = [""] * (2 if data.test else 0)
-    for stat, key in (("median", "median"), ("mean", "mean"), ("standard deviation", "std")):
-        verdict.append(["Table 3", f"{stat} of the GA runs' best scores (CR)", f"{PAPER_TABLE3[key]:,.2f}",
-                        f"{t3[['standard deviation', 'median', 'mean'].index(stat)][1]:,.2f} ({what})", "-"] + blank)
-    out["paper"] = write_table(folder / "paper_vs_run", head, verdict)
-    causes = []
-    for label in [lab for lab in data.evals]:
-        f = data.evals[label]["failures"]
-        suite = s["test_suite"] if label.startswith("test:") else s["suite"]
-        causes.append([LABELS[label.removeprefix("test:")], suite, int(f.size), int((f >= 0).sum())]
-                      + [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))])
-    out["failures"] = write_table(folder / "failures", ["weights and setting", "suite", "missions", "failed"] + list(FAILURE_CAUSES), causes)
-    # where they failed: the scenarios in which at least 1% of some evaluation's missions failed
-    where = []
-    for pre, names in (("", data.scenarios), ("test:", data.test_scenarios)):
-        labels = [lab for lab in data.evals if lab.startswith("test:") == bool(pre)]
-        if not labels:
-            continue
-        per = np.array([(np.asarray(data.evals[lab]["failures"]) >= 0).mean(axis=0) for lab in labels])  # (labels, scenarios)
-        for i in np.flatnonzero(per.max(axis=0) >= 0.01):
-            where.append([names[i]] + [f"{100 * v:.1f}%" for v in per[:, i]])
-        head_where = [lab.removeprefix("test:") for lab in labels]
-    if where:
-        out["failures_where"] = write_table(folder / "failures_by_scenario", ["scenario"] + [SHORT.get(h, h) for h in head_where], where)
-    if data.test:
-        gap = []
-        for label in (lab for lab in data.evals if not lab.startswith("test:")):
-            base = "intuitive-cr" if data.evals[label]["conflicts"] else "intuitive-nocr"
-            row = [LABELS[label], round(float(np.median(data.evals[label]["S"])), 1), round(float(np.median(data.evals["test:" + label]["S"])), 1)]
-            if label.startswith("intuitive"):
-                row += ["-", "-", "-"]
-            else:
-                tr, te = (paired(data.evals[pre + label]["S"], data.evals[pre + base]["S"], seed=s["seed"]) for pre in ("", "test:"))
-                row += [f"{tr['median_diff']:+,.0f} [{tr['low']:+,.0f}, {tr['high']:+,.0f}]",
-                        f"{te['median_diff']:+,.0f} [{te['low']:+,.0f}, {te['high']:+,.0f}]",
-                        f"{te['median_diff'] - tr['median_diff']:+,.0f}"]
-            gap.append(row)
-        out["gap"] = write_table(folder / "train_test_gap", ["weights and setting", f"median S on {s['suite']}", f"median S on {s['test_suite']}",
-                                                             f"paired difference to the intuitive weights on {s['suite']} [95% CI]",
-                                                             f"on {s['test_suite']}", "gap: advantage lost on the held-out suite (steps)"], gap)
-    if data.study is not None:
-        st = data.study
-        out["study"] = write_table(folder / "trials_study", ["trials per weight set T", "reliability of a T-trial score",
-                                                             "split-half Spearman (first T trials vs last half)", "chosen"],
-                                   [[T, round(st["reliability"][T], 3), round(st["split_half"].get(T, float("nan")), 3),
-                                     "yes" if T == st["chosen"] else ""] for T in st["reliability"]])
-    if data.opt:
-        arms = {"ga": data.ga["ga-cr"]} | data.opt
+    for fig, _, _, finding in COMPARISONS:
+        for regime in data.regimes:
+            rows.append([fig, finding, regime, "holds (from a figure of single trials; no test)"]
+                        + [_short_cell(by[regime, tag, fig]) for tag in data.finding_tags])
+    out["paper"] = write_table(folder / "paper_vs_run", ["where", "the paper's finding", "regime", "the paper"]
+                               + [f"on {data.suite_label(t)}" for t in data.finding_tags], rows)
+    out["stats"] = write_table(folder / "comparisons", FINDING_HEADER, [_finding_row(data, f) for f in paper])
+    decisions = [f for f in family if f.kind == "decision"]
+    if decisions:
         rows = []
-        for arm, aruns in arms.items():
-            label = "ga-cr" if arm == "ga" else f"opt-{arm}"
-            vb = np.array([r["best_score"] for r in aruns])
-            row = [ARM_NAMES[arm], len(aruns), f"{_missions(aruns[0], n_scen):,}", round(float(np.median(vb)), 1), round(float(vb.min()), 1),
-                   round(float(np.median(data.evals[label]["S"])), 1)]
-            if data.test:
-                row.append(round(float(np.median(data.evals["test:" + label]["S"])), 1))
-                if arm == "ga":
-                    row += ["-", "-"]
-                else:
-                    pr = paired(data.evals["test:" + label]["S"], data.evals["test:ga-cr"]["S"], seed=s["seed"])
-                    row += [f"{pr['median_diff']:+,.0f} [{pr['low']:+,.0f}, {pr['high']:+,.0f}]", f"{pr['p']:.3g}"]
-            rows.append(row)
-        out["optimizers"] = write_table(folder / "optimizers", ["optimiser", "runs", "missions simulated per run",
+        for regime in data.regimes:
+            full = next(f for f in decisions if f.regime == regime and f.first == "intuitive-cr")
+            for f in (f for f in decisions if f.regime == regime):
+                share = (f.result["mean_diff"] / full.result["mean_diff"]) if full.result["mean_diff"] else float("nan")
+                rows.append(_finding_row(data, f)[:1] + [f.text] + _finding_row(data, f)[5:]
+                            + ["-" if f is full else ("nan" if not np.isfinite(share) else f"{100 * share:.0f}%")])
+        out["decisions"] = write_table(folder / "decisions", ["regime", "decisions on (against none)"] + FINDING_HEADER[5:]
+                                       + ["share of all three's mean effect"], rows)
+    # Tables 2 and 3 per regime, with the paper's beside
+    t2, t3 = [], []
+    for regime in data.regimes:
+        runs = data.ga[regime, "ga-cr"]
+        best_run = min(runs, key=lambda r: r["best_score"])
+        t2 += [[regime, t, round(v, 4)] for t, v in as_mapping(best_run["best_weights"]).items()]
+        bests = np.array([r["best_score"] for r in runs])
+        e = data.ev(regime, "train", "ga-cr")
+        pen = _penalised(e)
+        t3.append([regime, round(float(np.std(bests, ddof=1)) if bests.size > 1 else 0.0, 1), round(float(np.median(bests)), 1),
+                   round(float(np.mean(bests)), 1), len(bests), round(float(np.median(e["S"])), 1), round(float(np.mean(e["S"])), 1),
+                   f"{100 * pen.mean():.1f}%", f"{100 * (e['S'] > 100_000).mean():.1f}%"])
+    t3.append(["the paper", PAPER_TABLE3["std"], PAPER_TABLE3["median"], PAPER_TABLE3["mean"], 15, "-", "-", "-",
+               "\"a good portion\" of intuitive-CR trials"])
+    what = "validated" if data.validated else "best training"
+    out["table2"] = write_table(folder / "table2", ["regime", "weight", "value"], t2)
+    out["table3"] = write_table(folder / "table3", ["regime", f"std of the GA runs' {what} scores", "median", "mean", "runs",
+                                                    f"final evaluation of Table 2's weights: median S ({s['final_trials']} trials)",
+                                                    "mean S", "trials with a failed (penalised) mission", "trials with S above 100,000"], t3)
+    intuitive = as_mapping(as_vector(NAMED["intuitive"]))
+    t4 = []
+    for regime in data.regimes:
+        ga_cr = as_mapping(data.ev(regime, "train", "ga-cr")["weights"])
+        ga_nocr = as_mapping(data.ev(regime, "train", "ga-nocr")["weights"])
+        t4 += [[regime, t, intuitive[t], round(ga_cr[t], 4), intuitive[t],
+                round(ga_nocr[t], 4) if t not in UNUSED_WITHOUT_CR else f"{ga_nocr[t]:.4f} (never used)"] for t in TERMS]
+    out["table4"] = write_table(folder / "table4", ["regime", "weight", "CR: intuitive", "CR: GA", "no CR: intuitive", "no CR: GA"], t4)
+    # the scale of S: what the penalties make of it
+    scale = []
+    for regime in data.regimes:
+        for arm in ("ga-cr", "intuitive-cr", "ga-nocr", "intuitive-nocr"):
+            e = data.ev(regime, "train", arm)
+            failed = (~e["done"]).sum(axis=1)
+            penalty_part = np.where(e["done"], 0, e["scores"]).sum(axis=1)
+            steps_done = np.where(e["done"], e["scores"], 0).sum(axis=1)
+            scale.append([regime, LABELS[arm], round(float(np.mean(e["S"])), 1), round(float(np.median(e["S"])), 1),
+                          round(float(failed.mean()), 3), round(float(penalty_part.mean()), 1), round(float(steps_done.mean()), 1),
+                          round(float(e["steps"][e["done"]].mean()) if e["done"].any() else float("nan"), 1),
+                          f"{100 * _penalised(e).mean():.1f}%"])
+    out["scale"] = write_table(folder / "scale_of_S", ["regime", "weights and setting", "mean S", "median S",
+                                                       "failed missions per trial (mean)", "of mean S: penalties",
+                                                       "of mean S: steps of completed missions", "steps of a completed mission (mean)",
+                                                       "trials with a failed mission"], scale)
+    # why and where missions failed
+    causes = []
+    for label, e in data.evals.items():
+        regime, tag, arm = label.split("/")
+        f = e["failures"]
+        causes.append([regime, LABELS[arm], data.suites[tag], int(f.size), int((f >= 0).sum())]
+                      + [int((f == k).sum()) for k in range(len(FAILURE_CAUSES))])
+    out["failures"] = write_table(folder / "failures", ["regime", "weights and setting", "suite", "missions", "failed"] + list(FAILURE_CAUSES),
+                                  causes)
+    where = []
+    for regime in data.regimes:
+        labels = [lab for lab in data.evals if lab.startswith(f"{regime}/train/")]
+        per = np.array([(data.evals[lab]["failures"] >= 0).mean(axis=0) for lab in labels])  # (labels, scenarios)
+        for i in np.flatnonzero(per.max(axis=0) >= 0.01):
+            where.append([regime, data.scenarios["train"][i]] + [f"{100 * per[k, i]:.1f}%" for k in range(len(labels))])
+    if where:
+        arms = [lab.split("/")[2] for lab in data.evals if lab.startswith(f"{data.regimes[0]}/train/")]
+        out["failures_where"] = write_table(folder / "failures_by_scenario", ["regime", "scenario"] + [SHORT[a] for a in arms], where)
+    # the train / held-out gap: the advantage over the intuitive weights on each
+    if data.held_out:
+        gap = []
+        for regime in data.regimes:
+            for arm in [a for a in ("ga-cr", "ga-nocr") + tuple(f"opt-{o}" for o in data.optimizers)]:
+                base = "intuitive-nocr" if arm == "ga-nocr" else "intuitive-cr"
+                cells = []
+                for tag in ["train", POOLED if len(data.held_out) > 1 else data.held_out[0]]:
+                    r = _pair(data, regime, tag, arm, base)
+                    cells.append(f"{_signed(r['mean_diff'])} {_interval(r['mean_diff_low'], r['mean_diff_high'])}")
+                gap.append([regime, LABELS[arm], *cells])
+        held = data.suite_label(POOLED if len(data.held_out) > 1 else data.held_out[0])
+        out["gap"] = write_table(folder / "train_test_gap", ["regime", "weights and setting",
+                                                             f"mean paired difference to the intuitive weights on {data.suites['train']} [95% CI]",
+                                                             f"on {held}"], gap)
+    if data.study:
+        rows = []
+        for regime, st in data.study.items():
+            rows += [[regime, T, round(st["reliability"][T], 3), round(st["split_half"].get(T, float("nan")), 3),
+                      "yes" if T == st["chosen"] else ""] for T in st["reliability"]]
+        out["study"] = write_table(folder / "trials_study", ["regime", "trials per weight set T", "reliability of a T-trial score",
+                                                             "split-half Spearman (first T trials vs last half)", "chosen"], rows)
+    if data.opt:
+        rows = []
+        test_tag = POOLED if len(data.held_out) > 1 else (data.held_out[0] if data.held_out else None)
+        for regime in data.regimes:
+            for arm, aruns in ({"ga": data.ga[regime, "ga-cr"]} | {a: data.opt[regime, a] for a in data.optimizers}).items():
+                label = "ga-cr" if arm == "ga" else f"opt-{arm}"
+                vb = np.array([r["best_score"] for r in aruns])
+                row = [regime, ARM_NAMES[arm], len(aruns), f"{_missions(aruns[0], len(data.scenarios['train'])):,}",
+                       round(float(np.median(vb)), 1), round(float(vb.min()), 1), round(float(np.mean(data.ev(regime, "train", label)["S"])), 1)]
+                if test_tag:
+                    row.append(round(float(np.mean(data.ev(regime, test_tag, label)["S"])), 1))
+                    if arm == "ga":
+                        row += ["-", "-"]
+                    else:
+                        r = _pair(data, regime, test_tag, label, "ga-cr")
+                        row += [f"{_signed(r['mean_diff'])} {_interval(r['mean_diff_low'], r['mean_diff_high'])}", f"{r['scenario_p']:.3g}"]
+                rows.append(row)
+        out["optimizers"] = write_table(folder / "optimizers", ["regime", "optimiser", "runs", "missions simulated per run",
                                                                 "validated S of the winners (median of runs)", "best validated S",
-                                                                f"the best winner: median S on {s['suite']}"]
-                                        + ([f"on {s['test_suite']}", f"paired difference to the GA's on {s['test_suite']} [95% CI]",
-                                            "Wilcoxon p"] if data.test else []), rows)
-        if "nsga2" in data.opt:
+                                                                f"the best winner: mean S on {data.suites['train']}"]
+                                        + ([f"on {data.suite_label(test_tag)}", "mean paired difference to the GA's there [95% CI]",
+                                            "signed-rank p across scenarios (uncorrected)"] if test_tag else []), rows)
+        if "nsga2" in data.optimizers:
             rows = []
-            for k, r in enumerate(data.opt["nsga2"]):
-                W, F, front = _front(r)
-                order = np.argsort(F[front, 0], kind="stable")
-                for w, f in zip(W[front][order], F[front][order]):
-                    rows.append([k + 1, round(float(f[0]), 1), round(float(f[1]), 2)] + [round(float(v), 3) for v in w])
-            out["pareto"] = write_table(folder / "pareto_front", ["run", "mean S (time), last generation's trials", "messages per mission"]
-                                        + list(TERMS), rows)
+            for regime in data.regimes:
+                for k, r in enumerate(data.opt[regime, "nsga2"]):
+                    W, F, front = _front(r)
+                    order = np.argsort(F[front, 0], kind="stable")
+                    for w, f in zip(W[front][order], F[front][order]):
+                        rows.append([regime, k + 1, round(float(f[0]), 1), round(float(f[1]), 2)] + [round(float(v), 3) for v in w])
+            out["pareto"] = write_table(folder / "pareto_front", ["regime", "run", "mean S (time), last generation's trials",
+                                                                  "messages per mission"] + list(TERMS), rows)
     out["settings"] = write_table(folder / "settings", ["setting", "value"],
                                   [[k, json.dumps(v) if not isinstance(v, (int, float, str)) else v] for k, v in sorted(s.items())]
                                   + [["experiment id", data.key], ["versions", json.dumps(data.versions)],
@@ -338,9 +525,9 @@ def _front(run: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return W, F, non_dominated_sort(F) == 0
 
 
-def _patience(data: ReportData) -> str:
-    """The suite's waiting patience, in words."""
-    words = ["never (the paper's protocol)" if p == 0 else f"{p} steps, or up to half as long again" for p in data.patience]
+def _patience(data: ReportData, regime: str) -> str:
+    """The suite's waiting patience in a regime, in words."""
+    words = ["never (the paper's protocol)" if p == 0 else f"{p} steps, or up to half as long again" for p in data.patience[regime]]
     return " or ".join(words)
 
 
@@ -373,129 +560,203 @@ def _history(run: dict[str, Any], validated: bool) -> list[float]:
     return [g["best"] for g in run["history"]]
 
 
-def _figures(data: ReportData, fig: Path) -> dict[str, Path]:
+def _stopping(runs: list[dict[str, Any]], settings: dict[str, Any]) -> str:
+    """How the GA runs ended, in words (Figure 2 and the text)."""
+    from rescuebots.experiment.reproduce import option
+
+    fired = sum(r["reason"] == "converged" for r in runs)
+    if not option(settings, "converge"):
+        return f"the stopping rule was off: every run ran its {settings['max_generations']} generations"
+    return (f"the paper's stopping rule (best score within 1% over 3 generations) fired in {fired} of {len(runs)} runs; "
+            f"the others ran to the cap of {settings['max_generations']} generations")
+
+
+def _figures(data: ReportData, fig: Path, family: list[Finding]) -> dict[str, Path]:
     from rescuebots.viz import figures
 
     fig.mkdir()
-    s = data.settings
-    cr = data.ga["ga-cr"]
-    best_run = min(cr, key=lambda r: r["best_score"])
+    files: dict[str, Path] = {}
     what = "robust GA" if data.validated else "paper's GA"
-    files = {"fig2": figures.score_by_generation(fig / "fig2", [_history(r, data.validated) for r in cr], best_index=cr.index(best_run),
-                                                 validated=data.validated,
-                                                 title=f"Figure 2: the {what}'s score by generation, with conflict resolution")}
-    for name, (figname, better, other, _) in zip(("fig3", "fig4", "fig5"), COMPARISONS):
-        files[name] = figures.paired_scores(fig / name, data.evals[other]["S"], data.evals[better]["S"], LABELS[other], LABELS[better],
-                                            f"{figname}: {LABELS[better]} against {LABELS[other]}, trial by trial on {s['suite']}")
-    for i, (figname, term) in enumerate(WEIGHT_FIGURES):
-        panels = [("with conflict resolution", [as_mapping(r["best_weights"])[term] for r in cr], True),
-                  ("without conflict resolution", [as_mapping(r["best_weights"])[term] for r in data.ga["ga-nocr"]],
-                   term not in UNUSED_WITHOUT_CR)]
-        files[f"fig{6 + i}"] = figures.weight_runs(fig / f"fig{6 + i}_{term}", panels, f"{figname}: the {term} weight of each GA run's winner")
-    if data.opt:
-        curves = {}
-        for arm, aruns in ({"ga": cr} | data.opt).items():
-            curves[ARM_NAMES[arm]] = [(np.arange(1, len(r["validations"]) + 1) * _missions(r, len(data.scenarios)) / max(1, r["generations"]),
-                                       np.array(_history(r, True))) for r in aruns]
-        files["optimizers"] = figures.validated_by_budget(fig / "optimizers", curves)
-        if "nsga2" in data.opt:
-            fronts = [(_front(r)[1], _front(r)[2]) for r in data.opt["nsga2"]]
-            files["pareto"] = figures.pareto_front(fig / "pareto", fronts, ["mean suite score S (time), on the run's last training trials",
-                                                                              "messages broadcast per mission"])
+    by = {(f.regime, f.tag, f.name): f for f in family if f.kind == "paper"}
+    for regime in data.regimes:
+        cr = data.ga[regime, "ga-cr"]
+        best_run = min(cr, key=lambda r: r["best_score"])
+        files[f"{regime}_fig2"] = figures.score_by_generation(
+            fig / f"{regime}_fig2", [_history(r, data.validated) for r in cr], best_index=cr.index(best_run), validated=data.validated,
+            title=f"Figure 2 ({regime} regime): the {what}'s score by generation, with conflict resolution",
+            stopping=_stopping(cr, data.settings))
+        for k, (figname, better, other, _) in enumerate(COMPARISONS):
+            a, b = data.ev(regime, "train", better), data.ev(regime, "train", other)
+            f = by[regime, "train", figname]
+            files[f"{regime}_fig{3 + k}"] = figures.paired_scores(
+                fig / f"{regime}_fig{3 + k}", a["S"], b["S"], LABELS[better], LABELS[other],
+                f"{figname} ({regime} regime, {data.suites['train']}): {SHORT[better]} against {SHORT[other]}, trial by trial",
+                penalised_first=_penalised(a), penalised_second=_penalised(b), scenario_diff=np.asarray(f.result["scenario_effects"]),
+                scenario_names=data.names("train"))
+        for i, (figname, term) in enumerate(WEIGHT_FIGURES):
+            panels = [("with conflict resolution", [as_mapping(r["best_weights"])[term] for r in cr], True),
+                      ("without conflict resolution", [as_mapping(r["best_weights"])[term] for r in data.ga[regime, "ga-nocr"]],
+                       term not in UNUSED_WITHOUT_CR)]
+            files[f"{regime}_fig{6 + i}"] = figures.weight_runs(fig / f"{regime}_fig{6 + i}_{term}", panels,
+                                                               f"{figname} ({regime} regime): the {term} weight of each GA run's winner")
+        if data.opt:
+            curves = {}
+            for arm, aruns in ({"ga": cr} | {a: data.opt[regime, a] for a in data.optimizers}).items():
+                curves[ARM_NAMES[arm]] = [(np.arange(1, len(r["validations"]) + 1) * _missions(r, len(data.scenarios["train"]))
+                                           / max(1, r["generations"]), np.array(_history(r, True))) for r in aruns]
+            files[f"{regime}_optimizers"] = figures.validated_by_budget(fig / f"{regime}_optimizers", curves)
+            if "nsga2" in data.optimizers:
+                fronts = [(_front(r)[1], _front(r)[2]) for r in data.opt[regime, "nsga2"]]
+                files[f"{regime}_pareto"] = figures.pareto_front(fig / f"{regime}_pareto", fronts,
+                                                                 ["mean suite score S (time), on the run's last training trials",
+                                                                  "messages broadcast per mission"])
     return files
+
+
+def _holds_sentence(data: ReportData, family: list[Finding]) -> list[str]:
+    """What holds, in words: per regime, which of the paper's findings hold on which suites."""
+    lines = []
+    for regime in data.regimes:
+        parts = []
+        for fig, _, _, finding in COMPARISONS:
+            fs = [f for f in family if f.kind == "paper" and f.regime == regime and f.name == fig]
+            where = lambda c: [data.suite_label(f.tag) for f in fs if f.call == c]  # noqa: E731
+            held, rev = where("first better"), where("second better")
+            parts.append(f"*{finding}* ({fig}): " + (f"holds on {', '.join(held)}" if held else "holds on no suite")
+                         + (f"; reversed on {', '.join(rev)}" if rev else ""))
+        lines += [f"- **{regime} regime** ({get_regime(regime).summary}): " + "; ".join(parts) + ".", ""]
+    return lines
+
+
+def _scale_text(data: ReportData) -> list[str]:
+    """The scale of S explained from the failure counts, per regime (no tuning toward the paper)."""
+    lines = []
+    for regime in data.regimes:
+        e = data.ev(regime, "train", "intuitive-cr")
+        failed = (~e["done"]).sum(axis=1)
+        pen = np.where(e["done"], 0, e["scores"]).sum(axis=1)
+        lines.append(f"In the {regime} regime, with intuitive weights and conflict resolution, a trial of {data.suites['train']} "
+                     f"has {failed.mean():.2f} failed missions on average ({100 * _penalised(e).mean():.0f}% of trials have at least one; "
+                     f"{100 * (e['S'] > 100_000).mean():.0f}% score above 100,000); their penalties make "
+                     f"{pen.mean():,.0f} of the mean S of {e['S'].mean():,.0f}, and a completed mission takes "
+                     f"{e['steps'][e['done']].mean():,.0f} steps on average." if e["done"].any() else
+                     f"In the {regime} regime no mission completed.")
+    return [" ".join(lines), ""]
 
 
 def _write_report(data: ReportData, tmp: Path) -> None:
     """Every file of the report, into the folder ``tmp``."""
-    from rescuebots.experiment.reproduce import SMOKE_PRESETS
+    from rescuebots.experiment.reproduce import SMOKE_PRESETS, trials_of
     from rescuebots.experiment.robust import RELIABILITY, STUDY_SETS, STUDY_TRIALS
 
-    md = tables(data, tmp / "tables")
-    files = _figures(data, tmp / "figures")
+    family = findings(data)
+    md = tables(data, tmp / "tables", family)
+    files = _figures(data, tmp / "figures", family)
     s = data.settings
-    text = [f"# Reproduction of the immunized multi-robot search and rescue experiment ({s['preset']} preset)", ""]
+    regimes = "; ".join(get_regime(r).describe() for r in data.regimes)
+    text = [f"# Reproduction of the immunized multi-robot search and rescue experiment ({s['preset']} preset)", "",
+            f"**Regime{'s' if len(data.regimes) > 1 else ''}:** {regimes}"
+            + (" (recorded before regimes were named: each scenario ran with its own settings)." if data.legacy else "."), ""]
     if s["preset"] in SMOKE_PRESETS or s["suite"] == "smoke":
-        text += [f"> **A smoke test, not a result.** The {s['preset']} preset runs on {len(data.scenarios)} small scenarios "
+        text += [f"> **A smoke test, not a result.** The {s['preset']} preset runs on {len(data.scenarios['train'])} small scenarios "
                  f"(`{s['suite']}`) with a few short GA runs, to show that every step works in minutes. "
                  "Its verdicts, statistics and weights mean nothing; run the full preset for results.", ""]
-    ga_what = (f"the robust GA (parents re-scored each generation on {s['ga_trials'] or data.study['chosen']} fresh trials per weight set, "
+    ga_what = (f"the robust GA (parents re-scored each generation on fresh trials, "
                f"each generation's champion validated on {s['validation_trials']} trials, "
                + ("a fixed budget of generations" if not s.get("converge", 1) else "the paper's stopping rule") + ")"
                if data.validated else f"the paper's GA ({s['ga_trials']} trial per weight set per generation)")
-    text += [f"Experiment `{data.key}`. Suite `{s['suite']}` ({len(data.scenarios)} scenarios, hash {s['suite_hash']}, kept in the store)"
-             + (f"; held-out suite `{s['test_suite']}` ({len(data.test_scenarios)} scenarios, hash {s['test_suite_hash']}), "
-                "which no optimiser ever scored on" if data.test else "") + "; "
-             f"{s['ga_runs']} runs of {ga_what} per setting, population {s['population']}, at most {s['max_generations']} generations; "
-             f"{s['final_trials']} trials per evaluation; seed {s['seed']}; {_wall(data)}; "
-             f"versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
+    held = ", ".join(f"`{data.suites[t]}`" for t in data.held_out)
+    text += [f"Experiment `{data.key}`. Training suite `{s['suite']}` ({len(data.scenarios['train'])} scenarios, hash {s['suite_hash']})"
+             + (f"; held-out suites {held} ({', '.join(str(len(data.scenarios[t])) for t in data.held_out)} scenarios), which no "
+                "optimiser ever scored on" if data.held_out else "") + "; all kept in the store. "
+             f"In each regime, {s['ga_runs']} runs of {ga_what} per setting, population {s['population']}, at most "
+             f"{s['max_generations']} generations; {s['final_trials']} trials per evaluation on the training suite"
+             + (f", {trials_of(s, data.held_out[0])} on each held-out suite" if data.held_out else "")
+             + f"; seed {s['seed']}; {_wall(data)}; versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
              "Lower scores are better everywhere: S is the sum over the suite's scenarios of each mission's steps, "
-             "a failed mission counted at its penalty. Every comparison is paired: both sides are scored on the same trials.", "",
-             "## What holds", "",
-             "Each finding is stated as the paper states it, with the side it says is better first. It holds here when that "
-             "side's paired difference is below zero and the Wilcoxon signed-rank test gives p < 0.05.", "", md["paper"], ""]
-    if data.study is not None:
-        st = data.study
-        text += ["## How many trials per weight set (the trials study)", "",
-                 f"{len(st['reliability'])} choices were measured before the GA ran: {STUDY_SETS} weight sets near the intuitive ones "
-                 f"(each weight plus N(0, 0.3)) were scored on {STUDY_TRIALS} trials each, with conflict resolution and common random "
-                 f"numbers. One trial's noise has a standard deviation of {np.sqrt(st['within']):,.0f} "
-                 f"({100 * np.sqrt(st['within']) / st['mean']:.1f}% of the mean S; the median over the weight sets is "
-                 f"{st['sd_median']:,.0f}): in {100 * st['failed_trials']:.1f}% of the trials a mission failed and its penalty "
-                 "entered S. The spread of the weight sets' true scores (the variance of their means less what the trials add) is "
-                 + (f"{np.sqrt(st['between']):,.0f} ({100 * np.sqrt(st['between']) / st['mean']:.1f}%)" if st["between"] > 0
-                    else "not distinguishable from zero") +
-                 ". The reliability of a T-trial score is between / (between + within / T): the share of the differences "
-                 "between two weight sets' scores that comes from their weights. "
-                 + (f"The GA uses the smallest T that reaches a reliability of {RELIABILITY}: T = {st['chosen']}."
-                    if st["reached"] else f"None of the choices reaches a reliability of {RELIABILITY}; the GA uses the largest "
-                    f"the budget allows, T = {st['chosen']}, and its selection among close weight sets stays noisy. "
-                    "That is why each run's winner is chosen on the validation batch, and each reported weight set is "
-                    "judged on the final evaluations."), "", md["study"], ""]
-    text += ["## Table 2: the best weight set of the GA (conflict resolution)", "",
-             ("The winner of the run with the best validated score." if data.validated else
-              "The best training score of all runs (one lucky trial can decide it)."), "", md["table2"], "",
-             "## Table 3: the best scores of the GA runs (conflict resolution)", "", md["table3"], "",
-             "## Table 4: the four weight sets", "",
-             "Without conflict resolution the cost is equation 3 alone, which has no priority and no obstacles terms: "
-             "those two weights are never used there, and their values are arbitrary.", "", md["table4"], "",
-             "## The comparisons, with the statistics the paper lacks", "",
-             "Median suite score S with a 95% bootstrap interval; the median paired difference (first minus second, "
-             "negative: the first is better) with its interval and the Wilcoxon signed-rank test; the Mann-Whitney U test "
-             "and Cliff's delta on the two samples; the share of missions that finished within the step limit.", "", md["stats"], ""]
-    if data.test:
+             "a failed mission counted at its penalty. Every comparison is paired: both sides are scored on the same missions "
+             "(common random numbers), trial by trial.", "",
+             "## What holds", ""]
+    text += _holds_sentence(data, family)
+    n_tests = len(family)
+    text += ["Each finding is stated as the paper states it, with the side it says is better first, in each regime and on each "
+             "suite. **The unit of inference is the scenario**: a suite is a sample of scenarios, and a finding should hold on "
+             "scenarios of the kind, not only on these. A finding *holds* when the mean paired difference in S (first minus second) "
+             "has a 95% interval from a two-level bootstrap (scenarios, then trials within them) below zero, and the signed-rank test "
+             "across scenarios (of the per-scenario mean differences) gives p < 0.05 after a Holm correction over the report's "
+             f"{n_tests} tests; *reversed* when both say the second side is better; *no* otherwise. Each cell: the call, the mean "
+             "paired difference in S with its interval, the Holm-adjusted p.", "", md["paper"], "",
+             "## The scale of S, and Table 3 beside the paper's", ""]
+    text += _scale_text(data)
+    text += ["The paper's Table 3 gives the median, mean and standard deviation of its fifteen GA runs' best scores; ours per "
+             "regime, with the final evaluation of Table 2's weights and the share of its trials that carry a penalty (a failed "
+             "mission scores 50,000 against a few hundred steps for a completed one, so a trial's S is set by its failures). "
+             "Nothing here is tuned toward the paper's numbers.", "", md["table3"], "",
+             "How S is made, per regime and setting (training suite): the mean S splits into the penalties of failed missions "
+             "and the steps of completed ones.", "", md["scale"], ""]
+    if "decisions" in md:
+        text += ["## Conflict resolution taken apart", "",
+                 "Conflict resolution is three decisions a busy robot makes (MODEL.md 9): *in-process* (it hears a call for "
+                 "another part), *in-bound* (it senses another part on its way) and *aiding* (it pushes with difficulty and calls "
+                 "for aid). With the intuitive weights fixed, each decision alone is scored against none, and all three against "
+                 "none, on the training suite; the last column is the share of all three's mean effect that the decision alone "
+                 "gives (shares need not add up: the decisions interact).", "", md["decisions"], ""]
+    text += ["## The comparisons in full", "",
+             "Per regime and suite: medians and means of S; the median of the trials' paired differences and the mean paired "
+             "difference, each with its two-level 95% interval; in how many scenarios each side is better on average; the "
+             "signed-rank test across scenarios (the test that decides, Holm-adjusted beside it) and, for comparison, across "
+             "trials (which treats the trials of fifty fixed scenarios as the sample, and so overstates what is known); missions "
+             "completed on each side with McNemar's test (paired by mission; exact when fewer than 25 missions differ); the "
+             "ratio of steps on the missions both sides complete (geometric mean, two-level interval); and the scenarios "
+             "without which the call would flip (leave-one-scenario-out).", "", md["stats"], ""]
+    text += ["## Table 2: the best weight set of the GA (conflict resolution), per regime", "",
+             ("In each regime, the winner of the run with the best validated score." if data.validated else
+              "In each regime, the best training score of all runs (one lucky trial can decide it)."), "", md["table2"], "",
+             "## Table 4: the four weight sets, per regime", "",
+             "Without conflict resolution the cost is equation 3 alone, which has no priority and no obstacles "
+             "terms: those two weights are never used there, and their values are arbitrary.", "", md["table4"], ""]
+    if "gap" in md:
         text += ["## Training and held-out suites: the gap", "",
-                 f"Every reported weight set is scored on both suites. The suites differ in difficulty, so the raw scores are not "
-                 f"compared; what is compared is how much better than the intuitive weights (of the same setting) a weight set is "
-                 f"on each: the median paired difference in steps of S, trial by trial (negative: better than intuitive). The "
-                 f"median is robust to the rare failed missions, whose penalty can move a median S by tens of thousands. A positive "
-                 f"gap is advantage that `{s['suite']}` gave and `{s['test_suite']}` took back: overfitting.", "",
-                 md["gap"], ""]
+                 "Every reported weight set is scored on every suite. The suites differ in difficulty, so raw scores are not "
+                 "compared; what is compared is how much better than the intuitive weights (of the same setting) a weight set is "
+                 "on each: the mean paired difference in S with its two-level interval (negative: better than intuitive). An "
+                 "advantage on the training suite that the held-out suites do not show is overfitting.", "", md["gap"], ""]
+    if data.study:
+        for regime, st in data.study.items():
+            text += [f"## How many trials per weight set ({regime} regime: the trials study)", "",
+                     f"{len(st['reliability'])} choices were measured before the GA ran: {STUDY_SETS} weight sets near the intuitive "
+                     f"ones (each weight plus N(0, 0.3)) were scored on {STUDY_TRIALS} trials each, with conflict resolution and "
+                     f"common random numbers. One trial's noise has a standard deviation of {np.sqrt(st['within']):,.0f}; in "
+                     f"{100 * st['failed_trials']:.1f}% of the trials a mission failed and its penalty entered S. "
+                     + (f"The GA uses the smallest T that reaches a reliability of {RELIABILITY}: T = {st['chosen']}."
+                        if st["reached"] else f"None of the choices reaches a reliability of {RELIABILITY}; the GA uses the "
+                        f"largest the budget allows, T = {st['chosen']}."), ""]
+        text += [md["study"], ""]
     if data.opt:
         text += ["## Other optimisers at the same budget", "",
                  f"With conflict resolution, each optimiser ran {s['optimizer_runs']} time(s) with the GA's population, trials and "
-                 "generations, and the same validation batch; its winner is its champion with the best validated score. "
-                 "NSGA-II minimises mission time (mean S) and messages per mission together; its winner here is the "
-                 "champion of least time, and its front is below.", "", md["optimizers"], "",
-                 "![Best validated S against missions simulated](figures/optimizers.png)", ""]
+                 "generations, and the same validation batch; its winner is its champion with the best validated score. With so "
+                 "few runs per optimiser this compares single weight sets, not optimisers.", "", md["optimizers"], ""]
+        text += [f"![Best validated S against missions simulated ({r} regime)](figures/{r}_optimizers.png)" for r in data.regimes] + [""]
         if "pareto" in md:
-            text += ["### NSGA-II: the Pareto front of time and messages", "",
-                     "Each run's survivors after its last generation, scored on that generation's training trials (so two runs' "
-                     "fronts lie on different trials); the first front is what no other survivor beats on both.", "", md["pareto"], "",
-                     "![The NSGA-II front](figures/pareto.png)", ""]
+            text += ["### NSGA-II: the Pareto front of time and messages", "", md["pareto"], ""]
+            text += [f"![The NSGA-II front ({r} regime)](figures/{r}_pareto.png)" for r in data.regimes] + [""]
     text += ["## Why missions failed", "",
-             "A mission that did not finish within the step limit ended in a *deadlock* (every robot able to help "
-             "was waiting at a part for helpers), was *lost in the search* (a part was never sensed by any robot), "
-             f"or failed for another reason (parts found but not brought in time). Waiting robots give up after "
-             f"{_patience(data)}.", "", md["failures"], ""]
+             "A mission that did not finish within the step limit failed for the cause the engine names (a *deadlock*: every robot "
+             "able to help was waiting at a part for helpers; *lost in the search*: a part was never sensed; and the others). "
+             + " ".join(f"In the {r} regime waiting robots give up after {_patience(data, r)}." for r in data.regimes), "",
+             md["failures"], ""]
     if "failures_where" in md:
-        text += ["The scenarios in which at least 1% of some evaluation's missions failed, with the share that failed in each:", "",
-                 md["failures_where"], ""]
-    text += ["## Figures", ""]
-    captions = {"fig2": "Figure 2: score by generation", "fig3": "Figure 3", "fig4": "Figure 4", "fig5": "Figure 5"}
+        text += ["The training scenarios in which at least 1% of some evaluation's missions failed, with the share that failed in each:",
+                 "", md["failures_where"], ""]
+    text += ["## Figures", "",
+             "Figure 2 per regime: each GA run's score by generation, and whether the paper's stopping rule fired. Figures 3 to 5: "
+             "the paper's pairs with the finding's better side first: left, the distribution of the paired differences over the "
+             "trials without a failed mission, the penalised trials counted apart; right, the mean paired difference in each "
+             "scenario. Figures 6 to 12: each weight of each GA run's winner.", ""]
     for name, path in files.items():
-        if name in ("optimizers", "pareto"):
+        if name.endswith(("optimizers", "pareto")):
             continue
-        cap = captions.get(name, path.stem.replace("_", " "))
-        text += [f"![{cap}](figures/{path.name})", ""]
+        text += [f"![{path.stem.replace('_', ' ')}](figures/{path.name})", ""]
     text += ["## Settings", "", md["settings"]]
     (tmp / "report.md").write_text("\n".join(text) + "\n")

@@ -33,24 +33,26 @@ from rescuebots.engine.pack import pack, suite_hash
 from rescuebots.store import Store
 from rescuebots.model.weights import load_weights
 from rescuebots.optim.loop import open_experiment, optimize, settings_key
-from rescuebots.scenarios.library import Suite, load_suite
+from rescuebots.scenarios.library import HELD_OUT, Suite, load_suite
+from rescuebots.scenarios.regimes import get_regime, read_regimes
 
 PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {"suite": "paper50", "test_suite": "test50", "ga_runs": 15, "population": 20, "max_generations": 30, "ga_trials": 1,
-              "final_trials": 1000, "chunk_trials": 100, "seed": 2013},
-    "quick": {"suite": "smoke", "test_suite": "test50", "ga_runs": 3, "population": 10, "max_generations": 6, "ga_trials": 1,
-              "final_trials": 40, "chunk_trials": 20, "seed": 2013},
-    "robust": {"suite": "paper50", "test_suite": "test50", "ga_runs": 5, "population": 20, "max_generations": 20, "ga_trials": 0,
-               "reevaluate": 1, "validation_trials": 20, "objective": "mean", "converge": 0, "optimizer_runs": 2,
-               "final_trials": 500, "chunk_trials": 100, "seed": 2013},
-    "robust-quick": {"suite": "smoke", "test_suite": "test50", "ga_runs": 2, "population": 8, "max_generations": 4, "ga_trials": 0,
-                     "reevaluate": 1, "validation_trials": 4, "objective": "mean", "converge": 0, "optimizer_runs": 1,
-                     "final_trials": 6, "chunk_trials": 6, "seed": 2013},
+    "paper": {"suite": "paper50", "test_suites": list(HELD_OUT), "regime": ["paper", "extended"], "ga_runs": 15, "population": 20,
+              "max_generations": 30, "ga_trials": 1, "final_trials": 1000, "test_trials": 200, "decisions": 1, "chunk_trials": 100,
+              "seed": 2013},
+    "quick": {"suite": "smoke", "test_suites": ["test50", "test50b"], "regime": ["paper", "extended"], "ga_runs": 3, "population": 10,
+              "max_generations": 6, "ga_trials": 1, "final_trials": 40, "test_trials": 4, "decisions": 1, "chunk_trials": 20, "seed": 2013},
+    "robust": {"suite": "paper50", "test_suites": list(HELD_OUT), "regime": ["extended"], "ga_runs": 5, "population": 20,
+               "max_generations": 20, "ga_trials": 0, "reevaluate": 1, "validation_trials": 20, "objective": "mean", "converge": 0,
+               "optimizer_runs": 2, "final_trials": 500, "test_trials": 200, "chunk_trials": 100, "seed": 2013},
+    "robust-quick": {"suite": "smoke", "test_suites": ["test50"], "regime": ["extended"], "ga_runs": 2, "population": 8,
+                     "max_generations": 4, "ga_trials": 0, "reevaluate": 1, "validation_trials": 4, "objective": "mean", "converge": 0,
+                     "optimizer_runs": 1, "final_trials": 6, "test_trials": 3, "chunk_trials": 6, "seed": 2013},
 }
 #: The robust edition's settings and their defaults (the paper's experiment): a preset without
-#: them is the paper's, and its settings (and so its experiment id) are what they always were.
-ROBUST_DEFAULTS: dict[str, Any] = {"test_suite": "", "objective": "mean", "reevaluate": 0, "validation_trials": 0, "converge": 1,
-                                   "optimizer_runs": 0}
+#: them is the paper's.
+ROBUST_DEFAULTS: dict[str, Any] = {"test_suites": [], "objective": "mean", "reevaluate": 0, "validation_trials": 0, "converge": 1,
+                                   "optimizer_runs": 0, "regime": ["extended"], "test_trials": 0, "decisions": 0}
 #: Presets that are smoke tests: their reports say so at the top.
 SMOKE_PRESETS = ("quick", "robust-quick")
 
@@ -70,7 +72,12 @@ BOUNDS: dict[str, tuple[int, int]] = {
     "ga_runs": (1, 1000), "population": (2, 10_000), "max_generations": (1, 100_000), "ga_trials": (0, 10_000),
     "final_trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1),
     "reevaluate": (0, 1), "validation_trials": (0, 100_000), "converge": (0, 1), "optimizer_runs": (0, 1000),
+    "test_trials": (0, 1_000_000), "decisions": (0, 1),
 }
+#: The conflict decisions taken apart (``decisions: 1``): label -> the one decision on. Scored with
+#: the intuitive weights, so that the weights stay fixed and only the decisions change.
+DECISION_ARMS: dict[str, str] = {"intuitive-only-in-process": "in-process", "intuitive-only-in-bound": "in-bound",
+                                 "intuitive-only-aiding": "aiding"}
 
 
 def option(settings: dict[str, Any], key: str) -> Any:
@@ -109,18 +116,21 @@ def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str
     return dict(presets[base]) | {"preset": p.stem}, data
 
 
-def load_preset(spec: str) -> dict[str, Any]:
+def load_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
     """A preset by name (``paper``, ``quick``) or from a YAML/JSON file, checked in full.
 
     A file holds ``base`` (``paper`` or ``quick``, default ``quick``) and any keys of
     :data:`PRESETS` to override, e.g. ``{base: paper, ga_runs: 5, final_trials: 200}``. Every
-    value is checked against :data:`BOUNDS` and the suite is resolved here, so nothing about the
-    settings can fail once the simulation has started.
+    value is checked against :data:`BOUNDS` and the suites are resolved here, so nothing about the
+    settings can fail once the simulation has started. ``regime`` (a regime's name, from
+    ``--regime``) replaces the preset's regimes by that one. ``test_suite: NAME`` is kept as a
+    shorthand for ``test_suites: [NAME]``.
 
     Raises:
         RescueError: for an unknown name, a missing file, an unknown key, a bad value, an unknown
-            suite, a held-out suite (test50) to train on, or a population the optimisers would
-            refuse, naming the file and the field.
+            suite or regime, a held-out suite to train on, a held-out suite named twice or equal
+            to the training suite, or a population the optimisers would refuse, naming the file and
+            the field.
     """
     from rescuebots.errors import RescueError
     from rescuebots.scenarios.library import held_out_hashes, load_suite
@@ -130,11 +140,18 @@ def load_preset(spec: str) -> dict[str, Any]:
     out, data = read_preset(spec, PRESETS, "quick")
     keys = list(dict.fromkeys([k for k in out if k != "preset"] + list(ROBUST_DEFAULTS)))
     for k, v in data.items():
+        if k == "test_suite":  # the earlier single held-out suite
+            k, v = "test_suites", [v] if isinstance(v, str) and v else [] if v == "" else v
         if not isinstance(k, str) or k not in keys:
             raise RescueError(f"unknown key; use base or one of {', '.join(keys)}", source=spec, field=str(k))
-        if k in ("suite", "test_suite"):
-            if not isinstance(v, str) or not len(v) <= 4096 or (k == "suite" and not v):
-                raise RescueError("must be a suite name or path" + (" (empty: none)" if k == "test_suite" else ""), source=spec, field=k)
+        if k == "suite":
+            if not isinstance(v, str) or not 0 < len(v) <= 4096:
+                raise RescueError("must be a suite name or path", source=spec, field=k)
+        elif k == "test_suites":
+            if not isinstance(v, list) or not all(isinstance(x, str) and 0 < len(x) <= 4096 for x in v):
+                raise RescueError("must be a list of suite names or paths (empty: none)", source=spec, field=k)
+        elif k == "regime":
+            v = read_regimes(v, source=spec, field=k)
         elif k == "objective":
             if v not in OBJECTIVES:
                 raise RescueError(f"must be one of {', '.join(OBJECTIVES)} (got {v!r})", source=spec, field=k)
@@ -143,72 +160,99 @@ def load_preset(spec: str) -> dict[str, Any]:
             if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
                 raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
         out[k] = v
+    if regime is not None:
+        out["regime"] = [get_regime(regime).name]
     # what the optimisers themselves would refuse, minutes into the run
     if option(out, "reevaluate") and out["population"] <= 5:
         raise RescueError(f"must exceed the GA's five parents with reevaluate: 1 (got {out['population']})", source=spec, field="population")
     if option(out, "optimizer_runs") and out["population"] < 4:
         raise RescueError(f"must be at least 4 for NSGA-II in the optimiser comparison (optimizer_runs; got {out['population']})",
                           source=spec, field="population")
-    hashes: dict[str, str] = {}
-    for k in ("suite", "test_suite"):
-        if not out.get(k):
-            continue
+    hashes: list[str] = []
+    for k, name in [("suite", out["suite"])] + [("test_suites", t) for t in option(out, "test_suites")]:
         try:
-            hashes[k] = suite_hash(load_suite(out[k]).scenarios)
+            h = suite_hash(load_suite(name).scenarios)
         except RescueError as e:
-            raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != out[k] else e.detail, source=spec, field=k) from None
+            raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != name else e.detail, source=spec, field=k) from None
+        if h in hashes:
+            raise RescueError(f"{name} is " + ("the training suite itself; a held-out suite must be another (e.g. test50)" if
+                                               hashes.index(h) == 0 else "named twice among the held-out suites; list each once"),
+                              source=spec, field=k)
+        hashes.append(h)
     held = held_out_hashes()
-    if hashes["suite"] in held:  # refused here, not by the first optimiser after minutes of simulation
-        name = held[hashes["suite"]]
+    if hashes[0] in held:  # refused here, not by the first optimiser after minutes of simulation
+        name = held[hashes[0]]
         raise RescueError(f"{out['suite']} is " + ("a held-out suite" if out["suite"] == name else f"the held-out suite {name}")
                           + ", kept for testing: no optimiser trains on it; train on paper50 or your own suite", source=spec, field="suite")
-    if hashes.get("test_suite") == hashes["suite"]:
-        raise RescueError("is the training suite itself; a held-out suite must be another (e.g. test50)", source=spec, field="test_suite")
     return out
 
 
-def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite, Suite | None]:
+def reproduce_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite, list[Suite]]:
     """The settings of a preset (a name, or a mapping with the keys of :data:`PRESETS`), its
-    training suite and its held-out test suite (None without one)."""
+    training suite and its held-out suites (none, one or several)."""
     p = load_preset(preset) if isinstance(preset, str) else dict(preset)
     suite = load_suite(p["suite"])
     p.setdefault("preset", "custom")
     p["suite_hash"] = suite_hash(suite.scenarios)
     p["n_scenarios"] = len(suite)
-    test = None
-    if option(p, "test_suite"):
-        test = load_suite(p["test_suite"])
-        p["test_suite_hash"] = suite_hash(test.scenarios)
-    return p, suite, test
+    p["regime"] = list(option(p, "regime"))
+    tests = [load_suite(t) for t in option(p, "test_suites")]
+    p["test_suites"] = list(option(p, "test_suites"))
+    p["test_suite_hashes"] = [suite_hash(t.scenarios) for t in tests]
+    return p, suite, tests
 
 
-def ga_settings(settings: dict[str, Any], conflicts: bool, trials: int | None = None) -> dict[str, Any]:
-    """The optimiser settings of one GA step (``trials``: the GA's trials, when the study chose them)."""
+def ga_settings(settings: dict[str, Any], conflicts: bool, trials: int | None = None, regime: str = "extended") -> dict[str, Any]:
+    """The optimiser settings of one GA step (``trials``: the GA's trials, when the study chose
+    them) in ``regime``."""
     out = {
         "suite": settings["suite"], "suite_hash": settings["suite_hash"], "conflicts": conflicts, "optimizer": "ga",
         "runs": settings["ga_runs"], "population": settings["population"], "max_generations": settings["max_generations"],
         "trials": trials or settings["ga_trials"], "elitism": 1, "mutation": "uniform", "mutation_rate": 0.1,
         "rel_tol": 0.01 if option(settings, "converge") else 0.0, "window": 3, "seed": settings["seed"] + (0 if conflicts else 1),
+        "regime": regime,
     }
-    # the robust settings, only where they differ from the paper's (so the paper's GA keeps its id)
+    # the robust settings, only where they differ from the paper's
     out |= {k: settings[k] for k in ("objective", "reevaluate", "validation_trials") if option(settings, k) != ROBUST_DEFAULTS[k]}
     if option(settings, "validation_trials"):
         out["validation_seed"] = settings["seed"]  # one validation batch for every GA and optimiser of the experiment
     return out
 
 
-def evaluation_plan(settings: dict[str, Any]) -> list[tuple[str, str, bool, str]]:
-    """Every final evaluation of a reproduction: (label, weights source, conflicts, suite) with
-    suite ``"train"`` or ``"test"``. The paper's four on the training suite come first; with a
-    test suite each is repeated on it (label ``test:...``); with the optimiser comparison, each
-    optimiser's winner (with conflict resolution) joins on both."""
+def suite_tags(settings: dict[str, Any]) -> list[str]:
+    """The suites of a reproduction by tag: ``train``, then ``test-1``, ``test-2``, ... for the
+    held-out suites in the order the settings list them."""
+    return ["train"] + [f"test-{i + 1}" for i in range(len(option(settings, "test_suites")))]
+
+
+def suite_name(settings: dict[str, Any], tag: str) -> str:
+    """The name of the suite a tag of :func:`suite_tags` stands for."""
+    return settings["suite"] if tag == "train" else option(settings, "test_suites")[int(tag.split("-")[1]) - 1]
+
+
+def trials_of(settings: dict[str, Any], tag: str) -> int:
+    """Trials of each final evaluation on the suite ``tag``: ``final_trials`` on the training
+    suite, ``test_trials`` (or ``final_trials`` when 0) on each held-out one."""
+    return settings["final_trials"] if tag == "train" else (option(settings, "test_trials") or settings["final_trials"])
+
+
+def evaluation_plan(settings: dict[str, Any]) -> list[tuple[str, str, Any, str, str]]:
+    """Every final evaluation of a reproduction: (label, weights source, conflicts, suite tag,
+    regime), the label being ``REGIME/TAG/ARM``. In each regime the paper's four on the training
+    suite come first; with ``decisions: 1`` the intuitive weights with each conflict decision alone
+    (on the training suite); with the optimiser comparison, each optimiser's winner (with conflict
+    resolution); then every arm but the decisions' on each held-out suite."""
     from rescuebots.experiment.robust import OPTIMIZER_ARMS
 
-    plan = [(label, source, conflicts, "train") for label, (source, conflicts) in EVALUATIONS.items()]
-    if option(settings, "optimizer_runs"):
-        plan += [(f"opt-{arm}", f"opt-{arm}", True, "train") for arm in OPTIMIZER_ARMS]
-    if option(settings, "test_suite"):
-        plan += [(f"test:{label}", source, conflicts, "test") for label, source, conflicts, _ in list(plan)]
+    plan = []
+    for regime in option(settings, "regime"):
+        arms = [(label, f"{regime}/{source}" if source.startswith("ga-") else source, conflicts)
+                for label, (source, conflicts) in EVALUATIONS.items()]
+        arms += [(f"opt-{arm}", f"{regime}/opt-{arm}", True) for arm in (OPTIMIZER_ARMS if option(settings, "optimizer_runs") else ())]
+        for tag in suite_tags(settings):
+            plan += [(f"{regime}/{tag}/{label}", source, conflicts, tag, regime) for label, source, conflicts in arms]
+            if tag == "train" and option(settings, "decisions"):
+                plan += [(f"{regime}/{tag}/{label}", "intuitive", [decision], tag, regime) for label, decision in DECISION_ARMS.items()]
     return plan
 
 
@@ -222,42 +266,47 @@ class Progress:
 
 def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
     """Whether every evaluation of the reproduction ``key`` is stored in full."""
-    return all(sum(c["trials"] for c in store.evaluation_chunks(key, label)) == settings["final_trials"]
-               for label, *_ in evaluation_plan(settings))
+    return all(sum(c["trials"] for c in store.evaluation_chunks(key, label)) == trials_of(settings, tag)
+               for label, _, _, tag, _ in evaluation_plan(settings))
 
 
 def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
                   progress: Progress | None = None, command: str = "reproduce") -> str:
     """Run (or resume) the experiment into ``store``; returns its key.
 
-    The suites' scenarios are kept in the store, every mission's result too, and the time of this
-    process is added to the experiment's sessions as it goes (a killed run keeps the time up to its
-    last commit). No optimiser is ever given a runner on the test suite: it is scored only in the
-    final evaluations.
+    The suites' scenarios are kept in the store (as their files give them; each regime is applied
+    on top, and recorded in the settings), every mission's result too, and the time of this
+    process is added to the experiment's sessions as it goes (a killed run keeps the time up to
+    its last commit). Each regime runs whole before the next: its trials study, its GA runs (and
+    other optimisers), then its evaluations. No optimiser is ever given a runner on a held-out
+    suite: those are scored only in the final evaluations.
     """
     from rescuebots.experiment.robust import OPTIMIZER_ARMS, arm_settings, trials_study
     from rescuebots.optim.runners import DaskRunner, LocalRunner
 
     progress = progress or Progress()
-    settings, suite, test = reproduce_settings(preset)
+    settings, suite, tests = reproduce_settings(preset)
     key = settings_key(settings)
     if not resume and key in store.experiments("reproduce") and is_finished(store, key, settings):
         return key  # the same experiment, already whole in the store: nothing to simulate
     key = open_experiment(store, settings, resume, kind="reproduce")
+    suites = {"train": suite} | {tag: t for tag, t in zip(suite_tags(settings)[1:], tests)}
     store.add_suite(settings["suite_hash"], suite.scenarios)
-    packed = {"train": pack(list(suite.scenarios))}
-    if test is not None:
-        store.add_suite(settings["test_suite_hash"], test.scenarios)
-        packed["test"] = pack(list(test.scenarios))
+    for h, t in zip(settings["test_suite_hashes"], tests):
+        store.add_suite(h, t.scenarios)
+    packed: dict[tuple[str, str], Any] = {}
     store.begin_session(key, command)
     best: dict[str, list[float]] = {}
-    runners: dict[tuple[str, bool], Any] = {}
+    runners: dict[tuple[str, str, Any], Any] = {}
 
-    def runner(conflicts: bool, which: str = "train") -> Any:
-        if (which, conflicts) not in runners:
-            p = packed[which]
-            runners[which, conflicts] = DaskRunner(p, conflicts, dask) if dask else LocalRunner(p, conflicts)
-        return runners[which, conflicts]
+    def runner(regime: str, conflicts: Any, which: str = "train") -> Any:
+        ck = tuple(conflicts) if isinstance(conflicts, list) else conflicts
+        if (regime, which, ck) not in runners:
+            if (regime, which) not in packed:
+                packed[regime, which] = pack(list(get_regime(regime).apply_all(suites[which].scenarios)))
+            p = packed[regime, which]
+            runners[regime, which, ck] = DaskRunner(p, conflicts, dask) if dask else LocalRunner(p, conflicts)
+        return runners[regime, which, ck]
 
     def optimise(gs: dict[str, Any], label: str, kind: str) -> list[Any]:
         progress.step(label, gs["runs"] * gs["max_generations"])
@@ -265,37 +314,44 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
         def on_gen(k: int, g: int, b: float, term: Any, _cap: int = gs["max_generations"]) -> None:
             progress.advance(label, 1 if not term.done else _cap - g)
 
-        return optimize(gs, store, runner(gs["conflicts"]), resume=settings_key(gs) in store.experiments(kind), on_generation=on_gen,
-                        kind=kind)
+        return optimize(gs, store, runner(gs["regime"], gs["conflicts"]), resume=settings_key(gs) in store.experiments(kind),
+                        on_generation=on_gen, kind=kind)
 
     try:
-        trials = settings["ga_trials"]
-        if trials == 0:
-            progress.step("trials study", 1)
-            trials = trials_study(store, key, runner(True), settings["seed"])["chosen"]
-            progress.advance("trials study", 1)
-        for label, conflicts in GA_KINDS.items():
-            results = optimise(ga_settings(settings, conflicts, trials) | {"parent": key}, label, f"reproduce-{label}")
-            best[label] = min(results, key=lambda r: r.best_score).best_weights
-        if option(settings, "optimizer_runs"):
-            for arm in OPTIMIZER_ARMS:
-                results = optimise(arm_settings(settings, arm, trials) | {"parent": key}, f"opt {arm}", f"reproduce-opt-{arm}")
-                best[f"opt-{arm}"] = min(results, key=lambda r: r.best_score).best_weights
-        for label, source, conflicts, which in evaluation_plan(settings):
-            w = best[source] if source in best else [float(v) for v in load_weights(source)]
-            chunks = store.evaluation_chunks(key, label)
-            total = settings["final_trials"]
-            step = settings["chunk_trials"]
-            progress.step(f"eval {label}", total)
-            progress.advance(f"eval {label}", sum(c["trials"] for c in chunks))
-            for c in range(len(chunks), (total + step - 1) // step):
-                off = c * step
-                n = min(step, total - off)
-                t0 = time.perf_counter()
-                sc, steps, done, fail = runner(conflicts, which).missions(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
-                store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0], fail[0],
-                                     time.perf_counter() - t0)
-                progress.advance(f"eval {label}", n)
+        plan = evaluation_plan(settings)
+        for regime in settings["regime"]:
+            trials = settings["ga_trials"]
+            if trials == 0:
+                progress.step(f"{regime}: trials study", 1)
+                trials = trials_study(store, key, runner(regime, True), settings["seed"], label=f"{regime}/trials-study")["chosen"]
+                progress.advance(f"{regime}: trials study", 1)
+            for label, conflicts in GA_KINDS.items():
+                results = optimise(ga_settings(settings, conflicts, trials, regime) | {"parent": key}, f"{regime}: {label}",
+                                   f"reproduce-{label}")
+                best[f"{regime}/{label}"] = min(results, key=lambda r: r.best_score).best_weights
+            if option(settings, "optimizer_runs"):
+                for arm in OPTIMIZER_ARMS:
+                    results = optimise(arm_settings(settings, arm, trials, regime) | {"parent": key}, f"{regime}: opt {arm}",
+                                       f"reproduce-opt-{arm}")
+                    best[f"{regime}/opt-{arm}"] = min(results, key=lambda r: r.best_score).best_weights
+            for label, source, conflicts, which, reg in plan:
+                if reg != regime:
+                    continue
+                w = best[source] if source in best else [float(v) for v in load_weights(source)]
+                chunks = store.evaluation_chunks(key, label)
+                total = trials_of(settings, which)
+                step = settings["chunk_trials"]
+                progress.step(f"eval {label}", total)
+                progress.advance(f"eval {label}", sum(c["trials"] for c in chunks))
+                for c in range(len(chunks), (total + step - 1) // step):
+                    off = c * step
+                    n = min(step, total - off)
+                    t0 = time.perf_counter()
+                    sc, steps, done, fail = runner(regime, conflicts, which).missions(np.array([w]), trials=n, seed=settings["seed"],
+                                                                                      trial_offset=off)
+                    store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0], fail[0],
+                                         time.perf_counter() - t0)
+                    progress.advance(f"eval {label}", n)
     finally:
         for r in runners.values():
             r.close()

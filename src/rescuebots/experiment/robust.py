@@ -70,22 +70,23 @@ def reliability(S: np.ndarray) -> dict[str, Any]:
             "chosen": chosen, "reached": rel[chosen] >= RELIABILITY}
 
 
-def trials_study(store: Store, key: str, runner: Any, seed: int) -> dict[str, Any]:
-    """Run (or read back) the trials study of experiment ``key``; returns :func:`reliability`'s figures."""
+def trials_study(store: Store, key: str, runner: Any, seed: int, label: str = STUDY_LABEL) -> dict[str, Any]:
+    """Run (or read back) the trials study of experiment ``key``, stored under ``label`` (one per
+    regime); returns :func:`reliability`'s figures."""
     W = study_weights(seed)
-    done = store.evaluation_chunks(key, STUDY_LABEL)
+    done = store.evaluation_chunks(key, label)
     for i in range(len(done), STUDY_SETS):
         t0 = time.perf_counter()
         sc, steps, ok, fail = runner.missions(W[i : i + 1], trials=STUDY_TRIALS, seed=seed, trial_offset=0)
-        store.add_evaluation(key, STUDY_LABEL, i, [float(v) for v in W[i]], True, seed, 0, sc[0], steps[0], ok[0], fail[0],
+        store.add_evaluation(key, label, i, [float(v) for v in W[i]], True, seed, 0, sc[0], steps[0], ok[0], fail[0],
                              time.perf_counter() - t0)
-    return study_figures(store, key)
+    return study_figures(store, key, label)
 
 
-def study_figures(store: Store, key: str) -> dict[str, Any]:
+def study_figures(store: Store, key: str, label: str = STUDY_LABEL) -> dict[str, Any]:
     """The trials study's figures, from the store, with ``failed_trials``: the share of the
     study's trials in which some mission failed (each adds its penalty to S)."""
-    chunks = store.evaluation_chunks(key, STUDY_LABEL)
+    chunks = store.evaluation_chunks(key, label)
     out = reliability(np.array([c["suite_scores"] for c in chunks]))
     done = np.array([c["done"] for c in chunks], dtype=bool)  # (sets, trials, scenarios)
     out["failed_trials"] = float((~done.all(axis=2)).mean())
@@ -93,9 +94,9 @@ def study_figures(store: Store, key: str) -> dict[str, Any]:
     return out
 
 
-def arm_settings(settings: dict[str, Any], arm: str, trials: int) -> dict[str, Any]:
-    """The optimiser settings of one arm of the optimiser comparison (the robust GA's budget)."""
+def arm_settings(settings: dict[str, Any], arm: str, trials: int, regime: str = "extended") -> dict[str, Any]:
+    """The optimiser settings of one arm of the optimiser comparison (the robust GA's budget), in ``regime``."""
     from rescuebots.experiment.reproduce import ga_settings
 
-    base = ga_settings(settings, True, trials)
+    base = ga_settings(settings, True, trials, regime)
     return base | OPTIMIZER_ARMS[arm] | {"runs": settings["optimizer_runs"], "seed": settings["seed"] + 10 + list(OPTIMIZER_ARMS).index(arm)}

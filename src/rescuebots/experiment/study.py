@@ -27,7 +27,12 @@ A study file (YAML or JSON)::
     base: {suite: paper50, weights: intuitive, allocator: immune, conflicts: true}
     factors: {protocol.wait_patience: [50, 100, 200, null], conflicts: [true, false]}
     series: conflicts    # optional: the factor drawn as lines in every other factor's figure
+    regime: paper        # optional (default extended): the regime every cell runs in (MODEL.md 17)
     trials: 10
+
+The regime is applied to the base scenarios first; the study's ``base.scenario`` settings and its
+levels after, so a study of patience in the paper regime still varies patience. It is part of the
+settings: a study in another regime is another experiment.
 """
 
 from __future__ import annotations
@@ -44,6 +49,7 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.model.scenario import Scenario
+from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
 
 #: The scenario sections whose fields a study may vary.
 SECTIONS: tuple[str, ...] = ("communication", "limits", "protocol", "faults")
@@ -56,7 +62,7 @@ ANALYSES: tuple[str, ...] = ("none", "team-size", "composition", "failures")
 #: messages broadcast, parts delivered, ended in a deadlock (everyone waiting), waits given up.
 MEASURES: tuple[str, ...] = ("time", "completed", "messages", "delivered", "deadlocked", "waits_abandoned")
 _TOP = ("name", "description", "question", "base", "factors", "trials", "chunk_trials", "seed", "measures", "analysis",
-        "cost_per_robot", "series")
+        "cost_per_robot", "series", "regime")
 _BASE = ("suite", "generate", "weights", "allocator", "conflicts", "team", "scenario")
 _TEAM = ("size", "composition", "lead", "detection")
 #: A rebuilt team's settings when the study does not give them: the four types in equal shares,
@@ -82,15 +88,18 @@ def _int(v: Any, lo: int, hi: int, source: str, field: str) -> int:
     return v
 
 
-def load_study(spec: str) -> dict[str, Any]:
+def load_study(spec: str, regime: str | None = None) -> dict[str, Any]:
     """A study by shipped name or from a YAML/JSON file, checked whole before anything runs.
+
+    ``regime`` (a regime's name, from ``--regime``) replaces the file's ``regime:`` (default
+    ``extended``).
 
     Returns:
         The study's settings, normalised (JSON-able): every key present, levels as lists.
 
     Raises:
         RescueError: one line naming the file and the field (``factors.team.size[3]``): an unknown
-            key or factor, an empty level list, a level outside its field's bounds, a level listed
+            key, factor or regime, an empty level list, a level outside its field's bounds, a level listed
             twice (or two the report writes alike), generator settings out of their bounds or that
             the generator cannot meet, a name that cannot name the generated scenarios, a cell whose
             scenarios are not valid.
@@ -124,6 +133,12 @@ def load_study(spec: str) -> dict[str, Any]:
         "cost_per_robot": data.get("cost_per_robot", 10.0),
     }
     st["chunk_trials"] = _int(data.get("chunk_trials", st["trials"]), 1, 100_000, source, "chunk_trials")
+    r = data.get("regime", LEGACY)
+    if not isinstance(r, str):
+        raise _err(f"must name one regime ({', '.join(regime_names())}): a study runs in one", source, "regime")
+    st["regime"] = get_regime(r, source=source, field="regime").name
+    if regime is not None:
+        st["regime"] = get_regime(regime).name
     if st["analysis"] not in ANALYSES:
         raise _err(f"must be one of {', '.join(ANALYSES)}", source, "analysis")
     c = st["cost_per_robot"]
@@ -514,8 +529,9 @@ def build_team(scenario: Scenario, index: int, team: dict[str, Any], size: int, 
 
 def cell_scenarios(settings: dict[str, Any], base: list[Scenario], levels: dict[str, Any], source: str = "<study>",
                    cache: dict[Any, Any] | None = None) -> list[Scenario]:
-    """The scenarios of a cell: the base's, with the base's and the cell's settings, and the team
-    rebuilt when the study has one; each validated as strictly as a scenario file.
+    """The scenarios of a cell: the base's in the study's regime, then with the base's and the
+    cell's settings, and the team rebuilt when the study has one; each validated as strictly as a
+    scenario file.
 
     Raises:
         RescueError: naming the cell and what is wrong with its first invalid scenario.
@@ -524,9 +540,10 @@ def cell_scenarios(settings: dict[str, Any], base: list[Scenario], levels: dict[
 
     b = settings["base"]
     team = b["team"]
+    regime = get_regime(settings.get("regime", LEGACY), field="regime")
     out = []
     for k, s in enumerate(base):
-        data = to_data(s)
+        data = to_data(regime.apply(s))  # the regime first, the study's own settings and levels after
         data["name"] = s.name  # the luck of a mission comes from its name: the same in every cell
         for section, values in b["scenario"].items():
             data[section] = {**data.get(section, {}), **values}
@@ -587,6 +604,7 @@ def run_study(spec: str | dict[str, Any], store: Any, *, resume: bool = False, d
 
     progress = progress or Progress()
     settings = load_study(spec) if isinstance(spec, str) else dict(spec)
+    settings["regime"] = get_regime(settings.get("regime", LEGACY), field="regime").name
     base = base_suite(settings)
     settings["suite_hash"] = suite_hash(base)
     settings["n_scenarios"] = len(base)

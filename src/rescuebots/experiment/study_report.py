@@ -10,6 +10,14 @@ score: steps to deliver every part, or the penalty) with its 95% interval from o
 Wilson interval, and the median messages broadcast per mission with its 95% interval; and the
 measures the study asks for. A figure per factor, a table of
 every cell, the study's own analysis (team size, composition, failures) and the answer in words.
+
+Every cell runs the same missions (the same scenarios by name and order, one seed, the same
+trials: common random numbers), so cells pair mission by mission, team factors included (a
+rebuilt team stands on the same sites with the same luck; the team is what the factor varies).
+Each level of a factor is compared with the factor's reference level (:func:`reference`) on the
+lines the answer speaks of (:func:`_lines`), paired with the scenario as the unit of inference
+(:func:`rescuebots.experiment.stats.paired_finding`, MODEL.md 18), and the study's whole family of
+those comparisons is Holm-corrected together (:func:`study_findings`).
 """
 
 from __future__ import annotations
@@ -22,8 +30,11 @@ from typing import Any
 import numpy as np
 
 from rescuebots.engine.api import FAILURE_CAUSES
-from rescuebots.experiment.report import wall_text, write_table
-from rescuebots.experiment.stats import median_interval, paired
+from rescuebots.experiment import stats
+from rescuebots.experiment.compare_report import regime_sentence, scenario_floor
+from rescuebots.experiment.report import finding_cells, holm_adjust
+from rescuebots.experiment.report import ALPHA, FINDING_HEADER, Finding, _interval, wall_text, write_table
+from rescuebots.experiment.stats import median_interval
 from rescuebots.experiment.study import Cell, cell_label, cells, factor_names, level_text, load_cells
 from rescuebots.store import Store
 
@@ -38,6 +49,8 @@ class StudyData:
     parts: np.ndarray  # parts per scenario (S,)
     robots: list[np.ndarray] = field(default_factory=list)  # robots per scenario, per cell
     rows: dict[int, dict[str, Any]] = field(default_factory=dict)  # each cell's measures, once (see cell_row)
+    names: list[str] = field(default_factory=list)  # the scenarios, in order (the same in every cell)
+    family: dict[tuple[str, str, str], Finding] | None = None  # (factor, line, level) -> its comparison (see study_findings)
     wall_s: float = 0.0
     sessions: int = 0
     versions: dict[str, str] = field(default_factory=dict)
@@ -57,6 +70,7 @@ def load_study_data(store: Store, key: str | None = None) -> StudyData:
     data = StudyData(key=key, settings=settings, cells=load_cells(store, key, settings),
                      parts=np.array([len(s.parts) for s in base], dtype=np.int64))
     data.robots = [team_size(settings, c.levels, base) for c in data.cells]
+    data.names = [sc.name for sc in base]
     data.wall_s, data.sessions = store.wall_time(key)
     first = store.study_chunks(key, arrays=False)
     data.versions = first[0]["versions"] if first else {}
@@ -129,31 +143,27 @@ def _matches(levels: dict[str, Any], sub: dict[str, Any]) -> bool:
     return all(levels[k] == v for k, v in sub.items())
 
 
-def factor_series(data: StudyData, factor: str, max_lines: int = 6) -> list[tuple[str, list[dict[str, Any]]]]:
-    """For a factor's figure: per line (a combination of the other factors' levels, or everything
-    pooled when there are more than ``max_lines``), one row of measures per level of ``factor``."""
-    s = data.settings
-    combos = _others(s, factor)
-    out = []
-    series = s.get("series")
-    if series is not None and len(s["factors"]) > 2 and max_lines > 1:
-        # a line per level of the series factor, each pooled over the rest (one pooled line for the series itself)
-        for sub in ([{series: v} for v in s["factors"][series]] if factor != series else [{}]):
-            rows = [_pooled(data, [c for c in data.cells if c.levels[factor] == lv and _matches(c.levels, sub)], factor, lv)
-                    for lv in s["factors"][factor]]
-            out.append((cell_label(sub) or "all", rows))
-        return out
+def _lines(settings: dict[str, Any], factor: str, max_lines: int = 6) -> list[tuple[str, dict[str, Any]]]:
+    """The lines a factor is read on, each ``(label, sub)``: the cells whose levels match ``sub``
+    (a partial choice of the other factors' levels) taken together. A line per level of the series
+    factor, each pooled over the rest (one pooled line for the series itself), when the study has
+    a series and more than two factors; else a line per combination of the other factors when
+    there are at most ``max_lines``; else one line pooled over them all."""
+    combos = _others(settings, factor)
+    series = settings.get("series")
+    if series is not None and len(settings["factors"]) > 2 and max_lines > 1:
+        subs = [{series: v} for v in settings["factors"][series]] if factor != series else [{}]
+        return [(cell_label(sub) or "all", sub) for sub in subs]
     if len(combos) <= max_lines:
-        for sub in combos:
-            rows = []
-            for v in s["factors"][factor]:
-                c = next(c for c in data.cells if c.levels[factor] == v and _matches(c.levels, sub))
-                rows.append(cell_row(data, c))
-            out.append((cell_label(sub) or "all", rows))
-        return out
-    rows = [_pooled(data, [c for c in data.cells if c.levels[factor] == v], factor, v) for v in s["factors"][factor]]
-    out.append((f"pooled over the other factors ({len(combos)} combinations)", rows))
-    return out
+        return [(cell_label(sub) or "all", sub) for sub in combos]
+    return [(f"pooled over the other factors ({len(combos)} combinations)", {})]
+
+
+def factor_series(data: StudyData, factor: str, max_lines: int = 6) -> list[tuple[str, list[dict[str, Any]]]]:
+    """For a factor's figure: per line (:func:`_lines`), one row of measures per level of ``factor``."""
+    return [(label, [_pooled(data, [c for c in data.cells if c.levels[factor] == v and _matches(c.levels, sub)], factor, v)
+                     for v in data.settings["factors"][factor]])
+            for label, sub in _lines(data.settings, factor, max_lines)]
 
 
 def _pooled(data: StudyData, group: list[Cell], factor: str, level: Any) -> dict[str, Any]:
@@ -166,6 +176,81 @@ def _pooled(data: StudyData, group: list[Cell], factor: str, level: Any) -> dict
     robots = np.concatenate([data.robots[c.index] for c in group])
     parts = np.concatenate([data.parts for _ in group])
     return cell_row(data, pooled, robots, parts) | {factor: level}
+
+
+# --- the family of tests ------------------------------------------------------------------------
+
+
+def reference(settings: dict[str, Any], factor: str) -> Any:
+    """The level every other level of ``factor`` is compared with: 0 (no failure) for
+    ``faults.count`` when studied, else the first level listed."""
+    levels = settings["factors"][factor]
+    return 0 if factor == "faults.count" and 0 in levels else levels[0]
+
+
+def _answer_max_lines(settings: dict[str, Any]) -> int:
+    """The lines the answer reads every factor on (:func:`_answer_generic`)."""
+    return 6 if settings.get("series") else 1
+
+
+def _compare_level(data: StudyData, factor: str, label: str, sub: dict[str, Any], level: Any) -> Finding:
+    """``factor`` at ``level`` against its reference on one line, paired mission by mission: each
+    of the line's cells at ``level`` with the cell of the same other levels at the reference, the
+    line's cell pairs stacked as further trials of the same scenarios (the scenario stays the unit)."""
+    from rescuebots.scenarios.regimes import stored_regime
+
+    ref = reference(data.settings, factor)
+
+    def key(c: Cell) -> str:
+        return cell_label({k: v for k, v in c.levels.items() if k != factor})
+
+    at_ref = {key(c): c for c in data.cells if c.levels[factor] == ref and _matches(c.levels, sub)}
+    at_level = [c for c in data.cells if c.levels[factor] == level and _matches(c.levels, sub)]
+    sides = [[c for c in at_level], [at_ref[key(c)] for c in at_level]]
+    a, b = ({k: np.concatenate([getattr(c, k) for c in side], axis=0) for k in ("scores", "steps", "done")} for side in sides)
+    r = stats.paired_finding(a, b, names=data.names, seed=data.settings["seed"], alpha=ALPHA)
+    first, second = level_text(level, factor), level_text(ref, factor)
+    return Finding("study", stored_regime(data.settings), label, factor, first, second,
+                   f"{factor}={first} against {factor}={second}", r)
+
+
+def study_findings(data: StudyData) -> dict[tuple[str, str, str], Finding]:
+    """Every test of the report, Holm-corrected together, by ``(factor, line, level)``: each level
+    of each factor against the factor's reference (:func:`reference`) on each line the answer
+    reads it on (:func:`_lines`), and, for the failures analysis, each count of failures against
+    none for each combination of the other factors (those not already among them)."""
+    if data.family is not None:
+        return data.family
+    s = data.settings
+    plan: list[tuple[str, str, dict[str, Any]]] = [(f, label, sub) for f in factor_names(s)
+                                                   for label, sub in _lines(s, f, _answer_max_lines(s))]
+    if s["analysis"] == "failures":
+        plan += [("faults.count", cell_label(sub) or "all", sub) for sub in _others(s, "faults.count")]
+    family: dict[tuple[str, str, str], Finding] = {}
+    for factor, label, sub in plan:
+        ref = reference(s, factor)
+        for v in s["factors"][factor]:
+            k = (factor, label, level_text(v, factor))
+            if v != ref and k not in family:
+                family[k] = _compare_level(data, factor, label, sub, v)
+    holm_adjust(list(family.values()))
+    data.family = family
+    return family
+
+
+def _where(settings: dict[str, Any], factor: str, label: str) -> str:
+    """A line's label as the findings table writes it."""
+    if label != "all":
+        return label
+    return "pooled over the other factors" if len(settings["factors"]) > 1 else "-"
+
+
+#: A call in words of a level against the reference.
+_AGAINST = {"first better": "better", "second better": "worse", "no difference": "no difference"}
+#: The column of the time ratio on missions both sides complete.
+_TIME_RATIO = "time ratio on missions both complete [95% CI]"
+#: A count of failures against none, in words.
+_FAILURE_CALL = {"first better": "faster than none", "second better": "slower than none", "no difference": "no difference"}
 
 
 # --- the analyses -------------------------------------------------------------------------------
@@ -224,7 +309,8 @@ def team_size_rows(data: StudyData, sub: dict[str, Any]) -> tuple[list[dict[str,
 def failure_rows(data: StudyData, sub: dict[str, Any]) -> list[dict[str, Any]]:
     """The failures analysis for one combination of the other factors: per number k of robots
     failing, completion, median time, the time lost against no failure on the same missions
-    (median paired difference, 95% bootstrap interval) and the effectiveness.
+    (the mean paired difference per mission, with its two-level 95% interval, its Holm-adjusted
+    scenario-level p and call: :func:`study_findings`) and the effectiveness.
 
     Effectiveness, after Kannan and Parker (2007)'s performance-based measure (the reward of the
     tasks done less the cost of the failures, over the reward of all tasks): each part delivered
@@ -236,12 +322,19 @@ def failure_rows(data: StudyData, sub: dict[str, Any]) -> list[dict[str, Any]]:
     ks = sorted(data.settings["factors"]["faults.count"])
     base = next(c for c in data.cells if c.levels["faults.count"] == 0 and _matches(c.levels, sub))
     t0 = base.steps.astype(np.float64)
+    family = study_findings(data)
+    n = len(data.names)
     rows = []
     for k in ks:
         c = next(c for c in data.cells if c.levels["faults.count"] == k and _matches(c.levels, sub))
-        r = cell_row(data, c) | {"k": k}
-        lost = paired(c.scores.ravel(), base.scores.ravel(), seed=c.index)
-        r["lost"], r["lost_low"], r["lost_high"] = lost["median_diff"], lost["low"], lost["high"]
+        r = cell_row(data, c) | {"k": k, "finding": None}
+        if k == 0:
+            r["lost"] = r["lost_low"] = r["lost_high"] = 0.0
+        else:
+            f = family["faults.count", cell_label(sub) or "all", level_text(k, "faults.count")]
+            res = f.result
+            r["lost"], r["lost_low"], r["lost_high"] = res["mean_diff"] / n, res["mean_diff_low"] / n, res["mean_diff_high"] / n
+            r["finding"] = f
         eff = _counter(c, "deliveries") / data.parts[None, :] - (c.steps - t0) / np.maximum(t0, 1.0)
         r["effectiveness"] = float(eff.mean())
         rows.append(r)
@@ -275,9 +368,10 @@ def _answer_generic(data: StudyData) -> list[str]:
     """Per factor (and per level of the series factor, if any), where the median mission time is
     lowest and highest, and the range of completion."""
     lines = []
-    series = data.settings.get("series")
+    family = study_findings(data)
     for f in factor_names(data.settings):
-        for label, rows in factor_series(data, f, max_lines=6 if series else 1):
+        ref = level_text(reference(data.settings, f), f)
+        for label, rows in factor_series(data, f, max_lines=_answer_max_lines(data.settings)):
             best = min(rows, key=lambda r: r["time"])
             worst = max(rows, key=lambda r: r["time"])
             comp = [r["completed"] for r in rows]
@@ -297,8 +391,15 @@ def _answer_generic(data: StudyData) -> list[str]:
                         extra.append(f"{words} {fmt(lo[m])} at every level")
                     else:
                         extra.append(f"{words} from {fmt(lo[m])} ({level_text(lo[f], f)}) to {fmt(hi[m])} ({level_text(hi[f], f)})")
+            by_call: dict[str, list[str]] = {}
+            for r in rows:
+                g = family.get((f, label, level_text(r[f], f)))
+                if g is not None:
+                    by_call.setdefault(g.call, []).append(level_text(r[f], f))
+            paired = "; ".join(f"{words} at {', '.join(by_call[c])}" for c, words in _AGAINST.items() if c in by_call)
             lines.append(f"- **{f}**{where}: {said}; the share of missions completed ranges from {100 * min(comp):.1f}% to "
-                         f"{100 * max(comp):.1f}%" + "".join(f"; {e}" for e in extra) + ".")
+                         f"{100 * max(comp):.1f}%" + "".join(f"; {e}" for e in extra) + "."
+                         + (f" Paired against {ref} (Holm-corrected; lower time is better): {paired}." if paired else ""))
     return lines
 
 
@@ -372,25 +473,65 @@ def _write(data: StudyData, tmp: Path) -> None:
             frows = failure_rows(data, sub)
             stem = "failures" + ("_" + "_".join(level_text(v) for v in sub.values()) if sub else "")
             md = write_table(tmp / "tables" / stem.replace(" ", "_"), ["k failing", "completed", "95% interval", "median time",
-                                                                       "time lost (median paired)", "95% interval ", "effectiveness"],
+                                                                       "time lost per mission (mean paired)", "95% interval (two-level)",
+                                                                       "Holm-adjusted p", "call",
+                                                                       "time ratio on missions both complete [95% CI]", "effectiveness"],
                              [[r["k"], f"{100 * r['completed']:.1f}%", _fmt_interval(r["completed_low"], r["completed_high"], pct=True),
-                               round(r["time"], 1), round(r["lost"], 1), _fmt_interval(r["lost_low"], r["lost_high"]),
+                               round(r["time"], 1), round(r["lost"], 1),
+                               "-" if r["finding"] is None else _interval(r["lost_low"], r["lost_high"]),
+                               "-" if r["finding"] is None else f"{r['finding'].p_adjusted:.3g}",
+                               "-" if r["finding"] is None else _FAILURE_CALL[r["finding"].call],
+                               "-" if r["finding"] is None else finding_cells(r["finding"])[FINDING_HEADER[5:].index(_TIME_RATIO)],
                                round(r["effectiveness"], 3)] for r in frows])
             analysis += [f"### Failures{(' (' + tag + ')') if tag else ''}", "", md, ""]
             figures.append((f"failures {tag}".strip(), study_figures.failures_figure(fig_dir / stem.replace(" ", "_"), frows)))
             last = frows[-1]
             answer.append(f"- **Failures**{(' (' + tag + ')') if tag else ''}: with {last['k']} robots failing, "
                           f"{100 * last['completed']:.1f}% of missions still complete (against {100 * frows[0]['completed']:.1f}% "
-                          f"with none); the median time lost on the same missions is {last['lost']:,.0f} steps, and the "
-                          f"effectiveness falls from {frows[0]['effectiveness']:.2f} to {last['effectiveness']:.2f}.")
+                          f"with none); "
+                          + ("" if last["finding"] is None else
+                             f"the time lost per mission on the same missions is {last['lost']:,.0f} steps on average "
+                             f"{_interval(last['lost_low'], last['lost_high'])} ({_FAILURE_CALL[last['finding'].call]}, "
+                             f"Holm-adjusted p {last['finding'].p_adjusted:.2g}), and ")
+                          + f"the effectiveness falls from {frows[0]['effectiveness']:.2f} to {last['effectiveness']:.2f}.")
     if s["analysis"] == "failures":
         analysis += ["Effectiveness, after Kannan and Parker (2007)'s performance-based measure (the reward of the tasks done less "
                      "the cost of the failures, over the reward of all tasks): each part delivered earns 1, and the failures cost "
                      "the time they lost, in fault-free part-times. Per mission, paired with the same mission without failures: "
                      "delivered / parts - (T_k - T_0) / T_0. A fault-free mission scores 1; one that delivers everything in twice "
-                     "the time scores 0. The time lost is the median paired difference of mission time (the score: the penalty "
-                     "for a mission not completed) against k = 0.", ""]
+                     "the time scores 0. The time lost is the mean paired difference of mission time (the score: the penalty "
+                     "for a mission not completed) against k = 0, per mission (the mean paired difference in S over the "
+                     "scenarios), with its two-level 95% interval: a mission not completed counts at its penalty, so this is "
+                     "mostly the cost of the missions lost; the call is the paired comparison's (below, Holm-corrected with the "
+                     "study's other tests). The time ratio is that of the missions completed both with k failing and with none "
+                     "(geometric mean, two-level 95% interval): the slowdown of the missions that survive.", ""]
     answer += _answer_generic(data)
+    family = study_findings(data)
+    md_paired = write_table(tmp / "tables" / "comparisons", ["factor", "where (the other factors)", "first (the level)",
+                                                             "second (the reference)"] + FINDING_HEADER[5:],
+                            [[f.name, _where(s, f.name, f.tag), f.first, f.second, *finding_cells(f)] for f in family.values()])
+    refs = "; ".join(f"{f} {level_text(reference(s, f), f)}" for f in factors)
+    teams = [f for f in factors if f.startswith("team.")]
+    paired_text = [
+        "Every cell runs the same missions (the same scenarios, seed and trials: common random numbers), so each level of a "
+        f"factor is compared with the factor's reference level ({refs}) **paired**, mission by mission, on the lines the answer "
+        "speaks of: within a level of the series factor, within each combination of the other factors, or pooled over them "
+        "(then each pair of cells with the same other levels adds its trials, as further trials of the same scenarios). "
+        + (f"{' and '.join(teams)} rebuild{'s' if len(teams) == 1 else ''} the team on the same sites (the scenarios keep their "
+           "names, hence their luck, and the teams are nested): the sites and the luck pair, the team is what varies. "
+           if teams else "")
+        + "**The unit of inference is the scenario.** A level is *better* (or *worse*) than the reference when the mean paired "
+        "difference in S (the trial's sum over the scenarios of the mission times; the level minus the reference) has a 95% "
+        "interval from a two-level bootstrap (scenarios, then trials within them) wholly below (above) zero, and the "
+        "signed-rank test across scenarios (of the per-scenario mean differences) gives p < 0.05 after a **Holm correction "
+        f"over the study's {len(family)} tests**; *no difference* otherwise." + scenario_floor(len(data.names)),
+        "", "The columns are the reproduction's: medians and means of S; the median of the trials' paired differences and the "
+        "mean paired difference, each with its two-level 95% interval; in how many scenarios each side is better on average; "
+        "the signed-rank test across scenarios (the test that decides, Holm-adjusted beside it) and, for comparison, across "
+        "trials (which treats the trials of these fixed scenarios as the sample, and so overstates what is known); missions "
+        "completed with McNemar's test (paired by mission); the ratio of steps on the missions both sides complete (geometric "
+        "mean, two-level interval; below 1: the level is faster); and the scenarios without which the call would flip "
+        "(leave-one-scenario-out).", "", md_paired, ""]
     shape = " x ".join(f"{len(s['factors'][k])} {k}" for k in factors)
     wall = wall_text(data.wall_s, data.sessions)
     b = s["base"]
@@ -399,7 +540,7 @@ def _write(data: StudyData, tmp: Path) -> None:
     team_text = ("" if team is None else
                  f" Teams are rebuilt from robot types (composition {level_text(team['composition'])}"
                  f"{', a lead all-rounder able to move any part alone' if team['lead'] else ''}; default size {team['size']}).")
-    text = [f"# Study: {s['name']}", "", s["description"], "",
+    text = [f"# Study: {s['name']}", "", regime_sentence(s), "", s["description"], "",
             *([f"**Question.** {s['question']}", ""] if s["question"] else []),
             f"Experiment `{data.key}`. Base: {source}, {s['n_scenarios']} scenarios (hash {s['suite_hash']}, kept in the store); "
             f"weights {b['weights']}, allocation policy {b['allocator']}, conflicts {'on' if b['conflicts'] else 'off'}"
@@ -411,6 +552,7 @@ def _write(data: StudyData, tmp: Path) -> None:
             "within the step limit; lower is better. Medians carry 95% distribution-free intervals (order statistics), shares 95% Wilson intervals.", "",
             "## The answer", "", *answer, "",
             *(["## Analysis", "", *analysis] if analysis else []),
+            "## Paired comparisons", "", *paired_text,
             "## Every cell", "", md_cells, "",
             "## Figures", "", *(f"![{t}](figures/{p.name})\n" for t, p in figures)]
     (tmp / "report.md").write_text("\n".join(text) + "\n")

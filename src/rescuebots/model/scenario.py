@@ -21,19 +21,70 @@ Defaults that are ours (the paper is silent), each documented on its field:
 * step limit 5000 and penalty 50000 (the paper's), difficulty threshold 0.5;
 * protocol constants (``protocol``): re-call interval, aid interval, patience of a waiting robot
   (300 steps; ``None`` for the paper's wait without end), grid cell of the navigation map, cell of
-  the exploration map.
+  the exploration map, and the conflict decisions busy robots make (``protocol.conflicts``: a list
+  of :data:`CONFLICT_DECISIONS`, all three by default; MODEL.md 9).
+
+The conflict decisions a mission makes are the scenario's ``protocol.conflicts`` intersected with
+the run's switch (``conflicts=`` of :func:`rescuebots.engine.api.run_mission` and the rest: True
+for all three, False for none, or a list of names; :func:`conflict_mask`): ``conflicts=True`` on a
+scenario that lists only ``in-bound`` makes the in-bound decision alone.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from rescuebots.errors import RescueError
 
 Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
 Ident = Annotated[str, Field(pattern=r"^[A-Za-z0-9_.:-]{1,64}$")]
 Capability = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_-]{0,31}$")]
+
+#: The conflict decisions of a busy robot (MODEL.md 9), in the engine's order: decision ``k`` is bit
+#: ``1 << k`` of the engine's mask (``CONF_*`` of :mod:`rescuebots.engine.phases.common`).
+CONFLICT_DECISIONS: tuple[str, ...] = ("in-process", "in-bound", "aiding")
+#: The mask of every decision (the switch ``True``).
+ALL_CONFLICTS = (1 << len(CONFLICT_DECISIONS)) - 1
+ConflictDecision = Literal[CONFLICT_DECISIONS]  # the same names, for validation and the schema
+
+
+def conflict_mask(conflicts: object) -> int:
+    """The engine's bit mask of a conflict switch: True (all of :data:`CONFLICT_DECISIONS`, mask 7),
+    False (none, 0), or an iterable of decision names (in-process 1, in-bound 2, aiding 4; a name
+    given twice counts once).
+
+    Raises:
+        RescueError: naming the field ``conflicts`` and the allowed names, for an unknown name or a
+            value that is neither a switch nor a list of names.
+    """
+    if isinstance(conflicts, (bool, np.bool_)):
+        return ALL_CONFLICTS if conflicts else 0
+    allowed = ", ".join(CONFLICT_DECISIONS)
+    if isinstance(conflicts, (str, bytes)) or not isinstance(conflicts, Iterable):
+        raise RescueError(f"must be True or False, or a list of decision names ({allowed}), got {conflicts!r}", field="conflicts")
+    mask = 0
+    for name in conflicts:
+        if not isinstance(name, str) or name not in CONFLICT_DECISIONS:
+            raise RescueError(f"unknown decision {name!r}: the decisions are {allowed}", field="conflicts")
+        mask |= 1 << CONFLICT_DECISIONS.index(name)
+    return mask
+
+
+def conflict_label(mask: int) -> bool | list[str]:
+    """How results record a switch: True for all decisions, False for none (as before the decisions
+    were split: nothing stored changes), else the list of the decisions on, in :data:`CONFLICT_DECISIONS` order."""
+    mask = int(mask)
+    if mask == ALL_CONFLICTS:
+        return True
+    if mask == 0:
+        return False
+    return [n for k, n in enumerate(CONFLICT_DECISIONS) if (mask >> k) & 1]
+
 
 #: Default of ``protocol.wait_patience`` (steps): three calls at the default re-call interval.
 WAIT_PATIENCE = 300
@@ -210,6 +261,19 @@ class Protocol(_Strict):
         "and 2**26 cells times the distance fields (parts + 1; with knowledge own, at least one per robot)."))
     explore_cell: float = Field(10.0, gt=0, le=MAX_LENGTH, description=(
         "Cell size of the team's exploration map (units); at most 1,000,000 cells over the world."))
+    conflicts: list[ConflictDecision] = Field(default_factory=lambda: list(CONFLICT_DECISIONS), max_length=len(CONFLICT_DECISIONS), description=(
+        "The conflict decisions busy robots make in this scenario (MODEL.md 9), each named once: in-process (a call for "
+        "another part), in-bound (a part sensed on its way), aiding (a pusher with difficulty calls for aid, and helpers "
+        "may leave their part for it). Default all three; [] none. A run's switch (conflicts=True, False or a list) "
+        "intersects it: the decisions made are those both name."))
+
+    @field_validator("conflicts")
+    @classmethod
+    def _conflicts_once(cls, v: list[str]) -> list[str]:
+        for k, name in enumerate(v):
+            if name in v[:k]:
+                raise ValueError(f"lists {name!r} twice; name each decision once (of {', '.join(CONFLICT_DECISIONS)})")
+        return v
 
 
 #: What a failure does (``faults.kind``; the engine numbers them in this order).

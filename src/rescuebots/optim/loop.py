@@ -18,6 +18,10 @@ Robust settings (all optional; their defaults are the paper's GA):
   ``seed``; never used for training, and shared by experiments with the same one), and the run's
   winner is the champion with the best validated score, not the best training score;
 * ``objectives``: NSGA-II's objectives (default time and messages).
+
+The setting ``regime`` (MODEL.md 17; :mod:`rescuebots.scenarios.regimes`) names the regime the
+runner's scenarios were put in (the caller applies it when it packs them): part of the settings,
+so two regimes are two experiments and an experiment is never resumed in another regime.
 """
 
 from __future__ import annotations
@@ -99,8 +103,24 @@ class RunResult:
     reason: str
 
 
+def legacy_key(settings: dict[str, Any], existing: dict[str, dict[str, Any]]) -> str | None:
+    """The key in ``existing`` of the experiment of ``settings`` stored before regimes were named:
+    one whose settings are these without ``regime``, when these are in the regime such an
+    experiment ran in (:data:`rescuebots.scenarios.regimes.LEGACY`, ``extended``); else None."""
+    from rescuebots.scenarios.regimes import LEGACY
+
+    if settings.get("regime") != LEGACY:
+        return None
+    old = settings_key({k: v for k, v in settings.items() if k != "regime"})
+    return old if old in existing and "regime" not in existing[old] else None
+
+
 def open_experiment(store: Store, settings: dict[str, Any], resume: bool, kind: str = "optimize") -> str:
     """Register (or, with ``resume``, find) the experiment of ``settings`` in ``store``.
+
+    With ``resume``, an experiment of these settings stored before regimes were named (no
+    ``regime`` in its settings: it ran in ``extended``) is the one resumed when ``settings`` are in
+    ``extended`` (:func:`legacy_key`); in another regime it is a different experiment, refused.
 
     Raises:
         RescueError: without ``resume`` when the store already holds this experiment; with
@@ -108,6 +128,10 @@ def open_experiment(store: Store, settings: dict[str, Any], resume: bool, kind: 
     """
     key = settings_key(settings)
     existing = store.experiments(kind)
+    old = legacy_key(settings, existing) if resume and key not in existing else None
+    if old is not None:
+        store.add_experiment(old, kind, existing[old])
+        return old
     if key in existing and not resume:
         raise RescueError("already holds this experiment; add --resume to continue it, or give a new store", source=str(store.path))
     if resume and existing and key not in existing:
@@ -133,7 +157,8 @@ def optimize(
     Args:
         settings: Must hold ``optimizer``, ``population``, ``trials``, ``max_generations``,
             ``rel_tol``, ``window``, ``runs``, ``seed`` (and the GA's ``elitism``, ``mutation``,
-            ``mutation_rate``); anything else (the suite's identity, the switch) is recorded.
+            ``mutation_rate``); anything else (the suite's identity, the switch, the ``regime``
+            the runner's scenarios are in) is recorded.
         store: Where everything goes.
         runner: Scores weight sets (see :mod:`rescuebots.optim.runners`).
         resume: Continue a stored experiment with the same settings.

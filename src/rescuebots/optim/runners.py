@@ -6,7 +6,9 @@ every mission's score, steps, completion and failure cause (-1 completed, else a
 :data:`rescuebots.engine.api.FAILURE_CAUSES`), each of shape (n, trials, scenarios), and
 ``runner.missions_and_messages(...)`` those and each mission's messages and bytes broadcast. Each
 mission's result depends on (seed, scenario, trial) and its weights alone, so splitting the work
-changes nothing. A runner runs one allocation policy (``allocator``, default the immune protocol).
+changes nothing. A runner runs one allocation policy (``allocator``, default the immune protocol)
+under one conflict switch (``conflicts``: True, False or the names of the decisions on, checked and
+kept as results record it: :func:`rescuebots.engine.api.conflict_label`).
 """
 
 from __future__ import annotations
@@ -15,7 +17,12 @@ from typing import Any
 
 import numpy as np
 
-from rescuebots.engine.api import evaluate_packed
+from rescuebots.engine.api import (
+    ConflictsLike,
+    conflict_label,
+    conflict_mask,
+    evaluate_packed,
+)
 from rescuebots.engine.pack import PackedSuite
 from rescuebots.errors import RescueError
 
@@ -52,8 +59,8 @@ class _Runner:
 class LocalRunner(_Runner):
     """The engine's batch call on this machine's cores."""
 
-    def __init__(self, packed: PackedSuite, conflicts: bool, allocator: str = "immune") -> None:
-        self.packed, self.conflicts, self.allocator = packed, conflicts, allocator
+    def __init__(self, packed: PackedSuite, conflicts: ConflictsLike, allocator: str = "immune") -> None:
+        self.packed, self.conflicts, self.allocator = packed, conflict_label(conflict_mask(conflicts)), allocator
 
     def missions_and_counters(self, weights: np.ndarray, *, trials: int, seed: int, trial_offset: int) -> tuple[np.ndarray, ...]:
         """As :meth:`missions`, then each mission's engine counters."""
@@ -63,7 +70,7 @@ class LocalRunner(_Runner):
         """Nothing to release."""
 
 
-def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: bool, trials: int, seed: int, trial_offset: int,
+def _score_chunk(packed: PackedSuite, weights: np.ndarray, conflicts: ConflictsLike, trials: int, seed: int, trial_offset: int,
                  threads: int | None = 1, allocator: str = "immune") -> tuple[np.ndarray, ...]:
     if threads is not None:
         import numba
@@ -78,13 +85,13 @@ class DaskRunner(_Runner):
 
     Args:
         packed: The suite.
-        conflicts: The conflict switch.
+        conflicts: The conflict switch (True, False or decision names).
         address: A scheduler address (``tcp://host:8786``) or ``"local"`` to start a local cluster
             of worker processes on this machine (loopback only).
         chunk: Weight sets per task.
     """
 
-    def __init__(self, packed: PackedSuite, conflicts: bool, address: str, chunk: int = 2, n_workers: int | None = None,
+    def __init__(self, packed: PackedSuite, conflicts: ConflictsLike, address: str, chunk: int = 2, n_workers: int | None = None,
                  allocator: str = "immune") -> None:
         try:
             from dask.distributed import Client, LocalCluster
@@ -103,7 +110,7 @@ class DaskRunner(_Runner):
                 self.client = Client(address, timeout=10)
         except (OSError, TimeoutError) as e:
             raise RescueError(f"cannot reach the Dask scheduler ({e})", source=address, field="--dask") from None
-        self.conflicts, self.chunk, self.allocator = conflicts, max(1, chunk), allocator
+        self.conflicts, self.chunk, self.allocator = conflict_label(conflict_mask(conflicts)), max(1, chunk), allocator
         # The suite travels with each task (it is small) rather than scattered: a scattered copy
         # is lost with a worker that dies, and the tasks that need it are then cancelled.
         self.packed = packed

@@ -6,6 +6,9 @@ that records the generator's seed and configuration:
 * ``paper50``: fifty generated scenarios, as in the paper (its first is a cart, like section 3.2);
 * ``test50``: fifty more from another seed and the same generator settings, held out: the
   optimisers never see it (the robust preset scores its weight sets on it to measure overfitting);
+* ``test50b`` to ``test50e``: four more held-out suites of fifty, each from its own seed (6151,
+  7219, 8387, 9463: chosen once, never tuned) and the same generator settings, so that a finding
+  on held-out missions rests on more than one draw of fifty scenarios;
 * ``smoke``: four small scenarios, fast, for tests and demos;
 * ``cart``: the paper's cart example alone (also a suite of one).
 """
@@ -28,12 +31,16 @@ SCENARIO_SUFFIXES = (".yaml", ".yml", ".json")
 SUITES: dict[str, tuple[int, int, GeneratorConfig]] = {
     "paper50": (2013, 50, GeneratorConfig()),
     "test50": (5081, 50, GeneratorConfig()),
+    "test50b": (6151, 50, GeneratorConfig()),
+    "test50c": (7219, 50, GeneratorConfig()),
+    "test50d": (8387, 50, GeneratorConfig()),
+    "test50e": (9463, 50, GeneratorConfig()),
     "smoke": (7, 4, GeneratorConfig(team=(3, 4), parts=(3, 4), obstacles=(0, 3), dynamic=(0, 1), shapes=("chain", "tree", "star", "none"))),
 }
 
 
 #: Shipped suites held out for testing: no optimiser may train on them.
-HELD_OUT = ("test50",)
+HELD_OUT = ("test50", "test50b", "test50c", "test50d", "test50e")
 
 
 def held_out_hashes() -> dict[str, str]:

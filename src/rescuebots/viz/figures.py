@@ -25,7 +25,7 @@ def _save(fig: "plt.Figure", stem: Path, tight: bool = True, outside: bool = Fal
 
 
 def score_by_generation(stem: Path, histories: Sequence[Sequence[float]], best_index: int, *, validated: bool,
-                        title: str = "Figure 2: the GA's best score by generation") -> Path:
+                        title: str = "Figure 2: the GA's best score by generation", stopping: str = "") -> Path:
     """Figure 2: each GA run's score by generation, the run of Table 2 in bold.
 
     Args:
@@ -33,6 +33,7 @@ def score_by_generation(stem: Path, histories: Sequence[Sequence[float]], best_i
             ``validated``), or the generation's best training score (the paper's GA).
         best_index: The run of Table 2.
         validated: Which of the two the histories are (the axis and the note say it).
+        stopping: A line saying how the runs ended (e.g. how often the paper's stopping rule fired).
     """
     fig, ax = plt.subplots(figsize=(7.5, 4.4))
     for i, h in enumerate(histories):
@@ -48,58 +49,66 @@ def score_by_generation(stem: Path, histories: Sequence[Sequence[float]], best_i
     else:
         ax.set_ylabel("best suite score S of the generation\n(lower is better)")
         note = "each point is measured on that generation's own fresh trials (one per weight set): noise, not only progress"
-    ax.set_title(f"{title}\n{note}", fontsize=9)
+    ax.set_title(f"{title}\n{note}" + (f"\n{stopping}" if stopping else ""), fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     return _save(fig, stem, outside=True)
 
 
-def paired_scores(stem: Path, a: np.ndarray, b: np.ndarray, label_a: str, label_b: str, title: str) -> Path:
-    """Figures 3 to 5: two evaluations on the same trials, shown as pairs.
+def paired_scores(stem: Path, first: np.ndarray, second: np.ndarray, label_first: str, label_second: str, title: str, *,
+                  penalised_first: np.ndarray, penalised_second: np.ndarray, scenario_diff: np.ndarray,
+                  scenario_names: Sequence[str]) -> Path:
+    """Figures 3 to 5: two evaluations on the same trials, the finding's better side first.
 
-    Left, one point per trial (``a`` across, ``b`` up) on log axes, so that the penalty of a failed
-    mission does not flatten the rest; below the diagonal, ``b`` scored lower (better). Right, the
-    paired differences ``b - a`` on a symmetric log axis, with their median.
+    Left: the empirical distribution (ECDF) of the paired differences ``first - second`` in suite
+    score S, on a linear axis, over the trials in which neither side had a failed (penalised)
+    mission; the trials in which a penalty entered either side are counted apart in the legend (a
+    penalty moves S by tens of thousands and would hide every other difference). Right: the mean
+    paired difference in each scenario (the unit of inference), sorted, with zero marked.
+
+    Args:
+        first, second: Suite scores S by trial, shape (trials,); lower is better.
+        penalised_first, penalised_second: Whether some mission of the trial failed, (trials,).
+        scenario_diff: Per-scenario mean paired difference ``first - second`` (steps), (scenarios,).
+        scenario_names: The scenarios' names, (scenarios,).
     """
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    fig, (ax, hx) = plt.subplots(1, 2, figsize=(10, 4.6), gridspec_kw={"width_ratios": [1, 1.25]})
-    lo, hi = min(a.min(), b.min()) * 0.95, max(a.max(), b.max()) * 1.05
-    better = b < a
-    ax.plot(a[better], b[better], ".", ms=3, color="C0", label=f"{label_b} lower ({better.sum()} trials)")
-    ax.plot(a[~better], b[~better], ".", ms=3, color="C3", label=f"{label_b} not lower ({(~better).sum()} trials)")
-    ax.plot([lo, hi], [lo, hi], color="k", lw=0.8, label="equal")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlim(lo, hi)
-    ax.set_ylim(lo, hi)
-    from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter, NullLocator
-
-    ticks = sorted({float(f"{t:.2g}") for t in np.geomspace(lo, hi, 5)})
-    for axis in (ax.xaxis, ax.yaxis):
-        axis.set_major_locator(FixedLocator(ticks))
-        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
-        axis.set_minor_locator(NullLocator())
-        axis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel(f"first: {label_a}\nsuite score S (log)", fontsize=8)
-    ax.set_ylabel(f"second: {label_b}\nsuite score S (log)", fontsize=8)
-    ax.grid(alpha=0.3, which="both")
-    d = b - a
-    span = max(1.0, float(np.abs(d).max()))
-    edges = np.concatenate([-np.geomspace(span, 100, 12), np.linspace(-100, 100, 9)[1:-1], np.geomspace(100, span, 12)])
-    hx.hist(d, bins=np.unique(edges), color="0.55")
-    hx.set_xscale("symlog", linthresh=100)
-    med = float(np.median(d))
-    hx.axvline(0, color="k", lw=0.8)
-    hx.axvline(med, color="C1", lw=1.6, label=f"median difference {med:+,.0f}")
-    hx.set_xlabel("paired difference, second - first (symmetric log; < 0: second better)", fontsize=8)
-    hx.set_ylabel("trials")
-    hx.yaxis.get_major_locator().set_params(integer=True)
-    fig.suptitle(title, fontsize=10)
-    handles = ax.get_legend_handles_labels()[0] + hx.get_legend_handles_labels()[0]
-    labels = ax.get_legend_handles_labels()[1] + hx.get_legend_handles_labels()[1]
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.12, 1, 1))
+    a = np.asarray(first, dtype=np.float64)
+    b = np.asarray(second, dtype=np.float64)
+    pa, pb = np.asarray(penalised_first, dtype=bool), np.asarray(penalised_second, dtype=bool)
+    clean = ~(pa | pb)
+    fig, (ax, sx) = plt.subplots(1, 2, figsize=(10.5, 4.6), gridspec_kw={"width_ratios": [1.1, 1]})
+    d = np.sort((a - b)[clean])
+    if d.size:
+        ax.step(d, np.arange(1, d.size + 1) / d.size, where="post", color="C0", lw=1.6,
+                label=f"{d.size} trials without a failed mission on either side")
+        med = float(np.median(d))
+        ax.axvline(med, color="C1", lw=1.4, label=f"their median difference {med:+,.0f}")
+    ax.axvline(0, color="k", lw=0.8)
+    for n, what in ((int((pa & ~pb).sum()), "a failed mission on the first side only"),
+                    (int((pb & ~pa).sum()), "a failed mission on the second side only"),
+                    (int((pa & pb).sum()), "failed missions on both sides")):
+        ax.plot([], [], " ", label=f"{n} trials with {what} (not drawn)")
+    ax.set_xlabel("paired difference in S, first - second (steps; < 0: the first is better)", fontsize=8)
+    ax.set_ylabel("share of those trials at or below")
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", frameon=False)
+    sd = np.asarray(scenario_diff, dtype=np.float64)
+    order = np.argsort(sd, kind="stable")
+    y = np.arange(sd.size)
+    sx.barh(y, sd[order], color=["C0" if v < 0 else "C3" if v > 0 else "0.6" for v in sd[order]], height=0.8)
+    sx.axvline(0, color="k", lw=0.8)
+    if sd.size <= 60:
+        sx.set_yticks(y)
+        sx.set_yticklabels([scenario_names[i] for i in order], fontsize=5 if sd.size > 20 else 7)
+    else:
+        sx.set_yticks([])
+    sx.set_xlabel("mean paired difference in each scenario, first - second (steps)", fontsize=8)
+    sx.set_title(f"by scenario: first better in {int((sd < 0).sum())}, second in {int((sd > 0).sum())}, "
+                 f"equal in {int((sd == 0).sum())}", fontsize=8)
+    sx.grid(alpha=0.3, axis="x")
+    fig.suptitle(f"{title}\nfirst: {label_first}; second: {label_second}", fontsize=9)
+    fig.tight_layout()
     return _save(fig, stem, tight=False, outside=True)
 
 

@@ -113,7 +113,7 @@ def failures_figure(stem: Path, rows: Sequence[dict[str, Any]]) -> Path:
     lost = np.array([r["lost"] for r in rows])
     axes[1].errorbar(k, lost, yerr=[np.maximum(lost - np.array([r["lost_low"] for r in rows]), 0),
                                     np.maximum(np.array([r["lost_high"] for r in rows]) - lost, 0)], marker="o", capsize=3, color="C1")
-    axes[1].set_ylabel("time lost (median paired, steps)")
+    axes[1].set_ylabel("time lost per mission (mean paired, steps)")
     axes[2].plot(k, [r["effectiveness"] for r in rows], "o-", color="C2")
     axes[2].set_ylabel("effectiveness (1: fault-free)")
     for ax in axes:

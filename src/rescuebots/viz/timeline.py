@@ -19,6 +19,11 @@ from rescuebots.model.scenario import Scenario  # noqa: E402
 from rescuebots.viz.scene import STATE_COLOURS  # noqa: E402
 
 
+def _switch(conflicts: bool | list[str]) -> str:
+    """A result's conflict switch in words: on, off, or the decisions on."""
+    return "on" if conflicts is True else "off" if conflicts is False else ", ".join(conflicts) + " only"
+
+
 def draw_timeline(result: MissionResult, s: Scenario, out: Path) -> Path:
     """Draw the timeline of a traced mission to ``out`` (PNG)."""
     tr = result.trace
@@ -43,7 +48,7 @@ def draw_timeline(result: MissionResult, s: Scenario, out: Path) -> Path:
               [plt.Line2D([], [], marker="*", color="gold", mec="k", ls="", label="conflict decision")],
               fontsize=6, ncol=7, loc="upper center", bbox_to_anchor=(0.5, -0.02), frameon=False)
     a1.set_title(f"{s.name}: {'completed' if result.completed else 'not completed'} in {result.steps} steps "
-                 f"(seed {result.seed}, conflicts {'on' if result.conflicts else 'off'})", fontsize=9, pad=28)
+                 f"(seed {result.seed}, conflicts {_switch(result.conflicts)})", fontsize=9, pad=28)
     t = np.arange(result.steps + 1)
     for j, p in enumerate(s.parts):
         pr = tr.parts[:, j, 3].copy()

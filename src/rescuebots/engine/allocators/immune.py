@@ -4,10 +4,13 @@ A *call* (a part its finder cannot move, a robot waiting for helpers, a dropped 
 an in-bound competition) is answered by each capable, free robot with a *bid*: its equation-3
 cost. With conflicts on, a busy robot bids too when the called part costs it less than its own by
 equation 2 (in-process and aiding decisions), and a busy robot that senses a part cheaper than its
-own calls for it and bids (in-bound decision). Bids are resolved two steps after the call: a
-bidder wins when the capacity of the bids better than its own (lower cost, ties to the lower id)
-is below what the part needs, so the cheapest robots that together suffice win; the others are
-suppressed. A winner broadcasts a claim and goes (``help``); a busy winner first drops its part
+own calls for it and bids (in-bound decision). Each decision is on when its bit of ``c.conflicts``
+is (:func:`~rescuebots.engine.phases.common.decides`): a busy robot answers an aid call by the
+aiding bit, any other call by the in-process bit, and a busy winner drops its part by the bit of
+the decision its bid came from (``bd.origin``; a bid made while searching counts as in-process).
+Bids are resolved two steps after the call: a bidder wins when the capacity of the bids better
+than its own (lower cost, ties to the lower id) is below what the part needs, so the cheapest
+robots that together suffice win; the others are suppressed. A winner broadcasts a claim and goes (``help``); a busy winner first drops its part
 where it lies and announces it.
 
 Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): who answers a call
@@ -51,6 +54,7 @@ from rescuebots.engine.phases.common import (
     WAIT,
     angle,
     announce_free,
+    decides,
     detach,
     event,
     go_for,
@@ -110,9 +114,10 @@ def will_answer(r: int, j: int, jx: float, jy: float, sub: int, pj: float, dist:
     """
     go = False
     origin = CONF_INPROCESS
+    kind = CONF_AID if sub == CALL_AID else CONF_INPROCESS  # the decision a busy robot makes (MODEL.md 9)
     if rb.state[r] == SEARCH:
         go = True
-    elif c.conflicts and rb.state[r] != FAILED:
+    elif decides(c, kind) and rb.state[r] != FAILED:
         x = rb.x
         y = rb.y
         o1 = rb.target[r]
@@ -127,7 +132,7 @@ def will_answer(r: int, j: int, jx: float, jy: float, sub: int, pj: float, dist:
                   c.pload[o1], prio(r, o1, c, rb, pt), c.rcost[r], b1, True)
         if c2 < c1:
             go = True
-            origin = CONF_AID if sub == CALL_AID else CONF_INPROCESS
+            origin = kind
     return go, origin
 
 
@@ -191,7 +196,7 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
                 event(log, t, EV_SUPPRESS, r, j, bd.cost[r], 0.0)
             continue
         if rb.state[r] != SEARCH:
-            if not c.conflicts or rb.target[r] == j:
+            if not decides(c, bd.origin[r]) or rb.target[r] == j:  # the decision its bid came from
                 continue
             _drop(r, rb.target[r], j, nb, t, c, rb, bd, pt, cm, sc, count, log)
         go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)

@@ -20,7 +20,7 @@ implements its part of the five; another policy is a new module and one more bra
 Policies (MODEL.md 15):
 
 - ``immune`` (:mod:`~rescuebots.engine.allocators.immune`): the paper's protocol, bids and
-  suppression, and with conflicts on the three conflict decisions;
+  suppression, and with conflicts on the three conflict decisions (each switchable: ``protocol.conflicts``);
 - ``greedy`` (:mod:`~rescuebots.engine.allocators.greedy`): each free robot takes the known part
   it can reach soonest; heavy parts gather helpers first-come; a busy robot never leaves its task
   (the conflict switch does not apply, and no aid is called for);

@@ -12,6 +12,7 @@ import math
 import numpy as np
 from numba import njit
 
+from rescuebots.model.scenario import CONFLICT_DECISIONS
 from rescuebots.model.taskgraph import deliver as deliver_node
 
 # Robot states.
@@ -48,9 +49,9 @@ CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
  EV_LEAVE, EV_LOST) = range(15)
 EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver", "priority", "conflict", "fail", "recover", "suppress",
                "leave", "lost")
-# Conflict kinds (value of EV_CONFLICT).
+# Conflict kinds (value of EV_CONFLICT); decision ``k`` is bit ``1 << k`` of ``c.conflicts`` (:func:`decides`).
 CONF_INPROCESS, CONF_INBOUND, CONF_AID = 0, 1, 2
-CONFLICT_NAMES = ("in-process", "in-bound", "aiding")
+CONFLICT_NAMES = CONFLICT_DECISIONS  # ("in-process", "in-bound", "aiding"): the scenario format's names, one place
 # Counters.
 # ``C_DEADLOCK`` and ``C_UNFOUND`` describe how a mission that did not complete ended (see .phases.outcome).
 (C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
@@ -77,6 +78,14 @@ NMF = 9
 # ``SC_BINNED``: 1 + the ``SC_LYINGVER`` at which the parts were last binned on their grid (0: never).
 SC_T, SC_DONE, SC_LYINGVER, SC_CUR, SC_BINNED = range(5)
 NSC = 5
+
+
+@njit(cache=True, inline="always")
+def decides(c, kind: int) -> bool:
+    """Whether the mission makes conflict decision ``kind`` (``CONF_*``, MODEL.md 9): its bit of the
+    mask ``c.conflicts`` (the run's switch and the scenario's ``protocol.conflicts``; 0 under a policy
+    other than immune)."""
+    return ((c.conflicts >> kind) & 1) != 0
 
 
 @njit(cache=True, inline="always")

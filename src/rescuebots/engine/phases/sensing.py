@@ -7,7 +7,7 @@ it senses goes on the map it acts on: the team's pooled map (``communication.kno
 its own, which it tells the others of by map updates (``own``, MODEL.md 14); with ``own`` a robot
 near the goal also sees the deliveries there (:func:`see_goal`). A part a robot cannot move is broadcast as a call (at most once per
 ``recall_interval``); a searching robot goes for the part it senses that costs it least (equation
-3); a busy one, with conflicts on, weighs a sensed part on its way against its own (the in-bound
+3); a busy one, with the in-bound decision on, weighs a sensed part on its way against its own (the in-bound
 decision, :func:`rescuebots.engine.phases.allocation.inbound`; on its way: :func:`on_the_way`).
 
 Both looks are skipped, with the same outcome, while nothing sensable can have come into range:
@@ -25,6 +25,7 @@ from numba import njit
 from rescuebots.engine.phases.allocation import compete, found_by_search, saw, sensed_cost
 from rescuebots.engine.phases.common import (
     CALL_FOUND,
+    CONF_INBOUND,
     EV_CALL,
     EV_FOUND,
     LYING,
@@ -34,6 +35,7 @@ from rescuebots.engine.phases.common import (
     SEARCH,
     WAIT,
     angle,
+    decides,
     event,
     hyp,
     learn_delivery,
@@ -216,7 +218,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
         if st == SEARCH:
             cst = sensed_cost(r, j, dist, theta, c, pt)
         else:
-            if not c.conflicts or bd.part[r] >= 0 or st == WAIT or t - rb.announced_at[r, j] < c.recall:
+            if not decides(c, CONF_INBOUND) or bd.part[r] >= 0 or st == WAIT or t - rb.announced_at[r, j] < c.recall:
                 continue
             if not on_the_way(r, ddx, ddy, dist, c, rb, pt):
                 continue

@@ -8,7 +8,7 @@ turning no faster than its slowest-turning pusher; the pushers stay where they t
 would hit debris where the part could go walks round the rim toward the part's back while the part
 waits (:func:`_reseat`). A pusher whose own speed is then below ``difficulty_threshold``
 of its maximum pushes with difficulty (MODEL.md 4: a fast robot held back by a slow partner, or a
-part too heavy or awkward for the team's capacity); with conflicts on, when more capacity would
+part too heavy or awkward for the team's capacity); with the aiding decision on, when more capacity would
 speed the part up (capacity below weight x effort), the lowest-id pusher calls for aid, at most
 every ``aid_interval`` steps, for the capacity missing to full speed. Helpers that come attach
 while the aid call is open and the capacity is short of weight x effort. A part whose centre enters
@@ -25,6 +25,7 @@ from numba import njit
 
 from rescuebots.engine.phases.common import (
     CALL_AID,
+    CONF_AID,
     C_AIDS,
     C_DELIVERIES,
     DELIVERED,
@@ -41,13 +42,14 @@ from rescuebots.engine.phases.common import (
     SC_LYINGVER,
     SEARCH,
     WAIT,
+    decides,
     event,
     field_row,
     hyp,
     learn_delivery,
     map_of,
-    post_call,
     post_at,
+    post_call,
 )
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
@@ -302,7 +304,7 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, mb, log):
         v = vmin * min(1.0, ratio)
         if ratio >= 1.0:
             pt.aid_open[j] = False
-        elif v < c.thr * vmax and c.conflicts and t - pt.last_aid[j] >= c.aid_every:
+        elif v < c.thr * vmax and decides(c, CONF_AID) and t - pt.last_aid[j] >= c.aid_every:
             # a pusher pushes with difficulty (its speed below the threshold of its own maximum: the
             # fastest pusher's first) and more capacity would speed the part up: the lead calls for aid
             _aid(j, lead, capsum, t, nb, c, rb, pt, cm, count, log)
