@@ -685,7 +685,9 @@ def _write_report(data: ReportData, tmp: Path) -> None:
              "has a 95% interval from a two-level bootstrap (scenarios, then trials within them) below zero, and the signed-rank test "
              "across scenarios (of the per-scenario mean differences) gives p < 0.05 after a Holm correction over the report's "
              f"{n_tests} tests; *reversed* when both say the second side is better; *no* otherwise. Each cell: the call, the mean "
-             "paired difference in S with its interval, the Holm-adjusted p.", "", md["paper"], "",
+             "paired difference in S with its interval, the Holm-adjusted p."
+             + (f" On the held-out suites pooled, S sums over all their {len(data.names(POOLED))} scenarios, so its differences are "
+                "on that larger scale." if POOLED in data.finding_tags else ""), "", md["paper"], "",
              "## The scale of S, and Table 3 beside the paper's", ""]
     text += _scale_text(data)
     text += ["The paper's Table 3 gives the median, mean and standard deviation of its fifteen GA runs' best scores; ours per "
