@@ -339,3 +339,37 @@ def test_all_ties_and_nothing_completed():
     assert g["completion_a"] == 0.0 and g["mcnemar_p"] == 1.0
     with pytest.raises(ValueError):
         paired_finding(a, noisy_pair(16, trials=20)[0])
+
+
+def test_the_holm_leave_one_out_names_only_scenarios_that_would_change_the_call():
+    """After the correction, a scenario is named when leaving it out changes the call: a finding
+    that holds only thanks to one scenario names it; a finding of no difference whose mean merely
+    changes sign names nothing."""
+    import numpy as np
+
+    from rescuebots.experiment import stats
+
+    rng = np.random.default_rng(3)
+    T, K = 30, 12
+    base = rng.integers(400, 600, (T, K)).astype(np.int64)
+    done = np.ones((T, K), dtype=bool)
+    # a: better by 20 steps in every scenario: holds, and no single scenario decides it
+    spread = stats.paired_finding({"scores": base - 20, "steps": base - 20, "done": done}, {"scores": base, "steps": base, "done": done},
+                                  names=[f"s{k}" for k in range(K)], n_boot=200)
+    # b: tiny noise around zero: no difference; leaving a scenario out may flip the mean's sign
+    noise = base + rng.integers(-1, 2, (T, K))
+    null = stats.paired_finding({"scores": noise, "steps": noise, "done": done}, {"scores": base, "steps": base, "done": done},
+                                names=[f"s{k}" for k in range(K)], n_boot=200)
+    family = [spread, null]
+    q = stats.holm([f["scenario_p"] for f in family])
+    stats.holm_leave_one_out(family, q)
+    assert stats.call(spread, q[0]) == "a better" and spread["leave_one_out"]["flip_names"] == []
+    assert stats.call(null, q[1]) == "no difference" and null["leave_one_out"]["flip_names"] == []
+    # c: the same as a, in six scenarios only: at the threshold, leaving one of them out loses it
+    half = base.copy()
+    half[:, :6] -= 20
+    hinge = stats.paired_finding({"scores": half, "steps": half, "done": done}, {"scores": base, "steps": base, "done": done},
+                                 names=[f"s{k}" for k in range(K)], n_boot=200)
+    stats.holm_leave_one_out([hinge], [hinge["scenario_p"]])
+    assert stats.call(hinge, hinge["scenario_p"]) == "a better"
+    assert set(hinge["leave_one_out"]["flip_names"]) == {f"s{k}" for k in range(6)}

@@ -591,8 +591,10 @@ def holm_leave_one_out(findings: Sequence[dict[str, Any]], p_adjusted: Sequence[
     :func:`paired_finding` checks each scenario left out against ``alpha``; in a family of tests
     the call uses the Holm-adjusted p. For a finding whose raw scenario p is ``p`` and adjusted
     ``q``, the raw p that would give ``q = alpha`` is ``alpha * p / q``: that is the threshold its
-    leave-one-out check uses here, so a scenario is named only when leaving it out changes the
-    direction of the mean, or moves the finding across its Holm threshold.
+    leave-one-out check uses here. A scenario is named only when leaving it out would change the
+    call: a significant finding that loses its significance or the direction of its mean, or a
+    finding of no difference that becomes significant (a mean that only changes sign while
+    nothing is significant changes no call).
 
     Args:
         findings: Dicts of :func:`paired_finding` (uses ``scenario_effects``, ``names``,
@@ -603,7 +605,17 @@ def holm_leave_one_out(findings: Sequence[dict[str, Any]], p_adjusted: Sequence[
     for f, q in zip(findings, p_adjusted):
         p = float(f["scenario_p"])
         threshold = alpha * p / float(q) if np.isfinite(q) and q > 0 else alpha
-        f["leave_one_out"] = _leave_one_out_effects(np.asarray(f["scenario_effects"]), f.get("names"), threshold)
+        lo = _leave_one_out_effects(np.asarray(f["scenario_effects"]), f.get("names"), threshold)
+        # only what would change the call: a significant finding that loses its significance or
+        # its direction; a finding of no difference that becomes significant
+        scale = float(np.abs(np.asarray(f["scenario_effects"], dtype=np.float64)).sum())
+        if lo["significant"]:
+            keep = [k for k in lo["flips"] if lo["p"][k] >= threshold or _direction(lo["scaled_mean"][k], scale) != lo["direction"]]
+        else:
+            keep = [k for k in lo["flips"] if lo["p"][k] < threshold]
+        lo["flips"] = keep
+        lo["flip_names"] = [str(f["names"][k]) for k in keep] if f.get("names") is not None else []
+        f["leave_one_out"] = lo
         f["leave_one_out_alpha"] = threshold
 
 
