@@ -89,6 +89,22 @@ def ro_disk(tmpfs):
     return tmpfs("8m", "media", "reading a store on read-only media is")
 
 
+def _has_evaluations(path) -> bool:
+    """Whether the store at ``path`` (being written by another process) holds a committed evaluation."""
+    import sqlite3
+
+    if not path.with_name(path.name + "-wal").exists():
+        return False
+    try:
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=1)
+        try:
+            return con.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0] > 0
+        finally:
+            con.close()
+    except sqlite3.Error:
+        return False
+
+
 def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys):
     from tests.cli.test_outputs import TINY_PRESET
 
@@ -98,14 +114,15 @@ def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys)
     # and a store whose writer was killed (its write-ahead log still beside it): a reproduction
     # whose evaluations would run for hours, killed once it has committed some of them
     long = tmp_path / "long.yaml"
-    long.write_text("base: quick\nga_runs: 1\npopulation: 4\nmax_generations: 2\nfinal_trials: 1000000\nchunk_trials: 20\n")
+    long.write_text("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\nmax_generations: 2\n"
+                    "final_trials: 1000000\nchunk_trials: 20\n")
     killed = ro_disk / "killed.db"
     proc = subprocess.Popen([sys.executable, "-m", "rescuebots.cli.main", "reproduce", "--preset", str(long), "--store", str(killed),
                              "--out", str(tmp_path / "never")], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 300
-    while time.time() < deadline and proc.poll() is None and not killed.with_name("killed.db-wal").exists():
-        time.sleep(0.05)
-    time.sleep(2.0)
+    while time.time() < deadline and proc.poll() is None and not _has_evaluations(killed):
+        time.sleep(0.1)  # until the writer has committed some of its evaluations (not only opened the store)
+    time.sleep(1.0)
     assert proc.poll() is None, "the long reproduction ended before it could be killed"
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
