@@ -10,7 +10,8 @@ import pytest
 
 from rescuebots.cli.main import main
 
-TINY_PRESET = "base: quick\nga_runs: 1\npopulation: 4\nmax_generations: 2\nfinal_trials: 4\nchunk_trials: 4\n"
+TINY_PRESET = ("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\nmax_generations: 2\n"
+               "final_trials: 4\nchunk_trials: 4\n")
 
 
 def digest(folder):

@@ -234,7 +234,10 @@ def test_a_stored_regime_this_version_does_not_know_is_refused_not_guessed(tmp_p
 def test_the_regime_option_and_key_choose_what_runs_and_unknown_ones_are_refused(tmp_path, capsys):
     from rescuebots.experiment.reproduce import load_preset
 
-    assert load_preset("paper")["regime"] == ["paper", "extended"] and load_preset("paper", "extended")["regime"] == ["extended"]
+    from rescuebots.experiment.reproduce import PRESETS
+
+    assert PRESETS["paper"]["regime"] == PRESETS["quick"]["regime"] == ["paper", "extended"]  # the paper's regime first
+    assert load_preset("quick")["regime"] == ["paper", "extended"] and load_preset("quick", "extended")["regime"] == ["extended"]
     f = tmp_path / "p.yaml"
     f.write_text("base: quick\nregime: paper\n")
     assert load_preset(str(f))["regime"] == ["paper"]

@@ -66,7 +66,8 @@ def test_a_full_disk_gives_a_clear_error_and_an_intact_store(small_disk):
 def test_a_read_only_output_folder_gives_a_clear_error_and_leaves_the_store_unharmed(small_disk, tmp_path, capsys):
     db = tmp_path / "s.db"
     preset = tmp_path / "tiny.yaml"
-    preset.write_text("base: quick\nga_runs: 1\npopulation: 4\nmax_generations: 2\nfinal_trials: 4\nchunk_trials: 4\n")
+    preset.write_text("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\nmax_generations: 2\n"
+                      "final_trials: 4\nchunk_trials: 4\n")
     subprocess.run(["mount", "-o", "remount,ro", str(small_disk)], check=True)
     code = main(["reproduce", "--preset", str(preset), "--out", str(small_disk / "report"), "--store", str(db)])
     err = capsys.readouterr().err

@@ -121,7 +121,8 @@ COMMANDS = {
 def store(tmp_path_factory):
     """A finished tiny reproduction (the report's and the export's input; only read)."""
     d = tmp_path_factory.mktemp("store")
-    (d / "tiny.yaml").write_text("base: quick\nga_runs: 1\npopulation: 4\nmax_generations: 2\nfinal_trials: 4\nchunk_trials: 4\n")
+    (d / "tiny.yaml").write_text("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\n"
+                                 "max_generations: 2\nfinal_trials: 4\nchunk_trials: 4\n")
     assert main(["reproduce", "--preset", str(d / "tiny.yaml"), "--out", str(d / "report"), "--store", str(d / "s.db")]) == 0
     return d / "s.db"
 
