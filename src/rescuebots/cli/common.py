@@ -74,12 +74,6 @@ def default_store(out: Any) -> Any:
 DEFAULT_REGIME = "extended"
 
 
-def _regimes_help() -> str:
-    from rescuebots.scenarios.regimes import get_regime, regime_names
-
-    return "; ".join(get_regime(n).describe() for n in regime_names())
-
-
 def regime_option(file_key: str | None = None) -> Any:
     """The ``--regime`` option every command that runs missions shares.
 
@@ -94,27 +88,11 @@ def regime_option(file_key: str | None = None) -> Any:
     """
     import typer
 
-    _add_help_list("{regimes}", _regimes_help)
     what = "The regime every scenario runs in (MODEL.md 17), over what its file says: {regimes}."
     if file_key is None:
         return typer.Option(DEFAULT_REGIME, "--regime", callback=check_regime, help=what)
     return typer.Option(None, "--regime", callback=check_regime, show_default=False,
                         help=f"{what} Overrides the {file_key}'s regime: key [default: that key, else {DEFAULT_REGIME}].")
-
-
-def _add_help_list(token: str, make: Any) -> None:
-    """Add ``token`` to the lists the command line's help fills in when it is shown
-    (:data:`rescuebots.cli.main.HELP_LISTS`; also that of ``python -m rescuebots.cli.main``)."""
-    found = False
-    for name in ("rescuebots.cli.main", "__main__"):
-        lists = getattr(sys.modules.get(name), "HELP_LISTS", None)
-        if isinstance(lists, dict):
-            lists.setdefault(token, make)
-            found = True
-    if not found:
-        from rescuebots.cli import main
-
-        main.HELP_LISTS.setdefault(token, make)
 
 
 def check_regime(value: str | None) -> str | None:

@@ -46,9 +46,15 @@ def _studies() -> str:
     return ", ".join(names)
 
 
+def _regimes() -> str:
+    from rescuebots.scenarios.regimes import get_regime, regime_names
+
+    return "; ".join(get_regime(n).describe() for n in regime_names())
+
+
 #: Lists in the help drawn from the registries when the help is shown (the engine's allocation
-#: policies, a comparison's arms, the shipped studies), so they are never out of date.
-HELP_LISTS = {"{policies}": _policies, "{arms}": _arms, "{studies}": _studies}
+#: policies, a comparison's arms, the shipped studies, the regimes), so they are never out of date.
+HELP_LISTS = {"{policies}": _policies, "{arms}": _arms, "{studies}": _studies, "{regimes}": _regimes}
 
 
 def fill_help(text: str | None) -> str | None:

@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from rescuebots.cli.common import console
+from rescuebots.cli.common import console, regime_option
 
 
 def reproduce(
@@ -16,9 +16,7 @@ def reproduce(
     store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the reproduction stored in --store."),
     dask: Optional[str] = typer.Option(None, "--dask", help="A Dask scheduler address (tcp://HOST:PORT), or 'local'."),
-    regime: Optional[str] = typer.Option(None, "--regime", help="Run only this regime (paper: robots wait for helpers for ever, the "
-                                                                 "paper's protocol; extended: our defaults); default: the preset's "
-                                                                 "(paper and quick run both, paper first)."),
+    regime: Optional[str] = regime_option("preset"),
 ) -> None:
     """Run the paper's six-step experiment into the store, in each regime of the preset, then
     write its report from the store."""
