@@ -46,7 +46,7 @@ def test_every_table_and_figure_is_written_and_the_oracle_is_marked_an_upper_bou
     assert "Mann-Whitney" not in text and "Cliff" not in text
     results = rows(d / "report" / "tables" / "results.csv")
     oracle = [r for r in results[1:] if r[1].startswith("oracle")]
-    assert oracle and all(r[1] == "oracle (upper bound)" for r in oracle)
+    assert oracle and all(r[1] == "oracle (full information)" for r in oracle)
     assert len(results) - 1 == len(ARMS) * 4  # every arm under every condition
 
 
@@ -62,7 +62,7 @@ def test_each_arm_is_compared_with_the_reference_paired_and_holm_corrected(tiny)
     raw, adjusted = (np.array([float(r[col[k]]) for r in body]) for k in ("signed-rank p across scenarios", "Holm-adjusted p"))
     assert np.all(adjusted >= raw) and np.allclose(adjusted, stats.holm(raw), rtol=1e-2)
     for r in body:
-        label, arm = r[0], r[1].removesuffix(" (upper bound)")
+        label, arm = r[0], r[1].removesuffix(" (full information)")
         a, b = ({k: data.missions[(x, label)][k] for k in ("scores", "steps", "done")} for x in (arm, REFERENCE))
         want = stats.paired_finding(a, b, names=data.names, seed=TINY["seed"])
         assert r[col["signed-rank p across scenarios"]] == f"{want['scenario_p']:.3g}", (label, arm)

@@ -24,7 +24,8 @@ def compare(
     communication ranges, into the store; then write the report.
 
     The arms: {arms}. The immune protocol runs with the intuitive and with the GA weights; the oracle knows every
-    part, an upper bound rather than a competitor. Every arm runs in one regime (the preset's regime: key, or
+    part and the map from the start (full information: neither optimal nor a bound; the report sets every arm against
+    the scenarios' lower bounds). Every arm runs in one regime (the preset's regime: key, or
     --regime), which the store records and the report names."""
     from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
     from rescuebots.experiment.compare import load_compare_preset, run_compare

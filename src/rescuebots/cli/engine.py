@@ -18,9 +18,10 @@ from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
 ALLOCATOR_HELP = ("The allocation policy: immune (the paper's protocol); greedy (each free robot takes the known part it "
-                  "reaches soonest); auction (sequential single-item auction, announce-bid-award); cbba (consensus-based bundle "
-                  "algorithm, bundles of protocol.bundle_length); oracle (centralised, "
-                  "omniscient optimal matching: an upper bound, not a competitor). All but immune ignore the weights and "
+                  "reaches soonest); auction (MURDOCH-style single-item auction, announce-bid-award); cbba (consensus-based bundle "
+                  "algorithm, bundles of protocol.bundle_length); oracle (full information: "
+                  "centralised, knows every part and the map, matches free robots to parts by travel time; neither optimal nor "
+                  "a bound: see 'rescuebots scenarios bound'). All but immune ignore the weights and "
                   "--no-conflicts.")
 
 
@@ -30,10 +31,10 @@ def allocator_option() -> typer.models.OptionInfo:
 
 
 def allocator_label(name: str) -> str:
-    """A policy's name as printed: the oracle is marked as the upper bound it is."""
+    """A policy's name as printed: the oracle is marked as the full-information reference it is."""
     from rescuebots.engine.kernel import UPPER_BOUNDS
 
-    return f"{name} (an upper bound: it knows every part)" if name in UPPER_BOUNDS else name
+    return f"{name} (full information: it knows every part)" if name in UPPER_BOUNDS else name
 
 
 def _check_allocator(value: str) -> str:

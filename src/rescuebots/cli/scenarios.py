@@ -1,4 +1,4 @@
-"""``rescuebots scenarios ...``: list, export, validate, generate, show and schema."""
+"""``rescuebots scenarios ...``: list, export, validate, generate, show, bound and schema."""
 
 from __future__ import annotations
 
@@ -141,6 +141,36 @@ def show(
     for p in s.parts:
         console.print(f"  {p.id:<14} needs {p.capability:<6} weight {p.weight:<5g} effort {p.effort:<5g} at ({p.position[0]:g}, {p.position[1]:g})"
                       + (f"  connects to {', '.join(nb[p.id])}" if nb[p.id] else ""))
+
+
+@app.command("bound")
+def bound(
+    spec: str = typer.Argument(..., help="A scenario (file, 'cart' or a shipped scenario's name) or a suite (a shipped suite's name or a folder)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the bounds as JSON."),
+) -> None:
+    """A lower bound on the steps of any mission on a scenario, whatever the policy (see rescuebots.scenarios.bound)."""
+    from rescuebots.scenarios.bound import mission_bound
+    from rescuebots.scenarios.library import load_named_scenario, load_suite, shipped_suites
+
+    is_suite = spec in shipped_suites() and spec != "cart" or Path(spec).is_dir()
+    scenarios = load_suite(spec).scenarios if is_suite else [load_named_scenario(spec)]
+    bounds = [mission_bound(s) for s in scenarios]
+    if as_json:
+        print_json([b.to_dict() for b in bounds] if is_suite else bounds[0].to_dict())
+        return
+    for b in bounds:
+        steps = "none (a part no coalition moves)" if math.isinf(b.steps) else f"{b.steps:,.0f} steps"
+        note = "" if b.feasible else f"; beyond the step limit {b.step_limit:,}: no mission completes"
+        console.print(f"{b.scenario}: no mission ends before {steps} (set by part {b.binding}){note}", markup=False)
+        if not is_suite:
+            for pid, v in b.parts.items():
+                console.print(f"  {pid:<14} first move at step {b.first_move[pid]:,.0f} at the earliest, delivered at step {v:,.0f} at the earliest",
+                              markup=False)
+    if is_suite:
+        finite = [b.steps for b in bounds if not math.isinf(b.steps)]
+        console.print(f"{spec}: {len(bounds)} scenarios; bound {min(finite):,.0f} to {max(finite):,.0f} steps, "
+                      f"summed over the suite {sum(finite):,.0f} (a lower bound on S for a trial that completes every mission)",
+                      markup=False)
 
 
 @app.command("schema")

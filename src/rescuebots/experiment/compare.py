@@ -37,9 +37,11 @@ ARMS: dict[str, tuple[str, str, str]] = {
     "immune-ga": ("immune", "ga", "the paper's protocol, its best GA weights (the setting ga_weights: by default paper-ga, the paper's "
                                   "own Table 2; a weights file from `rescuebots optimize` for yours), conflict resolution"),
     "greedy": ("greedy", "intuitive", "each free robot takes the known part it reaches soonest"),
-    "auction": ("auction", "intuitive", "sequential single-item auction: announce, bid, award, with coalitions"),
+    "auction": ("auction", "intuitive", "MURDOCH-style single-item auction (Gerkey and Mataric 2002): announce, bid, award, "
+                                        "one auction per auctioneer at a time, with coalitions"),
     "cbba": ("cbba", "intuitive", "consensus-based bundle algorithm (bundles of protocol.bundle_length), with coalition slots"),
-    "oracle": ("oracle", "intuitive", "centralised, omniscient optimal matching: an UPPER BOUND, not a competitor"),
+    "oracle": ("oracle", "intuitive", "full information: centralised, knows every part and the whole map from the start, and "
+                                      "matches free robots to parts by travel time (myopic); neither optimal nor a bound"),
 }
 #: The arm every other is measured against.
 REFERENCE = "immune-intuitive"

@@ -25,6 +25,7 @@ from rescuebots.experiment import stats
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
 from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust, unfinished,
                                           wall_text, write_table)
+from rescuebots.scenarios.bound import suite_bounds
 from rescuebots.store import Store
 
 #: The presets whose report opens with the warning that it is a smoke test, not a result.
@@ -41,6 +42,7 @@ class CompareData:
     missions: dict[tuple[str, str], dict[str, np.ndarray]] = field(default_factory=dict)
     wall: dict[tuple[str, str], float] = field(default_factory=dict)
     robots: np.ndarray = field(default_factory=lambda: np.zeros(0))  # robots per scenario
+    bounds: np.ndarray = field(default_factory=lambda: np.zeros(0))  # each scenario's lower bound on a mission's steps
     names: list[str] = field(default_factory=list)  # the suite's scenarios, in order
     wall_s: float = 0.0
     sessions: int = 0
@@ -59,6 +61,7 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     suite = store.suite(settings["suite_hash"])
     data.robots = np.array([len(sc.robots) for sc in suite], dtype=np.int64)
     data.names = [sc.name for sc in suite]
+    data.bounds = suite_bounds(suite)
     chunks: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for c in store.comparison_chunks(key):
         chunks.setdefault((c["arm"], c["condition"]), []).append(c)
@@ -96,7 +99,7 @@ _AGAINST = {"first better": "better", "second better": "worse", "no difference":
 
 
 def _name(arm: str) -> str:
-    return f"{arm} (upper bound)" if ARMS[arm][0] == "oracle" else arm
+    return f"{arm} (full information)" if ARMS[arm][0] == "oracle" else arm
 
 
 # --- the family of tests ------------------------------------------------------------------------
@@ -157,6 +160,25 @@ def results(data: CompareData, family: list[Finding]) -> list[dict[str, Any]]:
                          "high": hi, "mean": mean[0], "mean_low": mean[1], "mean_high": mean[2],
                          "completed": float(m["done"].mean()), "messages": float(m["messages"].sum(axis=1).mean()),
                          "bytes": float(m["bytes"].sum(axis=1).mean()), "finding": f})
+    return rows
+
+
+def bound_gaps(data: CompareData) -> list[dict[str, Any]]:
+    """Per condition and arm, the completed missions' steps against their scenario's lower bound
+    (:mod:`rescuebots.scenarios.bound`): median and mean of steps / bound, the closest any came, and
+    how many took fewer steps than the bound (none can; a count above zero is a bug, and the report
+    says so)."""
+    rows = []
+    for cond in conditions(data.settings):
+        for arm in data.settings["arms"]:
+            m = data.missions[(arm, cond.label)]
+            done = m["done"].astype(bool)
+            ratio = (m["steps"] / data.bounds[None, :])[done]
+            below = int((m["steps"][done] < np.broadcast_to(data.bounds, m["steps"].shape)[done]).sum())
+            rows.append({"condition": cond.label, "arm": arm, "completed": int(done.sum()), "missions": int(done.size),
+                         "median": float(np.median(ratio)) if ratio.size else float("nan"),
+                         "mean": float(ratio.mean()) if ratio.size else float("nan"),
+                         "closest": float(ratio.min()) if ratio.size else float("nan"), "below": below})
     return rows
 
 
@@ -238,6 +260,12 @@ def _write(data: CompareData, tmp: Path) -> None:
     md_results = write_table(tmp / "tables" / "results", header, body)
     md_paired = write_table(tmp / "tables" / "comparisons", ["condition", "first (the policy)", "second (the reference)"]
                             + FINDING_HEADER[5:], [[f.tag, _name(f.first), f.second, *finding_cells(f)] for f in family])
+    gaps = bound_gaps(data)
+    md_bound = write_table(tmp / "tables" / "bound", ["condition", "policy", "missions completed", "steps / bound: median", "mean",
+                                                       "closest to the bound", "missions below the bound"],
+                           [[g["condition"], _name(g["arm"]), f"{g['completed']:,} of {g['missions']:,}", round(g["median"], 2),
+                             round(g["mean"], 2), round(g["closest"], 2), g["below"]] for g in gaps])
+    n_below = sum(g["below"] for g in gaps)
     sp = speeds(data)
     md_speed = write_table(tmp / "tables" / "speed", ["policy", "robot-steps per second"], [[_name(a), round(v)] for a, v in sp.items()])
     arms_md = write_table(tmp / "tables" / "arms", ["arm", "policy", "weights", "what it is"],
@@ -261,8 +289,9 @@ def _write(data: CompareData, tmp: Path) -> None:
             f"{', '.join('global' if r is None else f'{r:g}' for r in s['ranges'])}; {wall}; "
             f"versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
             "The suite score S of a trial is the sum of its missions' scores (steps to deliver every part, or the penalty); "
-            "lower is better. The oracle knows every part and sends no messages: it is an upper bound on what allocation "
-            "can do in this world, not a competitor.", "",
+            "lower is better. The oracle is the full-information reference: it knows every part and the whole map from the "
+            "start, sends no messages and matches free robots to parts by travel time; it skips the search the others must "
+            "do, and it is neither optimal nor a bound. The bound is below (*Against the bound*).", "",
             "Every comparison is **paired**: each arm runs the same missions as the reference arm, "
             f"{REFERENCE}, under each condition (the same scenarios, seed and trials: common random numbers), and is compared "
             "with it mission by mission. **The unit of inference is the scenario**: the suite is a sample of scenarios, and a "
@@ -289,6 +318,18 @@ def _write(data: CompareData, tmp: Path) -> None:
             "fewer than 25 missions differ); the ratio of steps on the missions both sides complete (geometric mean, two-level "
             "interval; below 1: the arm is faster); and the scenarios without which the call would flip (leave-one-scenario-out).",
             "", md_paired, "",
+            "## Against the bound", "",
+            "No mission of any policy can end before its scenario's lower bound (`rescuebots scenarios bound`; "
+            "`rescuebots/scenarios/bound.py` proves it): for each part, the earliest step at which capable robots of enough "
+            "capacity could all reach it going straight at full speed, plus the fewest steps the fastest coalition able to "
+            "move it could push it straight to the goal; the mission's bound is its slowest part's. It knows everything and "
+            "ignores debris, search, agreement and that a robot pushes one part at a time, so a policy's distance from it "
+            "measures all of those together, not allocation alone. Per condition and arm, over the completed missions: "
+            f"steps divided by the bound (median, mean, and the closest any mission came). The suite's bounds sum to "
+            f"{data.bounds.sum():,.0f} steps (from {data.bounds.min():,.0f} to {data.bounds.max():,.0f} a mission). "
+            + ("No mission took fewer steps than its bound." if n_below == 0 else
+               f"**{n_below} missions took fewer steps than their bound: the bound or the engine is wrong; report it.**"), "",
+            md_bound, "",
             "## Speed", "", "Robot-steps simulated per second of wall time over this run, on every core of the machine that ran it.",
             "", md_speed, "",
             "## Figures", "", f"![Median S against message loss](figures/{f1.name})", "",

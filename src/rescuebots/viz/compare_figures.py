@@ -18,9 +18,9 @@ def score_against_loss(stem: Path, rows: Sequence[dict[str, Any]], arms: Sequenc
             x = [100 * r["loss"] for r in rs]
             y = [r["median"] for r in rs]
             err = [[r["median"] - r["low"] for r in rs], [r["high"] - r["median"] for r in rs]]
-            bound = arm.startswith("oracle")
-            ax.errorbar(x, y, yerr=err, marker="o", ms=4, capsize=3, color=f"C{k}", ls="--" if bound else "-",
-                        label=f"{arm} (upper bound)" if bound else arm)
+            full_info = arm.startswith("oracle")
+            ax.errorbar(x, y, yerr=err, marker="o", ms=4, capsize=3, color=f"C{k}", ls="--" if full_info else "-",
+                        label=f"{arm} (full information)" if full_info else arm)
         ax.set_title("global messaging" if crange is None else f"communication range {crange:g}", fontsize=10)
         ax.set_xlabel("message loss (%)")
         ax.set_xticks([100 * v for v in losses])
@@ -36,7 +36,7 @@ def messages_against_score(stem: Path, rows: Sequence[dict[str, Any]], arms: Seq
     for k, arm in enumerate(arms):
         rs = [r for r in rows if r["arm"] == arm]
         ax.scatter([r["messages"] / n_scenarios for r in rs], [r["median"] for r in rs], color=f"C{k}", s=22,
-                   marker="x" if arm.startswith("oracle") else "o", label=f"{arm} (upper bound)" if arm.startswith("oracle") else arm)
+                   marker="x" if arm.startswith("oracle") else "o", label=f"{arm} (full information)" if arm.startswith("oracle") else arm)
     ax.set_xlabel("messages broadcast per mission")
     ax.set_ylabel("median suite score S")
     ax.set_title("What the messages buy", fontsize=10)
