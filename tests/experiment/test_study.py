@@ -14,6 +14,7 @@ import pytest
 from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
 from rescuebots.experiment import stats
+from rescuebots.experiment.report import percent
 from rescuebots.experiment.study import base_suite, build_team, cell_scenarios, cells, load_study, run_of, run_study, shipped
 from rescuebots.experiment.study_report import build_study_report, load_study_data, usl_fit, wilson
 from rescuebots.store import Store
@@ -90,7 +91,7 @@ def test_each_level_is_compared_with_the_reference_paired_and_holm_corrected(sma
     ci = [i for i, h in enumerate(head) if h == "95% CI (two-level)"][1]  # that of the mean paired difference
     assert r[col["mean paired difference"]] == f"{want['mean_diff']:+,.0f}"
     assert r[ci] == f"[{want['mean_diff_low']:+,.0f}, {want['mean_diff_high']:+,.0f}]"
-    assert r[col["missions completed (first / second)"]] == f"{100 * want['completion_a']:.1f}% / {100 * want['completion_b']:.1f}%"
+    assert r[col["missions completed (first / second)"]] == f"{percent(want['completion_a'])} / {percent(want['completion_b'])}"
     assert "Paired against 1 (Holm-corrected" in (d / "report" / "answer.md").read_text()
 
 
@@ -236,3 +237,8 @@ def test_every_quick_study_runs_from_the_command_line(tmp_path, name):
         diff = float(row[col["mean paired difference"]].replace(",", ""))
         assert float(lost[-1][4]) == pytest.approx(diff / s["base"]["generate"]["count"], abs=0.6)
         assert lost[-1][6] == row[col["Holm-adjusted p"]]
+
+
+def test_shares_never_round_to_a_whole_they_are_not():
+    """99.5% of missions completed is printed so, never as "100%" (nor 0.04% as "0.0%")."""
+    assert [percent(x) for x in (1.0, 0.995, 0.9996, 0.5, 0.0004, 0.0)] == ["100%", "99.5%", "99.96%", "50.0%", "0.04%", "0%"]

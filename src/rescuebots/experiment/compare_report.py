@@ -23,8 +23,8 @@ import numpy as np
 
 from rescuebots.experiment import stats
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust, unfinished,
-                                          wall_text, write_table)
+from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust, percent,
+                                          unfinished, wall_text, write_table)
 from rescuebots.scenarios.bound import suite_bounds
 from rescuebots.store import Store
 
@@ -254,7 +254,7 @@ def _write(data: CompareData, tmp: Path) -> None:
     header = ["condition", "policy", "median S", "95% interval (over trials)", "mean S", "95% interval (two-level)", "completed",
               "messages / mission", "bytes / mission", f"call against {REFERENCE} (paired, Holm-corrected)"]
     body = [[r["condition"], _name(r["arm"]), r["median"], f"[{r['low']:,.0f}, {r['high']:,.0f}]", round(r["mean"], 1),
-             _interval(r["mean_low"], r["mean_high"]).replace("+", ""), f"{100 * r['completed']:.1f}%",
+             _interval(r["mean_low"], r["mean_high"]).replace("+", ""), percent(r["completed"]),
              round(r["messages"] / s["n_scenarios"], 1), round(r["bytes"] / s["n_scenarios"], 1),
              "(the reference)" if r["finding"] is None else _AGAINST[r["finding"].call]] for r in rows]
     md_results = write_table(tmp / "tables" / "results", header, body)

@@ -295,6 +295,22 @@ def findings(data: ReportData) -> list[Finding]:
     return holm_adjust(out)
 
 
+def percent(share: float, digits: int = 1) -> str:
+    """A share (0 to 1) as a percentage that never rounds to a whole it is not: ``100%`` only when
+    every mission counted (``share == 1``), ``0%`` only when none did; otherwise as many decimals
+    beyond ``digits`` as keep it off 100 and 0 (0.9996 is "99.96%", not "100.0%")."""
+    if not np.isfinite(share):
+        return "nan"
+    if share >= 1.0:
+        return "100%"
+    if share <= 0.0:
+        return "0%"
+    d = digits
+    while d < 6 and (round(100 * share, d) >= 100 or round(100 * share, d) <= 0):
+        d += 1
+    return f"{100 * share:.{d}f}%"
+
+
 def _signed(v: float) -> str:
     return "nan" if not np.isfinite(v) else f"{v:+,.0f}"
 
@@ -332,7 +348,7 @@ def finding_cells(f: Finding) -> list[Any]:
             _signed(r["mean_diff"]), _interval(r["mean_diff_low"], r["mean_diff_high"]),
             f"{int((eff < 0).sum())} / {int((eff > 0).sum())}",
             f"{r['scenario_p']:.3g}", f"{f.p_adjusted:.3g}", f"{r['trial_p']:.3g}",
-            f"{100 * r['completion_a']:.1f}% / {100 * r['completion_b']:.1f}%", f"{r['mcnemar_p']:.3g}",
+            f"{percent(r['completion_a'])} / {percent(r['completion_b'])}", f"{r['mcnemar_p']:.3g}",
             "nan" if not np.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.3f} [{r['time_ratio_low']:.3f}, {r['time_ratio_high']:.3f}]",
             ", ".join(flips) if flips else "none", f.call]
 

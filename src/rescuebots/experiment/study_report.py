@@ -33,7 +33,7 @@ from rescuebots.engine.api import FAILURE_CAUSES
 from rescuebots.experiment import stats
 from rescuebots.experiment.compare_report import regime_sentence, scenario_floor
 from rescuebots.experiment.report import finding_cells, holm_adjust
-from rescuebots.experiment.report import ALPHA, FINDING_HEADER, Finding, _interval, wall_text, write_table
+from rescuebots.experiment.report import ALPHA, FINDING_HEADER, Finding, _interval, percent, wall_text, write_table
 from rescuebots.experiment.stats import median_interval
 from rescuebots.experiment.study import Cell, cell_label, cells, factor_names, level_text, load_cells
 from rescuebots.store import Store
@@ -361,7 +361,7 @@ def build_study_report(store: Store, out: Path, key: str | None = None) -> Path:
 
 
 def _fmt_interval(lo: float, hi: float, pct: bool = False) -> str:
-    return f"[{100 * lo:.1f}%, {100 * hi:.1f}%]" if pct else f"[{lo:,.0f}, {hi:,.0f}]"
+    return f"[{percent(lo)}, {percent(hi)}]" if pct else f"[{lo:,.0f}, {hi:,.0f}]"
 
 
 def _answer_generic(data: StudyData) -> list[str]:
@@ -386,7 +386,7 @@ def _answer_generic(data: StudyData) -> list[str]:
                              ("delivered", "parts delivered")):
                 if m in data.settings["measures"]:
                     lo, hi = min(rows, key=lambda r: r[m]), max(rows, key=lambda r: r[m])
-                    fmt = (lambda x: f"{100 * x:.1f}%") if m != "waits_abandoned" else (lambda x: f"{x:.2f}")
+                    fmt = percent if m != "waits_abandoned" else (lambda x: f"{x:.2f}")
                     if fmt(lo[m]) == fmt(hi[m]):
                         extra.append(f"{words} {fmt(lo[m])} at every level")
                     else:
@@ -397,8 +397,8 @@ def _answer_generic(data: StudyData) -> list[str]:
                 if g is not None:
                     by_call.setdefault(g.call, []).append(level_text(r[f], f))
             paired = "; ".join(f"{words} at {', '.join(by_call[c])}" for c, words in _AGAINST.items() if c in by_call)
-            lines.append(f"- **{f}**{where}: {said}; the share of missions completed ranges from {100 * min(comp):.1f}% to "
-                         f"{100 * max(comp):.1f}%" + "".join(f"; {e}" for e in extra) + "."
+            lines.append(f"- **{f}**{where}: {said}; the share of missions completed ranges from {percent(min(comp))} to "
+                         f"{percent(max(comp))}" + "".join(f"; {e}" for e in extra) + "."
                          + (f" Paired against {ref} (Holm-corrected; lower time is better): {paired}." if paired else ""))
     return lines
 
@@ -416,10 +416,10 @@ def _write(data: StudyData, tmp: Path) -> None:
     header = [*factors, "robots", "missions", "median time", "95% interval", "completed", "95% interval ", "median messages",
               "95% interval  ", *extra, f"not completed ({' / '.join(FAILURE_CAUSES)})"]
     body = [[*(level_text(r[f], f) for f in factors), f"{r['robots']:g}", r["missions"], round(r["time"], 1),
-             _fmt_interval(r["time_low"], r["time_high"]), f"{100 * r['completed']:.1f}%",
+             _fmt_interval(r["time_low"], r["time_high"]), percent(r['completed']),
              _fmt_interval(r["completed_low"], r["completed_high"], pct=True), round(r["messages"], 1),
              _fmt_interval(r["messages_low"], r["messages_high"]),
-             *(f"{100 * r[m]:.1f}%" if m in ("delivered", "deadlocked") else round(r[m], 2) for m in extra),
+             *(percent(r[m]) if m in ("delivered", "deadlocked") else round(r[m], 2) for m in extra),
              " / ".join(str(r["causes"][k]) for k in FAILURE_CAUSES)] for r in rows]
     md_cells = write_table(tmp / "tables" / "cells", header, body)
     figures = []
@@ -436,7 +436,7 @@ def _write(data: StudyData, tmp: Path) -> None:
             stem = "team_size" + ("_" + str(len(analysis)) if analysis else "")
             md = write_table(tmp / "tables" / stem, ["N", "median time T(N)", "completed", "speed-up T(N0)/T(N)", "efficiency",
                                                       "steps saved per robot added"],
-                             [[r["N"], round(r["time"], 1), f"{100 * r['completed']:.1f}%", round(r["speedup"], 3),
+                             [[r["N"], round(r["time"], 1), percent(r['completed']), round(r["speedup"], 3),
                                round(r["efficiency"], 3), "" if math.isnan(r["gain"]) else round(r["gain"], 1)] for r in trows])
             figures.append((f"speed-up {tag}".strip(), study_figures.speedup_figure(fig_dir / f"{stem}_speedup", trows, res["fit"])))
             fit = res["fit"]
@@ -465,8 +465,8 @@ def _write(data: StudyData, tmp: Path) -> None:
             best = min(crow, key=lambda r: r["time"])
             worst = max(crow, key=lambda r: r["time"])
             answer.append(f"- **Composition**{(' (' + tag + ')') if tag else ''}: the fastest team is {level_text(best['team.composition'])} "
-                          f"(median mission time {best['time']:,.0f} steps, {100 * best['completed']:.0f}% completed), the slowest "
-                          f"{level_text(worst['team.composition'])} ({worst['time']:,.0f} steps, {100 * worst['completed']:.0f}% completed).")
+                          f"(median mission time {best['time']:,.0f} steps, {percent(best['completed'])} completed), the slowest "
+                          f"{level_text(worst['team.composition'])} ({worst['time']:,.0f} steps, {percent(worst['completed'])} completed).")
     if s["analysis"] == "failures":
         for sub in _others(s, "faults.count"):
             tag = cell_label(sub)
@@ -476,7 +476,7 @@ def _write(data: StudyData, tmp: Path) -> None:
                                                                        "time lost per mission (mean paired)", "95% interval (two-level)",
                                                                        "Holm-adjusted p", "call",
                                                                        "time ratio on missions both complete [95% CI]", "effectiveness"],
-                             [[r["k"], f"{100 * r['completed']:.1f}%", _fmt_interval(r["completed_low"], r["completed_high"], pct=True),
+                             [[r["k"], percent(r['completed']), _fmt_interval(r["completed_low"], r["completed_high"], pct=True),
                                round(r["time"], 1), round(r["lost"], 1),
                                "-" if r["finding"] is None else _interval(r["lost_low"], r["lost_high"]),
                                "-" if r["finding"] is None else f"{r['finding'].p_adjusted:.3g}",
@@ -487,7 +487,7 @@ def _write(data: StudyData, tmp: Path) -> None:
             figures.append((f"failures {tag}".strip(), study_figures.failures_figure(fig_dir / stem.replace(" ", "_"), frows)))
             last = frows[-1]
             answer.append(f"- **Failures**{(' (' + tag + ')') if tag else ''}: with {last['k']} robots failing, "
-                          f"{100 * last['completed']:.1f}% of missions still complete (against {100 * frows[0]['completed']:.1f}% "
+                          f"{percent(last['completed'])} of missions still complete (against {percent(frows[0]['completed'])} "
                           f"with none); "
                           + ("" if last["finding"] is None else
                              f"the time lost per mission on the same missions is {last['lost']:,.0f} steps on average "

@@ -7,6 +7,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from rescuebots.experiment.report import percent
 from rescuebots.viz.figures import _save, plt
 
 
@@ -87,7 +88,7 @@ def composition_heatmap(stem: Path, rows: Sequence[dict[str, Any]], team: dict[s
     for i in range(len(ys)):
         for j in range(len(xs)):
             if not np.isnan(grid[i, j]):
-                ax.text(j, i, f"{grid[i, j]:,.0f}\n{100 * done[i, j]:.0f}%", ha="center", va="center", fontsize=7,
+                ax.text(j, i, f"{grid[i, j]:,.0f}\n{percent(done[i, j])}", ha="center", va="center", fontsize=7,
                         color="white" if grid[i, j] > np.nanmedian(grid) else "black")
     ax.set_xticks(range(len(xs)))
     ax.set_xticklabels([f"{v:g}" for v in xs])
