@@ -13,6 +13,7 @@ import pytest
 
 from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
+from rescuebots.errors import RescueError
 from rescuebots.experiment import stats
 from rescuebots.experiment.report import percent
 from rescuebots.experiment.study import base_suite, build_team, cell_scenarios, cells, load_study, run_of, run_study, shipped
@@ -166,7 +167,7 @@ def test_every_shipped_study_is_valid_and_has_a_quick_version(capsys):
     listed = capsys.readouterr().out
     names = set(shipped())
     assert all(n in listed for n in names)
-    for n in ("team-size", "composition", "comm-range", "failures", "patience", "knowledge"):
+    for n in ("team-size", "composition", "comm-range", "failures", "patience", "knowledge", "ablation"):
         assert n in names and f"{n}-quick" in names
     for n in names:
         s = load_study(n)
@@ -217,7 +218,7 @@ def test_a_real_local_dask_cluster_gives_the_same_cells(small, tmp_path):
 
 
 @pytest.mark.parametrize("name", ["team-size-quick", "composition-quick", "comm-range-quick", "failures-quick", "patience-quick",
-                                  "knowledge-quick"])
+                                  "knowledge-quick", "ablation-quick"])
 def test_every_quick_study_runs_from_the_command_line(tmp_path, name):
     assert main(["study", name, "--out", str(tmp_path / "r")]) == 0
     answer = (tmp_path / "r" / "answer.md").read_text()
@@ -242,3 +243,21 @@ def test_every_quick_study_runs_from_the_command_line(tmp_path, name):
 def test_shares_never_round_to_a_whole_they_are_not():
     """99.5% of missions completed is printed so, never as "100%" (nor 0.04% as "0.0%")."""
     assert [percent(x) for x in (1.0, 0.995, 0.9996, 0.5, 0.0004, 0.0)] == ["100%", "99.5%", "99.96%", "50.0%", "0.04%", "0%"]
+
+
+def test_a_weights_level_may_change_terms_of_a_named_set():
+    """``NAME:TERM=VALUE`` is the set with those terms changed (an ablation); a bad one is refused in one line."""
+    from rescuebots.experiment.study import study_weights
+    from rescuebots.model.weights import load_weights
+
+    w = load_weights("intuitive")
+    assert np.array_equal(study_weights("intuitive"), w)
+    want = w.copy()
+    want[0], want[4] = 0.0, 0.5
+    assert np.array_equal(study_weights("intuitive:distance=0,priority=0.5"), want)
+    for bad, said in [("intuitive:speed=0", "TERM one of distance"), ("intuitive:distance=x", "must be a number"),
+                      ("intuitive:distance=2000", "must lie in"), ("nosuch:distance=0", "unknown weight set")]:
+        with pytest.raises(RescueError, match=said):
+            study_weights(bad)
+    st = load_study("ablation-quick")
+    assert run_of(st, {"weights": "intuitive:distance=0"})[1] == [0.0, *w[1:].tolist()]

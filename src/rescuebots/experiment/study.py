@@ -18,7 +18,9 @@ Factors:
   level is checked against the field's own bounds, and every cell's scenarios are validated as
   strictly as a scenario file.
 - ``team.size`` and ``team.composition``: the team rebuilt from robot types (:func:`build_team`).
-- ``allocator``, ``weights``, ``conflicts``: how the robots decide.
+- ``allocator``, ``weights``, ``conflicts``: how the robots decide. A weights level is a named
+  set, a weight file, or a named set with terms changed, ``NAME:TERM=VALUE[,TERM=VALUE]``
+  (``intuitive:distance=0`` is the intuitive weights without the distance term: an ablation).
 
 A study file (YAML or JSON)::
 
@@ -220,7 +222,6 @@ def _check_generate(g: dict[str, Any], source: str) -> None:
 
 def _check_base(b: Any, source: str) -> dict[str, Any]:
     from rescuebots.engine.api import ALLOCATORS
-    from rescuebots.model.weights import load_weights
     from rescuebots.scenarios.generator import GeneratorConfig
 
     if not isinstance(b, dict):
@@ -257,7 +258,7 @@ def _check_base(b: Any, source: str) -> dict[str, Any]:
     if not isinstance(out["conflicts"], bool):
         raise _err("must be true or false", source, "base.conflicts")
     try:
-        load_weights(out["weights"])
+        study_weights(out["weights"])
     except RescueError as e:
         raise _err(e.detail, source, "base.weights") from None
     if not isinstance(out["scenario"], dict) or any(k not in SECTIONS for k in out["scenario"]):
@@ -321,7 +322,6 @@ def _check_factors(f: Any, base: dict[str, Any], source: str) -> dict[str, list[
 
     from rescuebots.engine.api import ALLOCATORS
     from rescuebots.model import scenario as model
-    from rescuebots.model.weights import load_weights
 
     if not isinstance(f, dict) or not f:
         raise _err("must be a mapping of factors to their lists of levels, e.g. {communication.loss: [0, 0.1, 0.3]}", source, "factors")
@@ -347,7 +347,7 @@ def _check_factors(f: Any, base: dict[str, Any], source: str) -> dict[str, list[
                     raise _err("must be true or false", source, at)
             elif name == "weights":
                 try:
-                    load_weights(v)
+                    study_weights(v)
                 except RescueError as e:
                     raise _err(e.detail, source, at) from None
             elif name == "team.size":
@@ -374,6 +374,39 @@ def _check_factors(f: Any, base: dict[str, Any], source: str) -> dict[str, list[
     if n_cells > 10_000:
         raise _err(f"{n_cells:,} cells (the product of the level counts); a study takes at most 10,000", source, "factors")
     return out
+
+
+def study_weights(spec: Any) -> np.ndarray:
+    """A weights level or base setting as a vector: a named set or file (:func:`~rescuebots.model.weights.load_weights`),
+    or ``NAME:TERM=VALUE[,TERM=VALUE...]``, the set ``NAME`` with those terms changed.
+
+    Returns:
+        float64 (7,), in :data:`~rescuebots.model.cost.TERMS` order.
+
+    Raises:
+        RescueError: naming what is wrong and how to write it.
+    """
+    from rescuebots.model.cost import TERMS
+    from rescuebots.model.weights import MAX_WEIGHT, load_weights
+
+    text = str(spec)
+    if ":" not in text or Path(text).exists():
+        return load_weights(text)
+    name, _, changes = text.partition(":")
+    w = load_weights(name).copy()
+    for item in changes.split(","):
+        term, eq, value = item.partition("=")
+        term = term.strip()
+        if not eq or term not in TERMS:
+            raise RescueError(f"{item!r}: write NAME:TERM=VALUE[,TERM=VALUE], TERM one of {', '.join(TERMS)}", source=text)
+        try:
+            x = float(value)
+        except ValueError:
+            raise RescueError(f"{item!r}: the value must be a number", source=text) from None
+        if not (math.isfinite(x) and abs(x) <= MAX_WEIGHT):
+            raise RescueError(f"{item!r}: the value must lie in [-{MAX_WEIGHT:g}, {MAX_WEIGHT:g}]", source=text)
+        w[TERMS.index(term)] = x
+    return w
 
 
 def _level_key(factor: str, v: Any) -> str:
@@ -434,11 +467,9 @@ def base_suite(settings: dict[str, Any], source: str = "<study>") -> list[Scenar
 
 def run_of(settings: dict[str, Any], levels: dict[str, Any]) -> tuple[str, list[float], bool]:
     """A cell's allocation policy, weights and conflict switch."""
-    from rescuebots.model.weights import load_weights
-
     b = settings["base"]
     w = levels.get("weights", b["weights"])
-    return levels.get("allocator", b["allocator"]), [float(x) for x in load_weights(w)], bool(levels.get("conflicts", b["conflicts"]))
+    return levels.get("allocator", b["allocator"]), [float(x) for x in study_weights(w)], bool(levels.get("conflicts", b["conflicts"]))
 
 
 def team_size(settings: dict[str, Any], levels: dict[str, Any], base: list[Scenario]) -> np.ndarray:
