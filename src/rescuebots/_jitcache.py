@@ -4,7 +4,13 @@ numba checks only the file of each cached function, so editing a callee in anoth
 stale machine code in its callers (the engine is many modules). Pointing ``numba.config.CACHE_DIR``
 at a folder named by a hash of all the compiled sources and the numba version, before any of them
 is imported, makes a changed source mean a fresh folder: never stale code, and no cache to clear
-by hand. The folder lies under ``$NUMBA_CACHE_DIR`` when set, else ``$XDG_CACHE_HOME/rescuebots``
+by hand.
+
+The compiled sources (:func:`compiled_sources`) are the modules of :data:`COMPILED` that define
+compiled code (a numba decorator, a jitclass or a structref), and every module of the package they
+import, transitively: whatever a compiled function can read (a constant, a callee) is in the hash.
+The pure-Python modules beside them that no compiled module imports (the checker, the benchmark,
+the trace writer, the Python API, the scenario schema) are not, so editing them recompiles nothing. The folder lies under ``$NUMBA_CACHE_DIR`` when set, else ``$XDG_CACHE_HOME/rescuebots``
 (``~/.cache/rescuebots``). Imported first by :mod:`rescuebots.model` and :mod:`rescuebots.engine` (which
 :mod:`rescuebots.env.kernel` imports before it compiles anything).
 """
@@ -13,6 +19,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 from pathlib import Path
 
 import numba
@@ -22,14 +29,68 @@ _ROOT = Path(__file__).parent
 COMPILED = ("engine", "model", "env/kernel.py")
 
 
+#: Words that mark a module as defining compiled code (a decorator, a jitclass, a structref): a
+#: module whose text has one is a compiled source (one that merely mentions one is hashed too, harmlessly).
+_COMPILES = ("njit", "@jit", "jit(", "jitclass", "structref", "overload", "intrinsic", "register_jitable", "vectorize", "cfunc")
+#: The package's imports: ``from X import a, b`` (absolute or relative, parenthesised or not) and ``import X``.
+_FROM = re.compile(r"^[ \t]*from[ \t]+(\.*[\w.]*)[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)", re.M)
+_IMPORT = re.compile(r"^\s*import\s+(rescuebots[\w.]*)", re.M)
+
+
+def _modules() -> dict[str, Path]:
+    """Every module of the package by its dotted name (``rescuebots.engine.kernel``; a package by its own name)."""
+    out = {}
+    for dirpath, _dirs, files in os.walk(_ROOT):
+        rel = os.path.relpath(dirpath, _ROOT)
+        pkg = "rescuebots" if rel == "." else "rescuebots." + rel.replace(os.sep, ".")
+        for name in files:
+            if name.endswith(".py"):
+                out[pkg if name == "__init__.py" else f"{pkg}.{name[:-3]}"] = Path(dirpath, name)
+    return out
+
+
+def _imports(text: str, dotted: str, is_package: bool, modules: dict[str, Path]) -> set[str]:
+    """The package's modules that a module (``dotted``, its source ``text``) names in its imports:
+    ``from rescuebots.a.b import c`` names ``a/b.py``, and ``a/b/c.py`` if ``c`` is a module. The
+    packages on the way (``a/__init__.py``) are imported too, but compiled code cannot read their
+    names unless it imports from them, which names them."""
+    here = dotted.split(".") + (["_"] if is_package else [])  # relative imports start from the module's package
+    found: set[str] = set(_IMPORT.findall(text))
+    for src, names in _FROM.findall(text):
+        if src.startswith("."):
+            dots = len(src) - len(src.lstrip("."))
+            src = ".".join(here[:-dots] + ([src.lstrip(".")] if src.lstrip(".") else []))
+        if not src.startswith("rescuebots"):
+            continue
+        found.add(src)
+        for name in re.findall(r"[A-Za-z_]\w*", re.sub(r"#[^\n]*", "", names)):
+            found.add(f"{src}.{name}")  # a name may be a module: ``from rescuebots.engine import kernel``
+    return {m for m in found if m in modules}
+
+
+def compiled_sources() -> list[Path]:
+    """The files whose text names the cache folder: the modules of :data:`COMPILED` that define
+    compiled code, and every module of the package they import, transitively; sorted."""
+    modules = _modules()
+    roots = tuple(str(_ROOT / e) for e in COMPILED)
+    texts = {m: f.read_text(encoding="utf-8") for m, f in modules.items()}
+    todo = [m for m, f in modules.items() if str(f).startswith(roots) and any(w in texts[m] for w in _COMPILES)]
+    seen: set[str] = set()
+    while todo:
+        m = todo.pop()
+        if m in seen:
+            continue
+        seen.add(m)
+        todo.extend(_imports(texts[m], m, modules[m].name == "__init__.py", modules) - seen)
+    return sorted(modules[m] for m in seen)
+
+
 def source_hash() -> str:
-    """A short hash of the numba version and every module of the compiled folders and modules."""
+    """A short hash of the numba version and every compiled source (:func:`compiled_sources`)."""
     h = hashlib.sha256(numba.__version__.encode())
-    for entry in COMPILED:
-        p = _ROOT / entry
-        for f in [p] if p.is_file() else sorted(p.rglob("*.py")):
-            h.update(f.relative_to(_ROOT).as_posix().encode())
-            h.update(f.read_bytes())
+    for f in compiled_sources():
+        h.update(f.relative_to(_ROOT).as_posix().encode())
+        h.update(f.read_bytes())
     return h.hexdigest()[:16]
 
 

@@ -115,6 +115,10 @@ def test_run_records_its_regime_and_the_paper_regime_waits_for_ever(tmp_path, ca
     assert code == 0 and ext["regime"] == "extended" and ext["completed"] and ext["counters"]["waits_abandoned"] >= 1
     code, out, _ = run(capsys, "run", f, "--no-conflicts", "--regime", "paper")
     assert code == 0 and "regime paper" in out.splitlines()[0] and "deadlock" in out.splitlines()[0]
+    for regime in ("paper", "extended"):  # a trace's header names the regime its mission ran in
+        trace = tmp_path / f"{regime}.jsonl"
+        assert run(capsys, "run", f, "--no-conflicts", "--regime", regime, "--trace", trace)[0] == 0
+        assert json.loads(trace.read_text().splitlines()[0])["regime"] == regime
 
 
 def test_evaluate_records_its_regime(tmp_path, capsys):
@@ -129,27 +133,28 @@ def test_evaluate_records_its_regime(tmp_path, capsys):
     assert code == 0 and "regime paper" in out
 
 
-def test_check_and_bench_run_the_regimes_scenarios_from_files_of_them(tmp_path):
-    """check and bench load their scenarios by name, in other processes too: under a regime that
-    changes them they are given files of the scenarios under it, which are those missions exactly."""
-    from rescuebots.cli.engine import regime_files
+def test_check_and_bench_run_each_mission_in_the_regime_named(tmp_path, capsys):
+    """check and bench take the regime by name and apply it in every process they start, so the
+    digest they compare is the regime's mission: under the paper regime the deadlocking file's
+    mission deadlocks, under the extended one it does not."""
     from rescuebots.engine.api import run_mission
+    from rescuebots.engine.bench import measure
     from rescuebots.engine.check import digest, result_digest
     from rescuebots.model.weights import load_weights
-    from rescuebots.scenarios.library import load_named_scenario, load_suite
+    from rescuebots.scenarios.library import load_named_scenario
     from rescuebots.scenarios.regimes import get_regime
 
-    paper = get_regime("paper")
-    s = load_named_scenario(str(deadlock_file(tmp_path)))
-    smoke = list(load_suite("smoke").scenarios)
-    files = regime_files([s, *smoke], paper, tmp_path / "under")
+    f = str(deadlock_file(tmp_path))
+    s = load_named_scenario(f)
     w = load_weights("intuitive")
-    for f, sc in zip(files, [s, *smoke]):
-        back = load_named_scenario(str(f))
-        assert back == paper.apply(sc) and back.protocol.wait_patience is None
-    ref = run_mission(paper.apply(s), w, conflicts=False, trace=True)
-    assert ref.failure == "deadlock" and digest(str(files[0]), list(w), 0, 0, False) == result_digest(ref)
-    assert load_suite(str(tmp_path / "under")).names == [s.name, *(x.name for x in smoke)]  # a suite folder, in order
+    ref = run_mission(get_regime("paper").apply(s), w, conflicts=False, trace=True)
+    assert ref.failure == "deadlock" and digest(f, list(w), 0, 0, False, "immune", "paper") == result_digest(ref)
+    assert digest(f, list(w), 0, 0, False, "immune", "extended") == result_digest(run_mission(s, w, conflicts=False, trace=True))
+    assert digest(f, list(w), 0, 0, False, "immune", "paper") != digest(f, list(w), 0, 0, False)
+    code, out, _ = run(capsys, "check", f, "--no-python", "--regime", "paper", "--json")
+    rows = json.loads(out)
+    assert code == 0 and rows and all(r["passed"] and r["regime"] == "paper" and r["scenario"] == f for r in rows)
+    assert measure(trials=1, regime="paper")["regime"] == "paper"
 
 
 # ---- stored experiments -------------------------------------------------------------------------------

@@ -32,9 +32,9 @@ def allocator_option() -> typer.models.OptionInfo:
 
 def allocator_label(name: str) -> str:
     """A policy's name as printed: the oracle is marked as the full-information reference it is."""
-    from rescuebots.engine.kernel import UPPER_BOUNDS
+    from rescuebots.engine.kernel import FULL_INFORMATION
 
-    return f"{name} (full information: it knows every part)" if name in UPPER_BOUNDS else name
+    return f"{name} (full information: it knows every part)" if name in FULL_INFORMATION else name
 
 
 def _check_allocator(value: str) -> str:
@@ -74,10 +74,10 @@ def run(
     prepare_engine(quiet=as_json)
     res = run_mission(sc, w, conflicts=not no_conflicts, seed=seed, trial=trial, trace=trace is not None or timeline is not None,
                       allocator=allocator)
-    if trace is not None:  # its header does not name the regime: the trace writer takes no extra fields
+    if trace is not None:
         from rescuebots.engine.tracefile import write_trace
 
-        write_trace(res, sc, trace)
+        write_trace(res, sc, trace, regime=regime)
     if timeline is not None:
         from rescuebots.viz.timeline import draw_timeline
 
@@ -180,17 +180,9 @@ def bench(
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
 ) -> None:
     """Measure this machine: robot-steps and missions per second on paper50 (intuitive weights)."""
-    import tempfile
-
     from rescuebots.engine.bench import measure
-    from rescuebots.scenarios.library import load_suite
-    from rescuebots.scenarios.regimes import get_regime
 
-    reg = get_regime(regime)
-    with tempfile.TemporaryDirectory(prefix="rescuebots-bench-") as tmp:
-        # the timer loads its suite by name: under a regime that changes the scenarios, from their files
-        suite = "paper50" if not reg.settings else str(regime_folder(load_suite("paper50").scenarios, reg, Path(tmp)))
-        r = measure(trials=trials, suite=suite) | {"suite": "paper50", "regime": regime}
+    r = measure(trials=trials, suite="paper50", regime=regime)
     if as_json:
         print_json(r)
         return
@@ -222,29 +214,19 @@ def check_cmd(
 
     Exit code 0 when every check passes, 1 when one fails, 2 for bad input.
     """
-    import tempfile
-
     from rescuebots.engine.check import check
     from rescuebots.model.weights import load_weights
     from rescuebots.scenarios.library import load_named_scenario
-    from rescuebots.scenarios.regimes import get_regime
 
     names = scenarios or ["cart", "smoke-00"]
-    loaded = [load_named_scenario(n) for n in names]
-    reg = get_regime(regime)
+    for n in names:  # a bad name or file is refused before anything runs
+        load_named_scenario(n)
     prepare_engine(quiet=as_json)
-    with tempfile.TemporaryDirectory(prefix="rescuebots-check-") as tmp:
-        # the checks load each scenario by name, in this process and in others: under a regime that
-        # changes the scenarios, from files of them under the regime (named back in the results)
-        specs = names if not reg.settings else [str(p) for p in regime_files(loaded, reg, Path(tmp))]
-        res = check(specs, load_weights(weights), seed=seed, python=not no_python, dask=dask, allocator=allocator)
-        if env:
-            from rescuebots.env.check import env_checks
+    res = check(names, load_weights(weights), seed=seed, python=not no_python, dask=dask, allocator=allocator, regime=regime)
+    if env:
+        from rescuebots.env.check import env_checks
 
-            res += env_checks(specs, load_weights(weights), seed=seed)
-    named = dict(zip(specs, names))
-    for r in res:
-        r.scenario = named.get(r.scenario, r.scenario)
+        res += env_checks(names, load_weights(weights), seed=seed, regime=regime)
     if as_json:
         print_json([r.__dict__ | {"regime": regime} for r in res])
     else:
@@ -253,17 +235,3 @@ def check_cmd(
         console.print(f"{sum(r.passed for r in res)} passed, {sum(not r.passed for r in res)} failed (regime {regime})")
     if not all(r.passed for r in res):
         raise typer.Exit(1)
-
-
-def regime_files(scenarios: Sequence[Any], regime: Any, folder: Path) -> list[Path]:
-    """Write each of ``scenarios`` under ``regime`` to a file of its own in ``folder`` (in order,
-    names kept: a mission's luck comes from its name); returns the files."""
-    from rescuebots.model.io import save_scenario
-
-    return [save_scenario(regime.apply(s), folder / f"{i:04d}.yaml") for i, s in enumerate(scenarios)]
-
-
-def regime_folder(scenarios: Sequence[Any], regime: Any, folder: Path) -> Path:
-    """``folder`` holding ``scenarios`` under ``regime``, one file each in suite order (a suite folder)."""
-    regime_files(scenarios, regime, folder)
-    return folder

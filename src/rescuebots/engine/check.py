@@ -6,7 +6,8 @@ grid one cell (a look at everything where the grids look near); the same mission
 batch; one against two threads; a worker process started with ``fork`` and one with ``spawn``;
 interpreters with other ``PYTHONHASHSEED`` values; the same code run as plain Python
 (``NUMBA_DISABLE_JIT=1``); and, optionally, a local Dask cluster. Every check must give the
-identical digest.
+identical digest. A scenario is named (a file, or a shipped name) and run in a named regime
+(MODEL.md 17), so that every process loads the same mission.
 """
 
 from __future__ import annotations
@@ -59,28 +60,35 @@ def evaluation_digest(ev: Evaluation) -> str:
     return h.hexdigest()
 
 
-def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str = "immune") -> str:
-    """:func:`result_digest` of one traced mission of the scenario ``name`` under the policy ``allocator``."""
+def _scenario(name: str, regime: str):
+    """The scenario ``name`` (a file or a shipped name) under the regime ``regime``."""
+    from rescuebots.scenarios.library import load_named_scenario
+    from rescuebots.scenarios.regimes import get_regime
+
+    return get_regime(regime).apply(load_named_scenario(name))
+
+
+def digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str = "immune",
+           regime: str = "extended") -> str:
+    """:func:`result_digest` of one traced mission of the scenario ``name`` under the policy ``allocator``, in ``regime``."""
     import warnings
 
     from rescuebots.engine.api import run_mission
-    from rescuebots.scenarios.library import load_named_scenario
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # plain-Python uint64 arithmetic wraps, with a warning
-        r = run_mission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
+        r = run_mission(_scenario(name, regime), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
                         trial=trial, trace=True, allocator=allocator)
     return result_digest(r)
 
 
 def stepped_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str = "immune",
-                   k: int = 37, grids: bool = True) -> str:
+                   regime: str = "extended", k: int = 37, grids: bool = True) -> str:
     """:func:`digest` of the same mission run as a :class:`~rescuebots.engine.stepping.SteppedMission`,
     ``k`` steps at a time, with or without the spatial grids."""
     from rescuebots.engine.stepping import SteppedMission
-    from rescuebots.scenarios.library import load_named_scenario
 
-    m = SteppedMission(load_named_scenario(name), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
+    m = SteppedMission(_scenario(name, regime), np.asarray(weights, dtype=np.float64), conflicts=conflicts, seed=seed,
                        trial=trial, trace=True, grids=grids, allocator=allocator)
     while not m.done:
         m.step(k)
@@ -91,16 +99,15 @@ def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker
     return digest(*args)
 
 
-def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str, batch: bool,
-                  threads: int) -> str:
+def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str, regime: str,
+                  batch: bool, threads: int) -> str:
     """SHA-256 of the score, steps and counters of a mission computed by the batch call (alone, or among others)."""
     import numba
 
     from rescuebots.engine.api import evaluate
-    from rescuebots.scenarios.library import load_named_scenario, load_suite
+    from rescuebots.scenarios.library import load_suite
 
-    s = load_named_scenario(name)
-    scen = [s] + (list(load_suite("smoke").scenarios) if batch else [])
+    scen = [_scenario(name, regime)] + (list(load_suite("smoke").scenarios) if batch else [])
     before = numba.get_num_threads()
     numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     try:
@@ -121,12 +128,12 @@ def _subprocess_digest(args: tuple, env: dict[str, str]) -> str:
 
 
 def check(names: Sequence[str], weights: Sequence[float], seed: int = 0, trial: int = 0, conflicts: ConflictsLike = True,
-          python: bool = True, dask: bool = False, allocator: str = "immune") -> list[CheckResult]:
-    """Run every check on every scenario, under the allocation policy ``allocator``; see the module docstring."""
+          python: bool = True, dask: bool = False, allocator: str = "immune", regime: str = "extended") -> list[CheckResult]:
+    """Run every check on every scenario, under the allocation policy ``allocator``, in ``regime``; see the module docstring."""
     out: list[CheckResult] = []
     w = [float(v) for v in weights]
     for name in names:
-        args = (name, w, seed, trial, conflicts, allocator)
+        args = (name, w, seed, trial, conflicts, allocator, regime)
         ref = digest(*args)
 
         def add(check_name: str, got: str, expect: str = ref) -> None:

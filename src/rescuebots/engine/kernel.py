@@ -20,7 +20,7 @@ from numba import njit
 
 from rescuebots.engine.mission import advance
 from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR
-from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, UPPER_BOUNDS  # noqa: F401 - the engine's public names
+from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, FULL_INFORMATION  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's public names
     APPROACH,
     CALL_AID,

@@ -78,8 +78,9 @@ def check_determinism(make_env: Callable[[], BatchedRescueEnv], seed: int = 0, s
     return hashlib.sha256("".join(a).encode()).hexdigest()
 
 
-def env_checks(names: Sequence[str], weights: Sequence[float], seed: int = 0, steps: int = 200) -> list[CheckResult]:
-    """The environment's part of ``rescuebots check --env``, for each scenario (a name or a file):
+def env_checks(names: Sequence[str], weights: Sequence[float], seed: int = 0, steps: int = 200,
+               regime: str = "extended") -> list[CheckResult]:
+    """The environment's part of ``rescuebots check --env``, for each scenario (a name or a file) in ``regime``:
 
     - two runs of one seed with the same (random, legal) actions give the same whole trajectory;
     - one thread gives the trajectory of all threads;
@@ -91,11 +92,12 @@ def env_checks(names: Sequence[str], weights: Sequence[float], seed: int = 0, st
 
     from rescuebots.engine.api import run_mission
     from rescuebots.scenarios.library import load_named_scenario
+    from rescuebots.scenarios.regimes import get_regime
 
     out: list[CheckResult] = []
     w = np.asarray(weights, dtype=np.float64)
     for name in names:
-        s = load_named_scenario(name)
+        s = get_regime(regime).apply(load_named_scenario(name))
 
         def add(check_name: str, got: str, expect: str, name: str = name) -> None:
             out.append(CheckResult(name, check_name, got == expect, got[:16] if got == expect else f"{got[:60]} != {expect[:16]}"))

@@ -22,6 +22,13 @@ obstacles    obstacles crossing the line robot-part     :data:`OBSTACLE_REF` (4)
 
 The priority term starts at 1 for every part and grows as neighbours are delivered, so it may
 exceed 1 late in a mission: that is how priority comes to dominate an in-bound decision.
+
+Only the weights' direction matters: every use of the cost compares two costs (one robot's for two
+parts, or two bidders' for one part) and the cost is linear in the weights, so scaling all seven
+by a positive constant leaves every mission identical (``tests/engine/test_invariants.py``); a
+weight set has six degrees of freedom. Some terms are constant within a decision and cannot matter
+to it: bidders for one part see the same effort (and equation 3 drops priority and obstacles), and
+a robot choosing between parts has one speed and one operating cost.
 """
 
 from __future__ import annotations

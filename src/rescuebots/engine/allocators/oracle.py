@@ -1,4 +1,4 @@
-"""A centralised, omniscient oracle (MODEL.md 15): an upper bound, not a competitor.
+"""The full-information reference (MODEL.md 15): centralised and omniscient, neither optimal nor a bound.
 
 It knows every part from the start (where it is, what it weighs, who is at it and who is on the
 way), and each time the situation changes it matches the free robots to the work left by an
@@ -6,7 +6,11 @@ optimal assignment (:func:`linear_sum_assignment`, the shortest augmenting path 
 Jonker-Volgenant algorithm, compiled; as in Crouse, "On implementing 2D rectangular assignment
 algorithms", IEEE Trans. Aerospace and Electronic Systems 52(4), 2016, the algorithm of
 ``scipy.optimize.linear_sum_assignment``). It sends no messages: what it knows costs nothing.
-Results under it are marked as an upper bound wherever they appear.
+The assignment is optimal for its own myopic objective only (straight-line travel to the parts,
+recomputed when the situation changes): it ignores the push to the goal, effort and priorities,
+never re-matches a robot on its way and never calls for aid, so its missions are neither the
+shortest possible nor a bound on them (for that, :mod:`rescuebots.scenarios.bound`). Results
+under it are marked as full information wherever they appear.
 
 - **Work left: slots.** A part not delivered needs its weight less the capacity at it and on its
   way to it. It offers as many slots as the fewest free robots able to move it cover that need

@@ -24,12 +24,12 @@ Policies (MODEL.md 15):
 - ``greedy`` (:mod:`~rescuebots.engine.allocators.greedy`): each free robot takes the known part
   it can reach soonest; heavy parts gather helpers first-come; a busy robot never leaves its task
   (the conflict switch does not apply, and no aid is called for);
-- ``auction`` (:mod:`~rescuebots.engine.allocators.auction`): a sequential single-item auction,
+- ``auction`` (:mod:`~rescuebots.engine.allocators.auction`): a MURDOCH-style single-item auction,
   announce, bid and award over the lossy channel, the caller the auctioneer, with coalitions of
   the cheapest bids for parts that need several robots;
-- ``oracle`` (:mod:`~rescuebots.engine.allocators.oracle`): centralised and omniscient, an optimal
-  matching of the free robots to the work left whenever the situation changes, and no messages:
-  an upper bound, not a competitor;
+- ``oracle`` (:mod:`~rescuebots.engine.allocators.oracle`): the full-information reference,
+  centralised and omniscient, a myopic matching of the free robots to the work left whenever the
+  situation changes, and no messages: neither optimal nor a bound;
 - ``cbba`` (:mod:`~rescuebots.engine.allocators.cbba`): the consensus-based bundle algorithm,
   bundles of ``bundle_length`` tasks and consensus over the robots that hear each other, with
   coalition slots for parts that need several robots.
@@ -76,8 +76,8 @@ from rescuebots.engine.phases.common import (
 
 #: Allocation policies, by number (``c.allocator``: ``IMMUNE``, ``GREEDY``, ``AUCTION``, ``ORACLE``, ``CBBA``).
 ALLOCATOR_NAMES = ("immune", "greedy", "auction", "oracle", "cbba")
-#: Policies that are bounds rather than competitors (they know what no robot could).
-UPPER_BOUNDS = ("oracle",)
+#: Policies that know what no robot could (the whole map and every part from the start): references, not competitors.
+FULL_INFORMATION = ("oracle",)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
