@@ -63,3 +63,24 @@ def _differences(a, b):
     for i, (x, y) in enumerate(zip(a, b)):
         walk(x, y, f"arg{i}")
     return "; ".join(out)
+
+
+def test_an_order_to_search_reads_back_from_the_trace():
+    """A robot sent searching by an order (what a driver of the learning environment gives) leaves its
+    part, and the trace's readable records say why (every leave reason the engine logs has a name)."""
+    from rescuebots.engine.api import LEAVE_REASONS
+    from rescuebots.engine.phases.common import ORDER_SEARCH, SEARCH
+    from rescuebots.model.weights import load_weights
+    from rescuebots.scenarios.library import load_named_scenario
+
+    s = load_named_scenario("cart")
+    m = SteppedMission(s, load_weights("intuitive"), seed=1, trace=True)
+    while not m.done and not any(m.state.rb.state[r] != SEARCH and m.state.rb.target[r] >= 0 for r in range(len(s.robots))):
+        m.step(1)
+    r = next(r for r in range(len(s.robots)) if m.state.rb.state[r] != SEARCH and m.state.rb.target[r] >= 0)
+    part = s.parts[int(m.state.rb.target[r])].id
+    m.state.bd.order[r] = ORDER_SEARCH
+    m.step(1)
+    recs = m.result().trace.event_records(s)
+    leave = [e for e in recs if e["event"] == "leave" and e.get("robot") == s.robots[r].id and e.get("part") == part]
+    assert leave and leave[-1]["reason"] == "ordered to search" == LEAVE_REASONS[4]

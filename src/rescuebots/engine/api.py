@@ -33,6 +33,13 @@ ConflictsLike = bool | Iterable[str]
 MAX_TRACE_BYTES = 4 << 30
 
 
+#: Why a robot left the part it was going to (a ``leave`` event's value, by number): the first
+#: capable robots were there already; it gave up on the way; it waited longer than its patience;
+#: the part was not where the call said; an order (from a driver of the learning environment) sent
+#: it searching.
+LEAVE_REASONS = ("not needed", "gave up", "out of patience", "not where announced", "ordered to search")
+
+
 def _weights(w: WeightsLike) -> np.ndarray:
     arr = np.asarray(w, dtype=np.float64)
     if arr.ndim == 1:
@@ -107,7 +114,7 @@ class Trace:
                 rec["from"] = scenario.robots[int(v1)].id
                 rec["message"] = K.MESSAGE_NAMES[int(v2)]
             elif k == K.EV_LEAVE:
-                rec["reason"] = ("not needed", "gave up", "out of patience", "not where announced")[int(v1)]
+                rec["reason"] = LEAVE_REASONS[int(v1)]
             out.append(rec)
         return out
 
