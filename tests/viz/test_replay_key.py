@@ -1,4 +1,5 @@
-"""The GIF replay's frames: a key to every colour beside the site, and labels that never overlap."""
+"""The GIF replay's frames: a key to every colour beside the site (the robots' states and the parts'
+priority scale), and labels (the parts' names and the robots') that never overlap."""
 
 from __future__ import annotations
 
@@ -68,17 +69,34 @@ def test_labels_never_overlap_and_those_without_room_are_left_out(cart_scene):
     _background(ax, scene)
     fig.canvas.draw()
     names = {r["id"] for r in scene["robots"]}
+    parts = {p["id"] for p in scene["parts"]}
     shown_at_start = None
+    parts_named = []
     for k in range(len(scene["frames"])):
         artists = _draw(ax, scene, k)
         boxes = _texts(ax, artists)
         assert not _overlaps(boxes), (k, _overlaps(boxes))
+        texts = {t for t, _ in boxes}
+        parts_named.append(len(texts & parts))
         if k == 0:
-            shown_at_start = {t for t, _ in boxes}
+            shown_at_start = texts
         if k == len(scene["frames"]) - 1:
-            shown = {t for t, _ in boxes}
+            shown = texts & names
             assert shown < names and len(shown) >= 3  # as many as fit around the spot, the others left out
         for a in artists:
             a.remove()
     plt.close(fig)
-    assert shown_at_start == names  # spread out, every robot is named
+    assert shown_at_start == names | parts  # spread out, every robot and every part is named
+    assert np.mean(parts_named) >= 0.8 * len(parts)  # parts crowd at the goal as they arrive; most stay named
+
+
+def test_the_key_shows_the_priority_scale_from_zero_to_the_missions_highest(cart_scene):
+    from rescuebots.viz.replay import priority_colour, render_frames
+
+    assert cart_scene["priority_max"] > cart_scene["initial_priority"]  # priorities flow as parts arrive
+    img = np.asarray(render_frames(dict(cart_scene, frames=cart_scene["frames"][:1]))[0], dtype=np.int16)
+    key = img[:, int(img.shape[1] * 5.0 / 6.9) + 5:]
+    for colour in ("#440154", "#21918c", "#fde725"):  # viridis: low, middle, high
+        assert (np.abs(key - _hex(colour)).sum(axis=2) <= 12).sum() >= 6, colour
+    low, high = priority_colour(0.0, 4.0), priority_colour(4.0, 4.0)
+    assert low != high and priority_colour(9.0, 4.0) == high

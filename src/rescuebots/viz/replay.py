@@ -1,11 +1,13 @@
 """Animated replays of a mission: GIF (Pillow) or MP4 (ffmpeg), drawn with matplotlib.
 
-Every frame shows the world, static and moving obstacles, the goal, each part (size by weight,
-colour by current priority, a cross once delivered), each robot (heading, colour by state, a line
-to its target, its label), the messages of that step (calls as rings, bids and claims as words by
-the bidder), and a header with the step, the parts delivered and the score so far; beside the site,
-a key to every colour and mark. Labels never overlap: each takes the first free place around its
-robot, and one with no free place is left out of that frame.
+Every frame shows the world, static and moving obstacles, the goal, the task graph's edges between
+the parts still to deliver, each part (size by weight, colour by its priority on one scale for the
+whole mission, a cross once delivered, its name beside it), each robot (heading, colour by state, a
+line to its target, its label), the messages of that step (calls as rings, bids and claims as words
+by the bidder), and a header with the step, the parts delivered and the score so far; beside the
+site, a key to every colour and mark, the priority scale among them. Labels never overlap: each
+takes the first free place around its part or robot, and one with no free place is left out of
+that frame (the parts' names are placed first, then the robots', then the messages' words).
 """
 
 from __future__ import annotations
@@ -51,8 +53,13 @@ def _background(ax: Any, sc: dict[str, Any]) -> None:
 GOAL, DEBRIS, MOVING, CALL, AID, WORDS = "#b8e6b8", "#8c6d46", "#555555", "#ff7f0e", "#d62728", "#9467bd"
 #: Size of the robots' labels and of the messages' words (points).
 LABEL_SIZE = 6.0
-#: A part's colour is viridis at its priority over twice the frame's highest: at most this.
-PRIORITY_TOP = 0.5
+#: Colour of the task graph's edges.
+EDGE = "#9a9a9a"
+
+
+def priority_colour(priority: float, top: float) -> Any:
+    """A part's colour: viridis at ``priority / top`` (``top``: the scene's ``priority_max``), as the viewer draws it."""
+    return plt.get_cmap("viridis")(min(1.0, max(0.0, priority / top)) if top > 0 else 0.0)
 
 
 def _key(ax: Any, sc: dict[str, Any]) -> None:
@@ -69,9 +76,9 @@ def _key(ax: Any, sc: dict[str, Any]) -> None:
                       title_fontsize=7, frameon=False, alignment="left", handletextpad=0.4, borderaxespad=0.0)
     ax.add_artist(first)
     site = [
-        mark("part, low priority", marker="o", ms=7, mfc=cmap(0.0), mec="k", mew=0.5),
-        mark("part, high priority", marker="o", ms=7, mfc=cmap(PRIORITY_TOP), mec="k", mew=0.5),
+        mark("part (colour: priority)", marker="o", ms=7, mfc=cmap(0.5), mec="k", mew=0.5),
         mark("part delivered (crossed)", marker="o", ms=7, mfc="#cccccc", mec="k", mew=0.5),
+        mark("task graph edge", color=EDGE, lw=1.0, ls="-"),
         mark("goal", marker="o", ms=9, color=GOAL),
         mark("debris", marker="s", ms=7, color=DEBRIS),
         mark("moving obstacle", marker="o", ms=7, color=MOVING, alpha=0.6),
@@ -80,9 +87,30 @@ def _key(ax: Any, sc: dict[str, Any]) -> None:
         mark("call for aid", marker="o", ms=9, mfc="none", mec=AID, mew=1.2),
         mark("bid or claim", marker="$b$", ms=6, color=WORDS),
     ]
-    below = ax.transAxes.inverted().transform(first.get_window_extent(ax.figure.canvas.get_renderer()).p0)[1]
-    ax.legend(handles=site, title="parts, site, messages", loc="upper left", bbox_to_anchor=(1.03, below - 0.05), fontsize=7,
-              title_fontsize=7, frameon=False, alignment="left", handletextpad=0.4, borderaxespad=0.0)
+    renderer = ax.figure.canvas.get_renderer()
+    below = ax.transAxes.inverted().transform(first.get_window_extent(renderer).p0)[1]
+    second = ax.legend(handles=site, title="parts, site, messages", loc="upper left", bbox_to_anchor=(1.03, below - 0.05), fontsize=7,
+                       title_fontsize=7, frameon=False, alignment="left", handletextpad=0.4, borderaxespad=0.0)
+    _priority_scale(ax, second.get_window_extent(renderer), sc["priority_max"])
+
+
+def _priority_scale(ax: Any, above: Any, top: float) -> None:
+    """The priority scale under the key (``above``: the key's box, in pixels): viridis from 0 to
+    ``top``, the highest priority a part reaches in the mission."""
+    fig = ax.figure
+    to_fig = fig.transFigure.inverted()
+    x0, y_top = to_fig.transform((above.x0, above.y0))
+    left = x0 + 0.006
+    width = min(0.2, 0.98 - left)
+    height = 0.022
+    bottom = max(0.03, y_top - 0.075)
+    cax = fig.add_axes((left, bottom, width, height))
+    cax.imshow(np.linspace(0.0, 1.0, 256)[None, :], aspect="auto", cmap="viridis", extent=(0.0, top, 0.0, 1.0))
+    cax.set_yticks([])
+    cax.set_xticks([0.0, top])
+    cax.set_xticklabels(["0", f"{top:g}"], fontsize=6)
+    cax.tick_params(length=2, pad=1)
+    cax.set_title("part priority", fontsize=7, loc="left", pad=2)
 
 
 #: Where a label may go around its point, in the order tried: (horizontal and vertical alignment,
@@ -158,11 +186,14 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
         add(patches.Circle((x, y), r, color=MOVING, alpha=0.6, zorder=2))
     labels = Labels(ax)
     px_per_unit = ax.transData.transform((1.0, 0.0))[0] - ax.transData.transform((0.0, 0.0))[0]
-    cmap = plt.get_cmap("viridis")
-    pmax = max([p[3] for p in fr["parts"]] + [sc["initial_priority"]])
+    pmax = sc.get("priority_max", max([p[3] for p in fr["parts"]] + [sc["initial_priority"]]))
+    for a, b in sc.get("edges", []):
+        pa, pb = fr["parts"][a], fr["parts"][b]
+        if pa[2] != 2 and pb[2] != 2:
+            add(Line2D([pa[0], pb[0]], [pa[1], pb[1]], color=EDGE, lw=0.8, zorder=2.5))
     for (x, y, status, prio), meta in zip(fr["parts"], sc["parts"]):
         size = meta["radius"] * (0.8 + 0.2 * min(meta["weight"], 8.0))
-        colour = "#cccccc" if status == 2 else cmap(min(1.0, PRIORITY_TOP * prio / pmax) if pmax > 0 else 0.0)
+        colour = "#cccccc" if status == 2 else priority_colour(prio, pmax)
         add(patches.Circle((x, y), size, color=colour, ec="k", lw=0.5, zorder=3))
         labels.avoid(x, y, size * px_per_unit)
         if status == 2:
@@ -179,6 +210,10 @@ def _draw(ax: Any, sc: dict[str, Any], k: int) -> list[Any]:
         rot = np.array([[np.cos(h), -np.sin(h)], [np.sin(h), np.cos(h)]])
         add(patches.Polygon(tri @ rot.T + [x, y], color=c, zorder=5))
         labels.avoid(x, y, 0.6 * L * px_per_unit)  # no label over a robot
+    for (x, y, *_), meta in zip(fr["parts"], sc["parts"]):  # the parts' names first: they matter most
+        t = labels.place(x, y, meta["id"], size=LABEL_SIZE - 0.5, color="#333333", zorder=6)
+        if t is not None:
+            out.append(t)
     for (x, y, *_), meta in zip(fr["robots"], sc["robots"]):
         t = labels.place(x, y, meta["id"], zorder=6)
         if t is not None:
