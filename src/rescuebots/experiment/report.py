@@ -652,8 +652,8 @@ def _scale_text(data: ReportData) -> list[str]:
         failed = (~e["done"]).sum(axis=1)
         pen = np.where(e["done"], 0, e["scores"]).sum(axis=1)
         lines.append(f"In the {regime} regime, with intuitive weights and conflict resolution, a trial of {data.suites['train']} "
-                     f"has {failed.mean():.2f} failed missions on average ({100 * _penalised(e).mean():.0f}% of trials have at least one; "
-                     f"{100 * (e['S'] > 100_000).mean():.0f}% score above 100,000); their penalties make "
+                     f"has {failed.mean():.2f} failed missions on average ({percent(_penalised(e).mean())} of trials have at least one; "
+                     f"{percent((e['S'] > 100_000).mean())} score above 100,000); their penalties make "
                      f"{pen.mean():,.0f} of the mean S of {e['S'].mean():,.0f}, and a completed mission takes "
                      f"{e['steps'][e['done']].mean():,.0f} steps on average." if e["done"].any() else
                      f"In the {regime} regime no mission completed.")
