@@ -99,8 +99,8 @@ def _digest_in_child(args: tuple) -> str:  # pragma: no cover - runs in a worker
     return digest(*args)
 
 
-def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str, regime: str,
-                  batch: bool, threads: int) -> str:
+def _score_digest(name: str, weights: Sequence[float], seed: int, trial: int, conflicts: ConflictsLike, allocator: str,
+                  regime: str = "extended", *, batch: bool, threads: int) -> str:
     """SHA-256 of the score, steps and counters of a mission computed by the batch call (alone, or among others)."""
     import numba
 
