@@ -40,7 +40,8 @@ _IMPORT = re.compile(r"^\s*import\s+(rescuebots[\w.]*)", re.M)
 def _modules() -> dict[str, Path]:
     """Every module of the package by its dotted name (``rescuebots.engine.kernel``; a package by its own name)."""
     out = {}
-    for dirpath, _dirs, files in os.walk(_ROOT):
+    for dirpath, dirs, files in os.walk(_ROOT):
+        dirs[:] = [d for d in dirs if d not in ("__pycache__", "data")]  # no module lives in the shipped scenario files
         rel = os.path.relpath(dirpath, _ROOT)
         pkg = "rescuebots" if rel == "." else "rescuebots." + rel.replace(os.sep, ".")
         for name in files:
@@ -68,29 +69,38 @@ def _imports(text: str, dotted: str, is_package: bool, modules: dict[str, Path])
     return {m for m in found if m in modules}
 
 
-def compiled_sources() -> list[Path]:
-    """The files whose text names the cache folder: the modules of :data:`COMPILED` that define
-    compiled code, and every module of the package they import, transitively; sorted."""
+def _compiled() -> dict[Path, bytes]:
+    """Each compiled source (see :func:`compiled_sources`) and its bytes, each file read once."""
     modules = _modules()
     roots = tuple(str(_ROOT / e) for e in COMPILED)
-    texts = {m: f.read_text(encoding="utf-8") for m, f in modules.items()}
-    todo = [m for m, f in modules.items() if str(f).startswith(roots) and any(w in texts[m] for w in _COMPILES)]
+    raw = {m: f.read_bytes() for m, f in modules.items() if str(f).startswith(roots)}
+    text = {m: b.decode("utf-8") for m, b in raw.items()}
+    todo = [m for m, s in text.items() if any(w in s for w in _COMPILES)]
     seen: set[str] = set()
     while todo:
         m = todo.pop()
         if m in seen:
             continue
         seen.add(m)
-        todo.extend(_imports(texts[m], m, modules[m].name == "__init__.py", modules) - seen)
-    return sorted(modules[m] for m in seen)
+        if m not in text:  # a module outside the compiled folders that a compiled one imports
+            raw[m] = modules[m].read_bytes()
+            text[m] = raw[m].decode("utf-8")
+        todo.extend(_imports(text[m], m, modules[m].name == "__init__.py", modules) - seen)
+    return {modules[m]: raw[m] for m in sorted(seen, key=lambda m: modules[m])}
+
+
+def compiled_sources() -> list[Path]:
+    """The files whose text names the cache folder: the modules of :data:`COMPILED` that define
+    compiled code, and every module of the package they import, transitively; sorted."""
+    return list(_compiled())
 
 
 def source_hash() -> str:
     """A short hash of the numba version and every compiled source (:func:`compiled_sources`)."""
     h = hashlib.sha256(numba.__version__.encode())
-    for f in compiled_sources():
+    for f, data in _compiled().items():
         h.update(f.relative_to(_ROOT).as_posix().encode())
-        h.update(f.read_bytes())
+        h.update(data)
     return h.hexdigest()[:16]
 
 

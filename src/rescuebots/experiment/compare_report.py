@@ -174,7 +174,7 @@ def bound_gaps(data: CompareData) -> list[dict[str, Any]]:
             m = data.missions[(arm, cond.label)]
             done = m["done"].astype(bool)
             ratio = (m["steps"] / data.bounds[None, :])[done]
-            below = int((m["steps"][done] < np.broadcast_to(data.bounds, m["steps"].shape)[done]).sum())
+            below = int((ratio < 1.0).sum())  # steps below the bound (every bound is at least one step)
             rows.append({"condition": cond.label, "arm": arm, "completed": int(done.sum()), "missions": int(done.size),
                          "median": float(np.median(ratio)) if ratio.size else float("nan"),
                          "mean": float(ratio.mean()) if ratio.size else float("nan"),

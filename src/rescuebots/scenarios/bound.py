@@ -157,13 +157,11 @@ def mission_bound(scenario: Scenario) -> MissionBound:
     first: dict[str, float] = {}
     reach = reach_speeds(scenario)
     for p in scenario.parts:
-        able = [i for i, r in enumerate(scenario.robots) if p.capability in r.capabilities]
+        able = [(r, float(u)) for r, u in zip(scenario.robots, reach) if p.capability in r.capabilities]
         arrive = np.array([1.0 + _steps(math.hypot(r.position[0] - p.position[0], r.position[1] - p.position[1])
-                                         - (r.radius + p.radius + CONTACT), float(reach[i]))
-                           for i, r in ((i, scenario.robots[i]) for i in able)])
-        able = [scenario.robots[i] for i in able]
-        caps = np.array([r.capacity for r in able], dtype=np.float64)
-        speeds = np.array([r.speed for r in able], dtype=np.float64)
+                                         - (r.radius + p.radius + CONTACT), u) for r, u in able])
+        caps = np.array([r.capacity for r, _ in able], dtype=np.float64)
+        speeds = np.array([r.speed for r, _ in able], dtype=np.float64)
         t1 = math.inf
         total = 0.0
         for k in np.argsort(arrive, kind="stable"):
