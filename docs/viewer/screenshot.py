@@ -5,7 +5,8 @@
 It writes the viewer of paper50-03 (seed 0, trial 0, the default settings) with ``rescuebots
 replay``, opens it in Debian's chromium (through Playwright), shows step 75 (just after a conflict
 decision: robot allround-8 drops p2 for p0, with the call, bids and claims before it still fading),
-selects allround-8 and saves the page.
+selects allround-8 (its target p0 drawn as a diamond where it believes p0 lies, p2 kept in mind,
+its beliefs in the detail pane) and saves the page.
 """
 
 from __future__ import annotations

@@ -61,6 +61,12 @@ def test_run_writes_a_trace(tmp_path, capsys):
     assert len(steps) == head["steps"] + 1 and steps[-1]["step"] == head["steps"]
     kinds = {e["event"] for s in steps for e in s["events"]}
     assert {"found", "deliver", "priority"} <= kinds
+    # what the robots know: each obstacle a map learnt once at most, and beliefs that name a robot and a part
+    learnt = [(x["map"], x["obstacle"]) for s in steps for x in s["learnt"]]
+    assert len(learnt) == len(set(learnt)) and {m for m, _ in learnt} <= set(head["state_steps"]) | {"team"}
+    beliefs = [b for s in steps for b in s["beliefs"]]
+    assert beliefs and {b["belief"] for b in beliefs} >= {"target"}
+    assert all((b["at"] is None) == (b["belief"] not in ("in mind", "target")) for b in beliefs)
 
 
 def test_scenario_commands(tmp_path, capsys):

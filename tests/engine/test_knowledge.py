@@ -231,3 +231,68 @@ def test_a_call_carries_the_part_s_priority_as_the_caller_knows_it():
                 assert cost == view, (loss, t)  # what b knows
             expect = s.priority if loss == 1.0 else truth
             assert cost == expect, (loss, knowledge, t, cost, truth)
+
+
+@njit
+def _beliefs_now(m):
+    """Mission ``m``'s belief inputs, read inside compiled code: targets, states, aims, what each
+    robot keeps in mind and where, its delivered view and priorities, and the maps' known debris."""
+    rb = m.rb
+    return (rb.target.copy(), rb.state.copy(), rb.heard_free.copy(), rb.mem_x.copy(), rb.mem_y.copy(), rb.vrem.copy(),
+            m.nav.known.copy())
+
+
+def _belief_table(tr, R: int, P: int, t: int) -> np.ndarray:
+    """The recorded beliefs at step ``t``: (R, P, 4) code, x, y, priority (code 0 where nothing)."""
+    out = np.zeros((R, P, 4))
+    for row in tr.beliefs[tr.beliefs[:, 0] <= t]:
+        out[int(row[1]), int(row[2])] = row[3:]
+    return out
+
+
+def test_the_trace_records_what_each_robot_knows_step_by_step():
+    """Stepped alongside, the recorded beliefs and maps are the engine's state at every step: a
+    robot's target is its target, a part in mind is where the robot remembers it, a part believed
+    delivered is one it learnt delivered, and each map holds exactly the debris it has learnt."""
+    from rescuebots.engine.kernel import KNOW_NAMES
+    from rescuebots.scenarios.library import load_named_scenario
+
+    s = load_named_scenario("paper50-03")
+    R, P = len(s.robots), len(s.parts)
+    free, target, delivered = (KNOW_NAMES.index(n) for n in ("in mind", "target", "delivered"))
+    m = SteppedMission(s, INTUITIVE, trace=True)
+    seen = {free: 0, target: 0, delivered: 0}
+    snaps = []
+    while not m.done:
+        m.step(1)
+        snaps.append((m.t, _beliefs_now(m.state)))
+    tr = m.result().trace
+    assert tr.map_known.shape == (R, len(s.obstacles))  # own knowledge: a map per robot
+    for t, (tg, st, hf, mx, my, vrem, known) in snaps[::3]:
+        b = _belief_table(tr, R, P, t)
+        assert np.array_equal((tr.map_known >= 0) & (tr.map_known <= t), known), t
+        for r in range(R):
+            for j in range(P):
+                code = b[r, j, 0]
+                busy = tg[r] == j and st[r] not in (0, 5)  # not searching, not failed
+                assert (code == target) == busy, (t, r, j)
+                if code == free:
+                    assert hf[r, j] and (b[r, j, 1], b[r, j, 2]) == (mx[r, j], my[r, j]), (t, r, j)
+                if code == delivered:
+                    assert not vrem[r, j] and tr.parts[t, j, 2] == 2, (t, r, j)  # never ahead of the truth
+                seen[int(code)] = seen.get(int(code), 0) + 1
+    assert all(seen[k] > 0 for k in (free, target, delivered)), seen  # the mission shows each kind
+    team = s.model_copy(update={"communication": s.communication.model_copy(update={"knowledge": "team"})})
+    tt = run_mission(team, INTUITIVE, trace=True).trace
+    assert tt.map_known.shape == (1, len(s.obstacles)) and np.all(tt.beliefs[:, 6] == -1)  # the pooled map; true priorities
+
+
+def test_recording_knowledge_changes_no_mission():
+    """A traced mission's result equals the untraced one (the recorder only reads)."""
+    from rescuebots.scenarios.library import load_named_scenario
+
+    s = load_named_scenario("paper50-11")
+    for alloc in ("immune", "cbba"):
+        a = run_mission(s, INTUITIVE, trace=True, allocator=alloc, seed=3)
+        b = run_mission(s, INTUITIVE, trace=False, allocator=alloc, seed=3)
+        assert a.to_dict() == b.to_dict(), alloc

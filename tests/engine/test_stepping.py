@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from rescuebots.engine import mission as M
@@ -26,6 +27,8 @@ def test_a_mission_stepped_k_at_a_time_equals_the_uninterrupted_one(name, k):
         calls += 1
     assert calls == -(-whole.steps // k)
     assert result_digest(m.result()) == result_digest(whole)
+    got = m.result().trace  # and what the robots knew, recorded alike
+    assert np.array_equal(got.beliefs, whole.trace.beliefs) and np.array_equal(got.map_known, whole.trace.map_known)
 
 
 def test_a_copy_replays_the_same_future_and_is_independent():
@@ -37,6 +40,7 @@ def test_a_copy_replays_the_same_future_and_is_independent():
     assert b.t == 120 and not b.done
     b.step(100_000)
     assert result_digest(a.result()) == result_digest(b.result()) == result_digest(run_mission(s, W, seed=1, trace=True))
+    assert np.array_equal(a.result().trace.beliefs, b.result().trace.beliefs)
 
 
 def test_stepping_uses_the_one_compiled_signature_of_the_batch():

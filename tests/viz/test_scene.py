@@ -60,7 +60,7 @@ def test_the_recipients_derived_from_the_trace_are_the_engines(case, allocator):
             assert all(set(heard[i]) <= set(to[i]) for i in to)
 
 
-def test_what_a_robot_knows_of_comes_from_what_it_found_heard_or_went_for():
+def test_what_a_robot_knows_of_comes_from_what_it_found_heard_went_for_or_kept_in_mind():
     s = load_named_scenario("paper50-03")
     r = run_mission(s, W, seed=0, trace=True)
     _, heard = hearing(r.trace, s, "immune")
@@ -76,8 +76,13 @@ def test_what_a_robot_knows_of_comes_from_what_it_found_heard_or_went_for():
                 assert ev[i, 1] == K.EV_FOUND and ev[i, 2] == rb and ev[i, 3] == part and ev[i, 0] == step
             elif how == "heard":
                 assert rb in heard[i] and ev[i, 3] == part and ev[i, 0] + 1 == step and ev[i, 2] != rb
-            else:
-                assert how == "went for" and targets[step, rb] == part and not np.any(targets[:step, rb] == part)
+            elif how == "went for":
+                assert targets[step, rb] == part and not np.any(targets[:step, rb] == part)
+            else:  # kept in mind before any event or target said so: its first belief of the part
+                assert how == "in mind"
+                b = r.trace.beliefs
+                mine = b[(b[:, 1] == rb) & (b[:, 2] == part) & (b[:, 3] != K.KNOW_NAMES.index("nothing"))]
+                assert mine.size and mine[0, 0] == step
         for t in range(0, r.steps + 1, 7):  # whatever it goes for, it knows of
             j = targets[t, rb]
             assert j < 0 or since[j] <= t

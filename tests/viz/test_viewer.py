@@ -19,7 +19,8 @@ from rescuebots.model.io import dump_scenario
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario
 from rescuebots.scenarios.regimes import get_regime
-from rescuebots.viz.scene import divergence, hearing, knowledge
+from rescuebots.engine import kernel as K
+from rescuebots.viz.scene import beliefs, divergence, hearing, involved, knowledge
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 W = load_weights("intuitive")
@@ -276,11 +277,72 @@ def test_a_failed_mission_shows_its_failure_cause_on_the_timeline(pages, open_pa
     since = int(re.search(r"from step (\d+) on", tl["failure"]).group(1))
     assert 0 < since < r.steps and f["step"] == since
     left = [p for p, d in r.delivered.items() if d is None]
-    assert tl["failure"].endswith("not delivered: " + ", ".join(left))
+    who = involved(r.trace, s)
+    assert who and all(int(r.trace.robots[-1, q, 3]) == K.WAIT for q in who)  # a deadlock's robots wait
+    assert tl["failure"].endswith("not delivered: " + ", ".join(left) + "; robots at them at the end: "
+                                  + ", ".join(s.robots[q].id for q in who))
     assert v.js("window.viewer.nframes()") <= 2000 < r.steps  # sampled
     x, y = v.js("window.viewer.markerPos('failure')")
     v.page.mouse.click(x, y)
     assert since <= v.js("window.viewer.step()") <= since + r.steps / 1999 + 1
+    # the click selects the robot the failure involves, and shows what it knew then
+    assert v.js("window.viewer.selected()") == {"kind": "robot", "i": who[0], "pane": 0}
+    details = v.page.text_content("#details")
+    assert details.startswith(f"robot {s.robots[who[0]].id}\nstate: wait\n") and "its own map: " in details
+    assert "beliefs (part: what, where; priority):" in details and ": target at " in details
+
+
+def test_a_selected_robot_shows_its_own_map_and_where_it_believes_the_parts_lie(pages, open_page):
+    s = load_named_scenario("paper50-03")
+    r = run_mission(s, W, seed=0, trace=True)
+    tr = r.trace
+    bel = beliefs(tr)
+    R, P = len(s.robots), len(s.parts)
+
+    def belief_at(q, j, t):
+        rows = [row for row in bel[q] if row[1] == j and row[0] <= t]
+        return rows[-1] if rows and rows[-1][2] != 0 else None
+
+    def off(row, t):
+        return float(np.hypot(row[3] - tr.parts[t, row[1], 0], row[4] - tr.parts[t, row[1], 1]))
+
+    def apart():  # a robot, a step and a part it believes lies somewhere the part no longer is
+        for q in range(R):
+            for n, row in enumerate(bel[q]):
+                nxt = next((o[0] for o in bel[q][n + 1:] if o[1] == row[1]), r.steps + 1)
+                for t in range(row[0], nxt):
+                    if row[2] in (1, 2) and off(row, t) > 0.5:
+                        return q, t, row[1]
+        raise AssertionError("no robot believes a part is where it is not")
+
+    q, t, j = apart()
+    v = open_page(pages["paper50-03"])
+    v.js(f"window.viewer.select('robot', {q})")
+    v.show_step(t)
+    assert v.js("window.viewer.step()") == t  # every step of this mission is drawn
+    d = v.js("window.viewer.drawn()")
+    n_known = int(np.sum((tr.map_known[q] >= 0) & (tr.map_known[q] <= t)))
+    unknown = [o.id for o, at in zip(s.obstacles, tr.map_known[q]) if not 0 <= at <= t]
+    assert d["map"] == {"robot": s.robots[q].id, "own": True, "known": n_known, "of": len(s.obstacles), "unknown": unknown}
+    expect = {s.parts[jj].id: belief_at(q, jj, t) for jj in range(P) if belief_at(q, jj, t)}
+    assert {b["part"] for b in d["beliefs"]} == set(expect)
+    for b in d["beliefs"]:
+        row = expect[b["part"]]
+        assert b["belief"] == K.KNOW_NAMES[row[2]]
+        if row[2] in (1, 2):
+            assert b["at"] == [row[3], row[4]] and b["off"] == pytest.approx(off(row, t), abs=0.01)
+    mine = next(b for b in d["beliefs"] if b["part"] == s.parts[j].id)
+    assert mine["off"] > 0.5  # drawn apart from the part, dashed to it
+    assert v.js(f"window.viewer.belief({q}, {j})") == belief_at(q, j, t)
+    details = v.page.text_content("#details")
+    assert f"its own map: {n_known}/{len(s.obstacles)} debris known" in details
+    assert f"{s.parts[j].id}: {K.KNOW_NAMES[belief_at(q, j, t)[2]]} at " in details and "from where it is)" in details
+    # at the start it knows less of the map; the part's pane says who believes what of it
+    v.show_step(0)
+    assert v.js("window.viewer.drawn()")["map"]["known"] <= n_known
+    v.show_step(t)
+    v.js(f"window.viewer.select('part', {j})")
+    assert f"{s.robots[q].id} ({K.KNOW_NAMES[belief_at(q, j, t)[2]]}, {mine['off']:.1f} off)" in v.page.text_content("#details")
 
 
 def test_two_missions_side_by_side_step_together_and_their_divergence_is_marked(pages, open_page):

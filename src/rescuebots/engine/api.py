@@ -78,12 +78,21 @@ class Trace:
         dynamic: float64 (steps + 1, n_dynamic, 2): x, y of the moving obstacles.
         events: float64 (n_events, 6): step, kind, robot, part, value, value2 (see
             :data:`~rescuebots.engine.kernel.EVENT_NAMES`).
+        map_known: int64 (n_maps, n_obstacles): the step at which each debris map learnt each
+            obstacle (-1: never). One map, the team's, or each robot's own with ``knowledge: own``.
+        beliefs: float64 (n_changes, 7): step, robot, part, what the robot believes of the part
+            (an index of :data:`~rescuebots.engine.kernel.KNOW_NAMES`), where it believes the part
+            lies (x, y; 0 when it has no place in mind), the priority it believes (-1: the team's,
+            which is the truth); one row each time one of them changes, so a robot's belief at step
+            ``t`` is its last row for that part at or before ``t`` ("nothing" before the first).
     """
 
     robots: np.ndarray
     parts: np.ndarray
     dynamic: np.ndarray
     events: np.ndarray
+    map_known: np.ndarray = field(default_factory=lambda: np.zeros((1, 0), dtype=np.int64))
+    beliefs: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)))
 
     def event_records(self, scenario: Scenario) -> list[dict[str, object]]:
         """The events as readable records."""
@@ -225,7 +234,9 @@ def run_mission(
     p = pack([scenario])
     R, P = len(scenario.robots), len(scenario.parts)
     if trace:
-        need = (scenario.limits.step_limit + 1) * (5 * R + 4 * P + 2 * len(scenario.dynamic_obstacles)) * 8
+        maps = R if scenario.communication.knowledge == "own" else 1
+        need = ((scenario.limits.step_limit + 1) * (5 * R + 4 * P + 2 * len(scenario.dynamic_obstacles)) + 4 * R * P
+                + maps * len(scenario.obstacles)) * 8
         if need > MAX_TRACE_BYTES:
             from rescuebots.errors import RescueError
 
@@ -235,10 +246,10 @@ def run_mission(
     states = np.zeros((R, K.NSTATE), dtype=np.int32)
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
-    steps, _score, done, tr_r, tr_p, tr_d, ev, nev = K.simulate(
+    steps, _score, done, tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn = K.simulate(
         0, w, _seed(seed), np.int64(_trial(trial)), np.int64(mask), a, bool(trace), *p.arrays(), deliv, states, counts, work
     )
-    trace_arrays = (tr_r, tr_p, tr_d, ev, nev) if trace else None
+    trace_arrays = (tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn) if trace else None
     return mission_result(scenario, int(steps), bool(done), deliv, states, counts, trace_arrays,
                           seed=int(seed), trial=int(trial), conflicts=conflict_label(mask), weights=as_mapping(w), allocator=ALLOCATORS[a])
 
@@ -247,11 +258,13 @@ def mission_result(scenario: Scenario, steps: int, done: bool, deliv: np.ndarray
                    trace_arrays: tuple | None, **inputs: object) -> MissionResult:
     """A :class:`MissionResult` from the engine's arrays: each part's delivery step (P,), steps per
     state (R, NSTATE), the counters (NCOUNT,) and, for a traced mission, ``(robots, parts, dynamic,
-    events, n_events)`` (cut to ``steps + 1`` rows and ``n_events`` events here)."""
+    events, n_events, known_at, beliefs, n_beliefs)`` (cut to ``steps + 1`` rows, ``n_events`` events and
+    ``n_beliefs`` beliefs here)."""
     tr = None
     if trace_arrays is not None:
-        tr_r, tr_p, tr_d, ev, nev = trace_arrays
-        tr = Trace(tr_r[: steps + 1].copy(), tr_p[: steps + 1].copy(), tr_d[: steps + 1].copy(), ev[:nev].copy())
+        tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn = trace_arrays
+        tr = Trace(tr_r[: steps + 1].copy(), tr_p[: steps + 1].copy(), tr_d[: steps + 1].copy(), ev[:nev].copy(), known_at.copy(),
+                   kev[:kn].copy())
     return MissionResult(
         scenario=scenario.name, steps=steps, score=steps if done else scenario.limits.penalty, completed=done,
         delivered={pt.id: (int(d) if d >= 0 else None) for pt, d in zip(scenario.parts, deliv)},

@@ -21,6 +21,7 @@ from numba import njit
 from rescuebots.engine.mission import advance
 from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR
 from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, FULL_INFORMATION  # noqa: F401 - the engine's public names
+from rescuebots.engine.phases.record import KNOW_NAMES  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's public names
     APPROACH,
     CALL_AID,
@@ -105,10 +106,13 @@ def simulate(
             across missions (a fresh large allocation per mission costs more than the mission).
 
     Returns:
-        ``(steps, score, completed, tr_robots, tr_parts, tr_dyn, events, n_events)``: the trace
-        arrays have shapes (steps + 1, n_robots, 5) [x, y, heading, state, target],
+        ``(steps, score, completed, tr_robots, tr_parts, tr_dyn, events, n_events, known_at, beliefs,
+        n_beliefs)``: the trace arrays have shapes (steps + 1, n_robots, 5) [x, y, heading, state, target],
         (steps + 1, n_parts, 4) [x, y, status, priority], (steps + 1, n_dyn, 2) and (n, 6)
-        [step, kind, robot, part, value, value2]; without ``trace`` they are not filled.
+        [step, kind, robot, part, value, value2]; ``known_at`` (maps, n_obstacles) the step each
+        debris map learnt each obstacle (-1: never), ``beliefs`` (n, 7) the changes of what robots
+        believe of parts (:func:`rescuebots.engine.phases.record.record`); without ``trace`` they are
+        not filled.
     """
     m = new_mission(s, w, seed, trial, conflicts, allocator, trace, sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx, out_count, work)
     advance(m, m.c.limit)
@@ -119,7 +123,7 @@ def simulate(
     done = m.sc[SC_DONE] == m.c.P
     score = t if done else m.c.penalty
     log = m.log
-    return t, score, done, log.rob, log.part, log.dyn, log.ev, log.n
+    return t, score, done, log.rob, log.part, log.dyn, log.ev, log.n, log.known_at, log.kev, log.kn
 
 
 @njit(cache=True)

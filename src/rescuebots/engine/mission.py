@@ -66,7 +66,7 @@ def advance(m, k: int) -> None:
         cur = nb
         sc[SC_CUR] = cur
         if log.on:
-            record(t, c, rb, pt, dyn, log)
+            record(t, c, rb, bd, pt, dyn, nav, log)
     if t >= c.limit and sc[SC_DONE] < c.P:
         outcome(c, rb, pt, count)
 

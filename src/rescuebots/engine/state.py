@@ -94,7 +94,7 @@ from rescuebots.engine.pack import (
 from rescuebots.engine.allocators.cbba import n_slots_for
 from rescuebots.engine.phases.common import AUCTION, CBBA, IMMUNE, NMF, ORACLE, NO_ORDER, NSC, NSTATE, SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.navigation import bboxes
-from rescuebots.engine.phases.record import record
+from rescuebots.engine.phases.record import NKB, record
 from rescuebots.engine.phases.coverage import TILE, tiles
 from rescuebots.engine.phases.spatial import bin_boxes, grid_shape
 from rescuebots.engine.rng import (
@@ -288,10 +288,13 @@ structref.define_proxy(Comms, CommsType, list(Comms.FIELDS))
 
 class Log(structref.StructRefProxy):
     """What a traced mission records: ``on`` (whether it traces), the events ``ev`` (rows, 6) and their
-    count ``n``, and each step's robots ``rob`` (steps + 1, R, 5), parts ``part`` (steps + 1, P, 4) and
-    moving obstacles ``dyn`` (steps + 1, D, 2) (see :class:`rescuebots.engine.api.Trace`)."""
+    count ``n``, each step's robots ``rob`` (steps + 1, R, 5), parts ``part`` (steps + 1, P, 4) and
+    moving obstacles ``dyn`` (steps + 1, D, 2); what the robots know: the step each debris map learnt
+    each obstacle (``known_at`` (maps, NO), -1: not yet), the changes of belief ``kev`` (rows, 7) and
+    their count ``kn``, and each robot's last recorded belief of each part ``klast`` (R, P, 4) (see
+    :func:`rescuebots.engine.phases.record.record` and :class:`rescuebots.engine.api.Trace`)."""
 
-    FIELDS = tuple(["on", "ev", "n", "rob", "part", "dyn"])
+    FIELDS = tuple(["on", "ev", "n", "rob", "part", "dyn", "known_at", "kev", "kn", "klast"])
 
 
 @structref.register
@@ -496,9 +499,12 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         rcell, rnx, rny, rreach, own,
     )
     rows = si[s, I_STEPS] + 1 if trace else 1
-    log = Log(trace, np.zeros((256 if trace else 1, 6)), 0, np.zeros((rows, R, 5)), np.zeros((rows, P, 4)), np.zeros((rows, D, 2)))
+    kmaps = nav.known.shape[0] if trace else 1
+    log = Log(trace, np.zeros((256 if trace else 1, 6)), 0, np.zeros((rows, R, 5)), np.zeros((rows, P, 4)), np.zeros((rows, D, 2)),
+              -np.ones((kmaps, NO if trace else 0), dtype=np.int64), np.zeros((256 if trace else 1, NKB)), 0,
+              np.zeros((R if trace else 1, P if trace else 1, 4)))
     if trace:
-        record(0, c, rb, pt, dyn, log)
+        record(0, c, rb, bd, pt, dyn, nav, log)
     sc = np.zeros(NSC, dtype=np.int64)
     sc[SC_CUR] = 0
     return Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, count, fstream)
@@ -572,7 +578,8 @@ def copy_mission(m: Mission) -> Mission:
     )
     cm2 = Comms(cm.msg.copy(), cm.rec.copy(), cm.nmsg.copy(), cm.grid.copy(), cm.cellw.copy(), cm.cell_start.copy(),
                 cm.cell_items.copy(), cm.fill.copy(), cm.comp.copy(), cm.queue.copy(), cm.silent.copy())
-    log2 = Log(log.on, log.ev.copy(), log.n, log.rob.copy(), log.part.copy(), log.dyn.copy())
+    log2 = Log(log.on, log.ev.copy(), log.n, log.rob.copy(), log.part.copy(), log.dyn.copy(), log.known_at.copy(), log.kev.copy(), log.kn,
+               log.klast.copy())
     return Mission(c2, rb2, bd2, pt2, dyn2, nav2, cm2, log2, m.sc.copy(), m.count.copy(), m.fstream.copy())
 
 
@@ -603,7 +610,8 @@ def without_grids(m: Mission) -> None:
 @njit(cache=True)
 def outputs(m: Mission):
     """What Python reads of mission ``m``: ``(steps, delivered, deliv (P,), state_steps (R, NSTATE),
-    counters (NCOUNT,), rob, part, dyn, events, n_events)`` (the last five from its :class:`Log`)."""
+    counters (NCOUNT,), rob, part, dyn, events, n_events, known_at, beliefs, n_beliefs)`` (the last eight from its
+    :class:`Log`)."""
     log = m.log
     return (m.sc[SC_T], m.sc[SC_DONE], m.pt.deliv.copy(), m.rb.st_time.copy(), m.count.copy(), log.rob, log.part, log.dyn,
-            log.ev, log.n)
+            log.ev, log.n, log.known_at, log.kev, log.kn)

@@ -98,7 +98,7 @@ class SteppedMission:
 
     def result(self) -> MissionResult:
         """The mission's result so far (final once :attr:`done`), as :func:`run_mission` gives it."""
-        t, ndone, deliv, st_time, count, rob, part, dyn, ev, nev = outputs(self.state)
+        t, ndone, deliv, st_time, count, *log = outputs(self.state)
         return mission_result(self.scenario, int(t), int(ndone) == len(self.scenario.parts), deliv, st_time, count,
-                              (rob, part, dyn, ev, nev) if self.trace_on else None, seed=self.seed, trial=self.trial,
+                              tuple(log) if self.trace_on else None, seed=self.seed, trial=self.trial,
                               conflicts=self.conflicts, weights=as_mapping(self.weights), allocator=self.allocator)

@@ -227,7 +227,7 @@ class Communication(_Strict):
     knowledge: Literal["own", "team"] = Field("own", description=(
         "Ours (MODEL.md 14). own: each robot keeps its own debris map and its own view of the deliveries and priorities, "
         "and learns of the others' only through messages (map updates, delivery announcements) that go through the same "
-        "loss and range; team: one pooled map and the true deliveries, the idealised upper bound."))
+        "loss and range; team: one pooled map and the true deliveries, the idealised case of what sharing could give."))
 
 
 class Limits(_Strict):

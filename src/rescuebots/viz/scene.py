@@ -192,13 +192,13 @@ def hearing(tr: Trace, s: Scenario, allocator: str) -> tuple[dict[int, list[int]
 
 
 def knowledge(tr: Trace, s: Scenario, heard: dict[int, list[int]]) -> list[list[list[Any]]]:
-    """Which parts each robot knows of, and since when, as far as the trace shows it.
+    """Which parts each robot knows of, and since when.
 
     A robot knows of a part from the step it found it (a ``found`` event), heard a message about it
-    (a call, bid or claim: ``heard``, from :func:`hearing`; heard the step after it was sent) or went
-    for it (its target in the trace), whichever came first. Parts a robot sensed without an event
-    (a busy robot noting a part it passes, a searching robot's second choices) are not among them:
-    the trace does not record them.
+    (a call, bid or claim: ``heard``, from :func:`hearing`; heard the step after it was sent), went
+    for it (its target in the trace) or first kept it in mind (its first belief of the part in
+    ``tr.beliefs``: a busy robot noting a part it passes, a searching robot's second choices, a
+    claim that says the part is taken), whichever came first.
 
     Args:
         tr: The trace.
@@ -207,8 +207,8 @@ def knowledge(tr: Trace, s: Scenario, heard: dict[int, list[int]]) -> list[list[
 
     Returns:
         By robot, ``[part, step, how, event]`` rows in order of step: the part's index, the step
-        since which the robot knows of it, ``found``, ``heard`` or ``went for``, and the event's
-        index (-1 for ``went for``).
+        since which the robot knows of it, ``found``, ``heard``, ``went for`` or ``in mind``, and the
+        event's index (-1 for ``went for`` and ``in mind``).
     """
     R, P = tr.robots.shape[1], tr.parts.shape[1]
     first: list[dict[int, list[Any]]] = [{} for _ in range(R)]
@@ -232,7 +232,37 @@ def knowledge(tr: Trace, s: Scenario, heard: dict[int, list[int]]) -> list[list[
         col = targets[:, r]
         for j in np.unique(col[col >= 0]):
             note(r, int(j), int(np.argmax(col == j)), "went for", -1)
+    for step, r, j, code, *_ in tr.beliefs:
+        if int(code) != K.KNOW_NAMES.index("nothing"):
+            note(int(r), int(j), int(step), "in mind", -1)
     return [sorted(f.values(), key=lambda row: (row[1], row[0])) for f in first]
+
+
+def beliefs(tr: Trace) -> list[list[list[float]]]:
+    """What each robot believed of each part, as the changes the trace records.
+
+    Returns:
+        By robot, ``[step, part, code, x, y, priority]`` rows in order of step (``code`` an index of
+        :data:`~rescuebots.engine.kernel.KNOW_NAMES`; where it believes the part lies, 0, 0 when it
+        has no place in mind; the priority it believes, -1 for the team's, the truth): from ``step``
+        on, until its next row for that part, that is what the robot believes.
+    """
+    R = tr.robots.shape[1]
+    out: list[list[list[float]]] = [[] for _ in range(R)]
+    d = POS_DECIMALS
+    for step, r, j, code, x, y, pr in tr.beliefs:
+        out[int(r)].append([int(step), int(j), int(code), _round(x, d), _round(y, d), _round(pr, PRIORITY_DECIMALS)])
+    return out
+
+
+def involved(tr: Trace, s: Scenario) -> list[int]:
+    """The robots a failed mission's end involves: at the last step, those waiting at, pushing or
+    heading for a part not delivered (a deadlock's waiters first), as robot indices."""
+    last = tr.robots[-1]
+    left = tr.parts[-1, :, 2] != K.DELIVERED
+    st, tg = last[:, 3].astype(np.int64), last[:, 4].astype(np.int64)
+    rows = [r for r in range(len(s.robots)) if st[r] not in (K.SEARCH, K.FAILED) and 0 <= tg[r] < left.size and left[tg[r]]]
+    return sorted(rows, key=lambda r: (st[r] != K.WAIT, r))
 
 
 def state_runs(tr: Trace) -> list[list[int]]:
@@ -282,9 +312,10 @@ def failure_info(result: MissionResult, s: Scenario, events: list[dict[str, Any]
     """Why a failed mission failed, in words and steps (None if it completed).
 
     Returns:
-        ``{"cause", "step", "since", "text", "parts"}``: the cause (:func:`rescuebots.engine.api.failure_cause`),
-        the step it is marked at (the last), the step from which it held (a deadlock's start, else
-        None), one line saying it, and the ids of the parts not delivered.
+        ``{"cause", "step", "since", "text", "parts", "robots"}``: the cause
+        (:func:`rescuebots.engine.api.failure_cause`), the step it is marked at (the last), the step
+        from which it held (a deadlock's start, else None), one line saying it, the ids of the parts
+        not delivered and the robots involved (:func:`involved`, indices).
     """
     cause = result.failure
     if cause is None:
@@ -302,8 +333,10 @@ def failure_info(result: MissionResult, s: Scenario, events: list[dict[str, Any]
                 + (f" (no event names {', '.join(never)})" if never else ""))
     else:
         text = f"{cause}: parts found but not brought in by the step limit {s.limits.step_limit}"
-    return {"cause": cause, "step": result.steps, "since": since, "text": f"failed ({text}); not delivered: {', '.join(left)}",
-            "parts": left}
+    who = involved(result.trace, s) if result.trace is not None else []
+    names = ", ".join(s.robots[r].id for r in who)
+    return {"cause": cause, "step": result.steps, "since": since, "text": f"failed ({text}); not delivered: {', '.join(left)}"
+            + (f"; robots at them at the end: {names}" if who else "; no robot at them at the end"), "parts": left, "robots": who}
 
 
 def divergence(a: Trace, b: Trace) -> int | None:
@@ -346,7 +379,9 @@ def scene(result: MissionResult, s: Scenario, max_frames: int, *, steps: np.ndar
         ``parts`` [x, y, status, priority] per part; ``dynamic`` [x, y]; ``delivered``; ``events``,
         the indices of the events since the previous frame), ``events`` (records; a message's also
         ``to`` and ``heard_by``, robot indices), ``state_runs`` (:func:`state_runs`), ``knows``
-        (:func:`knowledge`), ``priority_max`` (the top of the colour scale: the highest priority
+        (:func:`knowledge`), ``beliefs`` (:func:`beliefs`) with ``belief_names``, ``map_known`` (by
+        debris map, the team's or each robot's own, the step it learnt each obstacle, -1 never; in
+        the order of ``obstacles``), ``priority_max`` (the top of the colour scale: the highest priority
         any part reaches) and ``failure`` (:func:`failure_info`).
     """
     tr = result.trace
@@ -398,5 +433,6 @@ def scene(result: MissionResult, s: Scenario, max_frames: int, *, steps: np.ndar
         "comm": {"range": c.range, "relay": c.relay, "loss": c.loss, "knowledge": c.knowledge},
         "states": list(K.STATE_NAMES), "state_colours": list(STATE_COLOURS), "initial_priority": s.priority, "priority_max": round(pmax, 4),
         "events": events, "frames": out_frames, "state_runs": state_runs(tr), "knows": knowledge(tr, s, heard),
+        "beliefs": beliefs(tr), "belief_names": list(K.KNOW_NAMES), "map_known": [[int(v) for v in row] for row in tr.map_known],
         "failure": failure_info(result, s, events), "counters": result.counters,
     }

@@ -9,8 +9,13 @@ What it shows, per mission (a comparison shows two side by side, scrubbed togeth
 * the messages of the last few steps as they were sent (calls by kind, bids, claims, lost
   messages), and the decisions (conflicts, drops, give-ups, failures), fading out;
 * for the selected robot: its communication range (or "global"), its detection range, the parts
-  it knows of (as far as the trace shows: found, heard of, gone for) ringed, and in the detail
-  pane its state, target, capacity and last events and messages heard;
+  it knows of (found, heard of, gone for, kept in mind) ringed, its debris map (the debris it
+  does not know yet pale: its own map with ``knowledge: own``, else the team's pooled one), where
+  it believes each part it has in mind lies (a diamond, dashed to where the part is), and in the
+  detail pane its state, target, capacity, what it believes of each part (in mind, target, taken
+  by another, delivered; where; the priority it believes against the true one) and its last
+  events and messages heard; clicking the failure mark on the timeline selects the robot the
+  failure involves;
 * under the map, a timeline strip: each robot's state over time (one row per robot), deliveries,
   conflict decisions, aid calls, give-ups, the failure cause of a failed mission and, in a
   comparison, the first step at which the two missions differ; clicking it (or a mark on it) moves
@@ -19,7 +24,7 @@ What it shows, per mission (a comparison shows two side by side, scrubbed togeth
 Controls: play/pause, step, a scrub bar, a speed choice; hovering or clicking a robot or a part
 shows its details. The page exposes ``window.viewer`` for scripting (the tests drive it):
 ``frame()``, ``show(k)``, ``nframes()``, ``step()``, ``steps()``, ``paneStep(p)``,
-``screenPos(kind, index, pane)``, ``select(kind, index, pane)``, ``selected()``, ``drawn(pane)``
+``screenPos(kind, index, pane)``, ``select(kind, index, pane)``, ``selected()``, ``belief(robot, part, pane)``, ``drawn(pane)``
 (what the last draw put on the map), ``timeline(pane)`` (the strip's marks),
 ``stripPos(step, pane)`` and ``markerPos(kind, n, pane)`` (client coordinates on the strip),
 ``divergence``, ``fade`` (steps a message takes to fade out), ``scale(pane)`` (pixels per unit) and
@@ -112,7 +117,7 @@ const panes = PANES.map((sc, p) => {
   const pane = {p, sc, el, head, cv, ctx: cv.getContext("2d"), strip, sctx: strip.getContext("2d"), fail, W, H, S,
     X: x => x * S, Y: y => (H - y) * S, fsteps: sc.frames.map(f => f.step), evsteps: sc.events.map(e => e.step),
     rindex: Object.fromEntries(sc.robots.map((r, i) => [r.id, i])), pindex: Object.fromEntries(sc.parts.map((q, i) => [q.id, i])),
-    fi: 0, drawn: {}, markers: []};
+    fi: 0, drawn: {}, markers: [], bel: indexBeliefs(sc)};
   if (sc.label) { const b = document.createElement("b"); b.textContent = sc.label + ": "; head.append(b); }
   head.append(`${sc.scenario}, seed ${sc.seed}, trial ${sc.trial}, ${sc.allocator}, ` +
     `${sc.completed ? "completed" : "not completed"} in ${sc.steps} steps, score ${sc.score} `);
@@ -124,6 +129,18 @@ const panes = PANES.map((sc, p) => {
   cv.addEventListener("mousemove", ev => { const q = pick(pane, ev); if (q && (!selected || q.kind !== selected.kind || q.i !== selected.i)) { selected = q; draw(); } });
   return pane;
 });
+function indexBeliefs(sc) {
+  // by robot and part: the steps of its belief changes and the rows ([step, part, code, x, y, priority])
+  return sc.beliefs.map(rows => { const byPart = sc.parts.map(() => ({steps: [], rows: []}));
+    for (const row of rows) { byPart[row[1]].steps.push(row[0]); byPart[row[1]].rows.push(row); } return byPart; });
+}
+function beliefOf(pane, r, j, step) {  // robot r's belief of part j at step: [step, part, code, x, y, priority] or null (nothing)
+  const b = pane.bel[r][j], i = lowerStep(b.steps, step + 1) - 1;
+  return i >= 0 && b.rows[i][2] !== 0 ? b.rows[i] : null;
+}
+function mapOf(sc, r) { return sc.map_known.length > 1 ? r : 0; }  // the debris map robot r acts on: its own, or the team's
+function knowsObstacle(sc, r, o, step) { const t = sc.map_known[mapOf(sc, r)][o]; return t >= 0 && t <= step; }
+const HAS_PLACE = new Set([1, 2]);  // beliefs with a place in mind: in mind, target
 function frameOf(pane, step) { const i = lowerStep(pane.fsteps, step + 1) - 1; return Math.max(0, i); }
 
 // ---- legend ---------------------------------------------------------------------------------
@@ -146,7 +163,10 @@ function commText(sc) {
     `<span><i class="ln" style="border-top-style:dotted;border-top-color:#333"></i>robot to its target</span>` +
     `<span><i class="ring" style="background:rgba(80,80,80,0.6)"></i>moving obstacle</span>` +
     `<span><i class="sw" style="background:#8c6d46"></i>debris</span><span><i class="ring" style="background:#b8e6b8"></i>goal</span>` +
-    `<span><i class="ring" style="border:3px double #000"></i>part the selected robot knows of</span>` + calls +
+    `<span><i class="ring" style="border:3px double #000"></i>part the selected robot knows of</span>` +
+    `<span id="beliefkey"><i class="sw" style="border:1.5px solid #1f5fbf;background:none;transform:rotate(45deg);width:7px;height:7px"></i>` +
+    `where it believes a part lies (dashed to where it is)</span>` +
+    `<span><i class="sw" style="background:rgba(140,109,70,0.22);border:1px dashed #8c6d46"></i>debris its map lacks</span>` + calls +
     `<span><i class="ln" style="border-top-color:${MSG_COLOURS.bid}"></i>bid</span><span><i class="ln" style="border-top-color:${MSG_COLOURS.claim}"></i>claim</span>` +
     `<span style="color:#555">× lost message; messages fade over ${FADE} steps</span>`;
 })();
@@ -215,6 +235,24 @@ function robotLog(pane, r, step, n) {
   out.sort((a, b) => b[0] - a[0] || b[1] - a[1]);
   return out.slice(0, n).map(([s, , text]) => `${s}: ${text}`);
 }
+function mapText(sc, r, step) {
+  const n = sc.map_known[mapOf(sc, r)].filter(t => t >= 0 && t <= step).length;
+  return `${sc.map_known.length > 1 ? "its own map" : "the team's map (pooled)"}: ${n}/${sc.obstacles.length} debris known`;
+}
+function beliefLines(pane, r, step, fr) {
+  const sc = pane.sc, out = [];
+  sc.parts.forEach((q, j) => {
+    const b = beliefOf(pane, r, j, step); if (!b) return;
+    const p = fr.parts[j];
+    let t = `${q.id}: ${sc.belief_names[b[2]]}`;
+    if (HAS_PLACE.has(b[2])) { const off = Math.hypot(b[3] - p[0], b[4] - p[1]);
+      t += ` at ${b[3].toFixed(1)}, ${b[4].toFixed(1)}` + (off > 0.05 ? ` (${off.toFixed(1)} from where it is)` : " (where it is)"); }
+    if (b[2] === 4 && p[2] !== 2) t += " (it is not)";
+    if (b[5] >= 0 && b[2] !== 4) t += `; priority ${fmt(b[5])}` + (Math.abs(b[5] - p[3]) > 1e-9 && p[2] !== 2 ? ` (true ${fmt(p[3])})` : "");
+    out.push(t);
+  });
+  return out;
+}
 function lastEvent(sc, kind, id, step) {
   for (let i = sc.events.length - 1; i >= 0; i--) {
     const e = sc.events[i];
@@ -239,7 +277,9 @@ function details() {
       `\nstate: ${sc.states[r[3]]}\ntarget: ${r[4] >= 0 ? sc.parts[r[4]].id : "none"}\ncapacity: ${m.capacity}\n` +
       `capabilities: ${m.capabilities.join(", ")}\nspeed: ${m.speed}\nposition: ${r[0].toFixed(1)}, ${r[1].toFixed(1)}\n` +
       `communication: ${sc.comm.range === null ? "global" : "range " + fmt(sc.comm.range)}; detection range ${fmt(m.detection_range)}\n` +
-      `knows of ${known.length}/${sc.parts.length} parts (as far as the trace shows): ${known.map(how).join(", ") || "none yet"}\n` +
+      `knows of ${known.length}/${sc.parts.length} parts: ${known.map(how).join(", ") || "none yet"}\n` +
+      `${mapText(sc, selected.i, step)}\n` +
+      `beliefs (part: what, where; priority):\n  ${beliefLines(pane, selected.i, step, fr).join("\n  ") || "none"}\n` +
       `recent (step: what):\n  ${robotLog(pane, selected.i, step, 8).join("\n  ") || "nothing yet"}\n` +
       `last event: ${lastE(lastEvent(sc, "robot", m.id, step))}`;
     if (other) { const o = other.sc.frames[other.fi].robots[selected.i];
@@ -249,9 +289,12 @@ function details() {
     const m = sc.parts[selected.i], p = fr.parts[selected.i];
     const nb = sc.edges.filter(e => e.includes(selected.i)).map(e => sc.parts[e[0] === selected.i ? e[1] : e[0]].id);
     const who = sc.robots.filter((_, r) => sc.knows[r].some(row => row[0] === selected.i && row[1] <= step)).map(r => r.id);
+    const believed = sc.robots.map((q, r) => [q.id, beliefOf(pane, r, selected.i, step)]).filter(([, b]) => b)
+      .map(([id, b]) => `${id} (${sc.belief_names[b[2]]}` + (HAS_PLACE.has(b[2]) ? `, ${Math.hypot(b[3] - p[0], b[4] - p[1]).toFixed(1)} off` : "") + ")");
     t = `part ${m.id}\nstatus: ${["lying", "moving", "delivered"][p[2]]}\npriority: ${p[3]}\nweight: ${m.weight}\n` +
       `effort: ${m.effort}\nneeds: ${m.capability}\nposition: ${p[0].toFixed(1)}, ${p[1].toFixed(1)}\n` +
       `connects to: ${nb.join(", ") || "nothing"}\nknown to: ${who.join(", ") || "no robot yet"}\n` +
+      `believed by: ${believed.join(", ") || "no robot now"}\n` +
       `last event: ${lastE(lastEvent(sc, "part", m.id, step))}`;
   }
   el.textContent = t;
@@ -263,14 +306,22 @@ function drawPane(pane, step) {
   pane.fi = frameOf(pane, step);
   const fr = sc.frames[pane.fi], now = fr.step;
   const drawn = {step: now, edges: [], partLabels: [], robotLabels: [], words: [], messages: [], targets: [], known: [],
-                 range: null, dynamic: [], partColours: []};
+                 range: null, dynamic: [], partColours: [], beliefs: [], map: null};
   ctx.clearRect(0, 0, cv.width, cv.height);
   ctx.fillStyle = "#b8e6b8"; ctx.beginPath(); ctx.arc(X(sc.goal[0]), Y(sc.goal[1]), sc.goal[2] * S, 0, 7); ctx.fill();
-  ctx.fillStyle = "#8c6d46";
-  for (const o of sc.obstacles) {
-    if (o.shape === "circle") { ctx.beginPath(); ctx.arc(X(o.x), Y(o.y), o.r * S, 0, 7); ctx.fill(); }
-    else ctx.fillRect(X(o.x0), Y(o.y1), (o.x1 - o.x0) * S, (o.y1 - o.y0) * S);
-  }
+  const sel = selected && selected.kind === "robot" ? selected.i : -1;  // (in both panes of a comparison)
+  const unknown = [];
+  sc.obstacles.forEach((o, n) => {
+    const known = sel < 0 || knowsObstacle(sc, sel, n, now);  // with a robot selected: the debris its map holds, solid
+    if (!known) unknown.push(o.id);
+    ctx.fillStyle = known ? "#8c6d46" : "rgba(140,109,70,0.22)";
+    ctx.beginPath();
+    if (o.shape === "circle") ctx.arc(X(o.x), Y(o.y), o.r * S, 0, 7); else ctx.rect(X(o.x0), Y(o.y1), (o.x1 - o.x0) * S, (o.y1 - o.y0) * S);
+    ctx.fill();
+    if (!known) { ctx.strokeStyle = "#8c6d46"; ctx.lineWidth = 0.8; ctx.setLineDash([3, 2]); ctx.stroke(); ctx.setLineDash([]); }
+  });
+  if (sel >= 0) drawn.map = {robot: sc.robots[sel].id, own: sc.map_known.length > 1, known: sc.obstacles.length - unknown.length,
+                             of: sc.obstacles.length, unknown};
   // the task graph: edges between parts still to deliver
   ctx.strokeStyle = "#9a9a9a"; ctx.lineWidth = 1.2;
   for (const [a, b] of sc.edges) {
@@ -283,7 +334,6 @@ function drawPane(pane, step) {
   fr.dynamic.forEach((d, i) => { ctx.beginPath(); ctx.arc(X(d[0]), Y(d[1]), sc.dynamic_radius[i] * S, 0, 7); ctx.fill();
     drawn.dynamic.push([d[0], d[1]]); });
   const L = placer(ctx, cv.width, cv.height);
-  const sel = selected && selected.kind === "robot" ? selected.i : -1;
   if (sel >= 0) {  // the selected robot's communication and detection ranges
     const r = fr.robots[sel], m = sc.robots[sel];
     if (sc.comm.range !== null) {
@@ -314,6 +364,21 @@ function drawPane(pane, step) {
       ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), r + 6, 0, 7); ctx.stroke(); }
     L.avoid(X(p[0]), Y(p[1]), r);
   });
+  if (sel >= 0) {  // where the selected robot believes the parts lie, dashed to where they are
+    sc.parts.forEach((q, j) => {
+      const b = beliefOf(pane, sel, j, now); if (!b) return;
+      const p = fr.parts[j], rec = {part: q.id, belief: sc.belief_names[b[2]], at: null, truth: [p[0], p[1]], off: null, priority: b[5]};
+      if (HAS_PLACE.has(b[2])) {
+        const bx = X(b[3]), by = Y(b[4]), off = Math.hypot(b[3] - p[0], b[4] - p[1]);
+        if (off > 0.05) { ctx.strokeStyle = "rgba(31,95,191,0.8)"; ctx.lineWidth = 1; ctx.setLineDash([3, 2]); ctx.beginPath();
+          ctx.moveTo(bx, by); ctx.lineTo(X(p[0]), Y(p[1])); ctx.stroke(); ctx.setLineDash([]); }
+        ctx.strokeStyle = b[2] === 2 ? "#0b3d91" : "#1f5fbf"; ctx.lineWidth = b[2] === 2 ? 2 : 1.4; ctx.beginPath();
+        ctx.moveTo(bx, by - 6); ctx.lineTo(bx + 6, by); ctx.lineTo(bx, by + 6); ctx.lineTo(bx - 6, by); ctx.closePath(); ctx.stroke();
+        rec.at = [b[3], b[4]]; rec.off = +off.toFixed(3);
+      }
+      drawn.beliefs.push(rec);
+    });
+  }
   fr.robots.forEach((r, i) => {
     const c = sc.state_colours[r[3]];
     if (r[4] >= 0) { const t = fr.parts[r[4]]; ctx.strokeStyle = c; ctx.lineWidth = 1; ctx.setLineDash([2, 3]); ctx.beginPath();
@@ -455,6 +520,7 @@ function stripClick(pane, ev) {
   for (const m of pane.markers) { const d = Math.max(Math.abs(m.x - mx), m.kind === "deliver" || m.kind === "divergence" ? 0 : Math.abs(m.y - my) / 2);
     if (d < bd) { bd = d; best = m; } }
   const step = best ? best.step : Math.round(Math.max(0, Math.min(1, (mx - g.x0) / (g.x1 - g.x0))) * MAXSTEP);
+  if (best && best.kind === "failure" && pane.sc.failure.robots.length) selected = {kind: "robot", i: pane.sc.failure.robots[0], pane: pane.p};
   stop(); showStep(step, !!best);
 }
 function showStep(step, atOrAfter) {
@@ -510,6 +576,7 @@ window.viewer = {
   selected: () => selected ? clone(selected) : null,
   drawn: (p = 0) => clone(panes[p].drawn),
   frameData: (p = 0) => clone(panes[p].sc.frames[panes[p].fi]),
+  belief(r, j, p = 0) { const b = beliefOf(panes[p], r, j, panes[p].sc.frames[panes[p].fi].step); return b ? clone(b) : null; },
   timeline(p = 0) { const pane = panes[p]; return {rows: pane.geom.R, x0: pane.geom.x0, x1: pane.geom.x1, maxStep: MAXSTEP,
     cursor: clone(pane.cursor), markers: clone(pane.markers), failure: pane.fail.textContent}; },
   stripPos(step, p = 0) { const pane = panes[p], b = pane.strip.getBoundingClientRect(), g = pane.geom;

@@ -255,6 +255,16 @@ def go_for(r: int, j: int, state: int, t: int, x: float, y: float, rb) -> None:
 
 
 @njit(cache=True)
+def grown(buf: np.ndarray) -> np.ndarray:
+    """A copy of ``buf`` (rows, columns) twice as long: a log's buffer that is full. (The caller
+    stores it only when it grew: a helper that handed back the field's own array, read through a
+    borrowed handle, for the caller to store again, left the buffer freed; seen, not explained.)"""
+    bigger = np.empty((buf.shape[0] * 2, buf.shape[1]))
+    bigger[: buf.shape[0]] = buf
+    return bigger
+
+
+@njit(cache=True)
 def event(log, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> None:
     """Append an event (step, kind, robot, part, value, value2) to the mission's log, growing its buffer when full.
 
@@ -264,10 +274,8 @@ def event(log, step: int, kind: int, a: int, b: int, v1: float, v2: float) -> No
     n = log.n
     ev = log.ev
     if n >= ev.shape[0]:
-        bigger = np.empty((ev.shape[0] * 2, 6))
-        bigger[: ev.shape[0]] = ev
-        log.ev = bigger
-        ev = bigger
+        ev = grown(ev)
+        log.ev = ev
     ev[n, 0] = step
     ev[n, 1] = kind
     ev[n, 2] = a
