@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 
@@ -23,6 +24,14 @@ def test_the_first_run_says_it_compiles_and_a_later_run_does_not(tmp_path):
     assert "compiling the mission engine (first run only" in first.stderr
     assert "compiled in" in first.stderr
     assert first.stderr.index("compiling") < first.stderr.index("compiled in")
+    # the notice's expectation holds: the functions it counts while compiling, against those it announced
+    from rescuebots.cli.common import COMPILE_FUNCTIONS
+
+    lines = re.findall(r"compiling: function (\d+) of about (\d+), ", first.stderr)
+    assert len(lines) >= 5 and all(int(m) == COMPILE_FUNCTIONS for _, m in lines)
+    assert [int(n) for n, _ in lines] == sorted(int(n) for n, _ in lines)
+    n = int(re.search(r"compiled in \d+ s \((\d+) functions\)", first.stderr).group(1))
+    assert 0.8 * COMPILE_FUNCTIONS <= n <= 1.25 * COMPILE_FUNCTIONS, (n, COMPILE_FUNCTIONS)
     again = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
     assert again.returncode == 0 and "compiling" not in again.stderr, again.stderr
 

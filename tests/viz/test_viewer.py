@@ -20,7 +20,7 @@ from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario
 from rescuebots.scenarios.regimes import get_regime
 from rescuebots.engine import kernel as K
-from rescuebots.viz.scene import beliefs, divergence, hearing, involved, knowledge
+from rescuebots.viz.scene import addressed, beliefs, divergence, hearing, involved, knowledge
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 W = load_weights("intuitive")
@@ -36,9 +36,13 @@ def pages(tmp_path_factory):
     cart = load_named_scenario("cart")
     ranged = cart.model_copy(update={"name": "cart-ranged", "communication": cart.communication.model_copy(update={"range": RANGE})})
     (d / "cart-ranged.yaml").write_text(dump_scenario(ranged))
+    relayed = cart.model_copy(update={"name": "cart-relay", "communication": cart.communication.model_copy(update={"range": 12.0, "relay": True}),
+                                      "faults": cart.faults.model_copy(update={"kind": "mute", "probability": 0.5})})
+    (d / "cart-relay.yaml").write_text(dump_scenario(relayed))
     argv = {
         "paper50-03": ["replay", "paper50-03", "--out", str(d / "p03.html")],
         "ranged": ["replay", str(d / "cart-ranged.yaml"), "--out", str(d / "ranged.html"), "--seed", "1"],
+        "relay": ["replay", str(d / "cart-relay.yaml"), "--out", str(d / "relay.html"), "--seed", "1"],
         "failed": ["replay", "paper50-11", "--regime", "paper", "--out", str(d / "failed.html")],
         "compare": ["replay", "paper50-11", "--out", str(d / "compare.html"), "--compare", "regime=paper", "regime=extended"],
     }
@@ -47,6 +51,7 @@ def pages(tmp_path_factory):
         assert main(args) == 0, key
         out[key] = Path(args[args.index("--out") + 1])
     out["ranged_scenario"] = ranged
+    out["relay_scenario"] = relayed
     return out
 
 
@@ -429,3 +434,26 @@ def test_compare_takes_bare_names_and_settings_joined(tmp_path, capsys):
     assert lines[1].startswith("cart (allocator=immune,weights=paper-ga,conflicts=off): ")
     assert re.fullmatch(rf"they first differ at step \d+; written to {re.escape(str(out))}", lines[2])
     assert '"label":"allocator=greedy,weights=intuitive,conflicts=on"' in out.read_text()
+
+
+@pytest.mark.parametrize("key", ["ranged", "relay"])
+def test_the_selected_robot_s_links_reach_whom_the_engine_addresses(pages, open_page, key):
+    """Within range, and with relay through robots in range (a mute robot relays nothing): the
+    robots the viewer links to the selected one are those its message would reach, step by step."""
+    s = pages[f"{key}_scenario"]
+    r = run_mission(s, W, seed=1, trace=True)
+    v = open_page(pages[key])
+    steps = v.js("window.viewer.steps()")
+    differ = 0
+    for rb in range(len(s.robots)):
+        v.js(f"window.viewer.select('robot', {rb})")
+        seen = set()
+        for i in range(0, len(steps), max(1, len(steps) // 25)):
+            v.js(f"window.viewer.show({i})")
+            t = steps[i]
+            want = [s.robots[q].id for q in addressed(r.trace, s, t, rb)]
+            assert v.js("window.viewer.drawn()")["links"] == {"robot": s.robots[rb].id, "reaches": want}, (rb, t)
+            seen.add(tuple(want))
+        differ += len(seen) > 1
+    assert differ >= 2  # the links change as the robots move
+    assert "its messages reach now: " in v.page.text_content("#details")

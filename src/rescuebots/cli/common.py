@@ -32,8 +32,20 @@ def progress_columns(what: str = "{task.description:<22}") -> tuple[object, ...]
             TextColumn("remaining"), TimeRemainingColumn())
 
 
+#: What a cold first run compiles (:func:`rescuebots.engine.api.warm_up`: a mission and a batch),
+#: measured: the compiled functions, and the minutes it took on the project's 2-core machine, quiet
+#: (``benchmarks/bench_compile.py``; the first-run test checks the count).
+COMPILE_FUNCTIONS, COMPILE_MINUTES = 133, (4.5, 5.5)
+
+
+def _minutes(s: float) -> str:
+    return f"{int(s // 60)} min {int(s % 60):02d} s" if s >= 60 else f"{s:.0f} s"
+
+
 def prepare_engine(quiet: bool = False) -> None:
-    """Compile the mission engine now if its cache is cold, saying so on screen (first run only).
+    """Compile the mission engine now if its cache is cold, saying so on screen (first run only):
+    what to expect, then a progress line (functions compiled of those expected, time elapsed),
+    then the time it took.
 
     Args:
         quiet: Print nothing (for ``--json`` output); the compilation still happens here.
@@ -45,12 +57,71 @@ def prepare_engine(quiet: bool = False) -> None:
     if engine_compiled():
         return
     out = err_console
+    lo, hi = COMPILE_MINUTES
     if not quiet:
-        out.print("compiling the mission engine (first run only; a few minutes, then cached) ...")
+        out.print(f"compiling the mission engine (first run only, then cached): {COMPILE_FUNCTIONS} functions, "
+                  f"about {lo:g}-{hi:g} min on 2 cores ...")
     t0 = time.perf_counter()
-    warm_up()
+    with compile_progress(None if quiet else out, t0) as seen:
+        warm_up()
     if not quiet:
-        out.print(f"compiled in {time.perf_counter() - t0:.0f} s")
+        out.print(f"compiled in {time.perf_counter() - t0:.0f} s ({len(seen)} functions)")
+
+
+class compile_progress:  # noqa: N801 - a context manager, used as a function
+    """While open, count the functions numba compiles (its ``numba:compile`` events) and show it:
+    a live line on a terminal, else a line every 10% of :data:`COMPILE_FUNCTIONS`. Entered, it
+    gives the set of compiled functions' names."""
+
+    def __init__(self, out: Any, t0: float) -> None:
+        self.out, self.t0, self.seen = out, t0, set()
+        self._status = None
+        self._printed = 0
+
+    def __enter__(self) -> set:
+        from numba.core import event
+
+        outer = self
+
+        class _Listener(event.Listener):
+            def on_start(self, ev) -> None:  # noqa: ANN001
+                pass
+
+            def on_end(self, ev) -> None:  # noqa: ANN001
+                try:  # a progress line must never break the compilation it reports
+                    f = getattr(ev.data["dispatcher"], "py_func", None)
+                    outer.seen.add(f"{f.__module__}.{f.__qualname__}" if f is not None else repr(ev.data["dispatcher"]))
+                    outer._show()
+                except Exception:  # noqa: BLE001, S110
+                    pass
+
+        self._listener = _Listener()
+        event.register("numba:compile", self._listener)
+        if self.out is not None and self.out.is_terminal:
+            self._status = self.out.status(self._line())
+            self._status.__enter__()
+        return self.seen
+
+    def _line(self) -> str:
+        import time
+
+        return f"compiling: function {len(self.seen)} of about {COMPILE_FUNCTIONS}, {_minutes(time.perf_counter() - self.t0)} elapsed"
+
+    def _show(self) -> None:
+        if self.out is None:
+            return
+        if self._status is not None:
+            self._status.update(self._line())
+        elif len(self.seen) >= self._printed + max(1, COMPILE_FUNCTIONS // 10):
+            self._printed = len(self.seen)
+            self.out.print(self._line())
+
+    def __exit__(self, *exc: object) -> None:
+        from numba.core import event
+
+        event.unregister("numba:compile", self._listener)
+        if self._status is not None:
+            self._status.__exit__(None, None, None)
 
 
 def default_store(out: Any) -> Any:

@@ -255,6 +255,18 @@ def beliefs(tr: Trace) -> list[list[list[float]]]:
     return out
 
 
+def mute_runs(tr: Trace, s: Scenario) -> list[list[int]]:
+    """The steps each robot's transmitter is down (a ``mute`` fault), as ``[from, to]`` step
+    ranges (``to`` excluded), by robot: what a viewer needs to address messages as the engine does."""
+    sil = _silent(tr, s)
+    out: list[list[int]] = []
+    for r in range(sil.shape[1]):
+        col = np.concatenate([[False], sil[:, r], [False]]).astype(np.int8)
+        d = np.diff(col)
+        out.append([int(v) for pair in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)) for v in pair])
+    return out
+
+
 def involved(tr: Trace, s: Scenario) -> list[int]:
     """The robots a failed mission's end involves: at the last step, those waiting at, pushing or
     heading for a part not delivered (a deadlock's waiters first), as robot indices."""
@@ -379,7 +391,7 @@ def scene(result: MissionResult, s: Scenario, max_frames: int, *, steps: np.ndar
         ``parts`` [x, y, status, priority] per part; ``dynamic`` [x, y]; ``delivered``; ``events``,
         the indices of the events since the previous frame), ``events`` (records; a message's also
         ``to`` and ``heard_by``, robot indices), ``state_runs`` (:func:`state_runs`), ``knows``
-        (:func:`knowledge`), ``beliefs`` (:func:`beliefs`) with ``belief_names``, ``map_known`` (by
+        (:func:`knowledge`), ``mute_runs`` (:func:`mute_runs`), ``beliefs`` (:func:`beliefs`) with ``belief_names``, ``map_known`` (by
         debris map, the team's or each robot's own, the step it learnt each obstacle, -1 never; in
         the order of ``obstacles``), ``priority_max`` (the top of the colour scale: the highest priority
         any part reaches) and ``failure`` (:func:`failure_info`).
@@ -431,6 +443,7 @@ def scene(result: MissionResult, s: Scenario, max_frames: int, *, steps: np.ndar
         "parts": [{"id": p.id, "radius": p.radius, "weight": p.weight, "effort": p.effort, "capability": p.capability} for p in s.parts],
         "edges": [[index[a], index[b]] for a, b in s.edges],
         "comm": {"range": c.range, "relay": c.relay, "loss": c.loss, "knowledge": c.knowledge},
+        "mute_runs": mute_runs(tr, s),
         "states": list(K.STATE_NAMES), "state_colours": list(STATE_COLOURS), "initial_priority": s.priority, "priority_max": round(pmax, 4),
         "events": events, "frames": out_frames, "state_runs": state_runs(tr), "knows": knowledge(tr, s, heard),
         "beliefs": beliefs(tr), "belief_names": list(K.KNOW_NAMES), "map_known": [[int(v) for v in row] for row in tr.map_known],

@@ -8,7 +8,8 @@ What it shows, per mission (a comparison shows two side by side, scrubbed togeth
   its target part;
 * the messages of the last few steps as they were sent (calls by kind, bids, claims, lost
   messages), and the decisions (conflicts, drops, give-ups, failures), fading out;
-* for the selected robot: its communication range (or "global"), its detection range, the parts
+* for the selected robot: its communication range (or "global") with a line to each robot in range
+  (with relay, the links of every robot its messages reach), its detection range, the parts
   it knows of (found, heard of, gone for, kept in mind) ringed, its debris map (the debris it
   does not know yet pale: its own map with ``knowledge: own``, else the team's pooled one), where
   it believes each part it has in mind lies (a diamond, dashed to where the part is), and in the
@@ -141,6 +142,24 @@ function beliefOf(pane, r, j, step) {  // robot r's belief of part j at step: [s
 function mapOf(sc, r) { return sc.map_known.length > 1 ? r : 0; }  // the debris map robot r acts on: its own, or the team's
 function knowsObstacle(sc, r, o, step) { const t = sc.map_known[mapOf(sc, r)][o]; return t >= 0 && t <= step; }
 const HAS_PLACE = new Set([1, 2]);  // beliefs with a place in mind: in mind, target
+function muted(sc, r, step) { const m = sc.mute_runs[r]; for (let q = 0; q < m.length; q += 2) if (m[q] <= step && step < m[q + 1]) return true; return false; }
+function reach(sc, fr, sender, step) {
+  // whom a message sent now by `sender` reaches before loss, as the engine addresses it (within range;
+  // with relay, its component: breadth first from the lowest id, a mute robot a leaf of the first that reaches it)
+  const R = fr.robots.length, rr = sc.comm.range, ok = fr.robots.map(r => r[3] !== 5);
+  const near = (a, b) => Math.hypot(fr.robots[a][0] - fr.robots[b][0], fr.robots[a][1] - fr.robots[b][1]) <= rr;
+  if (rr === null) return [...Array(R).keys()].filter(q => q !== sender && ok[q]);
+  if (!sc.comm.relay) return [...Array(R).keys()].filter(q => q !== sender && ok[q] && near(q, sender));
+  const comp = new Array(R).fill(-1), sil = [...Array(R).keys()].map(q => muted(sc, q, step));
+  for (let r0 = 0; r0 < R; r0++) {
+    if (comp[r0] >= 0 || !ok[r0] || sil[r0]) continue;
+    comp[r0] = r0; const queue = [r0];
+    while (queue.length) { const q = queue.shift();
+      for (let r = 0; r < R; r++) if (comp[r] < 0 && ok[r] && near(r, q)) { comp[r] = r0; if (!sil[r]) queue.push(r); } }
+  }
+  for (let r = 0; r < R; r++) if (comp[r] < 0 && ok[r]) comp[r] = r;
+  return [...Array(R).keys()].filter(q => q !== sender && comp[q] === comp[sender] && comp[q] >= 0);
+}
 function frameOf(pane, step) { const i = lowerStep(pane.fsteps, step + 1) - 1; return Math.max(0, i); }
 
 // ---- legend ---------------------------------------------------------------------------------
@@ -277,6 +296,8 @@ function details() {
       `\nstate: ${sc.states[r[3]]}\ntarget: ${r[4] >= 0 ? sc.parts[r[4]].id : "none"}\ncapacity: ${m.capacity}\n` +
       `capabilities: ${m.capabilities.join(", ")}\nspeed: ${m.speed}\nposition: ${r[0].toFixed(1)}, ${r[1].toFixed(1)}\n` +
       `communication: ${sc.comm.range === null ? "global" : "range " + fmt(sc.comm.range)}; detection range ${fmt(m.detection_range)}\n` +
+      (sc.comm.range === null ? "" : `its messages reach now: ${reach(sc, fr, selected.i, step).map(q => sc.robots[q].id).join(", ") || "nobody"}` +
+        `${sc.comm.relay ? " (with relay)" : ""}\n`) +
       `knows of ${known.length}/${sc.parts.length} parts: ${known.map(how).join(", ") || "none yet"}\n` +
       `${mapText(sc, selected.i, step)}\n` +
       `beliefs (part: what, where; priority):\n  ${beliefLines(pane, selected.i, step, fr).join("\n  ") || "none"}\n` +
@@ -306,7 +327,7 @@ function drawPane(pane, step) {
   pane.fi = frameOf(pane, step);
   const fr = sc.frames[pane.fi], now = fr.step;
   const drawn = {step: now, edges: [], partLabels: [], robotLabels: [], words: [], messages: [], targets: [], known: [],
-                 range: null, dynamic: [], partColours: [], beliefs: [], map: null};
+                 range: null, dynamic: [], partColours: [], beliefs: [], map: null, links: null};
   ctx.clearRect(0, 0, cv.width, cv.height);
   ctx.fillStyle = "#b8e6b8"; ctx.beginPath(); ctx.arc(X(sc.goal[0]), Y(sc.goal[1]), sc.goal[2] * S, 0, 7); ctx.fill();
   const sel = selected && selected.kind === "robot" ? selected.i : -1;  // (in both panes of a comparison)
@@ -340,6 +361,14 @@ function drawPane(pane, step) {
       ctx.strokeStyle = "#1f5fbf"; ctx.fillStyle = "rgba(31,95,191,0.06)"; ctx.setLineDash([6, 4]); ctx.lineWidth = 1.2;
       ctx.beginPath(); ctx.arc(X(r[0]), Y(r[1]), sc.comm.range * S, 0, 7); ctx.fill(); ctx.stroke(); ctx.setLineDash([]);
       drawn.range = {robot: m.id, range: sc.comm.range, radius_px: sc.comm.range * S};
+      // its links: a line to each robot in range; with relay, the in-range links of everyone its messages reach
+      const to = reach(sc, fr, sel, now), group = [sel, ...to];
+      ctx.strokeStyle = "rgba(31,95,191,0.45)"; ctx.lineWidth = 1;
+      for (let a = 0; a < group.length; a++) for (let b = a + 1; b < group.length; b++) {
+        const p = fr.robots[group[a]], q = fr.robots[group[b]];
+        if ((a === 0 || sc.comm.relay) && Math.hypot(p[0] - q[0], p[1] - q[1]) <= sc.comm.range) {
+          ctx.beginPath(); ctx.moveTo(X(p[0]), Y(p[1])); ctx.lineTo(X(q[0]), Y(q[1])); ctx.stroke(); } }
+      drawn.links = {robot: m.id, reaches: to.map(q => sc.robots[q].id)};
     } else drawn.range = {robot: m.id, range: null, global: true};
     ctx.strokeStyle = "rgba(0,0,0,0.35)"; ctx.setLineDash([1, 3]); ctx.lineWidth = 1;
     ctx.beginPath(); ctx.arc(X(r[0]), Y(r[1]), m.detection_range * S, 0, 7); ctx.stroke(); ctx.setLineDash([]);
