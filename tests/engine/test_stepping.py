@@ -67,28 +67,3 @@ def _differences(a, b):
     for i, (x, y) in enumerate(zip(a, b)):
         walk(x, y, f"arg{i}")
     return "; ".join(out)
-
-
-def test_every_leave_reason_the_engine_logs_has_a_name():
-    """A leave event's reason is a number the engine writes in several places (a robot given up on
-    its way, out of patience, not needed, ordered to search by a driver of the learning environment):
-    every number written has a name, and a trace's readable records give it (an order to search
-    once raised IndexError)."""
-    import re
-    from pathlib import Path
-
-    import numpy as np
-
-    from rescuebots.engine import kernel as K
-    from rescuebots.engine.api import LEAVE_REASONS, Trace
-
-    src = Path(K.__file__).parent
-    text = "\n".join(f.read_text() for f in sorted(src.rglob("*.py")))
-    written = {int(float(v)) for v in re.findall(r"_give_up\([^)]*?,\s*([0-9.]+)\s*,\s*c\s*,", text)}
-    written |= {int(float(v)) for v in re.findall(r"EV_LEAVE,[^)]*?,\s*([0-9.]+)\s*,\s*0\.0\)", text)}
-    assert {0, 1, 2, 3, 4} <= written and max(written) < len(LEAVE_REASONS)
-    s = load_named_scenario("cart")
-    ev = np.array([[7.0, K.EV_LEAVE, 0, 0, float(k), 0.0] for k in sorted(written)])
-    tr = Trace(robots=np.zeros((1, 1, 5)), parts=np.zeros((1, 1, 4)), dynamic=np.zeros((1, 0, 2)), events=ev)
-    assert [r["reason"] for r in tr.event_records(s)] == [LEAVE_REASONS[k] for k in sorted(written)]
-    assert LEAVE_REASONS[4] == "ordered to search"

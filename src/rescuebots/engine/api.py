@@ -17,6 +17,7 @@ import numpy as np
 
 from rescuebots.engine import kernel as K
 from rescuebots.engine.pack import I_NP, I_NR, PackedSuite, pack
+from rescuebots.engine.phases.common import LEAVE_REASONS
 from rescuebots.engine.phases.outcome import CAUSES
 from rescuebots.model.scenario import (  # noqa: F401 - the API's names too
     CONFLICT_DECISIONS,
@@ -37,7 +38,6 @@ MAX_TRACE_BYTES = 4 << 30
 #: capable robots were there already; it gave up on the way; it waited longer than its patience;
 #: the part was not where the call said; an order (from a driver of the learning environment) sent
 #: it searching.
-LEAVE_REASONS = ("not needed", "gave up", "out of patience", "not where announced", "ordered to search")
 
 
 def _weights(w: WeightsLike) -> np.ndarray:

@@ -44,27 +44,28 @@ from rescuebots.engine.allocators import auction, cbba, greedy, immune, oracle
 from rescuebots.engine.phases.common import (
     APPROACH,
     AUCTION,
-    CBBA,
     CALL_WAIT,
+    CBBA,
     DELIVERED,
+    EV_CALL,
     EV_CLAIM,
     EV_DROP,
+    EV_FOUND,
     EV_LEAVE,
     EXTERNAL,
     FAILED,
+    GREEDY,
     HELP,
+    IMMUNE,
+    LEAVE_ORDERED,
+    M_X,
+    M_Y,
     MSG_CLAIM,
     NO_ORDER,
+    ORACLE,
     ORDER_SEARCH,
     PUSH,
     SEARCH,
-    M_X,
-    M_Y,
-    EV_CALL,
-    EV_FOUND,
-    GREEDY,
-    IMMUNE,
-    ORACLE,
     WAIT,
     announce_free,
     detach,
@@ -187,7 +188,7 @@ def obey(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
             rb.target[r] = -1
             rb.wp_until[r] = 0
             if log.on and j0 >= 0:
-                event(log, t, EV_LEAVE, r, j0, 4.0, 0.0)
+                event(log, t, EV_LEAVE, r, j0, float(LEAVE_ORDERED), 0.0)
             continue
         x = pt.px[a]
         y = pt.py[a]

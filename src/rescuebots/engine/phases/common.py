@@ -8,6 +8,7 @@ the columns of the trace (:class:`rescuebots.engine.api.Trace`).
 from __future__ import annotations
 
 import math
+from enum import IntEnum
 
 import numpy as np
 from numba import njit
@@ -15,12 +16,137 @@ from numba import njit
 from rescuebots.model.scenario import CONFLICT_DECISIONS
 from rescuebots.model.taskgraph import deliver as deliver_node
 
-# Robot states.
-SEARCH, APPROACH, HELP, WAIT, PUSH, FAILED = 0, 1, 2, 3, 4, 5
-NSTATE = 6
-STATE_NAMES = ("search", "approach", "help", "wait", "push", "failed")
-# Part status.
-LYING, MOVING, DELIVERED = 0, 1, 2
+
+class Code(IntEnum):
+    """An encoding, as one table: each member's value is its number in the engine's arrays and its
+    ``label`` the name users read. Members are numbered 0, 1, ... in order (a test checks it), so
+    ``labels()`` indexed by a number decodes it. The engine's compiled code uses the plain ints
+    bound below (``SEARCH = 0`` ...); :data:`ENCODINGS` lists each table with the prefix of its
+    ints, and a test checks every int against its member."""
+
+    def __new__(cls, value: int, label: str):
+        obj = int.__new__(cls, value)
+        obj._value_ = value
+        obj.label = label
+        return obj
+
+    @classmethod
+    def labels(cls) -> tuple[str, ...]:
+        """Every member's label, indexed by its number."""
+        return tuple(m.label for m in cls)
+
+
+class State(Code):
+    """A robot's state (MODEL.md 3)."""
+
+    SEARCH = 0, "search"
+    APPROACH = 1, "approach"
+    HELP = 2, "help"
+    WAIT = 3, "wait"
+    PUSH = 4, "push"
+    FAILED = 5, "failed"
+
+
+class Status(Code):
+    """A part's status."""
+
+    LYING = 0, "lying"
+    MOVING = 1, "moving"
+    DELIVERED = 2, "delivered"
+
+
+class Message(Code):
+    """A message's kind. An award (the auction's) names its winner in ``M_SUB``; an entry (CBBA's
+    winning bid for a task) its slot and winner. With ``knowledge: own`` (MODEL.md 14) a map update
+    names an obstacle the sender sensed or bumped into (in ``M_PART``), and a delivery announcement
+    the part delivered."""
+
+    CALL = 0, "call"
+    BID = 1, "bid"
+    CLAIM = 2, "claim"
+    AWARD = 3, "award"
+    ENTRY = 4, "entry"
+    MAP = 5, "map update"
+    DELIVERED = 6, "delivered"
+
+
+class Call(Code):
+    """A call's subtype: why a robot calls (MODEL.md 4, 8, 9)."""
+
+    FOUND = 0, "found"
+    WAIT = 1, "wait"
+    AID = 2, "aid"
+    DROP = 3, "drop"
+    INBOUND = 4, "inbound"
+
+
+class Event(Code):
+    """A trace event's kind (columns step, kind, robot, part, value, value2)."""
+
+    FOUND = 0, "found"
+    CALL = 1, "call"
+    BID = 2, "bid"
+    CLAIM = 3, "claim"
+    DROP = 4, "drop"
+    JOIN = 5, "join"
+    PUSH = 6, "push"
+    DELIVER = 7, "deliver"
+    PRIORITY = 8, "priority"
+    CONFLICT = 9, "conflict"
+    FAIL = 10, "fail"
+    RECOVER = 11, "recover"
+    SUPPRESS = 12, "suppress"
+    LEAVE = 13, "leave"
+    LOST = 14, "lost"
+
+
+class Leave(Code):
+    """Why a robot leaves a part (the value of a ``leave`` event)."""
+
+    NOT_NEEDED = 0, "not needed"
+    GAVE_UP = 1, "gave up"
+    PATIENCE = 2, "out of patience"
+    NOT_THERE = 3, "not where announced"
+    ORDERED = 4, "ordered to search"
+
+
+class Counter(Code):
+    """A mission's counters. ``ended_deadlocked`` and ``parts_never_found`` describe how a mission
+    that did not complete ended (:mod:`.outcome`); ``bytes_sent``: bytes broadcast (``MSG_BYTES`` of
+    every message queued, once, whatever its recipients); ``matchings_solved``: the oracle's."""
+
+    SENT = 0, "messages_sent"
+    LOST = 1, "messages_lost"
+    CALLS = 2, "calls"
+    BIDS = 3, "bids"
+    CLAIMS = 4, "claims"
+    DROPS = 5, "drops"
+    AIDS = 6, "aid_calls"
+    DELIVERIES = 7, "deliveries"
+    INPROCESS = 8, "conflicts_in_process"
+    INBOUND = 9, "conflicts_in_bound"
+    AIDING = 10, "conflicts_aiding"
+    OVERFLOW = 11, "message_overflow"
+    FIELDS = 12, "fields_built"
+    ABANDONED = 13, "waits_abandoned"
+    DEADLOCK = 14, "ended_deadlocked"
+    UNFOUND = 15, "parts_never_found"
+    AWARDS = 16, "awards"
+    BYTES = 17, "bytes_sent"
+    SOLVES = 18, "matchings_solved"
+    MAPS = 19, "map_updates"
+    ANNOUNCED = 20, "deliveries_announced"
+
+
+#: Each encoding and the prefix of its plain ints in this module (``EV_`` + ``FOUND``: ``EV_FOUND``).
+ENCODINGS = ((State, ""), (Status, ""), (Message, "MSG_"), (Call, "CALL_"), (Event, "EV_"), (Leave, "LEAVE_"),
+             (Counter, "C_"))
+
+# The plain ints the compiled code uses, one per member (checked against the members by a test).
+SEARCH, APPROACH, HELP, WAIT, PUSH, FAILED = map(int, State)
+NSTATE = len(State)
+STATE_NAMES = State.labels()
+LYING, MOVING, DELIVERED = map(int, Status)
 # Allocation policies, by number (``c.allocator``; the names are
 # :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES`).
 IMMUNE, GREEDY, AUCTION, ORACLE, CBBA = 0, 1, 2, 3, 4
@@ -29,42 +155,35 @@ IMMUNE, GREEDY, AUCTION, ORACLE, CBBA = 0, 1, 2, 3, 4
 EXTERNAL = 5
 #: An order (``bd.order``): none this step; search (leave any task). An order >= 0 is a part to go for.
 NO_ORDER, ORDER_SEARCH = -2, -1
-# Message kinds and call subtypes. An award (the auction's) names its winner in ``M_SUB``; an entry
-# (CBBA's winning bid for a task) its slot and winner. With ``knowledge: own`` (MODEL.md 14) a map
-# update names an obstacle the sender sensed or bumped into (in ``M_PART``), and a delivery
-# announcement the part delivered.
-MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY, MSG_MAP, MSG_DELIVERED = 0, 1, 2, 3, 4, 5, 6
-MESSAGE_NAMES = ("call", "bid", "claim", "award", "entry", "map update", "delivered")
-#: Bytes on the air of one message of each kind (MSG_*), as a radio would carry it: a header of
-#: kind, sender and part (1 + 2 + 2 bytes) and the fields the kind uses, 4 bytes each: a call its
-#: subtype (1), round, capacity needed, the part's priority and its position; a bid cost, capacity, round and
-#: its position; a claim cost, capacity and round; an award its winner (2) and round; an entry its
-#: slot and winner (2), bid, capacity, step and the part's position; a map update and a delivery
-#: announcement the header alone (the obstacle's index, or the part, in its place).
-MSG_BYTES = (5 + 1 + 4 * 5, 5 + 4 * 5, 5 + 4 * 3, 5 + 2 + 4, 5 + 2 + 4 * 5, 5, 5)
-CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = 0, 1, 2, 3, 4
-CALL_NAMES = ("found", "wait", "aid", "drop", "inbound")
-# Event kinds (trace): columns step, kind, robot, part, value, value2.
+MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY, MSG_MAP, MSG_DELIVERED = map(int, Message)
+MESSAGE_NAMES = Message.labels()
+#: Bytes on the air of one message of each kind, as a radio would carry it: a header of kind,
+#: sender and part (1 + 2 + 2 bytes) and the fields the kind uses, 4 bytes each: a call its subtype
+#: (1), round, capacity needed, the part's priority and its position; a bid cost, capacity, round
+#: and its position; a claim cost, capacity and round; an award its winner (2) and round; an entry
+#: its slot and winner (2), bid, capacity, step and the part's position; a map update and a
+#: delivery announcement the header alone (the obstacle's index, or the part, in its place).
+_BYTES = {Message.CALL: 5 + 1 + 4 * 5, Message.BID: 5 + 4 * 5, Message.CLAIM: 5 + 4 * 3, Message.AWARD: 5 + 2 + 4,
+          Message.ENTRY: 5 + 2 + 4 * 5, Message.MAP: 5, Message.DELIVERED: 5}
+MSG_BYTES = tuple(_BYTES[m] for m in Message)
+CALL_FOUND, CALL_WAIT, CALL_AID, CALL_DROP, CALL_INBOUND = map(int, Call)
+CALL_NAMES = Call.labels()
 (EV_FOUND, EV_CALL, EV_BID, EV_CLAIM, EV_DROP, EV_JOIN, EV_PUSH, EV_DELIVER, EV_PRIORITY, EV_CONFLICT, EV_FAIL, EV_RECOVER, EV_SUPPRESS,
- EV_LEAVE, EV_LOST) = range(15)
-EVENT_NAMES = ("found", "call", "bid", "claim", "drop", "join", "push", "deliver", "priority", "conflict", "fail", "recover", "suppress",
-               "leave", "lost")
+ EV_LEAVE, EV_LOST) = map(int, Event)
+EVENT_NAMES = Event.labels()
+LEAVE_NOT_NEEDED, LEAVE_GAVE_UP, LEAVE_PATIENCE, LEAVE_NOT_THERE, LEAVE_ORDERED = map(int, Leave)
+LEAVE_REASONS = Leave.labels()
 # Conflict kinds (value of EV_CONFLICT); decision ``k`` is bit ``1 << k`` of ``c.conflicts`` (:func:`decides`).
-CONF_INPROCESS, CONF_INBOUND, CONF_AID = 0, 1, 2
 CONFLICT_NAMES = CONFLICT_DECISIONS  # ("in-process", "in-bound", "aiding"): the scenario format's names, one place
-# Counters.
-# ``C_DEADLOCK`` and ``C_UNFOUND`` describe how a mission that did not complete ended (see .phases.outcome).
+CONF_INPROCESS, CONF_INBOUND, CONF_AID = (CONFLICT_NAMES.index(n) for n in ("in-process", "in-bound", "aiding"))
 (C_SENT, C_LOST, C_CALLS, C_BIDS, C_CLAIMS, C_DROPS, C_AIDS, C_DELIVERIES, C_INPROCESS, C_INBOUND, C_AIDING,
- C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND, C_AWARDS, C_BYTES, C_SOLVES, C_MAPS, C_ANNOUNCED) = range(21)
-NCOUNT = 21
-#: The counter of each message kind (MSG_*): CBBA's entries count as bids.
-MSG_COUNTER = (C_CALLS, C_BIDS, C_CLAIMS, C_AWARDS, C_BIDS, C_MAPS, C_ANNOUNCED)
-# ``C_BYTES``: bytes broadcast (MSG_BYTES of every message queued, once, whatever its recipients);
-# ``C_SOLVES``: the oracle's matchings solved.
-COUNTER_NAMES = ("messages_sent", "messages_lost", "calls", "bids", "claims", "drops", "aid_calls", "deliveries",
-                 "conflicts_in_process", "conflicts_in_bound", "conflicts_aiding", "message_overflow", "fields_built",
-                 "waits_abandoned", "ended_deadlocked", "parts_never_found", "awards", "bytes_sent", "matchings_solved",
-                 "map_updates", "deliveries_announced")
+ C_OVERFLOW, C_FIELDS, C_ABANDONED, C_DEADLOCK, C_UNFOUND, C_AWARDS, C_BYTES, C_SOLVES, C_MAPS, C_ANNOUNCED) = map(int, Counter)
+NCOUNT = len(Counter)
+COUNTER_NAMES = Counter.labels()
+#: The counter of each message kind: CBBA's entries count as bids.
+_COUNTS = {Message.CALL: Counter.CALLS, Message.BID: Counter.BIDS, Message.CLAIM: Counter.CLAIMS, Message.AWARD: Counter.AWARDS,
+           Message.ENTRY: Counter.BIDS, Message.MAP: Counter.MAPS, Message.DELIVERED: Counter.ANNOUNCED}
+MSG_COUNTER = tuple(int(_COUNTS[m]) for m in Message)
 #: The counters whose sum is the messages broadcast (one per message queued, of any kind).
 MESSAGE_COUNTERS = tuple(COUNTER_NAMES[k] for k in sorted(set(MSG_COUNTER)))
 

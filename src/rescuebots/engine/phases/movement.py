@@ -30,6 +30,10 @@ from rescuebots.engine.phases.common import (
     EV_LEAVE,
     FAILED,
     HELP,
+    LEAVE_GAVE_UP,
+    LEAVE_NOT_NEEDED,
+    LEAVE_NOT_THERE,
+    LEAVE_PATIENCE,
     LYING,
     MOVING,
     SC_BINNED,
@@ -57,8 +61,13 @@ from rescuebots.engine.phases.navigation import (
     steer,
     turn_toward,
 )
+from rescuebots.engine.phases.sensing import (
+    must_look,
+    see_goal,
+    sense_debris,
+    sense_parts,
+)
 from rescuebots.engine.phases.spatial import bin_points
-from rescuebots.engine.phases.sensing import must_look, see_goal, sense_debris, sense_parts
 from rescuebots.engine.phases.transport import CONTACT, arrive
 from rescuebots.engine.rng import uniform, uniform_at
 from rescuebots.model.grid import cell_of
@@ -158,8 +167,9 @@ def waypoint(r: int, t: int, c, rb, nav):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _give_up(r: int, j: int, t: int, why: float, c, rb, log):
-    """Robot ``r`` leaves part ``j`` (not needed: ``why`` 0; gave up on the way: 1; out of patience
-    while waiting: 2; not where it was said to be: 3; an order from outside, :func:`.allocation.obey`: 4) and searches again."""
+    """Robot ``r`` leaves part ``j`` for the reason ``why`` (a ``LEAVE_*`` of :class:`.common.Leave`, as a
+    float: not needed, gave up on the way, out of patience while waiting, not where it was said to be)
+    and searches again."""
     rb.state[r] = SEARCH
     rb.target[r] = -1
     rb.wp_until[r] = 0
@@ -175,7 +185,7 @@ def leave_wait(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np
     j = rb.target[r]
     detach(r, j, c, pt)
     count[C_ABANDONED] += 1
-    _give_up(r, j, t, 2.0, c, rb, log)
+    _give_up(r, j, t, float(LEAVE_PATIENCE), c, rb, log)
     remember(r, j, pt.px[j], pt.py[j], rb)  # it may come back once others could be free
     announce_free(r, j, nb, t, c, rb, pt, cm, sc, count, log)
 
@@ -213,13 +223,13 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
             need = c.pload[j] if pt.aid_open[j] else c.pw[j]
             if pt.att_cap[j] >= need or (pt.status[j] == MOVING and not pt.aid_open[j]):
                 # not needed: the first capable arrivals have it
-                _give_up(r, j, t, 0.0, c, rb, log)
+                _give_up(r, j, t, float(LEAVE_NOT_NEEDED), c, rb, log)
             else:
                 arrive(r, j, t, c, rb, pt, log)
         elif not seen and adist <= max(1.5, c.rng[r]):
             # it sees the place where the call said the part was, and the part is not there: it
             # searches round there
-            _give_up(r, j, t, 3.0, c, rb, log)
+            _give_up(r, j, t, float(LEAVE_NOT_THERE), c, rb, log)
             a = 2.0 * math.pi * uniform_at(rb.search, r)
             rb.wx[r] = min(max(rb.x[r] + c.rng[r] * math.cos(a), 1.0), c.W - 1.0)
             rb.wy[r] = min(max(rb.y[r] + c.rng[r] * math.sin(a), 1.0), c.H - 1.0)
@@ -231,7 +241,7 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
             rb.best_t[r] = t
             moves = True
         elif t - rb.best_t[r] > GIVE_UP:
-            _give_up(r, j, t, 1.0, c, rb, log)
+            _give_up(r, j, t, float(LEAVE_GAVE_UP), c, rb, log)
         else:
             moves = True
         if moves and fi != -2:
