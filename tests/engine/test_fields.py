@@ -23,8 +23,8 @@ INTUITIVE = load_weights("intuitive")
 
 def test_the_committed_records_are_what_the_table_writes():
     assert fields.TARGET.read_text() == fields.generate(), (
-        "src/rescuebots/engine/records.py is out of date with the table; run: python -m rescuebots.engine.fields")
-    done = subprocess.run([sys.executable, "-m", "rescuebots.engine.fields", "--check"], capture_output=True, text=True)
+        "src/rescuebots/engine/records.py is out of date with the table; run: python src/rescuebots/engine/fields.py")
+    done = subprocess.run([sys.executable, fields.__file__, "--check"], capture_output=True, text=True)
     assert done.returncode == 0, done.stdout + done.stderr
 
 
@@ -49,7 +49,7 @@ def test_every_record_field_is_declared_once_in_order():
             assert f.doc and not f.doc.endswith("."), (g.name, f.name)  # one line; the docstring adds the stop
 
 
-_NUMPY = {"f8": types.float64, "i8": types.int64, "i4": types.int32, "u8": types.uint64, "b1": types.boolean}
+_NUMPY = {"f8": types.float64, "f4": types.float32, "i8": types.int64, "i4": types.int32, "u8": types.uint64, "b1": types.boolean}
 
 
 def _missions():

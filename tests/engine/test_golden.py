@@ -4,7 +4,8 @@ The model changes only on purpose. This test holds a SHA-256 (:func:`rescuebots.
 of the traced result of every shipped scenario of the model's suites (paper50, smoke, cart) under
 the three named weight sets, conflicts on and off, two seeds; and of batch evaluations of each
 shipped suite, the held-out test50 included (:func:`~rescuebots.engine.check.evaluation_digest`),
-which go through the parallel batch call. test50 is frozen by its batches alone: its scenarios
+which go through the parallel batch call; and batches of paper50 and smoke under every other
+allocation policy (greedy, auction, oracle, CBBA). test50 is frozen by its batches alone: its scenarios
 come from the same generator, so tracing them too would double this test's time and freeze nothing
 the others do not.
 A restructuring of the engine must keep every digest. A commit that means to change the model
@@ -23,7 +24,7 @@ import json
 import sys
 from pathlib import Path
 
-from rescuebots.engine.api import evaluate, run_mission
+from rescuebots.engine.api import ALLOCATORS, evaluate, run_mission
 from rescuebots.engine.check import evaluation_digest, result_digest
 from rescuebots.model.weights import NAMED, load_weights
 from rescuebots.scenarios.library import HELD_OUT, load_suite, shipped_suites
@@ -32,6 +33,8 @@ GOLDEN = Path(__file__).with_name("golden.json")
 SEEDS = (0, 2013)
 WEIGHTS = tuple(NAMED)  # intuitive, paper-ga, paper-ga-nocr
 BATCH_TRIALS = 3
+#: Suites on which every allocation policy other than the immune protocol is frozen too (two trials, intuitive weights).
+POLICY_SUITES = ("paper50", "smoke")
 
 
 def compute() -> dict[str, dict[str, str]]:
@@ -52,6 +55,12 @@ def compute() -> dict[str, dict[str, str]]:
                         missions[f"{s.name}|{wname}|{sw}|{seed}"] = result_digest(r)
                 ev = evaluate(suite, W, conflicts=conflicts, trials=BATCH_TRIALS, seed=seed)
                 batches[f"{suite_name}|{'+'.join(WEIGHTS)}|{sw}|{seed}"] = evaluation_digest(ev)
+    for suite_name in POLICY_SUITES:  # every other allocation policy, by its batches
+        suite = load_suite(suite_name)
+        for policy in ALLOCATORS:
+            if policy != "immune":
+                ev = evaluate(suite, W[:1], conflicts=True, trials=2, seed=0, allocator=policy)
+                batches[f"{suite_name}|{WEIGHTS[0]}|{policy}|0"] = evaluation_digest(ev)
     return {"missions": missions, "batches": batches}
 
 

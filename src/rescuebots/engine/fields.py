@@ -5,9 +5,9 @@ The records themselves (numba ``structref`` classes), their allocation, their lo
 packed suite and the copy of a whole mission are generated from this table into
 :mod:`rescuebots.engine.records` (a real file: numba's cache needs one). After a change here, run::
 
-    python -m rescuebots.engine.fields
+    python src/rescuebots/engine/fields.py
 
-and commit both files; ``tests/engine/test_fields.py`` checks that the committed module is what the
+(it imports nothing of the package, so it runs even while ``records.py`` is stale) and commit both files; ``tests/engine/test_fields.py`` checks that the committed module is what the
 table writes, and that every field of a new mission has its declared dtype and shape.
 :func:`rescuebots.engine.state.new_mission` computes only what is derived (random streams, fault
 times, grids, sizes) and sets it by name.
@@ -39,7 +39,7 @@ from pathlib import Path
 EMPTY, GIVEN, SET = "EMPTY", "GIVEN", "SET"
 
 #: numpy dtype of each code.
-DTYPES = {"f8": "float64", "i8": "int64", "i4": "int32", "u8": "uint64", "b1": "bool_"}
+DTYPES = {"f8": "float64", "f4": "float32", "i8": "int64", "i4": "int32", "u8": "uint64", "b1": "bool_"}
 
 #: Named constants a shape or a fill may use, and the module each comes from.
 CONSTANTS = {
@@ -371,8 +371,85 @@ MISSION = _group("Mission", """One mission between two steps: the records above,
     ("fstream", "u8", "1", GIVEN, "the fault stream"),
 ])
 
-#: Every record, in the order the generated module declares them.
+SUITE = _group("Suite", """A packed suite as one record (:class:`rescuebots.engine.pack.PackedSuite`, whose ``record()``
+makes it): ``S`` scenarios; robots, parts, obstacles and moving obstacles summed over them.""", [
+    ("sf", "f8", "S, NF", GIVEN, "each scenario's float constants (columns F_*)"),
+    ("si", "i8", "S, NI", GIVEN, "each scenario's int constants and offsets (columns I_*)"),
+    ("skey", "u8", "S", GIVEN, "each scenario's random key (rescuebots.engine.rng.scenario_key)"),
+    ("rf", "f8", "RS, NRF", GIVEN, "robots' numbers (columns R_*)"),
+    ("rcap", "i8", "RS", GIVEN, "robots' abilities, bit masks"),
+    ("pf", "f8", "PS, NPF", GIVEN, "parts' numbers (columns P_*)"),
+    ("pcap", "i8", "PS", GIVEN, "the ability each part needs, a bit index"),
+    ("obs", "f8", "OS, 5", GIVEN, "static obstacles, packed"),
+    ("df", "f8", "DS, NDF", GIVEN, "moving obstacles' numbers (columns D_*)"),
+    ("aptr", "i8", "PS + S", GIVEN, "task graphs: adjacency pointers (absolute into aidx)"),
+    ("aidx", "i8", "2 * EDGES", GIVEN, "task graphs: neighbour parts (local to the scenario)"),
+])
+
+BATCH = _group("Batch", """A batch of missions (M,) for :func:`rescuebots.engine.kernel.run_batch`: each mission's scenario,
+weight set, trial, conflict switch and policy, and the weight sets.""", [
+    ("scen", "i8", "M", GIVEN, "each mission's scenario (a row of the suite)"),
+    ("weight", "i8", "M", GIVEN, "each mission's weight set (a row of weights)"),
+    ("trial", "i8", "M", GIVEN, "each mission's trial"),
+    ("conf", "i8", "M", GIVEN, "each mission's conflict switch, a bit mask"),
+    ("alloc", "i8", "M", GIVEN, "each mission's allocation policy"),
+    ("weights", "f8", "NW, 7", GIVEN, "the weight sets"),
+])
+
+OUTPUTS = _group("Outputs", """What a batch of missions (M,) writes: steps, scores and completion per mission, each part's
+delivery step and each robot's steps per state (mission ``i``'s at ``off_p[i]`` and ``off_r[i]``),
+and the counters.""", [
+    ("steps", "i8", "M", GIVEN, "steps simulated"),
+    ("score", "i8", "M", GIVEN, "steps if completed, else the penalty"),
+    ("done", "b1", "M", GIVEN, "whether every part was delivered"),
+    ("deliv", "i4", "PM", GIVEN, "each part's delivery step (-1: not delivered)"),
+    ("off_p", "i8", "M", GIVEN, "where each mission's parts start in deliv"),
+    ("state", "i4", "RM, NSTATE", GIVEN, "each robot's steps in each state"),
+    ("off_r", "i8", "M", GIVEN, "where each mission's robots start in state"),
+    ("count", "i8", "M, NCOUNT", GIVEN, "the counters (COUNTER_NAMES)"),
+])
+
+ENV_CONFIG = _group("EnvConfig", """A learning environment's settings for one batch step (:mod:`rescuebots.env`).""", [
+    ("mode", "i8", "", GIVEN, "0: allocation actions, 1: weights actions"),
+    ("per_robot", "b1", "", GIVEN, "weights mode: each robot its own row of actions (else row 0, the team's)"),
+    ("interval", "i8", "", GIVEN, "weights mode: engine steps per environment step (steps)"),
+    ("max_skip", "i8", "", GIVEN, "at most this many engine steps per environment step (0: no limit)"),
+    ("bonus", "f8", "", GIVEN, "the shaped reward's bonus per part delivered (steps)"),
+])
+
+ENV_SCRATCH = _group("EnvScratch", """A learning environment's memory between batch steps, per environment and robot (E, Rmax).""", [
+    ("fresh", "b1", "E", GIVEN, "whether each environment has just started its mission (observed, not stepped)"),
+    ("decide", "b1", "E, Rmax", GIVEN, "robots at a decision point"),
+    ("nknown", "i8", "E, Rmax", GIVEN, "parts each robot knew of after the last engine step"),
+    ("newk", "b1", "E, Rmax", GIVEN, "whether each robot learnt of a part since its last decision"),
+    ("freed", "b1", "E, Rmax", GIVEN, "whether each robot became free since its last decision"),
+    ("was", "i8", "E, Rmax", GIVEN, "each robot's state after the last engine step"),
+    ("msgs", "f4", "E, Rmax, L, NMSG", GIVEN, "each robot's memory of the messages it heard, newest first"),
+])
+
+ENV_OBS = _group("EnvObs", """A learning environment's observations (rescuebots.env.kernel's feature tuples).""", [
+    ("robot", "f4", "E, Rmax, NROB", GIVEN, "each robot's own features"),
+    ("parts", "f4", "E, Rmax, Pmax, NPART", GIVEN, "each robot's view of each part"),
+    ("part_mask", "b1", "E, Rmax, Pmax", GIVEN, "which parts each robot knows of"),
+    ("messages", "f4", "E, Rmax, L, NMSG", GIVEN, "each robot's remembered messages"),
+    ("action_mask", "b1", "E, Rmax, NACT", GIVEN, "each robot's allowed actions"),
+    ("robot_mask", "b1", "E, Rmax", GIVEN, "which robots exist and are at a decision point"),
+    ("target", "i8", "E, Rmax", GIVEN, "each robot's current part (-1: none)"),
+])
+
+ENV_OUT = _group("EnvOut", """What one batch step of a learning environment returns, per environment (E,).""", [
+    ("reward", "f8", "E", GIVEN, "minus the engine steps run (and the penalty's excess at the limit), plus the bonus"),
+    ("done", "b1", "E", GIVEN, "whether the mission ended"),
+    ("completed", "b1", "E", GIVEN, "whether every part was delivered"),
+    ("t", "i8", "E", GIVEN, "the mission's step (steps)"),
+    ("ran", "i8", "E", GIVEN, "engine steps run (steps)"),
+    ("invalid", "i8", "E", GIVEN, "actions refused as unavailable"),
+])
+
+#: Every record of a mission, in the order the generated module declares them.
 GROUPS: tuple[Group, ...] = (SCEN, ROBOTS, BIDS, PARTS, DYNAMIC, NAV, COMMS, LOG, MISSION)
+#: Records that carry a batch's inputs and outputs into compiled code (allocated, never copied).
+CARRIERS: tuple[Group, ...] = (SUITE, BATCH, OUTPUTS, ENV_CONFIG, ENV_SCRATCH, ENV_OBS, ENV_OUT)
 
 _BUILTINS = {"max", "min"}
 #: What a column expression may name of its scenario: offsets into the packed arrays and sizes.
@@ -410,7 +487,7 @@ def _alloc_expr(f: Field) -> str:
         return f.name
     dt = f"np.{DTYPES[f.dtype]}"
     if not f.dims:  # a scalar: its zero, set later
-        return {"f8": "0.0", "i8": "0", "i4": "np.int32(0)", "u8": "np.uint64(0)", "b1": "False"}[f.dtype]
+        return {"f8": "0.0", "f4": "np.float32(0)", "i8": "0", "i4": "np.int32(0)", "u8": "np.uint64(0)", "b1": "False"}[f.dtype]
     shape = f.dims[0] if len(f.dims) == 1 else "(" + ", ".join(f.dims) + ")"
     if f.init == EMPTY:
         return f"np.empty({shape}, dtype={dt})"
@@ -461,7 +538,7 @@ def generate() -> str:
                     packed_consts.add(_OFFSETS[n])
     out = [
         '"""The mission state\'s records, their allocation, their loading from the packed suite and the copy',
-        "of a mission: written by ``python -m rescuebots.engine.fields`` from the table in",
+        "of a mission: written by ``python src/rescuebots/engine/fields.py`` from the table in",
         ":mod:`rescuebots.engine.fields`. Do not edit it: change the table and run that command (a test",
         'checks this file is what the table writes)."""',
         "",
@@ -486,12 +563,12 @@ def generate() -> str:
         "    def preprocess_fields(self, fields):",
         "        return tuple((name, types.unliteral(typ)) for name, typ in fields)",
     ]
-    for g in GROUPS:
+    for g in GROUPS + CARRIERS:
         out += ["", "", f"class {g.name}(structref.StructRefProxy):", _docstring(g, "    "), "",
                 f"    FIELDS = {tuple(f.name for f in g.fields)!r}", "", "", "@structref.register",
                 f"class {g.name}Type(_Record):", f'    """The numba type of :class:`{g.name}`."""', "", "",
                 f"structref.define_proxy({g.name}, {g.name}Type, list({g.name}.FIELDS))"]
-    names = ", ".join(g.name for g in GROUPS)
+    names = ", ".join(g.name for g in GROUPS + CARRIERS)
     out += [
         "",
         "",
@@ -507,7 +584,7 @@ def generate() -> str:
         f"    {names} = (",
         f"        _plain(p) for p in ({names}))",
     ]
-    for g in GROUPS[:-1]:
+    for g in GROUPS[:-1] + CARRIERS:
         params = sizes(g) + [f.name for f in g.fields if f.init == GIVEN]
         out += ["", "", "@njit(cache=True)", f"def alloc_{g.snake}({', '.join(params)}):",
                 f'    """A new :class:`{g.name}` at its declared initial values (sizes by name; see the table)."""',
@@ -550,7 +627,7 @@ def main(argv: list[str] | None = None) -> int:
     current = TARGET.read_text() if TARGET.exists() else ""
     if "--check" in argv:
         if current != text:
-            print(f"{TARGET}: out of date with the table in {Path(__file__).name}; run: python -m rescuebots.engine.fields")
+            print(f"{TARGET}: out of date with the table in {Path(__file__).name}; run: python src/rescuebots/engine/fields.py")
             return 1
         return 0
     if current != text:

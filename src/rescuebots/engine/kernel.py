@@ -21,7 +21,6 @@ from numba import njit
 from rescuebots.engine.mission import advance
 from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR
 from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, FULL_INFORMATION  # noqa: F401 - the engine's public names
-from rescuebots.engine.phases.record import KNOW_NAMES  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's public names
     APPROACH,
     CALL_AID,
@@ -75,15 +74,15 @@ from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's publi
 )
 from rescuebots.engine.phases.movement import GIVE_UP, HIDDEN_PENALTY  # noqa: F401
 from rescuebots.engine.phases.navigation import LOOKAHEAD  # noqa: F401
+from rescuebots.engine.phases.record import KNOW_NAMES  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.transport import CONTACT  # noqa: F401
+from rescuebots.engine.records import Batch, Outputs, Suite, alloc_batch, alloc_outputs
 from rescuebots.engine.state import new_mission
 
 
 @njit(cache=True, error_model="numpy")
 def simulate(
-    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool,
-    sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
-    obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
+    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool, q: Suite,
     out_deliv: np.ndarray, out_state: np.ndarray, out_count: np.ndarray, work: np.ndarray,
 ):
     """Run one mission of scenario ``s`` of a packed suite to its end.
@@ -98,7 +97,7 @@ def simulate(
             intersected with the scenario's ``protocol.conflicts``. Always an int64: one compiled signature.
         allocator: The allocation policy (an index of ``ALLOCATOR_NAMES``; 0: immune).
         trace: Whether to record every step and every event.
-        sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx: The packed suite (:mod:`.pack`).
+        q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`, ``PackedSuite.record()``).
         out_deliv: int32 (n_parts,), filled with each part's delivery step (-1: not delivered).
         out_state: int32 (n_robots, NSTATE), filled with steps spent in each state.
         out_count: int64 (NCOUNT,), filled with the counters of :data:`COUNTER_NAMES`.
@@ -114,7 +113,7 @@ def simulate(
         believe of parts (:func:`rescuebots.engine.phases.record.record`); without ``trace`` they are
         not filled.
     """
-    m = new_mission(s, w, seed, trial, conflicts, allocator, trace, sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx, out_count, work)
+    m = new_mission(s, w, seed, trial, conflicts, allocator, trace, q, out_count.shape[0], work)
     advance(m, m.c.limit)
     out_state[:, :] = m.rb.st_time
     out_deliv[:] = m.pt.deliv
@@ -135,14 +134,9 @@ def work_size(sf: np.ndarray, si: np.ndarray, s: int) -> int:
     return rows * gny * gnx
 
 
-def run_batch(
-    m_scen: np.ndarray, m_weight: np.ndarray, m_trial: np.ndarray, m_conf: np.ndarray, m_alloc: np.ndarray, weights: np.ndarray, seed: np.uint64,
-    sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
-    obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
-    out_steps: np.ndarray, out_score: np.ndarray, out_done: np.ndarray, out_deliv: np.ndarray, off_p: np.ndarray,
-    out_state: np.ndarray, off_r: np.ndarray, out_count: np.ndarray,
-) -> None:
-    """Run missions in parallel (one per index of ``m_scen``), writing into the ``out_*`` arrays.
+def run_batch(missions: tuple[np.ndarray, ...], weights: np.ndarray, seed: np.uint64, q: Suite,
+              outputs: tuple[np.ndarray, ...]) -> None:
+    """Run missions in parallel (one per index of ``missions[0]``), writing into ``outputs``.
 
     The missions go in chunks to ``numba.get_num_threads()`` threads, each chunk one compiled call
     (:func:`run_chunk`, which releases the GIL) with one scratch buffer. Which chunk or thread a
@@ -150,58 +144,51 @@ def run_batch(
     and a parallel-accelerated function cost a fifth of the engine's compilation time.)
 
     Args:
-        m_scen, m_weight, m_trial: int64 (M,): each mission's scenario, weight-set row and trial.
-        m_conf: int64 (M,): each mission's conflict switch, a bit mask (see :func:`simulate`).
-        m_alloc: int64 (M,): each mission's allocation policy (an index of ``ALLOCATOR_NAMES``).
+        missions: ``(scen, weight, trial, conf, alloc)``, int64 (M,) each: each mission's scenario,
+            weight-set row, trial, conflict switch (a bit mask, see :func:`simulate`) and policy (an
+            index of ``ALLOCATOR_NAMES``): the fields of :class:`rescuebots.engine.records.Batch`.
         weights: float64 (n_sets, 7).
         seed: The experiment's seed.
-        out_steps, out_score: int64 (M,). out_done: bool (M,).
-        out_deliv: int32 (sum of parts,), mission ``i``'s parts at ``off_p[i]``.
-        out_state: int32 (sum of robots, NSTATE), mission ``i``'s robots at ``off_r[i]``.
-        out_count: int64 (M, NCOUNT).
+        q: The packed suite (``PackedSuite.record()``).
+        outputs: ``(steps, score, done, deliv, off_p, state, off_r, count)``: the fields of
+            :class:`rescuebots.engine.records.Outputs` (steps, score int64 (M,); done bool (M,);
+            deliv int32 (sum of parts,), mission ``i``'s parts at ``off_p[i]``; state int32 (sum of
+            robots, NSTATE), mission ``i``'s robots at ``off_r[i]``; count int64 (M, NCOUNT)).
     """
     import numba
 
-    M = int(m_scen.shape[0])
+    M = int(missions[0].shape[0])
+    b = alloc_batch(*missions, weights)
+    out = alloc_outputs(*outputs)
     size = max(1, min(16, M // 64 + 1))
     chunks = [(lo, min(M, lo + size)) for lo in range(0, M, size)]
-    args = (m_scen, m_weight, m_trial, m_conf, m_alloc, weights, seed, sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx,
-            out_steps, out_score, out_done, out_deliv, off_p, out_state, off_r, out_count)
     threads = min(numba.get_num_threads(), len(chunks))
     if threads <= 1:
         for lo, hi in chunks:
-            run_chunk(lo, hi, *args)
+            run_chunk(lo, hi, b, seed, q, out)
         return
     from concurrent.futures import ThreadPoolExecutor
 
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        for f in [pool.submit(run_chunk, lo, hi, *args) for lo, hi in chunks]:
+        for f in [pool.submit(run_chunk, lo, hi, b, seed, q, out) for lo, hi in chunks]:
             f.result()
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def run_chunk(
-    lo: int, hi: int,
-    m_scen: np.ndarray, m_weight: np.ndarray, m_trial: np.ndarray, m_conf: np.ndarray, m_alloc: np.ndarray, weights: np.ndarray, seed: np.uint64,
-    sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
-    obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
-    out_steps: np.ndarray, out_score: np.ndarray, out_done: np.ndarray, out_deliv: np.ndarray, off_p: np.ndarray,
-    out_state: np.ndarray, off_r: np.ndarray, out_count: np.ndarray,
-) -> None:
+def run_chunk(lo: int, hi: int, b: Batch, seed: np.uint64, q: Suite, out: Outputs) -> None:
     """Missions ``lo`` .. ``hi - 1`` of a :func:`run_batch` call, one after another, with one scratch buffer."""
     need = 1
-    for s in range(sf.shape[0]):
-        need = max(need, work_size(sf, si, s))
+    for s in range(q.sf.shape[0]):
+        need = max(need, work_size(q.sf, q.si, s))
     work = np.empty(need, dtype=np.int32)
     for i in range(lo, hi):
-        s = m_scen[i]
-        nP = si[s, I_NP]
-        nR = si[s, I_NR]
+        s = b.scen[i]
+        nP = q.si[s, I_NP]
+        nR = q.si[s, I_NR]
         res = simulate(
-            s, weights[m_weight[i]], seed, m_trial[i], m_conf[i], m_alloc[i], False,
-            sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx,
-            out_deliv[off_p[i]: off_p[i] + nP], out_state[off_r[i]: off_r[i] + nR], out_count[i], work,
+            s, b.weights[b.weight[i]], seed, b.trial[i], b.conf[i], b.alloc[i], False, q,
+            out.deliv[out.off_p[i]: out.off_p[i] + nP], out.state[out.off_r[i]: out.off_r[i] + nR], out.count[i], work,
         )
-        out_steps[i] = res[0]
-        out_score[i] = res[1]
-        out_done[i] = res[2]
+        out.steps[i] = res[0]
+        out.score[i] = res[1]
+        out.done[i] = res[2]

@@ -1,5 +1,5 @@
 """The mission state's records, their allocation, their loading from the packed suite and the copy
-of a mission: written by ``python -m rescuebots.engine.fields`` from the table in
+of a mission: written by ``python src/rescuebots/engine/fields.py`` from the table in
 :mod:`rescuebots.engine.fields`. Do not edit it: change the table and run that command (a test
 checks this file is what the table writes)."""
 
@@ -456,6 +456,179 @@ class MissionType(_Record):
 structref.define_proxy(Mission, MissionType, list(Mission.FIELDS))
 
 
+class Suite(structref.StructRefProxy):
+    """A packed suite as one record (:class:`rescuebots.engine.pack.PackedSuite`, whose ``record()``
+    makes it): ``S`` scenarios; robots, parts, obstacles and moving obstacles summed over them.
+
+    Attributes:
+        sf: float64 (S, NF). Each scenario's float constants (columns F_*). Given to the allocator.
+        si: int64 (S, NI). Each scenario's int constants and offsets (columns I_*). Given to the allocator.
+        skey: uint64 (S,). Each scenario's random key (rescuebots.engine.rng.scenario_key). Given to the allocator.
+        rf: float64 (RS, NRF). Robots' numbers (columns R_*). Given to the allocator.
+        rcap: int64 (RS,). Robots' abilities, bit masks. Given to the allocator.
+        pf: float64 (PS, NPF). Parts' numbers (columns P_*). Given to the allocator.
+        pcap: int64 (PS,). The ability each part needs, a bit index. Given to the allocator.
+        obs: float64 (OS, 5). Static obstacles, packed. Given to the allocator.
+        df: float64 (DS, NDF). Moving obstacles' numbers (columns D_*). Given to the allocator.
+        aptr: int64 (PS + S,). Task graphs: adjacency pointers (absolute into aidx). Given to the allocator.
+        aidx: int64 (2 * EDGES,). Task graphs: neighbour parts (local to the scenario). Given to the allocator.
+    """
+
+    FIELDS = ('sf', 'si', 'skey', 'rf', 'rcap', 'pf', 'pcap', 'obs', 'df', 'aptr', 'aidx')
+
+
+@structref.register
+class SuiteType(_Record):
+    """The numba type of :class:`Suite`."""
+
+
+structref.define_proxy(Suite, SuiteType, list(Suite.FIELDS))
+
+
+class Batch(structref.StructRefProxy):
+    """A batch of missions (M,) for :func:`rescuebots.engine.kernel.run_batch`: each mission's scenario,
+    weight set, trial, conflict switch and policy, and the weight sets.
+
+    Attributes:
+        scen: int64 (M,). Each mission's scenario (a row of the suite). Given to the allocator.
+        weight: int64 (M,). Each mission's weight set (a row of weights). Given to the allocator.
+        trial: int64 (M,). Each mission's trial. Given to the allocator.
+        conf: int64 (M,). Each mission's conflict switch, a bit mask. Given to the allocator.
+        alloc: int64 (M,). Each mission's allocation policy. Given to the allocator.
+        weights: float64 (NW, 7). The weight sets. Given to the allocator.
+    """
+
+    FIELDS = ('scen', 'weight', 'trial', 'conf', 'alloc', 'weights')
+
+
+@structref.register
+class BatchType(_Record):
+    """The numba type of :class:`Batch`."""
+
+
+structref.define_proxy(Batch, BatchType, list(Batch.FIELDS))
+
+
+class Outputs(structref.StructRefProxy):
+    """What a batch of missions (M,) writes: steps, scores and completion per mission, each part's
+    delivery step and each robot's steps per state (mission ``i``'s at ``off_p[i]`` and ``off_r[i]``),
+    and the counters.
+
+    Attributes:
+        steps: int64 (M,). Steps simulated. Given to the allocator.
+        score: int64 (M,). Steps if completed, else the penalty. Given to the allocator.
+        done: bool (M,). Whether every part was delivered. Given to the allocator.
+        deliv: int32 (PM,). Each part's delivery step (-1: not delivered). Given to the allocator.
+        off_p: int64 (M,). Where each mission's parts start in deliv. Given to the allocator.
+        state: int32 (RM, NSTATE). Each robot's steps in each state. Given to the allocator.
+        off_r: int64 (M,). Where each mission's robots start in state. Given to the allocator.
+        count: int64 (M, NCOUNT). The counters (COUNTER_NAMES). Given to the allocator.
+    """
+
+    FIELDS = ('steps', 'score', 'done', 'deliv', 'off_p', 'state', 'off_r', 'count')
+
+
+@structref.register
+class OutputsType(_Record):
+    """The numba type of :class:`Outputs`."""
+
+
+structref.define_proxy(Outputs, OutputsType, list(Outputs.FIELDS))
+
+
+class EnvConfig(structref.StructRefProxy):
+    """A learning environment's settings for one batch step (:mod:`rescuebots.env`).
+
+    Attributes:
+        mode: int64. 0: allocation actions, 1: weights actions. Given to the allocator.
+        per_robot: bool. Weights mode: each robot its own row of actions (else row 0, the team's). Given to the allocator.
+        interval: int64. Weights mode: engine steps per environment step (steps). Given to the allocator.
+        max_skip: int64. At most this many engine steps per environment step (0: no limit). Given to the allocator.
+        bonus: float64. The shaped reward's bonus per part delivered (steps). Given to the allocator.
+    """
+
+    FIELDS = ('mode', 'per_robot', 'interval', 'max_skip', 'bonus')
+
+
+@structref.register
+class EnvConfigType(_Record):
+    """The numba type of :class:`EnvConfig`."""
+
+
+structref.define_proxy(EnvConfig, EnvConfigType, list(EnvConfig.FIELDS))
+
+
+class EnvScratch(structref.StructRefProxy):
+    """A learning environment's memory between batch steps, per environment and robot (E, Rmax).
+
+    Attributes:
+        fresh: bool (E,). Whether each environment has just started its mission (observed, not stepped). Given to the allocator.
+        decide: bool (E, Rmax). Robots at a decision point. Given to the allocator.
+        nknown: int64 (E, Rmax). Parts each robot knew of after the last engine step. Given to the allocator.
+        newk: bool (E, Rmax). Whether each robot learnt of a part since its last decision. Given to the allocator.
+        freed: bool (E, Rmax). Whether each robot became free since its last decision. Given to the allocator.
+        was: int64 (E, Rmax). Each robot's state after the last engine step. Given to the allocator.
+        msgs: float32 (E, Rmax, L, NMSG). Each robot's memory of the messages it heard, newest first. Given to the allocator.
+    """
+
+    FIELDS = ('fresh', 'decide', 'nknown', 'newk', 'freed', 'was', 'msgs')
+
+
+@structref.register
+class EnvScratchType(_Record):
+    """The numba type of :class:`EnvScratch`."""
+
+
+structref.define_proxy(EnvScratch, EnvScratchType, list(EnvScratch.FIELDS))
+
+
+class EnvObs(structref.StructRefProxy):
+    """A learning environment's observations (rescuebots.env.kernel's feature tuples).
+
+    Attributes:
+        robot: float32 (E, Rmax, NROB). Each robot's own features. Given to the allocator.
+        parts: float32 (E, Rmax, Pmax, NPART). Each robot's view of each part. Given to the allocator.
+        part_mask: bool (E, Rmax, Pmax). Which parts each robot knows of. Given to the allocator.
+        messages: float32 (E, Rmax, L, NMSG). Each robot's remembered messages. Given to the allocator.
+        action_mask: bool (E, Rmax, NACT). Each robot's allowed actions. Given to the allocator.
+        robot_mask: bool (E, Rmax). Which robots exist and are at a decision point. Given to the allocator.
+        target: int64 (E, Rmax). Each robot's current part (-1: none). Given to the allocator.
+    """
+
+    FIELDS = ('robot', 'parts', 'part_mask', 'messages', 'action_mask', 'robot_mask', 'target')
+
+
+@structref.register
+class EnvObsType(_Record):
+    """The numba type of :class:`EnvObs`."""
+
+
+structref.define_proxy(EnvObs, EnvObsType, list(EnvObs.FIELDS))
+
+
+class EnvOut(structref.StructRefProxy):
+    """What one batch step of a learning environment returns, per environment (E,).
+
+    Attributes:
+        reward: float64 (E,). Minus the engine steps run (and the penalty's excess at the limit), plus the bonus. Given to the allocator.
+        done: bool (E,). Whether the mission ended. Given to the allocator.
+        completed: bool (E,). Whether every part was delivered. Given to the allocator.
+        t: int64 (E,). The mission's step (steps). Given to the allocator.
+        ran: int64 (E,). Engine steps run (steps). Given to the allocator.
+        invalid: int64 (E,). Actions refused as unavailable. Given to the allocator.
+    """
+
+    FIELDS = ('reward', 'done', 'completed', 't', 'ran', 'invalid')
+
+
+@structref.register
+class EnvOutType(_Record):
+    """The numba type of :class:`EnvOut`."""
+
+
+structref.define_proxy(EnvOut, EnvOutType, list(EnvOut.FIELDS))
+
+
 if numba_config.DISABLE_JIT:  # plain Python (the determinism checker's reference run): plain records
 
     def _plain(proxy: type) -> type:
@@ -465,8 +638,8 @@ if numba_config.DISABLE_JIT:  # plain Python (the determinism checker's referenc
         return type(proxy.__name__, (), {"FIELDS": proxy.FIELDS, "__init__": __init__, "__doc__": proxy.__doc__,
                                          "__module__": __name__})
 
-    Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission = (
-        _plain(p) for p in (Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission))
+    Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission, Suite, Batch, Outputs, EnvConfig, EnvScratch, EnvObs, EnvOut = (
+        _plain(p) for p in (Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission, Suite, Batch, Outputs, EnvConfig, EnvScratch, EnvObs, EnvOut))
 
 
 @njit(cache=True)
@@ -809,6 +982,105 @@ def alloc_log(NEV, ROWS, R, P, D, KM, NOK, RL, PL):
         np.zeros((NEV, NKB), dtype=np.float64),
         0,
         np.zeros((RL, PL, 4), dtype=np.float64),
+    )
+
+
+@njit(cache=True)
+def alloc_suite(sf, si, skey, rf, rcap, pf, pcap, obs, df, aptr, aidx):
+    """A new :class:`Suite` at its declared initial values (sizes by name; see the table)."""
+    return Suite(
+        sf,
+        si,
+        skey,
+        rf,
+        rcap,
+        pf,
+        pcap,
+        obs,
+        df,
+        aptr,
+        aidx,
+    )
+
+
+@njit(cache=True)
+def alloc_batch(scen, weight, trial, conf, alloc, weights):
+    """A new :class:`Batch` at its declared initial values (sizes by name; see the table)."""
+    return Batch(
+        scen,
+        weight,
+        trial,
+        conf,
+        alloc,
+        weights,
+    )
+
+
+@njit(cache=True)
+def alloc_outputs(steps, score, done, deliv, off_p, state, off_r, count):
+    """A new :class:`Outputs` at its declared initial values (sizes by name; see the table)."""
+    return Outputs(
+        steps,
+        score,
+        done,
+        deliv,
+        off_p,
+        state,
+        off_r,
+        count,
+    )
+
+
+@njit(cache=True)
+def alloc_env_config(mode, per_robot, interval, max_skip, bonus):
+    """A new :class:`EnvConfig` at its declared initial values (sizes by name; see the table)."""
+    return EnvConfig(
+        mode,
+        per_robot,
+        interval,
+        max_skip,
+        bonus,
+    )
+
+
+@njit(cache=True)
+def alloc_env_scratch(fresh, decide, nknown, newk, freed, was, msgs):
+    """A new :class:`EnvScratch` at its declared initial values (sizes by name; see the table)."""
+    return EnvScratch(
+        fresh,
+        decide,
+        nknown,
+        newk,
+        freed,
+        was,
+        msgs,
+    )
+
+
+@njit(cache=True)
+def alloc_env_obs(robot, parts, part_mask, messages, action_mask, robot_mask, target):
+    """A new :class:`EnvObs` at its declared initial values (sizes by name; see the table)."""
+    return EnvObs(
+        robot,
+        parts,
+        part_mask,
+        messages,
+        action_mask,
+        robot_mask,
+        target,
+    )
+
+
+@njit(cache=True)
+def alloc_env_out(reward, done, completed, t, ran, invalid):
+    """A new :class:`EnvOut` at its declared initial values (sizes by name; see the table)."""
+    return EnvOut(
+        reward,
+        done,
+        completed,
+        t,
+        ran,
+        invalid,
     )
 
 

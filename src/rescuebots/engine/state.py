@@ -73,6 +73,7 @@ from rescuebots.engine.records import (  # noqa: F401  (re-exported: the records
     Parts,
     Robots,
     Scen,
+    Suite,
     alloc_bids,
     alloc_comms,
     alloc_dynamic,
@@ -102,10 +103,8 @@ BOOK = 32
 
 
 @njit(cache=True, error_model="numpy")
-def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool,
-                sf: np.ndarray, si: np.ndarray, skey: np.ndarray, rf: np.ndarray, rcap: np.ndarray, pf: np.ndarray, pcap: np.ndarray,
-                obs_all: np.ndarray, df: np.ndarray, aptr: np.ndarray, aidx: np.ndarray,
-                out_count: np.ndarray, work: np.ndarray) -> Mission:
+def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool, q: Suite,
+                ncount: int, work: np.ndarray) -> Mission:
     """The state at step 0 of scenario ``s`` of a packed suite, for one seed and trial.
 
     Args:
@@ -118,24 +117,26 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         allocator: The allocation policy, an index of
             :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES` (0 is the immune protocol).
         trace: Whether the mission records every step and event in its :class:`Log`.
-        out_count: int64 (NCOUNT,): only its length is read (the mission keeps its own counters).
+        q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`: ``PackedSuite.record()``).
+        ncount: The number of counters (``NCOUNT``).
         work: int32 scratch of at least ``work_size`` elements: the distance fields live in it.
     """
+    sf, si, rf, rcap, pf, pcap, df = q.sf, q.si, q.rf, q.rcap, q.pf, q.pcap, q.df
     R, P, D, NO = si[s, I_NR], si[s, I_NP], si[s, I_ND], si[s, I_NO]
     W, H = sf[s, F_W], sf[s, F_H]
     # random streams, one per purpose (MODEL.md 16)
-    root = mission_key(seed, skey[s], np.uint64(trial))
+    root = mission_key(seed, q.skey[s], np.uint64(trial))
     roots = np.empty(1, dtype=np.uint64)  # an array, not a scalar: it keeps its type through Python
     roots[0] = root
     fstream = np.empty(1, dtype=np.uint64)
     fstream[0] = stream(root, STREAM_FAULTS, 0)
     # the constants: the packed columns, then what is derived from them
-    obs = obs_all[si[s, I_OOFF]: si[s, I_OOFF] + NO].copy()
+    obs = q.obs[si[s, I_OOFF]: si[s, I_OOFF] + NO].copy()
     bbs = bboxes(obs)
     ocell, onx, ony = grid_shape(W, H, 0.0, NO)  # the obstacles' grid, binned by their boxes (.phases.spatial)
     ostart, oitems = bin_boxes(bbs, ocell, onx, ony)
-    c = alloc_scen(R=R, P=P, D=D, root=roots, obs=obs, bb=bbs, ptr=aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
-                   aidx=aidx.copy(), ostart=ostart, oitems=oitems)
+    c = alloc_scen(R=R, P=P, D=D, root=roots, obs=obs, bb=bbs, ptr=q.aptr[si[s, I_AOFF]: si[s, I_AOFF] + P + 1].copy(),
+                   aidx=q.aidx.copy(), ostart=ostart, oitems=oitems)
     load_scen(c, s, sf, si, rf, rcap, pf, pcap, df)
     c.ocell, c.onx, c.ony = ocell, onx, ony
     derive(c, w, conflicts & si[s, I_CONFLICTS], allocator, si[s, I_KNOW] != 0)
@@ -173,7 +174,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         record(0, c, rb, bd, pt, dyn, nav, log)
     sc = np.zeros(NSC, dtype=np.int64)
     sc[SC_CUR] = 0
-    return Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, np.zeros(out_count.shape[0], dtype=np.int64), fstream)
+    return Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, np.zeros(ncount, dtype=np.int64), fstream)
 
 
 @njit(cache=True, error_model="numpy")

@@ -89,6 +89,12 @@ from rescuebots.engine.api import (
 )
 from rescuebots.engine.pack import pack
 from rescuebots.engine.phases.common import EXTERNAL
+from rescuebots.engine.records import (
+    alloc_env_config,
+    alloc_env_obs,
+    alloc_env_out,
+    alloc_env_scratch,
+)
 from rescuebots.engine.state import outputs
 from rescuebots.env import kernel as EK
 from rescuebots.errors import RescueError
@@ -311,7 +317,7 @@ class BatchedRescueEnv:
         self._episode = episode_arr
         p = self.packed
         self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self._conf,
-                                         self._alloc, *p.arrays(), K.NCOUNT, self._work)
+                                         self._alloc, p.record(), K.NCOUNT, self._work)
         self._fresh[:] = True
         self._run(np.zeros((self.num_envs, self.max_robots), dtype=np.int64), None)
         return self._obs
@@ -320,11 +326,15 @@ class BatchedRescueEnv:
         if wts is None:
             wts = np.zeros((self.num_envs, 1, 7))
         E = self.num_envs
-        args = (self._missions, 0 if self.mode == "allocation" else 1, alloc, wts, self.per_robot, self.decision_interval,
-                self.max_skip, self.delivery_bonus, self._fresh, self._decide, self._nknown, self._newk, self._freed, self._was,
-                self._msgs, self._obs["robot"], self._obs["parts"], self._obs["part_mask"], self._obs["messages"],
-                self._obs["action_mask"], self._obs["robot_mask"], self._obs["target"], self._reward, self._done, self._completed,
-                self._t, self._ran, self._invalid)
+        o = self._obs
+        # the batch's buffers as records (made per call: they hold the arrays, which live on self)
+        args = (self._missions,
+                alloc_env_config(0 if self.mode == "allocation" else 1, bool(self.per_robot), int(self.decision_interval),
+                                 int(self.max_skip), float(self.delivery_bonus)),
+                alloc, wts,
+                alloc_env_scratch(self._fresh, self._decide, self._nknown, self._newk, self._freed, self._was, self._msgs),
+                alloc_env_obs(o["robot"], o["parts"], o["part_mask"], o["messages"], o["action_mask"], o["robot_mask"], o["target"]),
+                alloc_env_out(self._reward, self._done, self._completed, self._t, self._ran, self._invalid))
         if self._chunks is None:
             import numba
 
@@ -390,7 +400,7 @@ class BatchedRescueEnv:
             self._episode[ended] += E
             p = self.packed
             EK.renew(self._missions, ended, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
-                     self._conf, self._alloc, *p.arrays(), K.NCOUNT, self._work)
+                     self._conf, self._alloc, p.record(), K.NCOUNT, self._work)
             self._fresh[ended] = True
         self._run(alloc, wts)  # (an ended environment not renewed runs nothing: reward 0, terminated again)
         info = self._info()

@@ -45,6 +45,7 @@ from rescuebots.engine.phases.common import (
     gone,
     prio,
 )
+from rescuebots.engine.records import EnvConfig, EnvObs, EnvOut, EnvScratch
 from rescuebots.engine.state import new_mission
 
 #: The actions of the allocation mode: keep the current task, search, or part ``a - FIRST_PART``.
@@ -84,13 +85,11 @@ def _knowing(m) -> None:
 
 @njit(cache=True, error_model="numpy")
 def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int, allocator: int,
-                 sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx, ncount: int, work: np.ndarray):
+                 q, ncount: int, work: np.ndarray):
     """The missions at step 0 of environments 0 .. E-1 (scenario ``scen[e]``, trial ``trial[e]``), in a typed list."""
     out = List()
-    counts = np.zeros(ncount, dtype=np.int64)
     for e in range(scen.shape[0]):
-        m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, False, sf, si, skey, rf, rcap, pf, pcap, obs_all, df,
-                        aptr, aidx, counts, work[e])
+        m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, False, q, ncount, work[e])
         _knowing(m)
         out.append(m)
     return out
@@ -98,13 +97,11 @@ def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.ui
 
 @njit(cache=True, error_model="numpy")
 def renew(missions, which: np.ndarray, scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int,
-          allocator: int, sf, si, skey, rf, rcap, pf, pcap, obs_all, df, aptr, aidx, ncount: int, work: np.ndarray) -> None:
+          allocator: int, q, ncount: int, work: np.ndarray) -> None:
     """Environments ``e`` with ``which[e]`` start a new mission (scenario ``scen[e]``, trial ``trial[e]``)."""
-    counts = np.zeros(ncount, dtype=np.int64)
     for e in range(which.shape[0]):
         if which[e]:
-            m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, False, sf, si, skey, rf, rcap, pf, pcap, obs_all, df,
-                            aptr, aidx, counts, work[e])
+            m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, False, q, ncount, work[e])
             _knowing(m)
             missions[e] = m
 
@@ -272,14 +269,8 @@ def observe(e: int, m, decide: np.ndarray, msgs: np.ndarray, o_robot: np.ndarray
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, weight_act: np.ndarray, per_robot: bool,
-               interval: int, max_skip: int, bonus: float, fresh: np.ndarray,
-               decide: np.ndarray, nknown: np.ndarray, newk: np.ndarray, freed: np.ndarray, was: np.ndarray,
-               msgs: np.ndarray,
-               o_robot: np.ndarray, o_parts: np.ndarray, o_pmask: np.ndarray, o_msgs: np.ndarray, o_amask: np.ndarray,
-               o_rmask: np.ndarray, o_target: np.ndarray,
-               reward: np.ndarray, done: np.ndarray, completed: np.ndarray, t_out: np.ndarray, ran: np.ndarray,
-               invalid: np.ndarray) -> None:
+def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray, weight_act: np.ndarray, scratch: EnvScratch,
+               obs: EnvObs, out: EnvOut) -> None:
     """One batch step of environments ``lo`` .. ``hi - 1``.
 
     An environment with ``fresh[e]`` has just started its mission (reset): it is not stepped, only
@@ -289,13 +280,22 @@ def step_range(lo: int, hi: int, missions, mode: int, alloc_act: np.ndarray, wei
     delivered in the step.
 
     Args:
+        missions: The environments' missions (a typed list of :class:`rescuebots.engine.records.Mission`).
+        cfg: The settings (:class:`rescuebots.engine.records.EnvConfig`: mode, per_robot, interval,
+            max_skip, bonus; a bonus of 0 is the paper's reward alone).
         alloc_act: int64 (E, Rmax): allocation actions (``KEEP``, ``SEARCH_ACTION``, ``FIRST_PART + j``).
-        weight_act: float64 (E, Rmax or 1, 7): weights mode actions (clipped to [-1, 1]).
-        per_robot: weights mode: row ``r`` of ``weight_act`` is robot ``r``'s (else row 0 the team's).
-        interval: weights mode: engine steps per environment step.
-        max_skip: at most this many engine steps per environment step (0: no limit).
-        bonus: the shaped reward's bonus per part delivered (0: the paper's reward alone).
+        weight_act: float64 (E, Rmax or 1, 7): weights mode actions (clipped to [-1, 1]; row ``r`` is
+            robot ``r``'s with ``per_robot``, else row 0 the team's).
+        scratch: The memory between steps (:class:`rescuebots.engine.records.EnvScratch`).
+        obs: The observations, written (:class:`rescuebots.engine.records.EnvObs`).
+        out: Rewards and ends, written (:class:`rescuebots.engine.records.EnvOut`).
     """
+    mode, per_robot, interval, max_skip, bonus = cfg.mode, cfg.per_robot, cfg.interval, cfg.max_skip, cfg.bonus
+    fresh, decide, nknown, newk, freed, was, msgs = (scratch.fresh, scratch.decide, scratch.nknown, scratch.newk, scratch.freed,
+                                                     scratch.was, scratch.msgs)
+    o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target = (obs.robot, obs.parts, obs.part_mask, obs.messages,
+                                                                     obs.action_mask, obs.robot_mask, obs.target)
+    reward, done, completed, t_out, ran, invalid = out.reward, out.done, out.completed, out.t, out.ran, out.invalid
     committed = np.zeros(o_parts.shape[2], dtype=np.int64)
     one = np.int64(1)
     for e in range(lo, hi):
