@@ -268,6 +268,48 @@ def observe(e: int, m, decide: np.ndarray, msgs: np.ndarray, o_robot: np.ndarray
             o_msgs[e, r, k, MF_AGE] = t - msgs[e, r, k, MF_AGE]
 
 
+@njit(cache=True, error_model="numpy")
+def _started(e: int, m, scratch: EnvScratch, out: EnvOut) -> None:
+    """Environment ``e`` has just started its mission (reset): its memory cleared, its robots'
+    decision points found, nothing run (reward 0)."""
+    scratch.fresh[e] = False
+    for r in range(scratch.decide.shape[1]):
+        scratch.nknown[e, r] = 0
+        scratch.newk[e, r] = False
+        scratch.freed[e, r] = False
+        scratch.was[e, r] = SEARCH
+    scratch.msgs[e] = 0.0
+    _decisions(e, m, scratch.newk, scratch.freed, scratch.decide)
+    out.reward[e] = 0.0
+    out.done[e] = False
+    out.completed[e] = False
+    out.ran[e] = 0
+    out.invalid[e] = 0
+    out.t[e] = m.sc[SC_T]
+
+
+@njit(cache=True, error_model="numpy")
+def _orders(e: int, m, alloc_act: np.ndarray, decide: np.ndarray, newk: np.ndarray, freed: np.ndarray) -> int:
+    """Allocation mode: the actions of environment ``e``'s robots at a decision point become the
+    engine's orders (``bd.order``); the number refused (a part not available to the robot)."""
+    bad = 0
+    for r in range(m.c.R):
+        if not decide[e, r]:
+            continue
+        a = alloc_act[e, r]
+        ok = a == KEEP or a == SEARCH_ACTION or (a >= FIRST_PART and a - FIRST_PART < m.c.P and _available(m, r, a - FIRST_PART))
+        if not ok:
+            bad += 1
+            continue
+        newk[e, r] = False
+        freed[e, r] = False
+        if a == SEARCH_ACTION:
+            m.bd.order[r] = ORDER_SEARCH
+        elif a >= FIRST_PART:
+            m.bd.order[r] = a - FIRST_PART
+    return bad
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray, weight_act: np.ndarray, scratch: EnvScratch,
                obs: EnvObs, out: EnvOut) -> None:
@@ -304,20 +346,7 @@ def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray
         c = b.c
         R = c.R
         if fresh[e]:
-            fresh[e] = False
-            for r in range(decide.shape[1]):
-                nknown[e, r] = 0
-                newk[e, r] = False
-                freed[e, r] = False
-                was[e, r] = SEARCH
-            msgs[e] = 0.0
-            _decisions(e, b, newk, freed, decide)
-            reward[e] = 0.0
-            done[e] = False
-            completed[e] = False
-            ran[e] = 0
-            invalid[e] = 0
-            t_out[e] = b.sc[SC_T]
+            _started(e, b, scratch, out)
             observe(e, b, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
             continue
         if b.sc[SC_DONE] == c.P or b.sc[SC_T] >= c.limit:  # ended, and not renewed (no auto-reset)
@@ -330,20 +359,7 @@ def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray
             continue
         bad = 0
         if mode == ALLOCATION:
-            for r in range(R):
-                if not decide[e, r]:
-                    continue
-                a = alloc_act[e, r]
-                ok = a == KEEP or a == SEARCH_ACTION or (a >= FIRST_PART and a - FIRST_PART < c.P and _available(b, r, a - FIRST_PART))
-                if not ok:
-                    bad += 1
-                    continue
-                newk[e, r] = False
-                freed[e, r] = False
-                if a == SEARCH_ACTION:
-                    b.bd.order[r] = ORDER_SEARCH
-                elif a >= FIRST_PART:
-                    b.bd.order[r] = a - FIRST_PART
+            bad = _orders(e, b, alloc_act, decide, newk, freed)
         else:
             for r in range(R):
                 row = r if per_robot else 0

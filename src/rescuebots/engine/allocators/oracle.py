@@ -183,100 +183,15 @@ def settle(t: int, c, rb, bd, pt, sc: np.ndarray, count: np.ndarray, log) -> Non
         slot_part = np.empty(nf * c.P, dtype=np.int64)
         caps = np.empty(nf)
         for rnd in range(c.P + 1):
-            # slots: for each part still to serve, as many as the fewest robots left that cover its need
-            ns = 0
-            for j in range(c.P):
-                if served[j] or pt.status[j] == DELIVERED or cover[j] >= c.pw[j]:
-                    continue
-                need = c.pw[j] - cover[j]
-                na = 0
-                for q in range(nf):
-                    if not sent[q] and ((c.caps[free[q]] >> c.pbit[j]) & 1) != 0:
-                        caps[na] = c.rcapy[free[q]]
-                        na += 1
-                srt = np.sort(caps[:na])[::-1]
-                k = 0
-                got = 0.0
-                while k < na and got < need:
-                    got += srt[k]
-                    k += 1
-                if got < need:
-                    continue  # the robots left cannot move it: none is sent to wait there
-                for q in range(k):
-                    slot_part[ns] = j
-                    ns += 1
+            ns = _slots(c, pt, free, nf, sent, served, cover, slot_part, caps)
             if ns == 0:
                 break
-            left = np.empty(nf, dtype=np.int64)
-            nl = 0
-            for q in range(nf):
-                if not sent[q]:
-                    left[nl] = q
-                    nl += 1
-            rows_are_robots = nl <= ns
-            n = nl if rows_are_robots else ns
-            m = ns if rows_are_robots else nl
-            cost = np.empty((n, m))
-            for a in range(nl):
-                r = free[left[a]]
-                for e in range(ns):
-                    j = slot_part[e]
-                    v = FORBIDDEN
-                    if ((c.caps[r] >> c.pbit[j]) & 1) != 0:
-                        v = hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r]) / c.spd[r]
-                    if rows_are_robots:
-                        cost[a, e] = v
-                    else:
-                        cost[e, a] = v
-            col = linear_sum_assignment(cost)
-            count[C_SOLVES] += 1
-            who = -np.ones(ns, dtype=np.int64)  # the robot (index into free) matched to each slot
-            team = cover.copy()
-            for a in range(n):
-                if cost[a, col[a]] >= FORBIDDEN:
-                    continue
-                q = left[a] if rows_are_robots else left[col[a]]
-                e = col[a] if rows_are_robots else a
-                who[e] = q
-                team[slot_part[e]] += c.rcapy[free[q]]
+            who, team, left, nl = _match(c, rb, pt, free, nf, sent, slot_part, ns, cover, count)
             whole = False
             for e in range(ns):
                 whole = whole or team[slot_part[e]] >= c.pw[slot_part[e]]
             if not whole:
-                # no team is whole (the cheap matches spread over parts): the part whose team came
-                # closest gets a whole team, its cheapest able robots first
-                jb = -1
-                best = -1.0
-                for e in range(ns):
-                    j = slot_part[e]
-                    ratio = team[j] / c.pw[j]
-                    if ratio > best:
-                        best = ratio
-                        jb = j
-                who[:] = -1
-                got = cover[jb]
-                while got < c.pw[jb]:
-                    qb = -1
-                    vb = np.inf
-                    for a in range(nl):
-                        q = left[a]
-                        r = free[q]
-                        if sent[q] or ((c.caps[r] >> c.pbit[jb]) & 1) == 0:
-                            continue
-                        v = hyp(pt.px[jb] - rb.x[r], pt.py[jb] - rb.y[r]) / c.spd[r]
-                        taken = False
-                        for e in range(ns):
-                            taken = taken or who[e] == q
-                        if not taken and v < vb:
-                            vb = v
-                            qb = q
-                    for e in range(ns):
-                        if slot_part[e] == jb and who[e] < 0:
-                            who[e] = qb
-                            break
-                    got += c.rcapy[free[qb]]
-                team[:] = 0.0
-                team[jb] = got
+                _closest_whole(c, rb, pt, free, left, nl, sent, slot_part, ns, who, team, cover)
             # the whole teams go; their parts are served
             for e in range(ns):
                 q = who[e]
@@ -291,3 +206,112 @@ def settle(t: int, c, rb, bd, pt, sc: np.ndarray, count: np.ndarray, log) -> Non
                     event(log, t, EV_CLAIM, r, j, hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r]) / c.spd[r], 0.0)
         _signature(c, rb, pt, sc, sig)
     bd.osig[:] = sig
+
+
+@njit(cache=True, error_model="numpy")
+def _slots(c, pt, free: np.ndarray, nf: int, sent: np.ndarray, served: np.ndarray, cover: np.ndarray, slot_part: np.ndarray,
+           caps: np.ndarray) -> int:
+    """This round's slots, into ``slot_part``: for each part still to serve, as many as the fewest
+    robots left (``free[q]`` not ``sent[q]``) that cover its need; their number."""
+    ns = 0
+    for j in range(c.P):
+        if served[j] or pt.status[j] == DELIVERED or cover[j] >= c.pw[j]:
+            continue
+        need = c.pw[j] - cover[j]
+        na = 0
+        for q in range(nf):
+            if not sent[q] and ((c.caps[free[q]] >> c.pbit[j]) & 1) != 0:
+                caps[na] = c.rcapy[free[q]]
+                na += 1
+        srt = np.sort(caps[:na])[::-1]
+        k = 0
+        got = 0.0
+        while k < na and got < need:
+            got += srt[k]
+            k += 1
+        if got < need:
+            continue  # the robots left cannot move it: none is sent to wait there
+        for q in range(k):
+            slot_part[ns] = j
+            ns += 1
+    return ns
+
+
+@njit(cache=True, error_model="numpy")
+def _match(c, rb, pt, free: np.ndarray, nf: int, sent: np.ndarray, slot_part: np.ndarray, ns: int, cover: np.ndarray,
+           count: np.ndarray):
+    """The robots left matched to the ``ns`` slots at least total travel time (an optimal assignment):
+    ``(who, team, left, nl)``: the robot (index into ``free``) of each slot (-1: none), the capacity
+    each part's team would have, the robots left (indices into ``free``) and their number."""
+    left = np.empty(nf, dtype=np.int64)
+    nl = 0
+    for q in range(nf):
+        if not sent[q]:
+            left[nl] = q
+            nl += 1
+    rows_are_robots = nl <= ns
+    n = nl if rows_are_robots else ns
+    m = ns if rows_are_robots else nl
+    cost = np.empty((n, m))
+    for a in range(nl):
+        r = free[left[a]]
+        for e in range(ns):
+            j = slot_part[e]
+            v = FORBIDDEN
+            if ((c.caps[r] >> c.pbit[j]) & 1) != 0:
+                v = hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r]) / c.spd[r]
+            if rows_are_robots:
+                cost[a, e] = v
+            else:
+                cost[e, a] = v
+    col = linear_sum_assignment(cost)
+    count[C_SOLVES] += 1
+    who = -np.ones(ns, dtype=np.int64)
+    team = cover.copy()
+    for a in range(n):
+        if cost[a, col[a]] >= FORBIDDEN:
+            continue
+        q = left[a] if rows_are_robots else left[col[a]]
+        e = col[a] if rows_are_robots else a
+        who[e] = q
+        team[slot_part[e]] += c.rcapy[free[q]]
+    return who, team, left, nl
+
+
+@njit(cache=True, error_model="numpy")
+def _closest_whole(c, rb, pt, free: np.ndarray, left: np.ndarray, nl: int, sent: np.ndarray, slot_part: np.ndarray, ns: int,
+                   who: np.ndarray, team: np.ndarray, cover: np.ndarray) -> None:
+    """No team is whole (the cheap matches spread over parts): the part whose team came closest gets
+    a whole team, its cheapest able robots first (``who`` and ``team`` rewritten)."""
+    jb = -1
+    best = -1.0
+    for e in range(ns):
+        j = slot_part[e]
+        ratio = team[j] / c.pw[j]
+        if ratio > best:
+            best = ratio
+            jb = j
+    who[:] = -1
+    got = cover[jb]
+    while got < c.pw[jb]:
+        qb = -1
+        vb = np.inf
+        for a in range(nl):
+            q = left[a]
+            r = free[q]
+            if sent[q] or ((c.caps[r] >> c.pbit[jb]) & 1) == 0:
+                continue
+            v = hyp(pt.px[jb] - rb.x[r], pt.py[jb] - rb.y[r]) / c.spd[r]
+            taken = False
+            for e in range(ns):
+                taken = taken or who[e] == q
+            if not taken and v < vb:
+                vb = v
+                qb = q
+        for e in range(ns):
+            if slot_part[e] == jb and who[e] < 0:
+                who[e] = qb
+                break
+        got += c.rcapy[free[qb]]
+    team[:] = 0.0
+    team[jb] = got
