@@ -328,4 +328,5 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
             bd.cb_changed[r, k] = False
             j = k // S
             code = (k - j * S) + S * (bd.cb_z[r, k] + 1)
-            post_at(nb, MSG_ENTRY, code, r, j, bd.cb_y[r, k], bd.cb_wcap[r, k], bd.cb_tau[r, k], bd.cb_kx[r, j], bd.cb_ky[r, j], c, cm, count)
+            post_at(nb, MSG_ENTRY, code, r, j, bd.cb_y[r, k], bd.cb_wcap[r, k], bd.cb_tau[r, k], (bd.cb_kx[r, j], bd.cb_ky[r, j]), c, cm,
+                    count)

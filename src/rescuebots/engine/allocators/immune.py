@@ -21,7 +21,6 @@ Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): who answers 
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 from rescuebots.engine.phases.common import (
@@ -74,8 +73,9 @@ BID_DELAY = 2
 
 
 @njit(cache=True, error_model="numpy")
-def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log):
-    """Robot ``r`` hears call ``m`` (about part ``j``) and bids, or keeps it in mind as a free part."""
+def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, mb):
+    """Robot ``r`` hears call ``m`` (about part ``j``) and bids, or keeps it in mind as a free part (``mb``: the mission's handle)."""
+    c, rb, bd, pt, dyn, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.dyn, mb.cm, mb.count, mb.log
     if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and rb.target[r] != j and bd.part[r] < 0 and not gone(r, j, c, rb, pt):
         msg = cm.msg
         jx = msg[cur, m, M_X]  # where the call says the part is
@@ -164,8 +164,9 @@ def hear_claim(r: int, j: int, t: int, c, rb) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.ndarray, count: np.ndarray, log):
+def _drop(r: int, o1: int, j: int, nb: int, t: int, mb):
     """A busy winner drops its part ``o1`` where it lies (a conflict decision) and announces it."""
+    c, rb, bd, pt, cm, sc, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.sc, mb.count, mb.log
     if rb.state[r] == WAIT or rb.state[r] == PUSH:
         detach(r, o1, c, pt)
     count[C_DROPS] += 1
@@ -181,7 +182,6 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, c, rb, bd, pt, cm, sc: np.nd
 @njit(cache=True, error_model="numpy")
 def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
     """Step 1b: the bids due now are resolved; winners claim their part and go to help."""
-    sc = mb.sc
     count = mb.count
     for r in range(c.R):
         j = bd.part[r]
@@ -198,16 +198,17 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
         if rb.state[r] != SEARCH:
             if not decides(c, bd.origin[r]) or rb.target[r] == j:  # the decision its bid came from
                 continue
-            _drop(r, rb.target[r], j, nb, t, c, rb, bd, pt, cm, sc, count, log)
+            _drop(r, rb.target[r], j, nb, t, mb)
         go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
         if post(nb, MSG_CLAIM, 0, r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
             event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
 
 
 @njit(cache=True, error_model="numpy")
-def inbound(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log):
+def inbound(r: int, best: int, best_c: float, nb: int, t: int, mb):
     """The in-bound decision: busy robot ``r`` sensed part ``best`` (equation-2 cost ``best_c``); if it is
     cheaper than its own part, it calls for it and bids at once (a competition)."""
+    c, rb, bd, pt, dyn, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.dyn, mb.cm, mb.count, mb.log
     x = rb.x
     y = rb.y
     o1 = rb.target[r]

@@ -82,14 +82,16 @@ FULL_INFORMATION = ("oracle",)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
-    """Robot ``r`` hears call ``m`` (of buffer ``cur``) from ``sender`` for part ``j``; replies go into buffer ``nb``."""
+def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb) -> None:
+    """Robot ``r`` hears call ``m`` (of buffer ``cur``) from ``sender`` for part ``j``; replies go into buffer ``nb``
+    (``mb``: the mission's handle)."""
+    c, rb, bd, pt, cm = mb.c, mb.rb, mb.bd, mb.pt, mb.cm
     if c.allocator == GREEDY:
         greedy.hear_call(r, m, j, cur, t, c, rb, bd, pt, cm)
     elif c.allocator == AUCTION:
         auction.hear_call(r, m, j, sender, cur, c, rb, bd, pt, cm)
     elif c.allocator != CBBA and c.allocator != EXTERNAL:
-        immune.answer_call(r, m, j, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+        immune.answer_call(r, m, j, cur, nb, t, mb)
     # CBBA's robots, and those of a mission that keeps what each robot knows (rescuebots.env), learn of the part
     if bd.cb_known.shape[0] > 0:
         cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
@@ -213,10 +215,10 @@ def sensed_cost(r: int, j: int, dist: float, theta: float, c, pt) -> float:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def compete(r: int, best: int, best_c: float, nb: int, t: int, c, rb, bd, pt, dyn, cm, count: np.ndarray, log) -> None:
+def compete(r: int, best: int, best_c: float, nb: int, t: int, mb) -> None:
     """Busy robot ``r`` sensed part ``best``, cheaper for it by ``best_c`` than its own: it may compete for it."""
-    if c.allocator == IMMUNE:
-        immune.inbound(r, best, best_c, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+    if mb.c.allocator == IMMUNE:
+        immune.inbound(r, best, best_c, nb, t, mb)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -254,7 +254,7 @@ def post(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap:
     is full, count an overflow instead. The message carries where the part is now (the sender is at
     it, or sees it). Returns whether the message was queued. Under the oracle nothing is sent: it
     knows everything (MODEL.md 15); nor by a robot whose transmitter is down (a ``mute`` fault)."""
-    return post_at(nb, kind, sub, sender, part, cost, cap, rnd, pt.px[part], pt.py[part], c, cm, count)
+    return post_at(nb, kind, sub, sender, part, cost, cap, rnd, (pt.px[part], pt.py[part]), c, cm, count)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -265,9 +265,10 @@ def post_call(nb: int, sub: int, r: int, j: int, need: float, t: int, c, rb, pt,
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, x: float, y: float, c, cm,
-            count: np.ndarray) -> bool:
-    """:func:`post`, the part said to be at (x, y) (where the sender believes it is)."""
+def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, cap: float, rnd: int, at: tuple[float, float], c,
+            cm, count: np.ndarray) -> bool:
+    """:func:`post`, the part said to be at ``at`` (x, y: where the sender believes it is)."""
+    x, y = at
     if c.allocator == ORACLE or cm.silent[sender]:
         return False  # the oracle needs no messages; a mute robot's transmitter is down (nothing goes out)
     sent = cm.nmsg[nb] < c.MCAP

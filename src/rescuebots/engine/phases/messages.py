@@ -46,7 +46,6 @@ def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, mb, log) -> 
     """Step 1: every message of buffer ``cur`` reaches its recipients, in id order (replies go into buffer ``nb``).
     A map update marks its obstacle on the recipient's own map; a delivery announcement updates its
     view of the task graph (knowledge own, MODEL.md 14)."""
-    count = mb.count
     msg = cm.msg
     rec = cm.rec
     R = c.R
@@ -61,7 +60,7 @@ def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, mb, log) -> 
                 if ((bits >> np.uint64(b)) & np.uint64(1)) == 0 or rb.state[r] == FAILED:
                     continue
                 if kind == MSG_CALL:
-                    hear_call(r, m, j, sender, cur, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+                    hear_call(r, m, j, sender, cur, nb, t, mb)
                 elif kind == MSG_BID:
                     hear_bid(r, m, j, sender, cur, c, bd, cm)
                 elif kind == MSG_CLAIM:

@@ -260,9 +260,10 @@ def heading(r: int, t: int, nb: int, c, rb, pt, cm, sc: np.ndarray, count: np.nd
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np.ndarray) -> None:
+def move(r: int, tx: float, ty: float, fi: int, t: int, c, rb, pt, dyn, nav, cm, mb) -> None:
     """Robot ``r`` steers toward (tx, ty), turns at most its turn rate and moves (sliding along debris):
     by field row ``fi`` on the team's map, or by its own row on its own map (knowledge own)."""
+    sc, count = mb.sc, mb.count
     x = rb.x
     y = rb.y
     hx = rb.hx
@@ -353,4 +354,4 @@ def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
             continue
         if fi == -2:
             tx, ty, fi = search_target(r, t, c, rb, pt, nav)
-        move(r, tx, ty, fi, t, c, rb, pt, dyn, nav, cm, sc, count)
+        move(r, tx, ty, fi, t, c, rb, pt, dyn, nav, cm, mb)

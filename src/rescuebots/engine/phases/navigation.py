@@ -77,11 +77,13 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, nav, m: int
     hx = max(x0, x1) + clear
     ly = min(y0, y1) - clear
     hy = max(y0, y1) + clear
+    seg = (x0, y0, x1, y1)
+    box = (lx, hx, ly, hy)
     dy = y1 - y0
     clear_line = True
     if nx * ny == 1:  # one cell (few obstacles): all of them, without the grid's indirection
         for k in range(obs.shape[0]):
-            if _blocks_line(k, x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known, m):
+            if _blocks_line(k, seg, clear, box, obs, bb, known, m):
                 return False
         return True
     for gy in range(cell_index(ly, cell, ny), cell_index(hy, cell, ny) + 1):
@@ -102,7 +104,7 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, nav, m: int
         for gx in range(cell_index(min(xa, xb) - clear, cell, nx), cell_index(max(xa, xb) + clear, cell, nx) + 1):
             g = gy * nx + gx
             for e in range(start[g], start[g + 1]):
-                if _blocks_line(items[e], x0, y0, x1, y1, clear, lx, hx, ly, hy, obs, bb, known, m):
+                if _blocks_line(items[e], seg, clear, box, obs, bb, known, m):
                     clear_line = False
                     break
             if not clear_line:
@@ -113,10 +115,12 @@ def los(x0: float, y0: float, x1: float, y1: float, clear: float, c, nav, m: int
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _blocks_line(k: int, x0: float, y0: float, x1: float, y1: float, clear: float, lx: float, hx: float, ly: float, hy: float,
+def _blocks_line(k: int, seg: tuple[float, float, float, float], clear: float, box: tuple[float, float, float, float],
                  obs: np.ndarray, bb: np.ndarray, known: np.ndarray, m: int) -> bool:
     """Whether obstacle ``k``, known on map ``m`` (of ``known``, (maps, obstacles)), comes within ``clear`` of the
-    segment (its box [lx, hx] x [ly, hy] first)."""
+    segment ``seg`` (x0, y0, x1, y1; its box ``box``, (lx, hx, ly, hy), first)."""
+    x0, y0, x1, y1 = seg
+    lx, hx, ly, hy = box
     if not known[m, k] or hx < bb[k, 0] or lx > bb[k, 2] or hy < bb[k, 1] or ly > bb[k, 3]:
         return False
     return segment_obstacle_distance(x0, y0, x1, y1, obs[k]) < clear
@@ -490,4 +494,4 @@ def reveal(k: int, r: int, c, nav, cm, sc: np.ndarray, count: np.ndarray) -> Non
     which goes through the same loss and range as every message."""
     learn_obstacle(k, map_of(r, c), c, nav)
     if c.own:
-        post_at(1 - sc[SC_CUR], MSG_MAP, 0, r, k, 0.0, 0.0, sc[SC_T], 0.0, 0.0, c, cm, count)
+        post_at(1 - sc[SC_CUR], MSG_MAP, 0, r, k, 0.0, 0.0, sc[SC_T], (0.0, 0.0), c, cm, count)

@@ -230,7 +230,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
     if best >= 0 and st == SEARCH:
         found_by_search(r, best, best_c, t, rb, pt, log)
     elif best >= 0:
-        compete(r, best, best_c, nb, t, c, rb, bd, pt, dyn, cm, count, log)
+        compete(r, best, best_c, nb, t, mb)
 
 
 @njit(cache=True, error_model="numpy")

@@ -121,7 +121,7 @@ def _aid(j: int, lead: int, capsum: float, t: int, nb: int, c, rb, pt, cm, count
 
 
 @njit(cache=True, error_model="numpy")
-def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, pt, dyn, nav, cm, mb):
+def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, mb):
     """Part ``j`` and its pushers move toward the goal by up to ``v``, steered on the map of its lead
     pusher ``lead`` (the team's, or the lead's own: knowledge own): the part's heading turns at
     most the turn rate of its slowest-turning pusher ``slow``, the move is ``v`` times the cosine of
@@ -130,6 +130,7 @@ def _push(j: int, v: float, clear: float, slow: int, lead: int, t: int, c, rb, p
     walls and the moving obstacles, and (each at its own radius) against the other bodies: robots
     not pushing it and other pushed parts (:func:`.navigation.blocked_move`); the pushers keep their
     places at the part (a rigid translation)."""
+    c, rb, pt, dyn, nav, cm = mb.c, mb.rb, mb.pt, mb.dyn, mb.nav, mb.cm
     sc = mb.sc
     count = mb.count
     px = pt.px
@@ -233,7 +234,7 @@ def _delivered(j: int, lead: int, capsum: float, t: int, nb: int, c, rb, pt, cm,
     pt.att_cap[j] = 0.0
     pt.att_n[j] = 0
     if c.own:
-        post_at(nb, MSG_DELIVERED, 0, lead, j, 0.0, 0.0, t, pt.px[j], pt.py[j], c, cm, count)
+        post_at(nb, MSG_DELIVERED, 0, lead, j, 0.0, 0.0, t, (pt.px[j], pt.py[j]), c, cm, count)
     for e in range(pt.pstart[j], pt.pstart[j + 1]):  # its pushers (see pushers)
         r = pt.pitems[e]
         if c.own:
@@ -308,7 +309,7 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, mb, log):
             # a pusher pushes with difficulty (its speed below the threshold of its own maximum: the
             # fastest pusher's first) and more capacity would speed the part up: the lead calls for aid
             _aid(j, lead, capsum, t, nb, c, rb, pt, cm, count, log)
-        _push(j, v, clear, slow, lead, t, c, rb, pt, dyn, nav, cm, mb)
+        _push(j, v, clear, slow, lead, t, mb)
         for e in range(start[j], start[j + 1]):  # the pushers turn, at their own rates, to face its way
             r = items[e]
             rb.hx[r], rb.hy[r] = turn_toward(rb.hx[r], rb.hy[r], pt.phx[j], pt.phy[j], c.cturn[r], c.sturn[r])
