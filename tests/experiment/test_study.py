@@ -15,7 +15,7 @@ from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
 from rescuebots.errors import RescueError
 from rescuebots.experiment import stats
-from rescuebots.experiment.report import percent
+from rescuebots.formatting import percent
 from rescuebots.experiment.study import base_suite, build_team, cell_scenarios, cells, load_study, run_of, run_study, shipped
 from rescuebots.experiment.study_report import build_study_report, load_study_data, usl_fit, wilson
 from rescuebots.store import Store

@@ -410,12 +410,23 @@ def engine_compiled() -> bool:
         return False
 
 
+#: The mission :func:`warm_up` runs: one pusher, one part, one moving obstacle (every compiled path's
+#: types are the same whatever the scenario, so the smallest compiles all of it).
+_TINY = {
+    "name": "warm-up",
+    "goal": {"position": [40.0, 20.0], "radius": 4.0},
+    "robots": [{"id": "a", "position": [10.0, 20.0], "heading": 0.0, "speed": 1.0, "capabilities": ["push"], "capacity": 2.0}],
+    "parts": [{"id": "p", "position": [20.0, 20.0], "radius": 1.0, "weight": 1.0, "effort": 1.0, "capability": "push"}],
+    "dynamic_obstacles": [{"id": "d", "position": [30.0, 5.0], "radius": 1.0, "heading": 0.5}],
+}
+
+
 def warm_up() -> None:
     """Compile (or load from the cache) everything a mission and a batch need, on a tiny mission."""
+    from rescuebots.model.io import scenario_from_data
     from rescuebots.model.weights import NAMED, as_vector
-    from rescuebots.scenarios.generator import make_cart
 
-    cart = make_cart()
+    tiny = scenario_from_data(_TINY, "warm-up")
     w = as_vector(NAMED["intuitive"])
-    evaluate([cart], w, trials=1)
-    run_mission(cart, w, trace=False)
+    evaluate([tiny], w, trials=1)
+    run_mission(tiny, w, trace=False)

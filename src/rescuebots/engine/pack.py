@@ -7,7 +7,6 @@ and its offsets into the shared arrays. Column meanings are the constants below.
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -17,7 +16,7 @@ import numpy as np
 from rescuebots.engine.rng import scenario_key
 from rescuebots.model.cost import normalisation
 from rescuebots.model.geometry import pack_obstacles
-from rescuebots.model.io import to_data
+from rescuebots.model.io import canonical, suite_hash  # noqa: F401 - the engine's names for them too
 from rescuebots.model.scenario import FAULT_KINDS, Scenario, conflict_mask
 from rescuebots.model.taskgraph import adjacency
 
@@ -42,18 +41,6 @@ NPF = 5
 # Dynamic obstacle columns.
 D_X, D_Y, D_RAD, D_SPEED, D_H, D_WALK, D_SD = range(7)
 NDF = 7
-
-
-def canonical(s: Scenario) -> str:
-    """The scenario's canonical text (sorted JSON of its data): what a suite's identity hashes."""
-    return json.dumps(to_data(s) | {"name": s.name}, sort_keys=True, separators=(",", ":"))
-
-
-def suite_hash(scenarios: Sequence[Scenario]) -> str:
-    """A short hash of scenarios' canonical texts: what a suite's results depend on."""
-    import hashlib
-
-    return hashlib.sha256("".join(canonical(s) for s in scenarios).encode()).hexdigest()[:16]
 
 
 @dataclass

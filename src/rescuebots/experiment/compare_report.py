@@ -23,8 +23,9 @@ import numpy as np
 
 from rescuebots.experiment import stats
 from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust, percent,
+from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust,
                                           unfinished, wall_text, write_table)
+from rescuebots.formatting import percent
 from rescuebots.scenarios.bound import suite_bounds
 from rescuebots.store import Store
 

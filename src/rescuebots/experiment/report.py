@@ -30,6 +30,7 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.experiment import stats
+from rescuebots.formatting import percent
 from rescuebots.model.cost import TERMS
 from rescuebots.model.weights import NAMED, as_mapping, as_vector
 from rescuebots.scenarios.regimes import LEGACY, get_regime
@@ -293,22 +294,6 @@ def findings(data: ReportData) -> list[Finding]:
                 out.append(Finding("decision", regime, "train", arm, arm, "intuitive-nocr", f"{what} against none",
                                    _pair(data, regime, "train", arm, "intuitive-nocr")))
     return holm_adjust(out)
-
-
-def percent(share: float, digits: int = 1) -> str:
-    """A share (0 to 1) as a percentage that never rounds to a whole it is not: ``100%`` only when
-    every mission counted (``share == 1``), ``0%`` only when none did; otherwise as many decimals
-    beyond ``digits`` as keep it off 100 and 0 (0.9996 is "99.96%", not "100.0%")."""
-    if not np.isfinite(share):
-        return "nan"
-    if share >= 1.0:
-        return "100%"
-    if share <= 0.0:
-        return "0%"
-    d = digits
-    while d < 6 and (round(100 * share, d) >= 100 or round(100 * share, d) <= 0):
-        d += 1
-    return f"{100 * share:.{d}f}%"
 
 
 def _signed(v: float) -> str:

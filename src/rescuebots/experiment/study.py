@@ -50,6 +50,7 @@ from typing import Any, Callable
 import numpy as np
 
 from rescuebots.errors import RescueError
+from rescuebots.formatting import level_text
 from rescuebots.model.scenario import Scenario
 from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
 
@@ -425,19 +426,6 @@ def cells(settings: dict[str, Any]) -> list[dict[str, Any]]:
     """Every cell's levels, factor by factor (the full factorial; the last factor listed varies fastest)."""
     names = factor_names(settings)
     return [dict(zip(names, combo)) for combo in itertools.product(*(settings["factors"][n] for n in names))]
-
-
-def level_text(v: Any, factor: str | None = None) -> str:
-    """A level as the report writes it (None: ``global`` for a range, else ``none``; a composition: its shares)."""
-    if v is None:
-        return "global" if factor == "communication.range" else "none"
-    if isinstance(v, dict):  # a composition, in the types' own order (a store keeps mappings sorted)
-        from rescuebots.scenarios.generator import ROBOT_TYPES
-
-        return " ".join(f"{k} {v[k]:g}" for k in ROBOT_TYPES if k in v)
-    if isinstance(v, float):
-        return f"{v:g}"
-    return str(v).lower() if isinstance(v, bool) else str(v)
 
 
 def cell_label(levels: dict[str, Any]) -> str:

@@ -33,9 +33,10 @@ from rescuebots.engine.api import FAILURE_CAUSES
 from rescuebots.experiment import stats
 from rescuebots.experiment.compare_report import regime_sentence, scenario_floor
 from rescuebots.experiment.report import finding_cells, holm_adjust
-from rescuebots.experiment.report import ALPHA, FINDING_HEADER, Finding, _interval, percent, wall_text, write_table
+from rescuebots.experiment.report import ALPHA, FINDING_HEADER, Finding, _interval, wall_text, write_table
 from rescuebots.experiment.stats import median_interval
-from rescuebots.experiment.study import Cell, cell_label, cells, factor_names, level_text, load_cells
+from rescuebots.experiment.study import Cell, cell_label, cells, factor_names, load_cells
+from rescuebots.formatting import level_text, percent
 from rescuebots.store import Store
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -288,3 +289,15 @@ def scenario_schema() -> dict[str, Any]:
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["title"] = "rescuebots scenario"
     return schema
+
+
+def canonical(s: Scenario) -> str:
+    """The scenario's canonical text (sorted JSON of its data): what a suite's identity hashes."""
+    return json.dumps(to_data(s) | {"name": s.name}, sort_keys=True, separators=(",", ":"))
+
+
+def suite_hash(scenarios: Sequence[Scenario]) -> str:
+    """A short hash of scenarios' canonical texts: what a suite's results depend on."""
+    import hashlib
+
+    return hashlib.sha256("".join(canonical(s) for s in scenarios).encode()).hexdigest()[:16]

@@ -51,7 +51,7 @@ def held_out_hashes() -> dict[str, str]:
 @functools.lru_cache(maxsize=1)
 def _held_out_hashes() -> tuple[tuple[str, str], ...]:
     # once a process: loading test50 takes a second, and a reproduction asks before every optimiser
-    from rescuebots.engine.pack import suite_hash
+    from rescuebots.model.io import suite_hash
 
     return tuple((suite_hash(load_suite(name).scenarios), name) for name in HELD_OUT)
 

@@ -7,13 +7,11 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from rescuebots.experiment.report import percent
+from rescuebots.formatting import level_text, percent
 from rescuebots.viz.figures import _save, plt
 
 
 def _level(v: Any, factor: str | None = None) -> str:
-    from rescuebots.experiment.study import level_text
-
     return level_text(v, factor)
 
 
