@@ -1,5 +1,5 @@
 """Fuzz the readers, the validator, the engine and the command line with random and mutated inputs
-(hand-run; RELIABILITY.md). Anything but the package's own one-line error is a finding, and so is
+(hand-run; docs/reliability.md). Anything but the package's own one-line error is a finding, and so is
 an input that validates and then fails to run.
 
     python -m reliability.fuzz_inputs [--inputs 100000] [--cli 3000] [--seed 0] [--kinds bounds,structure,run]

@@ -1,5 +1,5 @@
 """SIGKILL ``optimize`` and ``reproduce`` at random moments, resume, and compare with an
-uninterrupted run (hand-run; RELIABILITY.md).
+uninterrupted run (hand-run; docs/reliability.md).
 
     python reliability/kill_resume.py [--kills 10] [--seed 0]
 """

@@ -8,7 +8,7 @@ user's, ``earlier``: an earlier output of some kind), then up to a few mutations
 ``("foreign", path, bytes)``, ``("edit", i, bytes)``, ``("delete", i)``, ``("link-file", i)``,
 ``("link-dir", name)``, ``("forge", how)`` (see :func:`forge`) or ``("nested", kind)``.
 A forger is assumed not to know the content of the user's files: no forged marker lists a file
-inside its folder with that file's exact hash (the hashes carry no secret; RELIABILITY.md).
+inside its folder with that file's exact hash (the hashes carry no secret; docs/reliability.md).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Soak: many missions in one process, resident memory sampled (hand-run; RELIABILITY.md).
+"""Soak: many missions in one process, resident memory sampled (hand-run; docs/reliability.md).
 
     python reliability/soak.py [--missions 200000]
 """

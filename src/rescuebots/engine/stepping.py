@@ -20,6 +20,7 @@ from rescuebots.engine.api import (
     ALLOCATORS,
     ConflictsLike,
     MissionResult,
+    WeightsLike,
     _seed,
     _trial,
     _weights,
@@ -43,7 +44,8 @@ class SteppedMission:
         weights: The seven weights, shape (7,).
         conflicts: Which conflict decisions busy robots make (MODEL.md 9): True, False or decision names
             (see :func:`rescuebots.engine.api.run_mission`).
-        seed, trial: As for :func:`rescuebots.engine.api.run_mission`.
+        seed: As for :func:`rescuebots.engine.api.run_mission`.
+        trial: As for :func:`rescuebots.engine.api.run_mission`.
         trace: Record every step and event (see :class:`rescuebots.engine.api.Trace`).
         allocator: The allocation policy (see :func:`rescuebots.engine.api.run_mission`).
         grids: False makes every spatial grid one cell, so that each question of what is near looks
@@ -53,7 +55,7 @@ class SteppedMission:
         state: The :class:`~rescuebots.engine.state.Mission` (read it; the arrays are live).
     """
 
-    def __init__(self, scenario: Scenario, weights, *, conflicts: ConflictsLike = True, seed: int = 0, trial: int = 0,
+    def __init__(self, scenario: Scenario, weights: WeightsLike, *, conflicts: ConflictsLike = True, seed: int = 0, trial: int = 0,
                  trace: bool = False, allocator: str = "immune", grids: bool = True) -> None:
         self.scenario = scenario
         mask = conflict_mask(conflicts)
