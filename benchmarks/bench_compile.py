@@ -1,4 +1,4 @@
-"""What a first run compiles, and how long it takes (run by hand; the README's compile table).
+"""What a first run compiles, and how long it takes (run by hand; the compile table of docs/performance.md).
 
     python benchmarks/bench_compile.py [--entries run,evaluate,...] [--repeats 1] [--top 12] [--json]
 

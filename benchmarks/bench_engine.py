@@ -4,7 +4,7 @@
 
 Measures robot-steps per second of ``evaluate`` on ``paper50`` with the intuitive weights (all
 cores), then the bare ``limit_kernel.py`` of the shared benchmarks in the same process, and prints
-both and their ratio. Run by hand; the figures go in the README.
+both and their ratio. Run by hand; the figures go in docs/performance.md.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The learning environment's speed against the batch size and the team size, beside the engine's own (run by hand; README table).
+"""The learning environment's speed against the batch size and the team size, beside the engine's own (run by hand; its table in docs/guide/learning.md).
 
     python benchmarks/bench_env.py [--envs 1,16,256,4096] [--teams 4,16,64] [--seconds 3] [--json]
 

@@ -1,4 +1,4 @@
-"""What the optimisers cost beside the missions they score (run by hand; README figures).
+"""What the optimisers cost beside the missions they score (run by hand; figures in docs/guide/reproduce.md).
 
     python benchmarks/bench_optimizers.py [--generations 50] [--population 20] [--trials 8] [--json]
 

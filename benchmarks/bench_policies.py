@@ -1,4 +1,4 @@
-"""Each allocation policy's speed on paper50, beside the immune protocol's (run by hand; README figures).
+"""Each allocation policy's speed on paper50, beside the immune protocol's (run by hand; figures in docs/performance.md).
 
     python benchmarks/bench_policies.py [--trials 20] [--repeats 3] [--threads N] [--json]
 

@@ -11,7 +11,7 @@ standard deviation across trials of the difference in the suite score S between 
   random numbers would have.
 
 The ratio of the two variances is how many more trials the independent design needs for the same
-precision of the difference. Run by hand; the figures go in the README.
+precision of the difference. Run by hand; the figures go in docs/guide/getting-started.md.
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ not fit the engine's memory bound, the smallest that fits (8.7 units at 1,000 ro
 do not finish); the figure is robot-steps per second on one thread (missions one after another,
 at least 200,000 robot-steps per timing), the best of ``--repeats`` timings after a warm-up, and
 the cost of a robot-step relative to the smallest size.
-Run by hand; the table goes in the README.
+Run by hand; the table goes in docs/architecture.md.
 """
 
 from __future__ import annotations
