@@ -190,7 +190,7 @@ def test_a_batch_with_mixed_masks_gives_each_mission_its_single_run(paper50):
     deliv, states = np.zeros(int(off_p[-1]), np.int32), np.zeros((int(off_r[-1]), K.NSTATE), np.int32)
     counts = np.zeros((M, K.NCOUNT), np.int64)
     K.run_batch((m_scen, np.zeros(M, np.int64), m_trial, m_conf, np.zeros(M, np.int64)), np.ascontiguousarray(INTUITIVE[None, :]),
-                np.uint64(4), p.record(), (steps, score, done, deliv, off_p[:-1], states, off_r[:-1], counts))
+                np.uint64(4), K.suite_record(p), (steps, score, done, deliv, off_p[:-1], states, off_r[:-1], counts))
     for i in range(M):
         alone = run_mission(suite[m_scen[i]], INTUITIVE, conflicts=conflict_label(m_conf[i]), seed=4, trial=int(m_trial[i]))
         assert (alone.score, alone.steps) == (score[i], steps[i]) and [alone.counters[n] for n in K.COUNTER_NAMES] == list(counts[i]), i

@@ -247,7 +247,7 @@ def run_mission(
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
     steps, _score, done, tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn = K.simulate(
-        0, w, _seed(seed), np.int64(_trial(trial)), np.int64(mask), a, bool(trace), p.record(), deliv, states, counts, work
+        0, w, _seed(seed), np.int64(_trial(trial)), np.int64(mask), a, bool(trace), K.suite_record(p), deliv, states, counts, work
     )
     trace_arrays = (tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn) if trace else None
     return mission_result(scenario, int(steps), bool(done), deliv, states, counts, trace_arrays,
@@ -347,7 +347,7 @@ def evaluate_packed(
     alloc = np.full(M, alloc[0], dtype=np.int64)
     sd = _seed(seed)
     step = M if chunk is None else max(1, int(chunk))
-    q = packed.record()
+    q = K.suite_record(packed)
     for a in range(0, M, step):
         b = min(M, a + step)
         K.run_batch((m_s[a:b], m_w[a:b], m_t[a:b], conf[a:b], alloc[a:b]), W, sd, q,

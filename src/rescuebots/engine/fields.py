@@ -371,8 +371,8 @@ MISSION = _group("Mission", """One mission between two steps: the records above,
     ("fstream", "u8", "1", GIVEN, "the fault stream"),
 ])
 
-SUITE = _group("Suite", """A packed suite as one record (:class:`rescuebots.engine.pack.PackedSuite`, whose ``record()``
-makes it): ``S`` scenarios; robots, parts, obstacles and moving obstacles summed over them.""", [
+SUITE = _group("Suite", """A packed suite as one record (a :class:`rescuebots.engine.pack.PackedSuite`, as
+:func:`rescuebots.engine.kernel.suite_record` makes it): ``S`` scenarios; robots, parts, obstacles and moving obstacles summed over them.""", [
     ("sf", "f8", "S, NF", GIVEN, "each scenario's float constants (columns F_*)"),
     ("si", "i8", "S, NI", GIVEN, "each scenario's int constants and offsets (columns I_*)"),
     ("skey", "u8", "S", GIVEN, "each scenario's random key (rescuebots.engine.rng.scenario_key)"),

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.mission import advance
-from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR
+from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR, PackedSuite
 from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, FULL_INFORMATION  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's public names
     APPROACH,
@@ -76,8 +76,14 @@ from rescuebots.engine.phases.movement import GIVE_UP, HIDDEN_PENALTY  # noqa: F
 from rescuebots.engine.phases.navigation import LOOKAHEAD  # noqa: F401
 from rescuebots.engine.phases.record import KNOW_NAMES  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.transport import CONTACT  # noqa: F401
-from rescuebots.engine.records import Batch, Outputs, Suite, alloc_batch, alloc_outputs
+from rescuebots.engine.records import Batch, Outputs, Suite, alloc_batch, alloc_outputs, alloc_suite
 from rescuebots.engine.state import new_mission
+
+
+def suite_record(p: PackedSuite) -> Suite:
+    """Packed suite ``p`` as one record for compiled code (:class:`rescuebots.engine.records.Suite`),
+    made anew at each call (a record does not pickle, and suites go to Dask workers)."""
+    return alloc_suite(*p.arrays())
 
 
 @njit(cache=True, error_model="numpy")
@@ -97,7 +103,7 @@ def simulate(
             intersected with the scenario's ``protocol.conflicts``. Always an int64: one compiled signature.
         allocator: The allocation policy (an index of ``ALLOCATOR_NAMES``; 0: immune).
         trace: Whether to record every step and every event.
-        q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`, ``PackedSuite.record()``).
+        q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`, :func:`suite_record`).
         out_deliv: int32 (n_parts,), filled with each part's delivery step (-1: not delivered).
         out_state: int32 (n_robots, NSTATE), filled with steps spent in each state.
         out_count: int64 (NCOUNT,), filled with the counters of :data:`COUNTER_NAMES`.
@@ -149,7 +155,7 @@ def run_batch(missions: tuple[np.ndarray, ...], weights: np.ndarray, seed: np.ui
             index of ``ALLOCATOR_NAMES``): the fields of :class:`rescuebots.engine.records.Batch`.
         weights: float64 (n_sets, 7).
         seed: The experiment's seed.
-        q: The packed suite (``PackedSuite.record()``).
+        q: The packed suite (:func:`suite_record`).
         outputs: ``(steps, score, done, deliv, off_p, state, off_r, count)``: the fields of
             :class:`rescuebots.engine.records.Outputs` (steps, score int64 (M,); done bool (M,);
             deliv int32 (sum of parts,), mission ``i``'s parts at ``off_p[i]``; state int32 (sum of

@@ -71,15 +71,6 @@ class PackedSuite:
         """The arrays in the order of the fields of :class:`rescuebots.engine.records.Suite`."""
         return (self.sf, self.si, self.skey, self.rf, self.rcap, self.pf, self.pcap, self.obs, self.df, self.aptr, self.aidx)
 
-    def record(self):  # noqa: ANN201 - a Suite
-        """The suite as one record for compiled code (:class:`rescuebots.engine.records.Suite`), made
-        anew at each call (a record does not pickle; the suite goes to Dask workers)."""
-        from rescuebots.engine.records import (
-            alloc_suite,  # records imports this module's column names
-        )
-
-        return alloc_suite(*self.arrays())
-
 
 def pack(scenarios: Sequence[Scenario]) -> PackedSuite:
     """Pack scenarios for the engine.

@@ -457,8 +457,8 @@ structref.define_proxy(Mission, MissionType, list(Mission.FIELDS))
 
 
 class Suite(structref.StructRefProxy):
-    """A packed suite as one record (:class:`rescuebots.engine.pack.PackedSuite`, whose ``record()``
-    makes it): ``S`` scenarios; robots, parts, obstacles and moving obstacles summed over them.
+    """A packed suite as one record (a :class:`rescuebots.engine.pack.PackedSuite`, as
+    :func:`rescuebots.engine.kernel.suite_record` makes it): ``S`` scenarios; robots, parts, obstacles and moving obstacles summed over them.
 
     Attributes:
         sf: float64 (S, NF). Each scenario's float constants (columns F_*). Given to the allocator.

@@ -117,7 +117,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         allocator: The allocation policy, an index of
             :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES` (0 is the immune protocol).
         trace: Whether the mission records every step and event in its :class:`Log`.
-        q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`: ``PackedSuite.record()``).
+        q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`: :func:`rescuebots.engine.kernel.suite_record`).
         ncount: The number of counters (``NCOUNT``).
         work: int32 scratch of at least ``work_size`` elements: the distance fields live in it.
     """

@@ -65,7 +65,7 @@ class SteppedMission:
         p = pack([scenario])
         work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
         self.state = new_mission(0, self.weights, _seed(seed), np.int64(_trial(trial)), np.int64(mask),
-                                 allocator_index(allocator), self.trace_on, p.record(), K.NCOUNT, work)
+                                 allocator_index(allocator), self.trace_on, K.suite_record(p), K.NCOUNT, work)
         if not grids:
             without_grids(self.state)
         self._t = 0

@@ -317,7 +317,7 @@ class BatchedRescueEnv:
         self._episode = episode_arr
         p = self.packed
         self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self._conf,
-                                         self._alloc, p.record(), K.NCOUNT, self._work)
+                                         self._alloc, K.suite_record(p), K.NCOUNT, self._work)
         self._fresh[:] = True
         self._run(np.zeros((self.num_envs, self.max_robots), dtype=np.int64), None)
         return self._obs
@@ -400,7 +400,7 @@ class BatchedRescueEnv:
             self._episode[ended] += E
             p = self.packed
             EK.renew(self._missions, ended, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
-                     self._conf, self._alloc, p.record(), K.NCOUNT, self._work)
+                     self._conf, self._alloc, K.suite_record(p), K.NCOUNT, self._work)
             self._fresh[ended] = True
         self._run(alloc, wts)  # (an ended environment not renewed runs nothing: reward 0, terminated again)
         info = self._info()
