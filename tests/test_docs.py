@@ -44,3 +44,12 @@ def test_the_readme_is_a_front_door():
     for target in [t.split(")")[0].split("#")[0] for t in readme.split("](")[1:]]:
         if target and not target.startswith("http"):
             assert (ROOT / target).exists(), target  # every link of the README reaches a file
+
+
+def test_the_sites_home_page_is_the_readme():
+    """docs/index.md is the README with its links made relative to docs/ (one text, two doors)."""
+    readme = (ROOT / "README.md").read_text()
+    home = (ROOT / "docs" / "index.md").read_text()
+    expected = readme.replace("](docs/", "](").replace(
+        "(`pip install '.[docs]' && mkdocs serve`, or read\nthe pages here)", "(`pip install '.[docs]' && mkdocs serve`)")
+    assert home == expected, "docs/index.md has drifted from README.md: make it the README with links relative to docs/"

@@ -53,3 +53,70 @@ def test_no_layer_imports_one_above_it():
         if other not in ALLOWED[layer]:
             against.append(f"{where}:{line} imports rescuebots.{other}")
     assert not against, "imports against the flow: " + "; ".join(against)
+
+
+#: Files that import each other today, each loop with its reason (a new loop fails the test below).
+KNOWN_CIRCLES = {
+    frozenset({"experiment/reproduce.py", "experiment/robust.py"}),  # the robust edition is an option of the reproduction
+    frozenset({"model/geometry.py", "model/grid.py", "model/scenario.py"}),  # validation asks geometry and the grid
+}
+
+
+def _module_imports() -> dict[str, set[str]]:
+    files = {p.relative_to(SRC).as_posix(): p for p in SRC.rglob("*.py")}
+    graph: dict[str, set[str]] = {f: set() for f in files}
+    for rel, path in files.items():
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = []
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("rescuebots."):
+                names = [node.module]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names if a.name.startswith("rescuebots.")]
+            for name in names:
+                parts = name.split(".")[1:]
+                for target in ("/".join(parts) + ".py", "/".join(parts) + "/__init__.py"):
+                    if target in graph and target != rel and not target.endswith("__init__.py"):
+                        graph[rel].add(target)
+    return graph
+
+
+def _circles(graph: dict[str, set[str]]) -> list[frozenset[str]]:
+    """The strongly connected groups of more than one file (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    out: list[frozenset[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = set()
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                group.add(w)
+                if w == v:
+                    break
+            if len(group) > 1:
+                out.append(frozenset(group))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_new_circle_of_imports():
+    graph = _module_imports()
+    assert "engine/records.py" in graph["engine/state.py"]  # the scan resolves module paths
+    new = [sorted(c) for c in _circles(graph) if c not in KNOWN_CIRCLES]
+    assert not new, f"files that import each other (break the loop, or list it with its reason): {new}"
