@@ -27,18 +27,24 @@ LEAVES = {"errors", "fileio", "_jitcache"}
 ENGINE_TOOLS = {"engine/check.py", "engine/bench.py"}
 
 
+def _package_imports(path: Path):
+    """Every module of the package that ``path`` imports (top-level or inside a function), with its line."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        names = []
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("rescuebots."):
+            names = [node.module]
+        elif isinstance(node, ast.Import):
+            names = [a.name for a in node.names if a.name.startswith("rescuebots.")]
+        for name in names:
+            yield name, node.lineno
+
+
 def _imports():
     for path in sorted(SRC.rglob("*.py")):
         rel = path.relative_to(SRC)
         layer = rel.parts[0] if len(rel.parts) > 1 else rel.stem
-        for node in ast.walk(ast.parse(path.read_text())):
-            names = []
-            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("rescuebots."):
-                names = [node.module]
-            elif isinstance(node, ast.Import):
-                names = [a.name for a in node.names if a.name.startswith("rescuebots.")]
-            for name in names:
-                yield rel.as_posix(), layer, name.split(".")[1], node.lineno
+        for name, line in _package_imports(path):
+            yield rel.as_posix(), layer, name.split(".")[1], line
 
 
 def test_no_layer_imports_one_above_it():
@@ -66,17 +72,10 @@ def _module_imports() -> dict[str, set[str]]:
     files = {p.relative_to(SRC).as_posix(): p for p in SRC.rglob("*.py")}
     graph: dict[str, set[str]] = {f: set() for f in files}
     for rel, path in files.items():
-        for node in ast.walk(ast.parse(path.read_text())):
-            names = []
-            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("rescuebots."):
-                names = [node.module]
-            elif isinstance(node, ast.Import):
-                names = [a.name for a in node.names if a.name.startswith("rescuebots.")]
-            for name in names:
-                parts = name.split(".")[1:]
-                for target in ("/".join(parts) + ".py", "/".join(parts) + "/__init__.py"):
-                    if target in graph and target != rel and not target.endswith("__init__.py"):
-                        graph[rel].add(target)
+        for name, _ in _package_imports(path):
+            target = "/".join(name.split(".")[1:]) + ".py"  # a module (a package's __init__ only hands names on)
+            if target in graph and target != rel:
+                graph[rel].add(target)
     return graph
 
 

@@ -52,22 +52,24 @@ def test_every_record_field_is_declared_once_in_order():
 _NUMPY = {"f8": types.float64, "f4": types.float32, "i8": types.int64, "i4": types.int32, "u8": types.uint64, "b1": types.boolean}
 
 
-def _missions():
+def _mission(name: str) -> SteppedMission:
     """Missions that between them make every policy's and option's arrays: immune traced, own
     knowledge, CBBA, the auction, the oracle, moving obstacles and faults."""
     cart = load_named_scenario("cart")
-    yield "immune traced", SteppedMission(cart, INTUITIVE, seed=1, trace=True)
-    own = scenario_from_data(base_data(communication={"knowledge": "own", "range": 20.0}))
-    yield "own knowledge", SteppedMission(own, INTUITIVE, seed=1, trace=True)
-    for policy in ("cbba", "auction", "oracle"):
-        yield policy, SteppedMission(cart, INTUITIVE, seed=1, allocator=policy)
-    faulty = cart.model_copy(update={"faults": cart.faults.model_copy(update={"count": 1})})  # cart has moving obstacles
-    yield "moving and faults", SteppedMission(faulty, INTUITIVE, seed=1)
+    if name == "immune traced":
+        return SteppedMission(cart, INTUITIVE, seed=1, trace=True)
+    if name == "own knowledge":
+        own = scenario_from_data(base_data(communication={"knowledge": "own", "range": 20.0}))
+        return SteppedMission(own, INTUITIVE, seed=1, trace=True)
+    if name == "moving and faults":
+        faulty = cart.model_copy(update={"faults": cart.faults.model_copy(update={"count": 1})})  # cart has moving obstacles
+        return SteppedMission(faulty, INTUITIVE, seed=1)
+    return SteppedMission(cart, INTUITIVE, seed=1, allocator=name)
 
 
 @pytest.mark.parametrize("name", ["immune traced", "own knowledge", "cbba", "auction", "oracle", "moving and faults"])
 def test_a_new_missions_fields_have_their_declared_dtype_and_rank(name):
-    m = dict(_missions())[name]
+    m = _mission(name)
     mission = numba.typeof(m.state)
     for g in fields.GROUPS:
         rec = mission if g.name == "Mission" else mission.field_dict[next(

@@ -259,6 +259,12 @@ class BatchedRescueEnv:
         self._ran = np.zeros(E, dtype=np.int64)
         self._invalid = np.zeros(E, dtype=np.int64)
         self._fresh = np.zeros(E, dtype=np.bool_)
+        # the batch's buffers as the records the compiled step takes (they hold these arrays, which are never rebound)
+        o = self._obs
+        self._scratch = alloc_env_scratch(self._fresh, self._decide, self._nknown, self._newk, self._freed, self._was, self._msgs)
+        self._obs_rec = alloc_env_obs(o["robot"], o["parts"], o["part_mask"], o["messages"], o["action_mask"], o["robot_mask"],
+                                      o["target"])
+        self._out = alloc_env_out(self._reward, self._done, self._completed, self._t, self._ran, self._invalid)
         self._episode = np.arange(E, dtype=np.int64)
         need = max(int(K.work_size(self.packed.sf, self.packed.si, s)) for s in range(len(scenarios)))
         self._work = np.zeros((E, need), dtype=np.int32)
@@ -326,15 +332,10 @@ class BatchedRescueEnv:
         if wts is None:
             wts = np.zeros((self.num_envs, 1, 7))
         E = self.num_envs
-        o = self._obs
-        # the batch's buffers as records (made per call: they hold the arrays, which live on self)
-        args = (self._missions,
-                alloc_env_config(0 if self.mode == "allocation" else 1, bool(self.per_robot), int(self.decision_interval),
-                                 int(self.max_skip), float(self.delivery_bonus)),
-                alloc, wts,
-                alloc_env_scratch(self._fresh, self._decide, self._nknown, self._newk, self._freed, self._was, self._msgs),
-                alloc_env_obs(o["robot"], o["parts"], o["part_mask"], o["messages"], o["action_mask"], o["robot_mask"], o["target"]),
-                alloc_env_out(self._reward, self._done, self._completed, self._t, self._ran, self._invalid))
+        # the settings as a record made per call (a user may change them between steps)
+        cfg = alloc_env_config(0 if self.mode == "allocation" else 1, bool(self.per_robot), int(self.decision_interval),
+                               int(self.max_skip), float(self.delivery_bonus))
+        args = (self._missions, cfg, alloc, wts, self._scratch, self._obs_rec, self._out)
         if self._chunks is None:
             import numba
 
