@@ -60,6 +60,7 @@ nav:
       - reference/index.md
       - Running missions: reference/engine.md
       - The mission state: reference/state.md
+      - Allocation policies: reference/policies.md
       - Scenarios: reference/scenarios.md
       - The learning environment: reference/env.md
 markdown_extensions:

@@ -41,10 +41,13 @@ def test_dask_values_that_are_not_an_address_are_refused_before_anything_runs(tm
 def test_the_largest_trial_runs_without_compiling_the_engine_again(capsys):
     from rescuebots.engine import kernel as K
 
+    from rescuebots.engine.allocators.registry import group_key
+
+    entry = K.simulate_for(group_key())
     assert main(["run", "cart", "--json"]) == 0
-    before = len(K.simulate.signatures)
+    before = len(entry.signatures)
     assert main(["run", "cart", "--json", "--trial", str(2**31 - 1)]) == 0
-    assert len(K.simulate.signatures) == before
+    assert len(entry.signatures) == before
 
 
 PRESETS = {

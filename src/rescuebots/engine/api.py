@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rescuebots.engine import kernel as K
+from rescuebots.engine.allocators import registry
 from rescuebots.engine.pack import I_NP, I_NR, PackedSuite, pack
 from rescuebots.engine.phases.common import LEAVE_REASONS
 from rescuebots.engine.phases.outcome import CAUSES
@@ -199,15 +200,16 @@ def failure_codes(completed: np.ndarray, counters: np.ndarray) -> np.ndarray:
     return np.where(completed, -1, np.where(dl, 0, np.where(nf, 1, 2))).astype(np.int64)
 
 
-#: The allocation policies, by name (MODEL.md 15).
+#: The shipped allocation policies, by name (MODEL.md 15); :func:`rescuebots.engine.allocators.registry.names`
+#: adds any registered since.
 ALLOCATORS: tuple[str, ...] = K.ALLOCATOR_NAMES
 
 
 def allocator_index(name: str) -> int:
-    """The engine's number for allocation policy ``name``; ValueError naming the choices otherwise."""
-    if name not in ALLOCATORS:
-        raise ValueError(f"unknown allocator {name!r}: choose one of {', '.join(ALLOCATORS)}")
-    return ALLOCATORS.index(name)
+    """The engine's number for allocation policy ``name`` (shipped or registered); ValueError naming the choices otherwise."""
+    if name not in registry.names():
+        raise ValueError(f"unknown allocator {name!r}: choose one of {', '.join(registry.names())}")
+    return registry.number(name)
 
 
 def run_mission(
@@ -246,12 +248,13 @@ def run_mission(
     states = np.zeros((R, K.NSTATE), dtype=np.int32)
     counts = np.zeros(K.NCOUNT, dtype=np.int64)
     work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
-    steps, _score, done, tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn = K.simulate(
-        0, w, _seed(seed), np.int64(_trial(trial)), np.int64(mask), a, bool(trace), K.suite_record(p), deliv, states, counts, work
+    steps, _score, done, tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn = K.simulate_for(registry.group_key())(
+        0, w, _seed(seed), np.int64(_trial(trial)), np.int64(mask), np.int64(a), bool(trace), K.suite_record(p),
+        (deliv, states, counts), work
     )
     trace_arrays = (tr_r, tr_p, tr_d, ev, nev, known_at, kev, kn) if trace else None
     return mission_result(scenario, int(steps), bool(done), deliv, states, counts, trace_arrays,
-                          seed=int(seed), trial=int(trial), conflicts=conflict_label(mask), weights=as_mapping(w), allocator=ALLOCATORS[a])
+                          seed=int(seed), trial=int(trial), conflicts=conflict_label(mask), weights=as_mapping(w), allocator=allocator)
 
 
 def mission_result(scenario: Scenario, steps: int, done: bool, deliv: np.ndarray, states: np.ndarray, counts: np.ndarray,
@@ -400,10 +403,12 @@ def evaluate(
 def engine_compiled() -> bool:
     """Whether the compiled engine is in numba's cache for this source (False when unsure)."""
     try:
-        for fn in (K.run_chunk, K.simulate):
+        key = registry.group_key()
+        for fn in (K.run_chunk_for(key), K.simulate_for(key)):
             if fn.signatures:  # compiled in this process already
                 continue
-            if not fn._cache._cache_file._load_index():  # numba's on-disk index for this source
+            mine = fn._cache._index_key((), fn.targetctx.codegen())[2]  # this entry point's code (and its policy)
+            if not any(k[2] == mine for k in fn._cache._cache_file._load_index()):  # numba's on-disk index
                 return False
         return True
     except Exception:  # noqa: BLE001 - numba's internals moved: say we are compiling, harmlessly

@@ -137,8 +137,10 @@ engine bins things on (:mod:`rescuebots.engine.phases.spatial`).""", [
     ("recall", "i8", "", "si[s, I_RECALL]", "recall interval: how long a call or a claim holds (steps)"),
     ("aid_every", "i8", "", "si[s, I_AID]", "steps between two aid calls for one part (steps)"),
     ("relay", "b1", "", "si[s, I_RELAY] != 0", "whether messages are relayed over connected robots"),
-    ("conflicts", "i8", "", SET, "the conflict decisions made, a bit mask (run's switch and scenario's list; immune only)"),
-    ("allocator", "i8", "", SET, "the allocation policy (IMMUNE, GREEDY, ... in rescuebots.engine.phases.common)"),
+    ("conflicts", "i8", "", SET, "the conflict decisions made, a bit mask (run's switch and scenario's list; for a policy "
+     "the switch applies to, the immune protocol's)"),
+    ("allocator", "i8", "", SET, "the allocation policy, its number in rescuebots.engine.allocators.registry"),
+    ("quiet", "b1", "", SET, "the policy sends no messages (a centralised one: the oracle)"),
     ("R", "i8", "", "si[s, I_NR]", "robots"),
     ("P", "i8", "", "si[s, I_NP]", "parts"),
     ("D", "i8", "", "si[s, I_ND]", "moving obstacles"),
@@ -187,7 +189,8 @@ engine bins things on (:mod:`rescuebots.engine.phases.spatial`).""", [
     ("rnx", "i8", "", SET, "robots' grid columns"),
     ("rny", "i8", "", SET, "robots' grid rows"),
     ("rreach", "f8", "", SET, "how far a robot can be from where it was binned, plus the largest robot radius (units)"),
-    ("own", "b1", "", SET, "whether each robot acts on its own knowledge (communication.knowledge own; never the oracle)"),
+    ("own", "b1", "", SET, "whether each robot acts on its own knowledge (communication.knowledge own; never under a "
+     "full-information policy, the oracle)"),
 ])
 
 ROBOTS = _group("Robots", """The robots (R,): pose, state and target, search waypoint, progress toward a target, faults,

@@ -18,9 +18,11 @@ import math
 import numpy as np
 from numba import njit
 
+from rescuebots.engine.allocators.registry import group_key
 from rescuebots.engine.mission import advance
 from rescuebots.engine.pack import F_H, F_NAVCELL, F_W, I_KNOW, I_NP, I_NR, PackedSuite
-from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, FULL_INFORMATION  # noqa: F401 - the engine's public names
+from rescuebots.engine.per_policy import per_policy
+from rescuebots.engine.phases.allocation import ALLOCATOR_NAMES, FULL_INFORMATION, policy_flags  # noqa: F401 - the engine's public names
 from rescuebots.engine.phases.common import (  # noqa: F401 - the engine's public names
     APPROACH,
     CALL_AID,
@@ -88,8 +90,8 @@ def suite_record(p: PackedSuite) -> Suite:
 
 @njit(cache=True, error_model="numpy")
 def simulate(
-    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool, q: Suite,
-    out_deliv: np.ndarray, out_state: np.ndarray, out_count: np.ndarray, work: np.ndarray,
+    s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, pol, trace: bool, q: Suite,
+    out: tuple[np.ndarray, np.ndarray, np.ndarray], work: np.ndarray,
 ):
     """Run one mission of scenario ``s`` of a packed suite to its end.
 
@@ -101,12 +103,16 @@ def simulate(
         conflicts: The conflict decisions busy robots make (MODEL.md section 9): an int64 bit mask,
             in-process 1, in-bound 2, aiding 4 (:func:`rescuebots.model.scenario.conflict_mask`),
             intersected with the scenario's ``protocol.conflicts``. Always an int64: one compiled signature.
-        allocator: The allocation policy (an index of ``ALLOCATOR_NAMES``; 0: immune).
+        allocator: The allocation policy, its number in :func:`rescuebots.engine.allocators.registry.policies`
+            (0: immune).
+        pol: The key of the policies the engine is compiled for, a compile-time constant that stands
+            for ``allocator``'s policy alone or for a group of them
+            (:func:`rescuebots.engine.allocators.registry.group_key`; from Python: :func:`simulate_for`).
         trace: Whether to record every step and every event.
         q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`, :func:`suite_record`).
-        out_deliv: int32 (n_parts,), filled with each part's delivery step (-1: not delivered).
-        out_state: int32 (n_robots, NSTATE), filled with steps spent in each state.
-        out_count: int64 (NCOUNT,), filled with the counters of :data:`COUNTER_NAMES`.
+        out: ``(deliv, state, count)``, filled: int32 (n_parts,) each part's delivery step (-1: not
+            delivered), int32 (n_robots, NSTATE) the steps spent in each state, int64 (NCOUNT,) the
+            counters of :data:`COUNTER_NAMES`.
         work: int32 scratch of at least :func:`work_size` elements for the distance fields, reused
             across missions (a fresh large allocation per mission costs more than the mission).
 
@@ -119,8 +125,9 @@ def simulate(
         believe of parts (:func:`rescuebots.engine.phases.record.record`); without ``trace`` they are
         not filled.
     """
-    m = new_mission(s, w, seed, trial, conflicts, allocator, trace, q, out_count.shape[0], work)
-    advance(m, m.c.limit)
+    out_deliv, out_state, out_count = out
+    m = new_mission(s, w, seed, trial, conflicts, allocator, policy_flags(pol, allocator), trace, q, out_count.shape[0], work)
+    advance(m, m.c.limit, pol)
     out_state[:, :] = m.rb.st_time
     out_deliv[:] = m.pt.deliv
     out_count[:] = m.count
@@ -168,21 +175,24 @@ def run_batch(missions: tuple[np.ndarray, ...], weights: np.ndarray, seed: np.ui
     out = alloc_outputs(*outputs)
     size = max(1, min(16, M // 64 + 1))
     chunks = [(lo, min(M, lo + size)) for lo in range(0, M, size)]
+    run = run_chunk_for(group_key())
     threads = min(numba.get_num_threads(), len(chunks))
     if threads <= 1:
         for lo, hi in chunks:
-            run_chunk(lo, hi, b, seed, q, out)
+            run(lo, hi, b, seed, q, out)
         return
     from concurrent.futures import ThreadPoolExecutor
 
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        for f in [pool.submit(run_chunk, lo, hi, b, seed, q, out) for lo, hi in chunks]:
+        for f in [pool.submit(run, lo, hi, b, seed, q, out) for lo, hi in chunks]:
             f.result()
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def run_chunk(lo: int, hi: int, b: Batch, seed: np.uint64, q: Suite, out: Outputs) -> None:
-    """Missions ``lo`` .. ``hi - 1`` of a :func:`run_batch` call, one after another, with one scratch buffer."""
+def run_chunk(lo: int, hi: int, b: Batch, seed: np.uint64, q: Suite, out: Outputs, pol) -> None:
+    """Missions ``lo`` .. ``hi - 1`` of a :func:`run_batch` call, one after another, with one scratch
+    buffer, with the engine compiled for the policies of key ``pol`` (see :func:`simulate`; from
+    Python: :func:`run_chunk_for`)."""
     need = 1
     for s in range(q.sf.shape[0]):
         need = max(need, work_size(q.sf, q.si, s))
@@ -192,9 +202,34 @@ def run_chunk(lo: int, hi: int, b: Batch, seed: np.uint64, q: Suite, out: Output
         nP = q.si[s, I_NP]
         nR = q.si[s, I_NR]
         res = simulate(
-            s, b.weights[b.weight[i]], seed, b.trial[i], b.conf[i], b.alloc[i], False, q,
-            out.deliv[out.off_p[i]: out.off_p[i] + nP], out.state[out.off_r[i]: out.off_r[i] + nR], out.count[i], work,
+            s, b.weights[b.weight[i]], seed, b.trial[i], b.conf[i], b.alloc[i], pol, False, q,
+            (out.deliv[out.off_p[i]: out.off_p[i] + nP], out.state[out.off_r[i]: out.off_r[i] + nR], out.count[i]), work,
         )
         out.steps[i] = res[0]
         out.score[i] = res[1]
         out.done[i] = res[2]
+
+
+def _simulate_entry(key: str):
+    def simulate_policy(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool,
+                        q: Suite, out: tuple[np.ndarray, np.ndarray, np.ndarray], work: np.ndarray):
+        return simulate(s, w, seed, trial, conflicts, allocator, key, trace, q, out, work)
+    return simulate_policy
+
+
+def simulate_for(key: str):
+    """:func:`simulate` compiled for the policies of key ``key``: call it with :func:`simulate`'s
+    arguments less ``pol``."""
+    return per_policy(_simulate_entry, key)
+
+
+def _run_chunk_entry(key: str):
+    def run_chunk_policy(lo: int, hi: int, b: Batch, seed: np.uint64, q: Suite, out: Outputs) -> None:
+        run_chunk(lo, hi, b, seed, q, out, key)
+    return run_chunk_policy
+
+
+def run_chunk_for(key: str):
+    """:func:`run_chunk` compiled for the policies of key ``key`` (it releases the GIL): call it with
+    :func:`run_chunk`'s arguments less ``pol``."""
+    return per_policy(_run_chunk_entry, key, nogil=True)

@@ -25,6 +25,7 @@ from __future__ import annotations
 from numba import njit
 
 from rescuebots.engine.borrowed import borrow
+from rescuebots.engine.per_policy import per_policy
 from rescuebots.engine.phases.allocation import obey, settle
 from rescuebots.engine.phases.common import SC_CUR, SC_DONE, SC_T
 from rescuebots.engine.phases.dynamic import move_obstacles
@@ -37,8 +38,10 @@ from rescuebots.engine.phases.transport import parts_move
 
 
 @njit(cache=True, error_model="numpy")
-def advance(m, k: int) -> None:
-    """Run up to ``k`` steps of mission ``m`` (fewer if it ends: every part delivered, or the step limit).
+def advance(m, k: int, pol) -> None:
+    """Run up to ``k`` steps of mission ``m`` (fewer if it ends: every part delivered, or the step limit),
+    with the engine compiled for the policies of key ``pol`` (a compile-time constant: from Python, call
+    :func:`advance_for`; see :mod:`rescuebots.engine.phases.allocation`).
 
     A traced mission (``m.log.on``) records step ``t`` in row ``t`` of its log and appends its events.
     """
@@ -55,9 +58,9 @@ def advance(m, k: int) -> None:
         if c.fprob > 0.0:
             faults(t, c, rb, bd, pt, cm, log)
         obey(nb, t, c, rb, bd, pt, cm, b, log)
-        deliver(cur, nb, t, c, rb, bd, pt, dyn, nav, cm, b, log)
-        settle(nb, t, c, rb, bd, pt, cm, b, log)
-        robots_act(t, nb, c, rb, bd, pt, dyn, nav, cm, b, log)
+        deliver(pol, cur, nb, t, c, rb, bd, pt, nav, cm, b, log)
+        settle(pol, nb, t, b)
+        robots_act(pol, t, nb, c, rb, bd, pt, dyn, nav, cm, b, log)
         parts_move(t, nb, c, rb, pt, dyn, nav, cm, b, log)
         move_obstacles(c, rb, pt, dyn)
         for r in range(c.R):
@@ -76,3 +79,14 @@ def finished(m):
     """``(steps, ended)`` of mission ``m``: ended when every part is delivered or the step limit is reached."""
     t = m.sc[SC_T]
     return t, m.sc[SC_DONE] == m.c.P or t >= m.c.limit
+
+
+def _advance_entry(key: str):
+    def advance_policy(m, k: int) -> None:
+        advance(m, k, key)
+    return advance_policy
+
+
+def advance_for(key: str):
+    """:func:`advance` compiled for the policies of key ``key``: ``advance_for(key)(m, k)`` runs up to ``k`` steps."""
+    return per_policy(_advance_entry, key)

@@ -99,8 +99,9 @@ class Scen(structref.StructRefProxy):
         recall: int64. Recall interval: how long a call or a claim holds (steps). From ``si[s, I_RECALL]``.
         aid_every: int64. Steps between two aid calls for one part (steps). From ``si[s, I_AID]``.
         relay: bool. Whether messages are relayed over connected robots. From ``si[s, I_RELAY] != 0``.
-        conflicts: int64. The conflict decisions made, a bit mask (run's switch and scenario's list; immune only). Set by ``new_mission``.
-        allocator: int64. The allocation policy (IMMUNE, GREEDY, ... in rescuebots.engine.phases.common). Set by ``new_mission``.
+        conflicts: int64. The conflict decisions made, a bit mask (run's switch and scenario's list; for a policy the switch applies to, the immune protocol's). Set by ``new_mission``.
+        allocator: int64. The allocation policy, its number in rescuebots.engine.allocators.registry. Set by ``new_mission``.
+        quiet: bool. The policy sends no messages (a centralised one: the oracle). Set by ``new_mission``.
         R: int64. Robots. From ``si[s, I_NR]``.
         P: int64. Parts. From ``si[s, I_NP]``.
         D: int64. Moving obstacles. From ``si[s, I_ND]``.
@@ -149,10 +150,10 @@ class Scen(structref.StructRefProxy):
         rnx: int64. Robots' grid columns. Set by ``new_mission``.
         rny: int64. Robots' grid rows. Set by ``new_mission``.
         rreach: float64. How far a robot can be from where it was binned, plus the largest robot radius (units). Set by ``new_mission``.
-        own: bool. Whether each robot acts on its own knowledge (communication.knowledge own; never the oracle). Set by ``new_mission``.
+        own: bool. Whether each robot acts on its own knowledge (communication.knowledge own; never under a full-information policy, the oracle). Set by ``new_mission``.
     """
 
-    FIELDS = ('W', 'H', 'gx', 'gy', 'gr', 'loss', 'crange', 'thr', 'cinbound', 'ncell', 'ecell', 'inflate', 'fprob', 'fkind', 'limit', 'penalty', 'recall', 'aid_every', 'relay', 'conflicts', 'allocator', 'R', 'P', 'D', 'NO', 'enx', 'eny', 'gny', 'gnx', 'MCAP', 'root', 'w', 'norm', 'obs', 'bb', 'ptr', 'aidx', 'spd', 'cturn', 'sturn', 'rrad', 'rcapy', 'rcost', 'rng', 'caps', 'prad', 'pw', 'peff', 'pload', 'pbit', 'patience', 'dr', 'dwalk', 'dsd', 'dspeed', 'ocell', 'onx', 'ony', 'ostart', 'oitems', 'pcell', 'pnx', 'pny', 'prmax', 'collide', 'rcell', 'rnx', 'rny', 'rreach', 'own')
+    FIELDS = ('W', 'H', 'gx', 'gy', 'gr', 'loss', 'crange', 'thr', 'cinbound', 'ncell', 'ecell', 'inflate', 'fprob', 'fkind', 'limit', 'penalty', 'recall', 'aid_every', 'relay', 'conflicts', 'allocator', 'quiet', 'R', 'P', 'D', 'NO', 'enx', 'eny', 'gny', 'gnx', 'MCAP', 'root', 'w', 'norm', 'obs', 'bb', 'ptr', 'aidx', 'spd', 'cturn', 'sturn', 'rrad', 'rcapy', 'rcost', 'rng', 'caps', 'prad', 'pw', 'peff', 'pload', 'pbit', 'patience', 'dr', 'dwalk', 'dsd', 'dspeed', 'ocell', 'onx', 'ony', 'ostart', 'oitems', 'pcell', 'pnx', 'pny', 'prmax', 'collide', 'rcell', 'rnx', 'rny', 'rreach', 'own')
 
 
 @structref.register
@@ -667,6 +668,7 @@ def alloc_scen(R, P, D, root, obs, bb, ptr, aidx, ostart, oitems):
         False,
         0,
         0,
+        False,
         0,
         0,
         0,
@@ -1109,6 +1111,7 @@ def copy_scen(a: Scen) -> Scen:
         a.relay,
         a.conflicts,
         a.allocator,
+        a.quiet,
         a.R,
         a.P,
         a.D,

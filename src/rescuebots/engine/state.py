@@ -49,12 +49,9 @@ from rescuebots.engine.pack import (
     I_OOFF,
     I_STEPS,
 )
+from rescuebots.engine.allocators.registry import FLAG_BOOK, FLAG_CONFLICTS, FLAG_FULL, FLAG_QUIET, FLAG_TABLES
 from rescuebots.engine.phases.common import (
-    AUCTION,
-    CBBA,
-    IMMUNE,
     NSC,
-    ORACLE,
     SC_CUR,
     SC_DONE,
     SC_T,
@@ -103,8 +100,8 @@ BOOK = 32
 
 
 @njit(cache=True, error_model="numpy")
-def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, trace: bool, q: Suite,
-                ncount: int, work: np.ndarray) -> Mission:
+def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: int, allocator: int, flags: int, trace: bool,
+                q: Suite, ncount: int, work: np.ndarray) -> Mission:
     """The state at step 0 of scenario ``s`` of a packed suite, for one seed and trial.
 
     Args:
@@ -114,8 +111,10 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         conflicts: The run's conflict switch, an int64 bit mask (in-process 1, in-bound 2, aiding 4:
             :func:`rescuebots.model.scenario.conflict_mask`); the mission makes the decisions both it and the
             scenario's ``protocol.conflicts`` name (MODEL.md 9; immune only).
-        allocator: The allocation policy, an index of
-            :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES` (0 is the immune protocol).
+        allocator: The allocation policy, its number in :func:`rescuebots.engine.allocators.registry.policies`
+            (0 is the immune protocol).
+        flags: What its missions need (:attr:`rescuebots.engine.allocators.registry.Policy.flags`): whether
+            the conflict switch applies, full information, no messages, and which groups of ``Bids`` are sized.
         trace: Whether the mission records every step and event in its :class:`Log`.
         q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`: :func:`rescuebots.engine.kernel.suite_record`).
         ncount: The number of counters (``NCOUNT``).
@@ -139,7 +138,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
                    aidx=q.aidx.copy(), ostart=ostart, oitems=oitems)
     load_scen(c, s, sf, si, rf, rcap, pf, pcap, df)
     c.ocell, c.onx, c.ony = ocell, onx, ony
-    derive(c, w, conflicts & si[s, I_CONFLICTS], allocator, si[s, I_KNOW] != 0)
+    derive(c, w, conflicts & si[s, I_CONFLICTS], allocator, flags, si[s, I_KNOW] != 0)
     # robots: their streams and the faults drawn for them
     rb = alloc_robots(R=R, NT=tiles(c.enx * c.eny), NV=4 * TILE * max(R, 1), P=P, RG=c.rnx * c.rny, KR=R if c.own else 0)
     load_robots(rb, s, sf, si, rf, rcap, pf, pcap, df)
@@ -147,10 +146,10 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         rb.search[r] = stream(root, STREAM_SEARCH, r)
     rb.ostream[0] = stream(root, STREAM_ORDER, 0)
     c.fprob = draw_faults(rb.fail_at, rb.recover_at, s, si, sf[s, F_FPROB], fstream)
-    # the policies' state: the auction's books and CBBA's tables only under those policies
-    L = si[s, I_BUNDLE] if allocator == CBBA else 0
+    # the policies' state: the auction's books and CBBA's tables only under the policies that ask for them
+    L = si[s, I_BUNDLE] if flags & FLAG_TABLES else 0
     Rk = R if L > 0 else 0
-    bd = alloc_bids(R=R, NBOOK=min(R, BOOK) if allocator == AUCTION else 0, Rk=Rk, T=P * n_slots_for(R) if L > 0 else 0,
+    bd = alloc_bids(R=R, NBOOK=min(R, BOOK) if flags & FLAG_BOOK else 0, Rk=Rk, T=P * n_slots_for(R) if L > 0 else 0,
                     Pk=P if L > 0 else 0, L=L)
     pt = alloc_parts(P=P, PG=c.pnx * c.pny, R=R)
     load_parts(pt, s, sf, si, rf, rcap, pf, pcap, df)
@@ -178,7 +177,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
 
 
 @njit(cache=True, error_model="numpy")
-def derive(c: Scen, w: np.ndarray, decide: int, allocator: int, own: bool) -> None:
+def derive(c: Scen, w: np.ndarray, decide: int, allocator: int, flags: int, own: bool) -> None:
     """Set the constants derived from the packed columns: the grids' shapes (coverage, navigation,
     parts within any robot's sensing reach, robots as bodies), the switches, the message room and
     each robot's weights ``w`` (7,)."""
@@ -205,8 +204,9 @@ def derive(c: Scen, w: np.ndarray, decide: int, allocator: int, own: bool) -> No
     pcell, pnx, pny = grid_shape(c.W, c.H, reach + prmax, c.P)
     c.pcell, c.pnx, c.pny = pcell, pnx, pny
     c.allocator = allocator
-    c.conflicts = decide if allocator == IMMUNE else 0  # the run's switch and the scenario's list (MODEL.md 9); the immune protocol's
-    c.own = own and allocator != ORACLE  # the oracle knows everything (MODEL.md 15)
+    c.conflicts = decide if flags & FLAG_CONFLICTS else 0  # the run's switch and the scenario's list (MODEL.md 9): the immune protocol's
+    c.own = own and not flags & FLAG_FULL  # the oracle knows everything (MODEL.md 15)
+    c.quiet = (flags & FLAG_QUIET) != 0  # the oracle sends nothing
     # room for a step's messages: with own knowledge, every robot may tell of every obstacle at once
     c.MCAP = 4 * c.R + 2 * c.P + 16 + (c.R * c.NO if c.own else 0)
     for r in range(c.R):  # the same for all, unless a driven mission sets them (rescuebots.env)

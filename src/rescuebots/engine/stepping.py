@@ -17,7 +17,6 @@ import numpy as np
 
 from rescuebots.engine import kernel as K
 from rescuebots.engine.api import (
-    ALLOCATORS,
     ConflictsLike,
     MissionResult,
     WeightsLike,
@@ -29,7 +28,8 @@ from rescuebots.engine.api import (
     conflict_mask,
     mission_result,
 )
-from rescuebots.engine.mission import advance, finished
+from rescuebots.engine.allocators import registry
+from rescuebots.engine.mission import advance_for, finished
 from rescuebots.engine.pack import pack
 from rescuebots.engine.state import copy_mission, new_mission, outputs, without_grids
 from rescuebots.model.scenario import Scenario
@@ -61,11 +61,13 @@ class SteppedMission:
         mask = conflict_mask(conflicts)
         self.seed, self.trial, self.conflicts, self.trace_on = int(seed), int(trial), conflict_label(mask), bool(trace)
         self.weights = _weights(weights)[0]
-        self.allocator = ALLOCATORS[allocator_index(allocator)]
+        number = allocator_index(allocator)
+        self.allocator = allocator
+        self._advance = advance_for(registry.group_key())
         p = pack([scenario])
         work = np.empty(K.work_size(p.sf, p.si, 0), dtype=np.int32)
         self.state = new_mission(0, self.weights, _seed(seed), np.int64(_trial(trial)), np.int64(mask),
-                                 allocator_index(allocator), self.trace_on, K.suite_record(p), K.NCOUNT, work)
+                                 number, registry.policies()[number].flags, self.trace_on, K.suite_record(p), K.NCOUNT, work)
         if not grids:
             without_grids(self.state)
         self._t = 0
@@ -86,7 +88,7 @@ class SteppedMission:
         if k < 1:
             raise ValueError("k must be at least 1")
         before = self._t
-        advance(self.state, int(k))
+        self._advance(self.state, int(k))
         self._t, self._done = finished(self.state)
         return self._t - before
 

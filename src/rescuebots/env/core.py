@@ -77,6 +77,7 @@ from pathlib import Path
 import numpy as np
 
 from rescuebots.engine import kernel as K
+from rescuebots.engine.allocators import registry
 from rescuebots.engine.api import (
     ConflictsLike,
     MissionResult,
@@ -88,7 +89,6 @@ from rescuebots.engine.api import (
     mission_result,
 )
 from rescuebots.engine.pack import pack
-from rescuebots.engine.phases.common import EXTERNAL
 from rescuebots.engine.records import (
     alloc_env_config,
     alloc_env_obs,
@@ -217,7 +217,7 @@ class BatchedRescueEnv:
         self.num_envs = num_envs
         self.mode = mode
         self.allocator = allocator
-        self._alloc = EXTERNAL if allocator == "none" else allocator_index(allocator)
+        self._alloc = registry.number(allocator) if allocator == "none" else allocator_index(allocator)
         w = _weights(load_weights(weights) if isinstance(weights, (str, Path)) else weights)  # (shape, finiteness, bounds)
         if w.shape[0] != 1:
             raise ValueError(f"weights must be one set of 7 numbers, got {w.shape[0]} sets")
@@ -323,7 +323,7 @@ class BatchedRescueEnv:
         self._episode = episode_arr
         p = self.packed
         self._missions = EK.new_missions(self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed), self._conf,
-                                         self._alloc, K.suite_record(p), K.NCOUNT, self._work)
+                                         self._alloc, registry.policies()[self._alloc].flags, K.suite_record(p), K.NCOUNT, self._work)
         self._fresh[:] = True
         self._run(np.zeros((self.num_envs, self.max_robots), dtype=np.int64), None)
         return self._obs
@@ -344,11 +344,12 @@ class BatchedRescueEnv:
             self._chunks = [(lo, min(E, lo + size)) for lo in range(0, E, size)]
             if threads > 1 and len(self._chunks) > 1:
                 self._pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="rescuebots-env")
+        step = EK.step_range_for(registry.group_key())
         if self._pool is None:
             for lo, hi in self._chunks:
-                EK.step_range(lo, hi, *args)
+                step(lo, hi, *args)
             return
-        for f in [self._pool.submit(EK.step_range, lo, hi, *args) for lo, hi in self._chunks]:
+        for f in [self._pool.submit(step, lo, hi, *args) for lo, hi in self._chunks]:
             f.result()
 
     def close(self) -> None:
@@ -401,7 +402,7 @@ class BatchedRescueEnv:
             self._episode[ended] += E
             p = self.packed
             EK.renew(self._missions, ended, self._scen(self._episode), self._episode, self.weights, np.uint64(self._seed),
-                     self._conf, self._alloc, K.suite_record(p), K.NCOUNT, self._work)
+                     self._conf, self._alloc, registry.policies()[self._alloc].flags, K.suite_record(p), K.NCOUNT, self._work)
             self._fresh[ended] = True
         self._run(alloc, wts)  # (an ended environment not renewed runs nothing: reward 0, terminated again)
         info = self._info()

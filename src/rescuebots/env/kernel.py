@@ -24,6 +24,7 @@ from numba.typed import List
 
 from rescuebots.engine.borrowed import borrow
 from rescuebots.engine.mission import advance
+from rescuebots.engine.per_policy import per_policy
 from rescuebots.engine.phases.common import (
     FAILED,
     M_CAP,
@@ -85,11 +86,11 @@ def _knowing(m) -> None:
 
 @njit(cache=True, error_model="numpy")
 def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int, allocator: int,
-                 q, ncount: int, work: np.ndarray):
+                 flags: int, q, ncount: int, work: np.ndarray):
     """The missions at step 0 of environments 0 .. E-1 (scenario ``scen[e]``, trial ``trial[e]``), in a typed list."""
     out = List()
     for e in range(scen.shape[0]):
-        m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, False, q, ncount, work[e])
+        m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, flags, False, q, ncount, work[e])
         _knowing(m)
         out.append(m)
     return out
@@ -97,11 +98,11 @@ def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.ui
 
 @njit(cache=True, error_model="numpy")
 def renew(missions, which: np.ndarray, scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int,
-          allocator: int, q, ncount: int, work: np.ndarray) -> None:
+          allocator: int, flags: int, q, ncount: int, work: np.ndarray) -> None:
     """Environments ``e`` with ``which[e]`` start a new mission (scenario ``scen[e]``, trial ``trial[e]``)."""
     for e in range(which.shape[0]):
         if which[e]:
-            m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, False, q, ncount, work[e])
+            m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, flags, False, q, ncount, work[e])
             _knowing(m)
             missions[e] = m
 
@@ -312,8 +313,9 @@ def _orders(e: int, m, alloc_act: np.ndarray, decide: np.ndarray, newk: np.ndarr
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray, weight_act: np.ndarray, scratch: EnvScratch,
-               obs: EnvObs, out: EnvOut) -> None:
-    """One batch step of environments ``lo`` .. ``hi - 1``.
+               obs: EnvObs, out: EnvOut, pol) -> None:
+    """One batch step of environments ``lo`` .. ``hi - 1``, with the engine compiled for the policies of key
+    ``pol`` (a compile-time constant; from Python: :func:`step_range_for`).
 
     An environment with ``fresh[e]`` has just started its mission (reset): it is not stepped, only
     observed (reward 0). The others take their actions and run (see the module's docstring);
@@ -368,7 +370,7 @@ def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray
         before = b.sc[SC_DONE]
         steps = 0
         while True:
-            advance(m, one)  # (the engine borrows it itself; an int64, so that advance keeps its one compiled signature)
+            advance(m, one, pol)  # (the engine borrows it itself; an int64, so that advance keeps its one compiled signature)
             steps += 1
             _hear(e, b, msgs)
             if mode == ALLOCATION:
@@ -402,3 +404,16 @@ def step_range(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray
             for r in range(decide.shape[1]):
                 decide[e, r] = r < R and b.rb.state[r] != FAILED and not ended
         observe(e, b, decide, msgs, o_robot, o_parts, o_pmask, o_msgs, o_amask, o_rmask, o_target, committed)
+
+
+def _step_range_entry(key: str):
+    def step_range_policy(lo: int, hi: int, missions, cfg: EnvConfig, alloc_act: np.ndarray, weight_act: np.ndarray,
+                          scratch: EnvScratch, obs: EnvObs, out: EnvOut) -> None:
+        step_range(lo, hi, missions, cfg, alloc_act, weight_act, scratch, obs, out, key)
+    return step_range_policy
+
+
+def step_range_for(key: str):
+    """:func:`step_range` compiled for the policies of key ``key`` (it releases the GIL): call it with
+    :func:`step_range`'s arguments less ``pol``."""
+    return per_policy(_step_range_entry, key, nogil=True)

@@ -29,13 +29,12 @@ A busy robot never leaves its task (the conflict switch does not apply, and no a
 for); a searching robot goes for the part it senses that it reaches soonest, as in every policy.
 The weights are not used.
 
-Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`hear_call`,
-:func:`hear_bid`, :func:`hear_award`, :func:`settle`; the sensed cost is the greedy one.
+Its hooks (:data:`rescuebots.engine.allocators.registry.HOOKS`): :func:`hear_call`,
+:func:`hear_bid`, :func:`hear_award`, :func:`settle` and :func:`sensed_cost` (the greedy one).
 """
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 from rescuebots.engine.allocators.greedy import travel_time
@@ -65,10 +64,11 @@ BID_DELAY = 2
 
 
 @njit(cache=True, error_model="numpy")
-def hear_call(r: int, m: int, j: int, sender: int, cur: int, c, rb, bd, pt, cm) -> None:
+def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb) -> None:
     """Robot ``r`` hears the announcement ``m`` of part ``j`` by ``sender``: a free, capable robot
     without a bid keeps the one it reaches soonest of this step's announcements. Nobody keeps the
     part in mind as free: only an award sends a robot to it."""
+    c, rb, bd, pt, cm = mb.c, mb.rb, mb.bd, mb.pt, mb.cm
     if ((c.caps[r] >> c.pbit[j]) & 1) == 0 or gone(r, j, c, rb, pt) or rb.target[r] == j:
         return
     if rb.state[r] == SEARCH and not bd.sent[r]:
@@ -85,9 +85,10 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, c, rb, bd, pt, cm) 
 
 
 @njit(cache=True, error_model="numpy")
-def hear_bid(r: int, m: int, j: int, sender: int, cur: int, bd, cm) -> None:
+def hear_bid(r: int, m: int, j: int, sender: int, cur: int, mb) -> None:
     """Robot ``r`` hears a bid: if it is addressed to ``r`` (the auctioneer, in ``M_SUB``), for the
     auction it runs (or opens), it goes into the book, which keeps the cheapest bids."""
+    bd, cm = mb.bd, mb.cm
     if int(cm.msg[cur, m, M_SUB]) != r:
         return
     rnd = int(cm.msg[cur, m, M_ROUND])
@@ -118,9 +119,10 @@ def hear_bid(r: int, m: int, j: int, sender: int, cur: int, bd, cm) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def hear_award(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm, log) -> None:
+def hear_award(r: int, m: int, j: int, cur: int, t: int, mb) -> None:
     """Robot ``r`` hears an award of part ``j``: the winner (``M_SUB``), still free and holding that
     bid, goes to help; everyone else leaves the part alone for a while."""
+    c, rb, bd, pt, cm, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.log
     if int(cm.msg[cur, m, M_SUB]) == r:
         if bd.sent[r] and bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]):
             bd.part[r] = -1
@@ -135,9 +137,10 @@ def hear_award(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm, log)
 
 
 @njit(cache=True, error_model="numpy")
-def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
+def settle(nb: int, t: int, mb) -> None:
     """Step 1b: auctions due now are awarded; robots that chose an announcement bid on it; bids
     whose award is overdue lapse."""
+    c, rb, bd, pt, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.count, mb.log
     for a in range(c.R):
         j = bd.book_part[a]
         if j < 0 or t < bd.book_round[a] + BID_DELAY:
@@ -168,3 +171,9 @@ def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
             bd.sent[r] = True
             if post(nb, MSG_BID, int(bd.seller[r]), r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
                 event(log, t, EV_BID, r, j, bd.cost[r], float(bd.round[r]))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sensed_cost(r: int, j: int, dist: float, theta: float, mb) -> float:
+    """A searching robot takes the part it senses that it reaches soonest (:func:`travel_time`)."""
+    return travel_time(r, dist, mb.c)

@@ -34,9 +34,10 @@ The rules are ours where the paper has none (no published CBBA has coalitions):
 A searching robot does not go straight for a part it senses: it learns of it, and bids. A busy
 robot never leaves a part it is at; the conflict switch does not apply. The weights are not used.
 
-Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`learn` (a part sensed or
-called), :func:`hear_entry` (another's winning bid), :func:`settle` (release, bundle, execution,
-broadcast).
+Its hooks (:data:`rescuebots.engine.allocators.registry.HOOKS`): :func:`hear_entry` (another's
+winning bid) and :func:`settle` (release, bundle, execution, broadcast); without ``sensed_cost`` a
+searching robot picks no part itself (the consensus decides). The seam calls :func:`learn` (a part
+sensed or called) for any mission that keeps these tables (CBBA's, and a driven one).
 """
 
 from __future__ import annotations
@@ -104,9 +105,10 @@ def _better(y1: float, w1: int, y2: float, w2: int) -> bool:
 
 
 @njit(cache=True, error_model="numpy")
-def hear_entry(r: int, m: int, cur: int, t: int, c, bd, cm) -> None:
+def hear_entry(r: int, m: int, cur: int, t: int, mb) -> None:
     """Robot ``r`` hears another's entry for a task (part ``M_PART``, slot and winner in ``M_SUB``):
     consensus on the highest bid, newer news of the same winner, withdrawals."""
+    c, bd, cm = mb.c, mb.bd, mb.cm
     msg = cm.msg
     j = int(msg[cur, m, M_PART])
     S = n_slots(c)
@@ -268,9 +270,10 @@ def _build(r: int, t: int, c, rb, bd, pt, log) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def settle(nb: int, t: int, c, rb, bd, pt, cm, count: np.ndarray, log) -> None:
+def settle(nb: int, t: int, mb) -> None:
     """Step 1b, robot by robot: lapsed entries freed, tasks done or outbid released, the bundle
     built, the first task of the path executed, and every changed entry broadcast."""
+    c, rb, bd, pt, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.count, mb.log
     S = n_slots(c)
     T = c.P * S
     lapse = 2 * c.recall

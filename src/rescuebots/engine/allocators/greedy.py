@@ -10,8 +10,8 @@ rule every policy shares, :func:`rescuebots.engine.phases.transport.arrive`): he
 their helpers first-come. A busy robot never leaves its task, so the conflict switch (MODEL.md 9)
 does not apply and no aid is called for. The weights are not used.
 
-Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`hear_call`,
-:func:`settle` and :func:`travel_time`; it has no bids, no claims and no competitions.
+Its hooks (:data:`rescuebots.engine.allocators.registry.HOOKS`): :func:`hear_call`,
+:func:`settle` and :func:`sensed_cost`; it has no bids, no claims and no competitions.
 """
 
 from __future__ import annotations
@@ -28,9 +28,10 @@ def travel_time(r: int, dist: float, c) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def hear_call(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm) -> None:
+def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb) -> None:
     """Robot ``r`` hears a call for part ``j``: if free and capable, it keeps the part it reaches soonest
     of this step's calls (in ``bd.part``, ``bd.cost``), and remembers the part as free."""
+    c, rb, bd, pt, cm = mb.c, mb.rb, mb.bd, mb.pt, mb.cm
     if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and not gone(r, j, c, rb, pt) and rb.target[r] != j:
         if rb.state[r] == SEARCH:
             x = cm.msg[cur, m, M_X]  # where the call says the part is
@@ -46,8 +47,9 @@ def hear_call(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm) -> No
 
 
 @njit(cache=True, error_model="numpy")
-def settle(t: int, c, rb, bd, pt, log) -> None:
+def settle(nb: int, t: int, mb) -> None:
     """Every robot that kept a called part this step goes for it (``help``), if still free and the part not delivered."""
+    c, rb, bd, pt, log = mb.c, mb.rb, mb.bd, mb.pt, mb.log
     for r in range(c.R):
         j = bd.part[r]
         if j >= 0:
@@ -56,3 +58,9 @@ def settle(t: int, c, rb, bd, pt, log) -> None:
                 go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
                 if log.on:
                     event(log, t, EV_CLAIM, r, j, bd.cost[r], 0.0)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sensed_cost(r: int, j: int, dist: float, theta: float, mb) -> float:
+    """A searching robot takes the part it senses that it reaches soonest (:func:`travel_time`)."""
+    return travel_time(r, dist, mb.c)

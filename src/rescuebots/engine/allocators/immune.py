@@ -13,10 +13,11 @@ than its own (lower cost, ties to the lower id) is below what the part needs, so
 robots that together suffice win; the others are suppressed. A winner broadcasts a claim and goes (``help``); a busy winner first drops its part
 where it lies and announces it.
 
-Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): who answers a call
-(:func:`answer_call`, :func:`will_answer`), how bids are compared (:func:`hear_bid`), who wins
-(:func:`resolve_bids`), and when a busy robot may leave its task (:func:`will_answer` for calls,
-:func:`inbound` for a part it senses).
+Its hooks (:data:`rescuebots.engine.allocators.registry.HOOKS`): who answers a call
+(:func:`hear_call`: :func:`answer_call`, :func:`will_answer`), how bids are compared
+(:func:`hear_bid`), claims (:func:`hear_claim`), who wins (:func:`settle`: :func:`resolve_bids`),
+what a searching robot minimises (:func:`sensed_cost`), and when a busy robot may leave its task
+(:func:`will_answer` for calls, :func:`compete`: :func:`inbound` for a part it senses).
 """
 
 from __future__ import annotations
@@ -147,9 +148,10 @@ def aim(r: int, c, rb, pt):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def hear_bid(r: int, m: int, j: int, sender: int, cur: int, bd, cm) -> None:
+def hear_bid(r: int, m: int, j: int, sender: int, cur: int, mb) -> None:
     """Robot ``r`` hears another's bid for the part it bids on: a better one (lower cost, ties to the
     lower id) adds its capacity to what ``r`` must stay under to win."""
+    bd, cm = mb.bd, mb.cm
     if bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]) and sender != r:
         cst = cm.msg[cur, m, M_COST]
         if cst < bd.cost[r] or (cst == bd.cost[r] and sender < r):
@@ -157,8 +159,9 @@ def hear_bid(r: int, m: int, j: int, sender: int, cur: int, bd, cm) -> None:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def hear_claim(r: int, j: int, t: int, c, rb) -> None:
+def hear_claim(r: int, j: int, t: int, mb) -> None:
     """Robot ``r`` hears that part ``j`` is taken: it leaves it alone for a while."""
+    c, rb = mb.c, mb.rb
     rb.taken_until[r, j] = t + c.recall
     rb.heard_free[r, j] = False
 
@@ -248,3 +251,30 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, mb):
 def found_cost(r: int, j: int, dist: float, theta: float, c) -> float:
     """Equation 3: what a searching robot minimises over the parts it senses (rule 1)."""
     return cost(c.w[r], c.norm, dist, c.spd[r], theta, c.pload[j], 0.0, c.rcost[r], 0.0, False)
+
+
+# The hooks of the seam (rescuebots.engine.allocators.registry.HOOKS) that are not defined above.
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb) -> None:
+    """Robot ``r`` hears call ``m`` for part ``j``: it bids, or keeps the part in mind (:func:`answer_call`)."""
+    answer_call(r, m, j, cur, nb, t, mb)
+
+
+@njit(cache=True, error_model="numpy")
+def settle(nb: int, t: int, mb) -> None:
+    """Step 1b: the bids due now are resolved (:func:`resolve_bids`)."""
+    resolve_bids(nb, t, mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb, mb.log)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sensed_cost(r: int, j: int, dist: float, theta: float, mb) -> float:
+    """A searching robot minimises equation 3 over the parts it senses (:func:`found_cost`)."""
+    return found_cost(r, j, dist, theta, mb.c)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def compete(r: int, best: int, best_c: float, nb: int, t: int, mb) -> None:
+    """A busy robot that sensed a cheaper part may compete for it (:func:`inbound`)."""
+    inbound(r, best, best_c, nb, t, mb)

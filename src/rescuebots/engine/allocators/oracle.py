@@ -33,8 +33,8 @@ A searching robot does not go for a part it senses (the oracle decides, and knew
 already); a busy robot never leaves its task; the conflict switch does not apply. The weights are
 not used.
 
-Its parts of the seam (:mod:`rescuebots.engine.phases.allocation`): :func:`settle`; nothing is
-heard, since nothing is sent.
+Its hook (:data:`rescuebots.engine.allocators.registry.HOOKS`): :func:`settle`; nothing is
+heard, since nothing is sent, and without ``sensed_cost`` no robot picks a part itself.
 """
 
 from __future__ import annotations
@@ -156,8 +156,9 @@ def _signature(c, rb, pt, sc: np.ndarray, sig: np.ndarray) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def settle(t: int, c, rb, bd, pt, sc: np.ndarray, count: np.ndarray, log) -> None:
+def settle(nb: int, t: int, mb) -> None:
     """Step 1b: if the situation changed, the free robots are matched to the slots of the work left."""
+    c, rb, bd, pt, sc, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.sc, mb.count, mb.log
     sig = np.empty(4, dtype=np.int64)
     _signature(c, rb, pt, sc, sig)
     same = True

@@ -1,23 +1,36 @@
 """Allocation: the seam between the world and an allocation policy (MODEL.md 8, 9 and 15).
 
-The phases call these functions and nothing of a policy directly; each asks the mission's policy
-(``c.allocator``, one of :data:`ALLOCATOR_NAMES`) what it decides:
+The phases call these functions and nothing of a policy directly; each calls the hook of the
+mission's policy (:data:`rescuebots.engine.allocators.registry.HOOKS`) that says what it decides:
 
 - :func:`hear_call`: a robot hears a call for a part (who answers, and how: a bid, a move, or
   only remembering the part as free);
-- :func:`hear_bid`, :func:`hear_claim` and :func:`hear_award`: a robot hears another's bid, claim
-  or award (how bids are compared);
-- :func:`settle`: once a step, after delivery, pending decisions are settled (who wins);
+- :func:`hear_bid`, :func:`hear_claim`, :func:`hear_award` and :func:`hear_entry`: a robot hears
+  another's bid, claim, award or consensus entry (how bids are compared);
+- :func:`settle`: once a step, after the messages, pending decisions are settled (who wins);
 - :func:`sensed_cost`: what a searching robot that senses parts minimises when it picks one;
 - :func:`compete`: a busy robot senses a part that costs it less than its own (when a busy robot
   may leave its task).
 
-What every policy shares stays here: a searching robot goes for the part it picked
-(:func:`found_by_search`), and a robot waiting at a part too heavy for it calls for helpers
-(:func:`call_for_helpers`). A policy is a module of :mod:`rescuebots.engine.allocators` that
-implements its part of the five; another policy is a new module and one more branch in each.
+The first argument, ``pol``, is a compile-time constant: the key of one registered policy
+(:class:`~rescuebots.engine.allocators.registry.Policy`) or of the group of all of them
+(:func:`~rescuebots.engine.allocators.registry.group_key`). Each function here is written while
+compiling, from the registry: for one policy its body calls that policy's hook (or nothing, if the
+policy has none); for the group it calls the hook of the mission's policy (``c.allocator``),
+which is how the engine runs (one compiled engine serves every policy, as a comparison needs).
+The key names the policies by their own keys, so numba's cache never serves an engine compiled
+for another registry. ``pol`` enters compiled code at the entry points made per key
+(:func:`rescuebots.engine.kernel.simulate_for`, :func:`rescuebots.engine.kernel.run_chunk_for`,
+:func:`rescuebots.engine.mission.advance_for`) and is passed down the step unchanged. Run as plain
+Python (``NUMBA_DISABLE_JIT=1``), the same bodies are written at the call.
 
-Policies (MODEL.md 15):
+What every policy shares stays here: a searching robot goes for the part it picked
+(:func:`found_by_search`), a robot waiting at a part too heavy for it calls for helpers
+(:func:`call_for_helpers`), orders from outside are obeyed (:func:`obey`), and a mission that keeps
+CBBA's tables of what each robot knows (CBBA's, and a driven one) learns of parts heard of or seen.
+Adding a policy is its module and one registry entry: nothing here changes.
+
+Policies (MODEL.md 15; :func:`rescuebots.engine.allocators.registry.policies`):
 
 - ``immune`` (:mod:`~rescuebots.engine.allocators.immune`): the paper's protocol, bids and
   suppression, and with conflicts on the three conflict decisions (each switchable: ``protocol.conflicts``);
@@ -32,37 +45,38 @@ Policies (MODEL.md 15):
   situation changes, and no messages: neither optimal nor a bound;
 - ``cbba`` (:mod:`~rescuebots.engine.allocators.cbba`): the consensus-based bundle algorithm,
   bundles of ``bundle_length`` tasks and consensus over the robots that hear each other, with
-  coalition slots for parts that need several robots.
+  coalition slots for parts that need several robots;
+- ``none`` (:mod:`~rescuebots.engine.allocators.driven`): no hook at all, for missions driven from
+  outside (:mod:`rescuebots.env`).
 """
 
 from __future__ import annotations
 
-import numpy as np
-from numba import njit
+from collections.abc import Callable
 
-from rescuebots.engine.allocators import auction, cbba, greedy, immune, oracle
+import numpy as np
+from numba import njit, types
+from numba.core.errors import TypingError
+from numba.extending import overload
+
+from rescuebots.engine.allocators import cbba
+from rescuebots.engine.allocators.registry import HOOKS, members, names, policies
 from rescuebots.engine.phases.common import (
     APPROACH,
-    AUCTION,
     CALL_WAIT,
-    CBBA,
     DELIVERED,
     EV_CALL,
     EV_CLAIM,
     EV_DROP,
     EV_FOUND,
     EV_LEAVE,
-    EXTERNAL,
     FAILED,
-    GREEDY,
     HELP,
-    IMMUNE,
     LEAVE_ORDERED,
     M_X,
     M_Y,
     MSG_CLAIM,
     NO_ORDER,
-    ORACLE,
     ORDER_SEARCH,
     PUSH,
     SEARCH,
@@ -75,56 +89,180 @@ from rescuebots.engine.phases.common import (
     post_call,
 )
 
-#: Allocation policies, by number (``c.allocator``: ``IMMUNE``, ``GREEDY``, ``AUCTION``, ``ORACLE``, ``CBBA``).
-ALLOCATOR_NAMES = ("immune", "greedy", "auction", "oracle", "cbba")
+#: The names users may give, in the registry's order (``c.allocator`` is a policy's number there).
+ALLOCATOR_NAMES = names()
 #: Policies that know what no robot could (the whole map and every part from the start): references, not competitors.
-FULL_INFORMATION = ("oracle",)
+FULL_INFORMATION = tuple(p.name for p in policies() if p.full_information)
+
+_JIT = {"error_model": "numpy"}
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb) -> None:
-    """Robot ``r`` hears call ``m`` (of buffer ``cur``) from ``sender`` for part ``j``; replies go into buffer ``nb``
-    (``mb``: the mission's handle)."""
-    c, rb, bd, pt, cm = mb.c, mb.rb, mb.bd, mb.pt, mb.cm
-    if c.allocator == GREEDY:
-        greedy.hear_call(r, m, j, cur, t, c, rb, bd, pt, cm)
-    elif c.allocator == AUCTION:
-        auction.hear_call(r, m, j, sender, cur, c, rb, bd, pt, cm)
-    elif c.allocator != CBBA and c.allocator != EXTERNAL:
-        immune.answer_call(r, m, j, cur, nb, t, mb)
-    # CBBA's robots, and those of a mission that keeps what each robot knows (rescuebots.env), learn of the part
-    if bd.cb_known.shape[0] > 0:
-        cbba.learn(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], bd)
+@njit(cache=True)
+def _nothing(*args) -> None:
+    """The hook of a policy that does not define one."""
+    return None
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def hear_bid(r: int, m: int, j: int, sender: int, cur: int, c, bd, cm) -> None:
-    """Robot ``r`` hears bid ``m`` for part ``j`` from ``sender``."""
-    if c.allocator == IMMUNE:
-        immune.hear_bid(r, m, j, sender, cur, bd, cm)
-    elif c.allocator == AUCTION:
-        auction.hear_bid(r, m, j, sender, cur, bd, cm)
+@njit(cache=True)
+def _unwilling(*args) -> float:
+    """``sensed_cost`` of a policy that defines none: the robot picks no part itself (the policy decides)."""
+    return np.inf
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def hear_claim(r: int, j: int, t: int, c, rb) -> None:
-    """Robot ``r`` hears that another won part ``j``."""
-    if c.allocator == IMMUNE:
-        immune.hear_claim(r, j, t, c, rb)
+def _key(pol) -> str:
+    """The policy key ``pol`` (a string in plain Python, a string literal's type while compiling)."""
+    if isinstance(pol, str):
+        return pol
+    if isinstance(pol, types.StringLiteral):
+        return pol.literal_value
+    raise TypingError(f"the allocation policy must be a compile-time constant (a registered policy's key), not {pol}")
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def hear_award(r: int, m: int, j: int, cur: int, t: int, c, rb, bd, pt, cm, log) -> None:
-    """Robot ``r`` hears that part ``j`` was awarded (the auction's award, ``m`` of buffer ``cur``)."""
-    if c.allocator == AUCTION:
-        auction.hear_award(r, m, j, cur, t, c, rb, bd, pt, cm, log)
+_BODIES: dict[tuple[str, str], Callable] = {}
+_HOOKS: dict[tuple[str, str], Callable] = {}
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def hear_entry(r: int, m: int, cur: int, t: int, c, bd, cm) -> None:
-    """Robot ``r`` hears another's entry for a task (CBBA's consensus, ``m`` of buffer ``cur``)."""
-    if c.allocator == CBBA:
-        cbba.hear_entry(r, m, cur, t, c, bd, cm)
+def _hook_for(key: str, hook: str, default) -> Callable:
+    """Hook ``hook`` of the policies key ``key`` stands for (:func:`~rescuebots.engine.allocators.registry.members`):
+    one policy's own (``default`` if it has none), or, for a group, a function that calls the hook
+    of the mission's policy (``mb.c.allocator``), written from the registry."""
+    if (key, hook) in _HOOKS:
+        return _HOOKS[key, hook]
+    group = members(key)
+    if len(group) == 1:
+        fn = getattr(group[0][1].hooks(), hook, default)
+    else:
+        params = HOOKS[hook][1:HOOKS[hook].index(")")]
+        env = {"default": default}
+        lines = [f"def {hook}_of_the_mission({params}):", "    a = mb.c.allocator"]
+        for n, p in group:
+            if hasattr(p.hooks(), hook):
+                env[f"h{n}"] = getattr(p.hooks(), hook)
+                lines += [f"    {'elif' if len(env) > 2 else 'if'} a == {n}:", f"        return h{n}({params})"]
+        lines.append(f"    return default({params})")
+        exec("\n".join(lines), env)  # noqa: S102 - the source is ours, from the registry's names
+        fn = njit(error_model="numpy", inline="always")(env[f"{hook}_of_the_mission"])
+    _HOOKS[key, hook] = fn
+    return fn
+
+
+def _seam(hook: str, default, inline: str = "always"):
+    """Make the seam function whose body ``make(h)`` calls hook ``h``, the policy's ``hook`` (``default`` when
+    the policy has none): compiled, resolved for the policy while compiling (an overload); as plain
+    Python, resolved at the call."""
+
+    def deco(make: Callable) -> Callable:
+        def body(key: str) -> Callable:
+            if (hook, key) not in _BODIES:
+                _BODIES[hook, key] = make(_hook_for(key, hook, default))
+            return _BODIES[hook, key]
+
+        def seam(pol, *args):
+            return body(_key(pol))(pol, *args)
+
+        seam.__name__ = seam.__qualname__ = make.__name__
+        seam.__doc__ = make.__doc__
+        seam.__module__ = make.__module__
+
+        @overload(seam, inline=inline, prefer_literal=True, strict=False, jit_options=_JIT)
+        def _typed(pol, *args):
+            return make(_hook_for(_key(pol), hook, default))
+
+        return seam
+
+    return deco
+
+
+def policy_flags(pol, allocator: int) -> int:
+    """What the engine sets up for a mission of policy number ``allocator``, one of those key ``pol``
+    stands for (:attr:`~rescuebots.engine.allocators.registry.Policy.flags`)."""
+    return dict(members(_key(pol)))[allocator].flags
+
+
+@overload(policy_flags, prefer_literal=True, jit_options=_JIT)
+def _policy_flags(pol, allocator):
+    group = members(_key(pol))
+    flags = tuple(p.flags for _, p in group)
+    first = group[0][0]  # a group's numbers are 0, 1, ...; one policy's is its own
+    return lambda pol, allocator: flags[allocator - first]
+
+
+@_seam("hear_call", _nothing)
+def hear_call(h):
+    """``hear_call(pol, r, m, j, sender, cur, nb, t, mb)``: robot ``r`` hears call ``m`` (of buffer ``cur``)
+    from ``sender`` for part ``j``; replies go into buffer ``nb`` (``mb``: the mission's handle)."""
+
+    def f(pol, r, m, j, sender, cur, nb, t, mb):
+        h(r, m, j, sender, cur, nb, t, mb)
+        bd = mb.bd
+        if bd.cb_known.shape[0] > 0:  # CBBA's robots, and those of a driven mission, learn of the part
+            cbba.learn(r, j, mb.cm.msg[cur, m, M_X], mb.cm.msg[cur, m, M_Y], bd)
+    return f
+
+
+@_seam("hear_bid", _nothing)
+def hear_bid(h):
+    """``hear_bid(pol, r, m, j, sender, cur, mb)``: robot ``r`` hears bid ``m`` for part ``j`` from ``sender``."""
+
+    def f(pol, r, m, j, sender, cur, mb):
+        h(r, m, j, sender, cur, mb)
+    return f
+
+
+@_seam("hear_claim", _nothing)
+def hear_claim(h):
+    """``hear_claim(pol, r, j, t, mb)``: robot ``r`` hears that another won part ``j``."""
+
+    def f(pol, r, j, t, mb):
+        h(r, j, t, mb)
+    return f
+
+
+@_seam("hear_award", _nothing)
+def hear_award(h):
+    """``hear_award(pol, r, m, j, cur, t, mb)``: robot ``r`` hears that part ``j`` was awarded (message ``m`` of buffer ``cur``)."""
+
+    def f(pol, r, m, j, cur, t, mb):
+        h(r, m, j, cur, t, mb)
+    return f
+
+
+@_seam("hear_entry", _nothing)
+def hear_entry(h):
+    """``hear_entry(pol, r, m, cur, t, mb)``: robot ``r`` hears another's entry for a task (CBBA's consensus, message ``m``)."""
+
+    def f(pol, r, m, cur, t, mb):
+        h(r, m, cur, t, mb)
+    return f
+
+
+@_seam("settle", _nothing, inline="never")
+def settle(h):
+    """``settle(pol, nb, t, mb)``: step 1b, pending decisions are settled; winners go (messages into buffer ``nb``)."""
+
+    def f(pol, nb, t, mb):
+        h(nb, t, mb)
+    return f
+
+
+@_seam("sensed_cost", _unwilling)
+def sensed_cost(h):
+    """``sensed_cost(pol, r, j, dist, theta, mb)``: what searching robot ``r`` minimises over the parts it senses
+    (``j`` at ``dist``, angle ``theta``); infinite for a policy that decides for its robots."""
+
+    def f(pol, r, j, dist, theta, mb):
+        return h(r, j, dist, theta, mb)
+    return f
+
+
+@_seam("compete", _nothing)
+def compete(h):
+    """``compete(pol, r, best, best_c, nb, t, mb)``: busy robot ``r`` sensed part ``best``, cheaper for it by
+    ``best_c`` than its own: it may compete for it."""
+
+    def f(pol, r, best, best_c, nb, t, mb):
+        h(r, best, best_c, nb, t, mb)
+    return f
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -133,23 +271,6 @@ def saw(r: int, j: int, c, bd, pt) -> None:
     that keeps what each robot knows, learn of it)."""
     if bd.cb_known.shape[0] > 0:
         cbba.learn(r, j, pt.px[j], pt.py[j], bd)
-
-
-@njit(cache=True, error_model="numpy")
-def settle(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
-    """Step 1b: pending decisions are settled; winners go (messages into buffer ``nb``)."""
-    sc = mb.sc
-    count = mb.count
-    if c.allocator == GREEDY:
-        greedy.settle(t, c, rb, bd, pt, log)
-    elif c.allocator == AUCTION:
-        auction.settle(nb, t, c, rb, bd, pt, cm, count, log)
-    elif c.allocator == ORACLE:
-        oracle.settle(t, c, rb, bd, pt, sc, count, log)
-    elif c.allocator == CBBA:
-        cbba.settle(nb, t, c, rb, bd, pt, cm, count, log)
-    elif c.allocator == IMMUNE:
-        immune.resolve_bids(nb, t, c, rb, bd, pt, cm, mb, log)
 
 
 @njit(cache=True, error_model="numpy")
@@ -200,25 +321,6 @@ def obey(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
         go_for(r, a, HELP, t, x, y, rb)
         if post(nb, MSG_CLAIM, 0, r, a, 0.0, c.rcapy[r], t, c, cm, count, pt) and log.on:
             event(log, t, EV_CLAIM, r, a, 0.0, 0.0)
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def sensed_cost(r: int, j: int, dist: float, theta: float, c, pt) -> float:
-    """What searching robot ``r`` minimises over the parts it senses (``j`` at ``dist``, angle ``theta``)."""
-    if c.allocator == GREEDY or c.allocator == AUCTION:
-        v = greedy.travel_time(r, dist, c)
-    elif c.allocator == ORACLE or c.allocator == CBBA or c.allocator == EXTERNAL:
-        v = np.inf  # the oracle, or the team's consensus, decides who goes where
-    else:
-        v = immune.found_cost(r, j, dist, theta, c)
-    return v
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def compete(r: int, best: int, best_c: float, nb: int, t: int, mb) -> None:
-    """Busy robot ``r`` sensed part ``best``, cheaper for it by ``best_c`` than its own: it may compete for it."""
-    if mb.c.allocator == IMMUNE:
-        immune.inbound(r, best, best_c, nb, t, mb)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

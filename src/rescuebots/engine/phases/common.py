@@ -147,12 +147,6 @@ SEARCH, APPROACH, HELP, WAIT, PUSH, FAILED = map(int, State)
 NSTATE = len(State)
 STATE_NAMES = State.labels()
 LYING, MOVING, DELIVERED = map(int, Status)
-# Allocation policies, by number (``c.allocator``; the names are
-# :data:`rescuebots.engine.phases.allocation.ALLOCATOR_NAMES`).
-IMMUNE, GREEDY, AUCTION, ORACLE, CBBA = 0, 1, 2, 3, 4
-#: The policy of a mission driven from outside (:mod:`rescuebots.env`): robots take no part of their
-#: own; they search until an order sends them (not one of ``ALLOCATOR_NAMES``: alone it delivers nothing).
-EXTERNAL = 5
 #: An order (``bd.order``): none this step; search (leave any task). An order >= 0 is a part to go for.
 NO_ORDER, ORDER_SEARCH = -2, -1
 MSG_CALL, MSG_BID, MSG_CLAIM, MSG_AWARD, MSG_ENTRY, MSG_MAP, MSG_DELIVERED = map(int, Message)
@@ -269,8 +263,8 @@ def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, c
             cm, count: np.ndarray) -> bool:
     """:func:`post`, the part said to be at ``at`` (x, y: where the sender believes it is)."""
     x, y = at
-    if c.allocator == ORACLE or cm.silent[sender]:
-        return False  # the oracle needs no messages; a mute robot's transmitter is down (nothing goes out)
+    if c.quiet or cm.silent[sender]:
+        return False  # a policy that sends nothing (the oracle) needs no messages; a mute robot's transmitter is down
     sent = cm.nmsg[nb] < c.MCAP
     if sent:
         put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, x, y)

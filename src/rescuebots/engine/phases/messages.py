@@ -42,7 +42,7 @@ from rescuebots.engine.rng import link_draw_at, link_key
 
 
 @njit(cache=True, error_model="numpy")
-def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, mb, log) -> None:
+def deliver(pol, cur: int, nb: int, t: int, c, rb, bd, pt, nav, cm, mb, log) -> None:
     """Step 1: every message of buffer ``cur`` reaches its recipients, in id order (replies go into buffer ``nb``).
     A map update marks its obstacle on the recipient's own map; a delivery announcement updates its
     view of the task graph (knowledge own, MODEL.md 14)."""
@@ -60,20 +60,20 @@ def deliver(cur: int, nb: int, t: int, c, rb, bd, pt, dyn, nav, cm, mb, log) -> 
                 if ((bits >> np.uint64(b)) & np.uint64(1)) == 0 or rb.state[r] == FAILED:
                     continue
                 if kind == MSG_CALL:
-                    hear_call(r, m, j, sender, cur, nb, t, mb)
+                    hear_call(pol, r, m, j, sender, cur, nb, t, mb)
                 elif kind == MSG_BID:
-                    hear_bid(r, m, j, sender, cur, c, bd, cm)
+                    hear_bid(pol, r, m, j, sender, cur, mb)
                 elif kind == MSG_CLAIM:
-                    hear_claim(r, j, t, c, rb)
+                    hear_claim(pol, r, j, t, mb)
                 elif kind == MSG_AWARD:
-                    hear_award(r, m, j, cur, t, c, rb, bd, pt, cm, log)
+                    hear_award(pol, r, m, j, cur, t, mb)
                 elif kind == MSG_MAP:
                     if not nav.known[r, j]:
                         learn_obstacle(j, r, c, nav)
                 elif kind == MSG_DELIVERED:
                     learn_delivery(r, j, c, rb)
                 else:  # MSG_ENTRY
-                    hear_entry(r, m, cur, t, c, bd, cm)
+                    hear_entry(pol, r, m, cur, t, mb)
 
 
 @njit(cache=True, error_model="numpy")

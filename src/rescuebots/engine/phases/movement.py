@@ -317,7 +317,7 @@ def forward(r: int, v: float, c, rb, pt, dyn, nav, cm, sc: np.ndarray, count: np
 
 
 @njit(cache=True, error_model="numpy")
-def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
+def robots_act(pol, t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
     """Step 2: robots act one after another, in an order drawn anew each step from the mission's
     order stream (MODEL.md 14: no robot wins a race by its id): the ids in turn from a random first
     robot, upward or downward. Each senses, decides, then heads somewhere and moves.
@@ -348,7 +348,7 @@ def robots_act(t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
         if c.own and rb.ndlv[r] < sc[SC_DONE]:  # (see_goal's own first test)
             see_goal(r, c, rb, pt, sc)
         if must_look(r, rb, sc):
-            sense_parts(r, t, nb, c, rb, bd, pt, dyn, cm, mb, log)
+            sense_parts(pol, r, t, nb, c, rb, bd, pt, dyn, cm, mb, log)
         moves, tx, ty, fi = heading(r, t, nb, c, rb, pt, cm, sc, count, log)
         if not moves:
             continue

@@ -157,7 +157,7 @@ def must_look(r: int, rb, sc: np.ndarray) -> bool:
 
 
 @njit(cache=True, error_model="numpy")
-def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
+def sense_parts(pol, r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
     """Robot ``r`` looks for lying parts within range (called when :func:`must_look`); broadcasts
     those it cannot move, and decides on the cheapest of the others (a searching robot goes for it;
     a busy one may compete)."""
@@ -216,7 +216,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
             continue
         theta = angle(rb.hx[r], rb.hy[r], ddx, ddy)
         if st == SEARCH:
-            cst = sensed_cost(r, j, dist, theta, c, pt)
+            cst = sensed_cost(pol, r, j, dist, theta, mb)
         else:
             if not decides(c, CONF_INBOUND) or bd.part[r] >= 0 or st == WAIT or t - rb.announced_at[r, j] < c.recall:
                 continue
@@ -230,7 +230,7 @@ def sense_parts(r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
     if best >= 0 and st == SEARCH:
         found_by_search(r, best, best_c, t, rb, pt, log)
     elif best >= 0:
-        compete(r, best, best_c, nb, t, mb)
+        compete(pol, r, best, best_c, nb, t, mb)
 
 
 @njit(cache=True, error_model="numpy")

@@ -1,0 +1,148 @@
+"""Policies as plug-ins: a policy is its module of hooks and one registry entry, and the seam
+compiles, for a mission, its own policy's hooks alone."""
+
+from __future__ import annotations
+
+import inspect
+import re
+
+import pytest
+
+from rescuebots.engine.allocators import registry
+from rescuebots.engine.allocators.registry import HOOKS, Policy, register
+
+EXAMPLE = Policy("first-call", "tests.engine.example_policy", "the first call heard wins; the nearest sensed part")
+
+
+@pytest.fixture
+def example(monkeypatch):
+    """The example policy, registered in a copy of the registry that the test's end puts back: the
+    rest of the session keeps the shipped group (another group would compile another engine)."""
+    monkeypatch.setattr(registry, "_POLICIES", list(registry._POLICIES))
+    register(EXAMPLE)
+    return "first-call"
+
+
+def _arity(doc: str) -> int:
+    return len(re.match(r"\(([^)]*)\)", doc).group(1).split(","))
+
+
+#: The hooks each shipped policy defines (its module's docstring says the same).
+SHIPPED_HOOKS = {
+    "immune": {"hear_call", "hear_bid", "hear_claim", "settle", "sensed_cost", "compete"},
+    "greedy": {"hear_call", "settle", "sensed_cost"},
+    "auction": {"hear_call", "hear_bid", "hear_award", "settle", "sensed_cost"},
+    "oracle": {"settle"},
+    "cbba": {"hear_entry", "settle"},
+    "none": set(),
+}
+
+
+def test_every_shipped_hook_is_compiled_and_takes_the_hooks_arguments():
+    """A hook is found by its name: a function of that name with other arguments would be called
+    wrongly, and one missing would silently do nothing, so both are checked."""
+    for p in registry.policies()[:6]:
+        mod = p.hooks()
+        have = {name for name in HOOKS if hasattr(mod, name)}
+        assert have == SHIPPED_HOOKS[p.name], p.name
+        for name in have:
+            fn = getattr(mod, name)
+            assert hasattr(fn, "py_func"), f"{p.name}.{name} is not compiled"
+            assert len(inspect.signature(fn.py_func).parameters) == _arity(HOOKS[name]), (p.name, name)
+
+
+def test_the_shipped_policies_keep_their_numbers_and_names():
+    """The numbers are in every stored result (``c.allocator``) and the names in every study file."""
+    assert [p.name for p in registry.policies()[:6]] == ["immune", "greedy", "auction", "oracle", "cbba", "none"]
+    assert registry.names()[:5] == ("immune", "greedy", "auction", "oracle", "cbba")
+    assert "none" not in registry.names()
+
+
+#: Registers the example policy and runs it as plain Python: alone, stepped 37 steps at a time, in a
+#: batch, and under the greedy policy for comparison; prints what it found as JSON.
+_PLAIN = """
+import json
+from rescuebots.engine.allocators.registry import Policy, register
+register(Policy("first-call", "tests.engine.example_policy", "the tests' example"))
+from rescuebots.engine.api import evaluate, run_mission
+from rescuebots.engine.stepping import SteppedMission
+from rescuebots.model.weights import load_weights
+from rescuebots.scenarios.library import load_named_scenario, load_suite
+w = load_weights("intuitive")
+cart = load_named_scenario("cart")
+one = run_mission(cart, w, allocator="first-call")
+stepped = SteppedMission(cart, w, allocator="first-call")
+while not stepped.done:
+    stepped.step(37)
+smoke = load_suite("smoke").scenarios[:2]
+ev = evaluate(smoke, w, trials=1, allocator="first-call")
+greedy = evaluate(smoke, w, trials=1, allocator="greedy")
+print(json.dumps({"allocator": one.allocator, "completed": one.completed, "steps": one.steps,
+                  "stepped": stepped.result().steps, "batch": ev.steps[0, 0].tolist(),
+                  "alone": [run_mission(s, w, allocator="first-call").steps for s in smoke],
+                  "greedy": greedy.steps[0, 0].tolist()}))
+"""
+
+
+def test_a_registered_policy_runs_alone_in_a_batch_and_stepped():
+    """Run as plain Python (``NUMBA_DISABLE_JIT=1``, the seam written at the call from the same
+    registry): a registered policy's compiled engine is a whole compilation of its own, minutes
+    the suite does not spend; the compiled run is measured by hand (the performance page)."""
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    run = subprocess.run([sys.executable, "-c", _PLAIN], capture_output=True, text=True, cwd=root, timeout=900,
+                         env=dict(os.environ, NUMBA_DISABLE_JIT="1"))
+    assert run.returncode == 0, run.stderr[-2000:]
+    got = json.loads(run.stdout.strip().splitlines()[-1])
+    assert got["allocator"] == "first-call" and got["completed"]
+    assert got["stepped"] == got["steps"]
+    assert got["batch"] == got["alone"]
+    assert got["batch"] != got["greedy"]  # its own rule, not the greedy one's
+
+
+def test_registering_refuses_a_second_policy_of_a_name_and_a_state_group_there_is_not(example):
+    with pytest.raises(ValueError, match="registered already"):
+        register(EXAMPLE)
+    with pytest.raises(ValueError, match="not a group"):
+        register(Policy("other", "tests.engine.example_policy", "x", state=("ledger",)))
+    with pytest.raises(ValueError, match="not a compiled function"):
+        register(Policy("plain", "tests.engine.test_policies", "its hook is plain Python"))
+    assert "other" not in registry.names() and "plain" not in registry.names()
+
+
+def settle(nb, t, mb):  # a hook that is not compiled (for the test above)
+    return None
+
+
+def test_a_registered_policys_key_follows_its_source(example):
+    """A registered policy's compile-time key carries a digest of its module, so numba's cache never
+    serves machine code compiled from an earlier version of it; a shipped policy's is its name (the
+    cache's folder is named by the package's sources already)."""
+    p = registry.policies()[registry.number(example)]
+    assert re.fullmatch(r"first-call@[0-9a-f]{16}", p.key)
+    assert registry.policies()[0].key == "immune"
+    assert registry.by_key(p.key) is p
+    # the group's key names the policies: with one more, another key (another compiled engine)
+    assert registry.members(registry.group_key())[-1] == (6, p)
+
+
+def test_the_shipped_group_has_one_key_in_every_process():
+    """The engine compiled for the shipped policies is found in numba's cache by every process."""
+    import subprocess
+    import sys
+
+    code = "from rescuebots.engine.allocators.registry import group_key; print(group_key())"
+    other = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert other == registry.group_key() and other.startswith("all@")
+
+
+def test_an_unknown_policy_is_a_clear_error():
+    from rescuebots.engine.api import allocator_index
+
+    with pytest.raises(ValueError, match="unknown allocator 'nope': choose one of immune, greedy"):
+        allocator_index("nope")
