@@ -31,7 +31,8 @@ def test_the_cache_folder_follows_every_compiled_source(tmp_path, monkeypatch):
     for rel in ("model/geometry.py",  # a callee of the kernel, in another module
                 "env/kernel.py",  # the learning environment's compiled core, a module on its own
                 "engine/pack.py",  # pure Python whose names compiled modules import
-                "errors.py"):  # imported by a compiled module, outside the compiled folders
+                "errors.py",  # imported by a compiled module, outside the compiled folders
+                "_jitcache.py"):  # how numba compiles the package (one compilation per argument type)
         before = _jitcache.source_hash()
         _edit(root / rel)
         assert _jitcache.source_hash() != before, rel

@@ -96,8 +96,9 @@ def compiled_sources() -> list[Path]:
 
 
 def source_hash() -> str:
-    """A short hash of the numba version and every compiled source (:func:`compiled_sources`)."""
+    """A short hash of the numba version, this module and every compiled source (:func:`compiled_sources`)."""
     h = hashlib.sha256(numba.__version__.encode())
+    h.update((_ROOT / "_jitcache.py").read_bytes())  # this module changes how numba compiles (one_compilation_per_type)
     for f, data in _compiled().items():
         h.update(f.relative_to(_ROOT).as_posix().encode())
         h.update(data)
@@ -111,3 +112,45 @@ def cache_dir() -> str:
 
 
 numba.config.CACHE_DIR = cache_dir()
+
+
+def _plain(t):
+    """Type ``t`` as compiled code receives it: a literal (a constant passed, ``EV_DROP``, ``-1``,
+    ``True``) as its plain type; a string literal (an allocation policy's key,
+    :mod:`rescuebots.engine.phases.allocation`) kept, since the engine is compiled per key."""
+    from numba.core import types
+
+    return t if isinstance(t, types.StringLiteral) else types.unliteral(t)
+
+
+def one_compilation_per_type() -> bool:
+    """Make numba compile each of the package's functions once per set of argument types, not once
+    per constant a caller passes.
+
+    numba types an integer or boolean constant passed to a compiled function as a literal, and
+    compiles the function again for each literal: measured on a first ``run_mission``, the event
+    logger was compiled 20 times and 15 more functions twice (a transport helper of 52 s among
+    them), about 35 compilations of 193 for nothing (the values are the same either way, so no
+    result changes). Called at import; returns False (and changes nothing) if numba's dispatcher
+    moved. Functions outside the package are left as numba compiles them.
+    """
+    from numba.core import dispatcher
+
+    orig = getattr(dispatcher.Dispatcher, "get_call_template", None)
+    if orig is None:
+        return False
+    if getattr(orig, "_one_per_type", False):
+        return True
+
+    def get_call_template(self, args, kws):
+        if (getattr(self.py_func, "__module__", None) or "").startswith("rescuebots."):
+            args = tuple(_plain(a) for a in args)
+            kws = {k: _plain(v) for k, v in kws.items()}
+        return orig(self, args, kws)
+
+    get_call_template._one_per_type = True
+    dispatcher.Dispatcher.get_call_template = get_call_template
+    return True
+
+
+one_compilation_per_type()
