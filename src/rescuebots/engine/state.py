@@ -30,6 +30,8 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.allocators.cbba import n_slots_for
+from rescuebots.engine.allocators.registry import FLAG_BOOK, FLAG_CONFLICTS, FLAG_FULL, FLAG_QUIET, FLAG_TABLES
+from rescuebots.engine.borrowed import borrow
 from rescuebots.engine.pack import (
     F_FPROB,
     F_H,
@@ -49,7 +51,6 @@ from rescuebots.engine.pack import (
     I_OOFF,
     I_STEPS,
 )
-from rescuebots.engine.allocators.registry import FLAG_BOOK, FLAG_CONFLICTS, FLAG_FULL, FLAG_QUIET, FLAG_TABLES
 from rescuebots.engine.phases.common import (
     NSC,
     SC_CUR,
@@ -169,11 +170,13 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
     log = alloc_log(NEV=256 if trace else 1, ROWS=si[s, I_STEPS] + 1 if trace else 1, R=R, P=P, D=D, KM=K if trace else 1,
                     NOK=NO if trace else 0, RL=R if trace else 1, PL=P if trace else 1)
     log.on = trace
-    if trace:
-        record(0, c, rb, bd, pt, dyn, nav, log)
     sc = np.zeros(NSC, dtype=np.int64)
     sc[SC_CUR] = 0
-    return Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, np.zeros(ncount, dtype=np.int64), fstream)
+    m = Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, np.zeros(ncount, dtype=np.int64), fstream)
+    if trace:
+        h = borrow(m)  # handles, as every later step records through (one compiled recorder)
+        record(0, h.c, h.rb, h.bd, h.pt, h.dyn, h.nav, h.log)
+    return m
 
 
 @njit(cache=True, error_model="numpy")
