@@ -218,6 +218,7 @@ class BatchedRescueEnv:
         self.mode = mode
         self.allocator = allocator
         self._alloc = registry.number(allocator) if allocator == "none" else allocator_index(allocator)
+        self._step = EK.step_range_for(registry.group_key())  # found once, not at every step
         w = _weights(load_weights(weights) if isinstance(weights, (str, Path)) else weights)  # (shape, finiteness, bounds)
         if w.shape[0] != 1:
             raise ValueError(f"weights must be one set of 7 numbers, got {w.shape[0]} sets")
@@ -344,7 +345,7 @@ class BatchedRescueEnv:
             self._chunks = [(lo, min(E, lo + size)) for lo in range(0, E, size)]
             if threads > 1 and len(self._chunks) > 1:
                 self._pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="rescuebots-env")
-        step = EK.step_range_for(registry.group_key())
+        step = self._step
         if self._pool is None:
             for lo, hi in self._chunks:
                 step(lo, hi, *args)

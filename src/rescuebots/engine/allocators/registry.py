@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import hashlib
 import importlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import ModuleType
 
@@ -104,7 +104,7 @@ _SHIPPED = (
     Policy("none", "rescuebots.engine.allocators.driven", "no policy of its own: robots search until an order from "
            "outside sends them (the learning environment's)", listed=False),
 )
-_POLICIES: list[Policy] = [Policy(**{**p.__dict__, "key": p.name}) for p in _SHIPPED]
+_POLICIES: list[Policy] = [replace(p, key=p.name) for p in _SHIPPED]
 
 
 def _key(p: Policy) -> str:
@@ -134,7 +134,7 @@ def register(policy: Policy) -> int:
     for name in HOOKS:
         if hasattr(mod, name) and not config.DISABLE_JIT and not hasattr(getattr(mod, name), "py_func"):
             raise ValueError(f"policy module {policy.module}: its hook {name} is not a compiled function (decorate it with numba.njit)")
-    _POLICIES.append(Policy(**{**policy.__dict__, "key": _key(policy)}))
+    _POLICIES.append(replace(policy, key=_key(policy)))
     return len(_POLICIES) - 1
 
 
