@@ -1,6 +1,6 @@
 """How the engine's cost per robot-step grows with the team, at constant density.
 
-    python benchmarks/scaling.py [--sizes 10 30 100 300 1000] [--steps 400] [--repeats 3] [--json]
+    python benchmarks/scaling.py [--sizes 10 30 100 300 1000] [--steps 400] [--repeats 3] [--no-bodies] [--json]
 
 Each size N is a seeded random mission with N robots (half pushers, half grippers), 2N parts (one
 in ten too heavy for one robot), N/2 small debris boxes and no moving obstacles, in a square world whose area grows with N (2,500 square units
@@ -21,8 +21,8 @@ import math
 import time
 
 
-def mission(n: int, steps: int):  # noqa: ANN201 - a Scenario
-    """The benchmark's mission with ``n`` robots (seeded; the same at every run)."""
+def mission(n: int, steps: int, bodies: bool = True):  # noqa: ANN201 - a Scenario
+    """The benchmark's mission with ``n`` robots (seeded; the same at every run); ``bodies``: world.robot_collisions."""
     import numpy as np
 
     from rescuebots.model.io import scenario_from_data
@@ -65,7 +65,7 @@ def mission(n: int, steps: int):  # noqa: ANN201 - a Scenario
                "capabilities": [caps[k % 2]], "capacity": 2.0, "detection_range": 10.0} for k in range(n)]
     parts = [{"id": f"p{k}", "position": spot(3.0, 1.0), "radius": 1.0, "weight": 3.0 if k % 10 == 0 else 1.5, "effort": 1.0,
               "capability": caps[k % 2]} for k in range(2 * n)]
-    data = {"name": f"scale-{n}", "world": {"width": side, "height": side}, "goal": {"position": goal, "radius": 5.0},
+    data = {"name": f"scale-{n}", "world": {"width": side, "height": side, "robot_collisions": bodies}, "goal": {"position": goal, "radius": 5.0},
             "robots": robots, "parts": parts, "obstacles": obstacles,
             "communication": {"loss": 0.01, "range": 25.0, "relay": False},
             "protocol": {"nav_cell": nav_cell}, "limits": {"step_limit": steps}}
@@ -78,6 +78,7 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=400)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--no-bodies", action="store_true", help="world.robot_collisions off (robots pass through one another)")
     a = ap.parse_args()
     import numba
 
@@ -88,7 +89,7 @@ def main() -> None:
     w = load_weights("intuitive")
     rows = []
     for n in a.sizes:
-        s = mission(n, a.steps)
+        s = mission(n, a.steps, bodies=not a.no_bodies)
         run_mission(s, w, seed=1)  # warm-up (and compile)
         k = max(1, math.ceil(200_000 / (n * a.steps)))  # missions per timing: at least 200,000 robot-steps
         best = math.inf

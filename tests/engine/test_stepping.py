@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import pytest
 
 from rescuebots.engine import mission as M
+from rescuebots.engine.allocators import registry
 from rescuebots.engine.api import run_mission
 from rescuebots.engine.check import result_digest
+from rescuebots.engine.state import new_mission
 from rescuebots.engine.stepping import SteppedMission
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario
@@ -44,11 +47,21 @@ def test_a_copy_replays_the_same_future_and_is_independent():
 
 
 def test_stepping_uses_the_one_compiled_signature_of_the_batch():
+    """A state made and copied through Python keeps the type compiled code gives it: stepped from
+    Python, new or copied, it meets one compiled step (a state that changed type through Python
+    would compile the step again). Read from the step's own entry point: with a warm cache the
+    batch's inner functions are never compiled in this process, so their dispatchers list nothing."""
     s = load_named_scenario("cart")
     run_mission(s, W)
-    SteppedMission(s, W).step(5)
-    sigs = sorted(set(M.advance.signatures), key=str)  # (a cold compile may list one signature twice)
+    a = SteppedMission(s, W)
+    a.step(5)
+    b = a.copy()
+    b.step(5)
+    step = M.advance_for(registry.group_key())
+    sigs = sorted(set(step.signatures), key=str)  # (a cold compile may list one signature twice)
     assert len(sigs) == 1, f"the state changed type through Python: a second compilation ({_differences(sigs[0], sigs[-1])})"
+    made = {sig.return_type for sig in new_mission.nopython_signatures}
+    assert made == {numba.typeof(a.state)} and numba.typeof(b.state) == sigs[0][0] == numba.typeof(a.state)
 
 
 def _differences(a, b):

@@ -13,7 +13,7 @@ from numba import njit
 
 from rescuebots.engine import kernel as K
 from rescuebots.engine.api import run_mission
-from rescuebots.engine.phases.navigation import crossing
+from rescuebots.engine.phases.navigation import bin_bodies, bodies_hit, crossing
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.scenario import MAX_ROBOTS
 from rescuebots.model.weights import load_weights
@@ -135,6 +135,63 @@ def test_the_grids_change_no_answer_a_look_at_everything_gives():
     a, b = gridded.result(), flat.result()
     assert a.counters["messages_sent"] > 100 and a.counters["conflicts_in_bound"] + a.counters["calls"] > 0
     assert result_digest(a) == result_digest(b)
+
+
+@njit
+def _bodies_hit(m, q: np.ndarray) -> np.ndarray:
+    """``bodies_hit`` for each row [x0, y0, x1, y1, rad, me, own] of ``q`` in mission state ``m``, the
+    bodies binned first as a phase that moves them bins them."""
+    if m.c.rnx * m.c.rny > 1:
+        bin_bodies(m.c, m.rb, m.pt)
+    out = np.zeros(q.shape[0], dtype=np.bool_)
+    for i in range(q.shape[0]):
+        out[i] = bodies_hit(q[i, 0], q[i, 1], q[i, 2], q[i, 3], q[i, 4], int(q[i, 5]), int(q[i, 6]), m.c, m.rb, m.pt)
+    return out
+
+
+@njit
+def _moving(m) -> np.ndarray:
+    """The parts moving, and where: rows [part, x, y]."""
+    rows = []
+    for j in range(m.c.P):
+        if m.pt.status[j] == 1:
+            rows.append((float(j), m.pt.px[j], m.pt.py[j]))
+    out = np.zeros((len(rows), 3))
+    for i in range(len(rows)):
+        out[i, 0], out[i, 1], out[i, 2] = rows[i]
+    return out
+
+
+def test_bodies_found_on_the_grid_are_those_a_look_at_every_robot_and_part_finds():
+    """200 robots, parts being pushed: moves of a robot or a part beside each moving part and beside
+    robots, asked of the robots' and the parts' bodies binned on the grid and of every body."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    from scaling import mission
+
+    from rescuebots.engine.stepping import SteppedMission
+    from rescuebots.engine.state import without_grids
+
+    gridded = SteppedMission(mission(200, 400), W, seed=4)
+    gridded.step(150)
+    moving = _moving(gridded.state)
+    assert len(moving) >= 5, "parts are being pushed"
+    flat = gridded.copy()
+    without_grids(flat.state)
+    assert _cells(gridded.state)[3] > 1 and _cells(flat.state)[3] == 1
+    rng = np.random.default_rng(8)
+    q = []
+    for j, x, y in moving:
+        for _ in range(40):
+            a, d, ln = rng.uniform(0, 2 * math.pi), rng.uniform(0.0, 4.0), rng.uniform(0.0, 1.5)
+            x0, y0 = x + d * math.cos(a), y + d * math.sin(a)
+            b = rng.uniform(0, 2 * math.pi)
+            me = int(rng.integers(-1, 200))
+            own = int(j) if rng.random() < 0.3 else int(rng.integers(-1, 400))
+            q.append([x0, y0, x0 + ln * math.cos(b), y0 + ln * math.sin(b), rng.uniform(0.3, 1.2), me, own])
+    q = np.array(q)
+    a, b = _bodies_hit(gridded.state, q), _bodies_hit(flat.state, q)
+    assert 0.05 < a.mean() < 0.95, "the moves ask of near bodies, some met and some not"
+    assert np.array_equal(a, b)
 
 
 @njit

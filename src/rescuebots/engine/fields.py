@@ -149,7 +149,7 @@ engine bins things on (:mod:`rescuebots.engine.phases.spatial`).""", [
     ("eny", "i8", "", SET, "coverage grid rows"),
     ("gny", "i8", "", SET, "navigation grid rows"),
     ("gnx", "i8", "", SET, "navigation grid columns"),
-    ("MCAP", "i8", "", SET, "room for one step's messages (records)"),
+    ("MCAP", "i8", "", SET, "the most messages one step may send (records; the buffers grow to it as needed)"),
     ("root", "u8", "1", GIVEN, "the mission's random root (rescuebots.engine.rng.mission_key)"),
     ("w", "f8", "R, 7", SET, "each robot's seven cost weights (the run's, unless a driven mission sets them)"),
     ("norm", "f8", "7", "sf[s, F_NORM:F_NORM + 7]", "the cost terms' divisors (rescuebots.model.cost.normalisation)"),
@@ -189,6 +189,7 @@ engine bins things on (:mod:`rescuebots.engine.phases.spatial`).""", [
     ("rnx", "i8", "", SET, "robots' grid columns"),
     ("rny", "i8", "", SET, "robots' grid rows"),
     ("rreach", "f8", "", SET, "how far a robot can be from where it was binned, plus the largest robot radius (units)"),
+    ("preach", "f8", "", SET, "how far a part can be from where it was binned as a body, plus the largest part radius (units)"),
     ("own", "b1", "", SET, "whether each robot acts on its own knowledge (communication.knowledge own; never under a "
      "full-information policy, the oracle)"),
 ])
@@ -220,6 +221,8 @@ own view of the task graph (KR = R; KR = 0 otherwise).""", [
     ("sp_ver", "i8", "R", -1, "lying-parts version at its last look"),
     ("heard_free", "b1", "R, P", False, "parts it keeps in mind as free to take"),
     ("heard_any", "b1", "R", False, "whether it keeps any part in mind"),
+    ("heard_bits", "u8", "R, (P + 63) // 64", 0, "parts it may keep in mind, 64 to a word: a bit set whenever heard_free is (a look at "
+     "the words finds them without a look at every part)"),
     ("taken_until", "i8", "R, P", 0, "step until which it believes each part taken by another (steps)"),
     ("announced_at", "i8", "R, P", "NEVER", "step at which it last announced each part (steps)"),
     ("st_time", "i4", "R, NSTATE", 0, "steps spent in each state (steps)"),
@@ -234,8 +237,8 @@ own view of the task graph (KR = R; KR = 0 otherwise).""", [
     ("vprio", "f8", "KR, P", "sf[s, F_P0]", "each robot's own view of the parts' priorities (knowledge own)"),
     ("vrem", "b1", "KR, P", True, "parts each robot believes still to deliver (knowledge own)"),
     ("ndlv", "i8", "KR", 0, "deliveries each robot knows of (knowledge own)"),
-    ("mem_x", "f8", "R, P", 0, "where it believes each part it keeps in mind lies, x (units)"),
-    ("mem_y", "f8", "R, P", 0, "where it believes each part it keeps in mind lies, y (units)"),
+    ("mem_x", "f8", "R, P", EMPTY, "where it believes each part it keeps in mind lies, x (units; read only where heard_free)"),
+    ("mem_y", "f8", "R, P", EMPTY, "where it believes each part it keeps in mind lies, y (units; read only where heard_free)"),
 ])
 
 BIDS = _group("Bids", """The allocation policies' state, in groups by owner: the immune protocol's bids (R,), the
@@ -277,8 +280,8 @@ part Rk x Pk; bundles and paths Rk x L), and the orders given from outside
     ("order", "i8", "R", "NO_ORDER", "driven missions: the order for the next step (NO_ORDER, ORDER_SEARCH or a part)"),
 ])
 
-PARTS = _group("Parts", """The parts (P,), and scratch rebuilt each step: the parts binned on their grid and each part's
-pushers in id order.""", [
+PARTS = _group("Parts", """The parts (P,), and scratch rebuilt each step: the parts binned on their grid, the parts binned
+as bodies on the robots' grid, and each part's pushers in id order.""", [
     ("px", "f8", "P", f"pf[{P_}, P_X]", "position, x (units)"),
     ("py", "f8", "P", f"pf[{P_}, P_Y]", "position, y (units)"),
     ("phx", "f8", "P", 1.0, "unit heading of a pushed part, x"),
@@ -296,6 +299,9 @@ pushers in id order.""", [
     ("gstart", "i8", "PG + 1", 0, "parts binned on their grid: each cell's start in gitems"),
     ("gitems", "i8", "P", 0, "parts binned on their grid: the parts of each cell"),
     ("gfill", "i8", "PG + 1", 0, "parts binned on their grid: fill counters"),
+    ("bstart", "i8", "RG + 1", 0, "parts not delivered, binned as bodies on the robots' grid: each cell's start in bitems"),
+    ("bitems", "i8", "P", 0, "parts not delivered, binned as bodies on the robots' grid: the parts of each cell"),
+    ("bfill", "i8", "RG + 1", 0, "parts binned as bodies: fill counters"),
     ("cand", "i8", "P", 0, "the candidates of one look"),
     ("pstart", "i8", "P + 1", 0, "each part's pushers: its start in pitems"),
     ("pitems", "i8", "max(R, 1)", 0, "each part's pushers, in id order"),
@@ -332,8 +338,8 @@ toward wherever it heads (NFR = R); the BFS queue and the steering caches.""", [
 
 COMMS = _group("Comms", """Two message buffers (delivered this step, filled this step) and the addressing grid
 (:func:`rescuebots.engine.phases.messages.neighbourhoods`).""", [
-    ("msg", "f8", "2, MCAP, NMF", 0, "message records (columns M_*)"),
-    ("rec", "u8", "2, MCAP, NW", 0, "each message's recipients, as bits"),
+    ("msg", "f8", "2, MROOM, NMF", 0, "message records (columns M_*); MROOM rows, grown up to MCAP as a step needs (phases.common.room)"),
+    ("rec", "u8", "2, MROOM, NW", 0, "each message's recipients, as bits (as many rows as msg)"),
     ("nmsg", "i8", "2", 0, "messages in each buffer"),
     ("grid", "i8", "2", 0, "the addressing grid's shape (nx, ny)"),
     ("cellw", "f8", "1", 0, "its cells' width (units; at least the range)"),

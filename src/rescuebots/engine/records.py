@@ -110,7 +110,7 @@ class Scen(structref.StructRefProxy):
         eny: int64. Coverage grid rows. Set by ``new_mission``.
         gny: int64. Navigation grid rows. Set by ``new_mission``.
         gnx: int64. Navigation grid columns. Set by ``new_mission``.
-        MCAP: int64. Room for one step's messages (records). Set by ``new_mission``.
+        MCAP: int64. The most messages one step may send (records; the buffers grow to it as needed). Set by ``new_mission``.
         root: uint64 (1,). The mission's random root (rescuebots.engine.rng.mission_key). Given to the allocator.
         w: float64 (R, 7). Each robot's seven cost weights (the run's, unless a driven mission sets them). Set by ``new_mission``.
         norm: float64 (7,). The cost terms' divisors (rescuebots.model.cost.normalisation). From ``sf[s, F_NORM:F_NORM + 7]``.
@@ -150,10 +150,11 @@ class Scen(structref.StructRefProxy):
         rnx: int64. Robots' grid columns. Set by ``new_mission``.
         rny: int64. Robots' grid rows. Set by ``new_mission``.
         rreach: float64. How far a robot can be from where it was binned, plus the largest robot radius (units). Set by ``new_mission``.
+        preach: float64. How far a part can be from where it was binned as a body, plus the largest part radius (units). Set by ``new_mission``.
         own: bool. Whether each robot acts on its own knowledge (communication.knowledge own; never under a full-information policy, the oracle). Set by ``new_mission``.
     """
 
-    FIELDS = ('W', 'H', 'gx', 'gy', 'gr', 'loss', 'crange', 'thr', 'cinbound', 'ncell', 'ecell', 'inflate', 'fprob', 'fkind', 'limit', 'penalty', 'recall', 'aid_every', 'relay', 'conflicts', 'allocator', 'quiet', 'R', 'P', 'D', 'NO', 'enx', 'eny', 'gny', 'gnx', 'MCAP', 'root', 'w', 'norm', 'obs', 'bb', 'ptr', 'aidx', 'spd', 'cturn', 'sturn', 'rrad', 'rcapy', 'rcost', 'rng', 'caps', 'prad', 'pw', 'peff', 'pload', 'pbit', 'patience', 'dr', 'dwalk', 'dsd', 'dspeed', 'ocell', 'onx', 'ony', 'ostart', 'oitems', 'pcell', 'pnx', 'pny', 'prmax', 'collide', 'rcell', 'rnx', 'rny', 'rreach', 'own')
+    FIELDS = ('W', 'H', 'gx', 'gy', 'gr', 'loss', 'crange', 'thr', 'cinbound', 'ncell', 'ecell', 'inflate', 'fprob', 'fkind', 'limit', 'penalty', 'recall', 'aid_every', 'relay', 'conflicts', 'allocator', 'quiet', 'R', 'P', 'D', 'NO', 'enx', 'eny', 'gny', 'gnx', 'MCAP', 'root', 'w', 'norm', 'obs', 'bb', 'ptr', 'aidx', 'spd', 'cturn', 'sturn', 'rrad', 'rcapy', 'rcost', 'rng', 'caps', 'prad', 'pw', 'peff', 'pload', 'pbit', 'patience', 'dr', 'dwalk', 'dsd', 'dspeed', 'ocell', 'onx', 'ony', 'ostart', 'oitems', 'pcell', 'pnx', 'pny', 'prmax', 'collide', 'rcell', 'rnx', 'rny', 'rreach', 'preach', 'own')
 
 
 @structref.register
@@ -194,6 +195,7 @@ class Robots(structref.StructRefProxy):
         sp_ver: int64 (R,). Lying-parts version at its last look. Starts at ``-1``.
         heard_free: bool (R, P). Parts it keeps in mind as free to take. Starts at ``False``.
         heard_any: bool (R,). Whether it keeps any part in mind. Starts at ``False``.
+        heard_bits: uint64 (R, (P + 63) // 64). Parts it may keep in mind, 64 to a word: a bit set whenever heard_free is (a look at the words finds them without a look at every part). Starts at ``0``.
         taken_until: int64 (R, P). Step until which it believes each part taken by another (steps). Starts at ``0``.
         announced_at: int64 (R, P). Step at which it last announced each part (steps). Starts at ``NEVER``.
         st_time: int32 (R, NSTATE). Steps spent in each state (steps). Starts at ``0``.
@@ -208,11 +210,11 @@ class Robots(structref.StructRefProxy):
         vprio: float64 (KR, P). Each robot's own view of the parts' priorities (knowledge own). From ``sf[s, F_P0]``.
         vrem: bool (KR, P). Parts each robot believes still to deliver (knowledge own). Starts at ``True``.
         ndlv: int64 (KR,). Deliveries each robot knows of (knowledge own). Starts at ``0``.
-        mem_x: float64 (R, P). Where it believes each part it keeps in mind lies, x (units). Starts at ``0``.
-        mem_y: float64 (R, P). Where it believes each part it keeps in mind lies, y (units). Starts at ``0``.
+        mem_x: float64 (R, P). Where it believes each part it keeps in mind lies, x (units; read only where heard_free).
+        mem_y: float64 (R, P). Where it believes each part it keeps in mind lies, y (units; read only where heard_free).
     """
 
-    FIELDS = ('x', 'y', 'hx', 'hy', 'state', 'target', 'wx', 'wy', 'wp_until', 'best_d', 'best_t', 'fail_at', 'recover_at', 'vtile', 'vpool', 'vused', 'ecur', 'so_f', 'sp_f', 'sp_ver', 'heard_free', 'heard_any', 'taken_until', 'announced_at', 'st_time', 'search', 'wait_until', 'ostream', 'aim_x', 'aim_y', 'rgstart', 'rgitems', 'rgfill', 'vprio', 'vrem', 'ndlv', 'mem_x', 'mem_y')
+    FIELDS = ('x', 'y', 'hx', 'hy', 'state', 'target', 'wx', 'wy', 'wp_until', 'best_d', 'best_t', 'fail_at', 'recover_at', 'vtile', 'vpool', 'vused', 'ecur', 'so_f', 'sp_f', 'sp_ver', 'heard_free', 'heard_any', 'heard_bits', 'taken_until', 'announced_at', 'st_time', 'search', 'wait_until', 'ostream', 'aim_x', 'aim_y', 'rgstart', 'rgitems', 'rgfill', 'vprio', 'vrem', 'ndlv', 'mem_x', 'mem_y')
 
 
 @structref.register
@@ -277,8 +279,8 @@ structref.define_proxy(Bids, BidsType, list(Bids.FIELDS))
 
 
 class Parts(structref.StructRefProxy):
-    """The parts (P,), and scratch rebuilt each step: the parts binned on their grid and each part's
-    pushers in id order.
+    """The parts (P,), and scratch rebuilt each step: the parts binned on their grid, the parts binned
+    as bodies on the robots' grid, and each part's pushers in id order.
 
     Attributes:
         px: float64 (P,). Position, x (units). From ``pf[po:po + P, P_X]``.
@@ -298,13 +300,16 @@ class Parts(structref.StructRefProxy):
         gstart: int64 (PG + 1,). Parts binned on their grid: each cell's start in gitems. Starts at ``0``.
         gitems: int64 (P,). Parts binned on their grid: the parts of each cell. Starts at ``0``.
         gfill: int64 (PG + 1,). Parts binned on their grid: fill counters. Starts at ``0``.
+        bstart: int64 (RG + 1,). Parts not delivered, binned as bodies on the robots' grid: each cell's start in bitems. Starts at ``0``.
+        bitems: int64 (P,). Parts not delivered, binned as bodies on the robots' grid: the parts of each cell. Starts at ``0``.
+        bfill: int64 (RG + 1,). Parts binned as bodies: fill counters. Starts at ``0``.
         cand: int64 (P,). The candidates of one look. Starts at ``0``.
         pstart: int64 (P + 1,). Each part's pushers: its start in pitems. Starts at ``0``.
         pitems: int64 (max(R, 1),). Each part's pushers, in id order. Starts at ``0``.
         pfill: int64 (P + 1,). Each part's pushers: fill counters. Starts at ``0``.
     """
 
-    FIELDS = ('px', 'py', 'phx', 'phy', 'status', 'att_cap', 'att_n', 'aid_open', 'last_call', 'last_aid', 'prio', 'remaining', 'deliv', 'seen', 'gstart', 'gitems', 'gfill', 'cand', 'pstart', 'pitems', 'pfill')
+    FIELDS = ('px', 'py', 'phx', 'phy', 'status', 'att_cap', 'att_n', 'aid_open', 'last_call', 'last_aid', 'prio', 'remaining', 'deliv', 'seen', 'gstart', 'gitems', 'gfill', 'bstart', 'bitems', 'bfill', 'cand', 'pstart', 'pitems', 'pfill')
 
 
 @structref.register
@@ -376,8 +381,8 @@ class Comms(structref.StructRefProxy):
     (:func:`rescuebots.engine.phases.messages.neighbourhoods`).
 
     Attributes:
-        msg: float64 (2, MCAP, NMF). Message records (columns M_*). Starts at ``0``.
-        rec: uint64 (2, MCAP, NW). Each message's recipients, as bits. Starts at ``0``.
+        msg: float64 (2, MROOM, NMF). Message records (columns M_*); MROOM rows, grown up to MCAP as a step needs (phases.common.room). Starts at ``0``.
+        rec: uint64 (2, MROOM, NW). Each message's recipients, as bits (as many rows as msg). Starts at ``0``.
         nmsg: int64 (2,). Messages in each buffer. Starts at ``0``.
         grid: int64 (2,). The addressing grid's shape (nx, ny). Starts at ``0``.
         cellw: float64 (1,). Its cells' width (units; at least the range). Starts at ``0``.
@@ -717,6 +722,7 @@ def alloc_scen(R, P, D, root, obs, bb, ptr, aidx, ostart, oitems):
         0,
         0,
         0.0,
+        0.0,
         False,
     )
 
@@ -800,6 +806,7 @@ def alloc_robots(R, NT, NV, P, RG, KR):
         np.full(R, -1, dtype=np.int64),
         np.zeros((R, P), dtype=np.bool_),
         np.zeros(R, dtype=np.bool_),
+        np.zeros((R, (P + 63) // 64), dtype=np.uint64),
         np.zeros((R, P), dtype=np.int64),
         np.full((R, P), -(1 << 40), dtype=np.int64),
         np.zeros((R, NSTATE), dtype=np.int32),
@@ -814,8 +821,8 @@ def alloc_robots(R, NT, NV, P, RG, KR):
         np.zeros((KR, P), dtype=np.float64),
         np.ones((KR, P), dtype=np.bool_),
         np.zeros(KR, dtype=np.int64),
-        np.zeros((R, P), dtype=np.float64),
-        np.zeros((R, P), dtype=np.float64),
+        np.empty((R, P), dtype=np.float64),
+        np.empty((R, P), dtype=np.float64),
     )
 
 
@@ -872,7 +879,7 @@ def alloc_bids(R, NBOOK, Rk, T, Pk, L):
 
 
 @njit(cache=True)
-def alloc_parts(P, PG, R):
+def alloc_parts(P, PG, RG, R):
     """A new :class:`Parts` at its declared initial values (sizes by name; see the table)."""
     return Parts(
         np.zeros(P, dtype=np.float64),
@@ -892,6 +899,9 @@ def alloc_parts(P, PG, R):
         np.zeros(PG + 1, dtype=np.int64),
         np.zeros(P, dtype=np.int64),
         np.zeros(PG + 1, dtype=np.int64),
+        np.zeros(RG + 1, dtype=np.int64),
+        np.zeros(P, dtype=np.int64),
+        np.zeros(RG + 1, dtype=np.int64),
         np.zeros(P, dtype=np.int64),
         np.zeros(P + 1, dtype=np.int64),
         np.zeros(max(R, 1), dtype=np.int64),
@@ -953,11 +963,11 @@ def alloc_nav(K, GNY, GNX, NO, NFR, R, P, fields):
 
 
 @njit(cache=True)
-def alloc_comms(MCAP, NW, NCELL, R):
+def alloc_comms(MROOM, NW, NCELL, R):
     """A new :class:`Comms` at its declared initial values (sizes by name; see the table)."""
     return Comms(
-        np.zeros((2, MCAP, NMF), dtype=np.float64),
-        np.zeros((2, MCAP, NW), dtype=np.uint64),
+        np.zeros((2, MROOM, NMF), dtype=np.float64),
+        np.zeros((2, MROOM, NW), dtype=np.uint64),
         np.zeros(2, dtype=np.int64),
         np.zeros(2, dtype=np.int64),
         np.zeros(1, dtype=np.float64),
@@ -1160,6 +1170,7 @@ def copy_scen(a: Scen) -> Scen:
         a.rnx,
         a.rny,
         a.rreach,
+        a.preach,
         a.own,
     )
 
@@ -1190,6 +1201,7 @@ def copy_robots(a: Robots) -> Robots:
         a.sp_ver.copy(),
         a.heard_free.copy(),
         a.heard_any.copy(),
+        a.heard_bits.copy(),
         a.taken_until.copy(),
         a.announced_at.copy(),
         a.st_time.copy(),
@@ -1268,6 +1280,9 @@ def copy_parts(a: Parts) -> Parts:
         a.gstart.copy(),
         a.gitems.copy(),
         a.gfill.copy(),
+        a.bstart.copy(),
+        a.bitems.copy(),
+        a.bfill.copy(),
         a.cand.copy(),
         a.pstart.copy(),
         a.pitems.copy(),

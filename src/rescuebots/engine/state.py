@@ -152,7 +152,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
     Rk = R if L > 0 else 0
     bd = alloc_bids(R=R, NBOOK=min(R, BOOK) if flags & FLAG_BOOK else 0, Rk=Rk, T=P * n_slots_for(R) if L > 0 else 0,
                     Pk=P if L > 0 else 0, L=L)
-    pt = alloc_parts(P=P, PG=c.pnx * c.pny, R=R)
+    pt = alloc_parts(P=P, PG=c.pnx * c.pny, R=R, RG=c.rnx * c.rny)
     load_parts(pt, s, sf, si, rf, rcap, pf, pcap, df)
     dyn = alloc_dynamic(D=D)
     load_dynamic(dyn, s, sf, si, rf, rcap, pf, pcap, df)
@@ -166,7 +166,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
     NFR = R if c.own else P + 1
     nav = alloc_nav(K=K, GNY=c.gny, GNX=c.gnx, NO=NO, NFR=NFR, R=R, P=P,
                     fields=work[: NFR * c.gny * c.gnx].reshape((NFR, c.gny * c.gnx)))
-    cm = new_comms(c.crange, W, H, R, c.MCAP)
+    cm = new_comms(c.crange, W, H, R, min(c.MCAP, 4 * R + 2 * P + 16))  # the buffers grow to MCAP as needed (.phases.common.room)
     log = alloc_log(NEV=256 if trace else 1, ROWS=si[s, I_STEPS] + 1 if trace else 1, R=R, P=P, D=D, KM=K if trace else 1,
                     NOK=NO if trace else 0, RL=R if trace else 1, PL=P if trace else 1)
     log.on = trace
@@ -202,6 +202,7 @@ def derive(c: Scen, w: np.ndarray, decide: int, allocator: int, flags: int, own:
         vmax = max(vmax, c.spd[r])
         reach = max(reach, c.rng[r])
     c.rreach = max(vmax, 0.3 * (prmax + rrmax + 0.5)) + rrmax  # 0.5: transport.CONTACT
+    c.preach = vmax + prmax + 1e-6  # a part moves only with its pushers, never faster than the fastest
     rcell, rnx, rny = grid_shape(c.W, c.H, c.rreach + rrmax, c.R)
     c.rcell, c.rnx, c.rny = rcell, rnx, rny
     pcell, pnx, pny = grid_shape(c.W, c.H, reach + prmax, c.P)
@@ -246,13 +247,13 @@ def draw_faults(fail_at: np.ndarray, recover_at: np.ndarray, s: int, si: np.ndar
 
 
 @njit(cache=True, error_model="numpy")
-def new_comms(crange: float, W: float, H: float, R: int, MCAP: int) -> Comms:
-    """Empty message buffers for ``R`` robots, and the addressing grid for range ``crange`` in a
+def new_comms(crange: float, W: float, H: float, R: int, MROOM: int) -> Comms:
+    """Empty message buffers of ``MROOM`` records for ``R`` robots, and the addressing grid for range ``crange`` in a
     ``W`` x ``H`` world: cells at least the range wide, and no more than about 4 R of them."""
     cellw, nx, ny = 0.0, 0, 0
     if crange != np.inf:
         cellw, nx, ny = grid_shape(W, H, crange, R)
-    cm = alloc_comms(MCAP=MCAP, NW=(R + 63) // 64, NCELL=nx * ny if crange != np.inf else 1, R=R)
+    cm = alloc_comms(MROOM=MROOM, NW=(R + 63) // 64, NCELL=nx * ny if crange != np.inf else 1, R=R)
     cm.cellw[0] = cellw
     cm.grid[0] = nx
     cm.grid[1] = ny

@@ -64,6 +64,7 @@ from rescuebots.engine.phases.common import (
     prio,
     put,
     remember,
+    room,
     sent_as,
 )
 from rescuebots.engine.phases.navigation import crossing
@@ -227,6 +228,7 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, mb):
         ddy = pt.py[j] - y[r]
         c3 = cost(c.w[r], c.norm, hyp(ddx, ddy), c.spd[r], angle(rb.hx[r], rb.hy[r], ddx, ddy), c.pload[j], 0.0, c.rcost[r], 0.0, False)
         q = cm.nmsg[nb]
+        room(cm, q + 2, c.MCAP)
         need = c.pw[j] - pt.att_cap[j]
         put(cm.msg[nb, q], MSG_CALL, CALL_INBOUND, r, j, prio(r, j, c, rb, pt), need, t, pt.px[j], pt.py[j])
         q += 1

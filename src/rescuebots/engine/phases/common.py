@@ -267,12 +267,31 @@ def post_at(nb: int, kind: int, sub: int, sender: int, part: int, cost: float, c
         return False  # a policy that sends nothing (the oracle) needs no messages; a mute robot's transmitter is down
     sent = cm.nmsg[nb] < c.MCAP
     if sent:
+        room(cm, cm.nmsg[nb] + 1, c.MCAP)
         put(cm.msg[nb, cm.nmsg[nb]], kind, sub, sender, part, cost, cap, rnd, x, y)
         cm.nmsg[nb] += 1
         sent_as(kind, count)
     else:
         count[C_OVERFLOW] += 1
     return sent
+
+
+@njit(cache=True, error_model="numpy")
+def room(cm, n: int, cap: int) -> None:
+    """Make the message buffers hold at least ``n`` records each (at most ``cap``, the mission's
+    ``MCAP``): they start at the room a step needs without own knowledge and double, their records
+    kept, when a step needs more (with own knowledge a step may tell of every obstacle, MCAP grows
+    as robots times obstacles, and is seldom near full)."""
+    have = cm.msg.shape[1]
+    if n <= have:
+        return
+    rows = min(cap, max(n, 2 * have))
+    msg = np.zeros((2, rows, cm.msg.shape[2]), dtype=np.float64)
+    msg[:, :have] = cm.msg
+    rec = np.zeros((2, rows, cm.rec.shape[2]), dtype=np.uint64)
+    rec[:, :have] = cm.rec
+    cm.msg = msg
+    cm.rec = rec
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -296,6 +315,7 @@ def remember(r: int, j: int, x: float, y: float, rb) -> None:
     """Robot ``r`` keeps part ``j`` in mind as free, believed at (x, y) (where it saw it, or a call
     said it was), to go for it when free itself (MODEL.md 14)."""
     rb.heard_free[r, j] = True
+    rb.heard_bits[r, j >> 6] |= np.uint64(1) << np.uint64(j & 63)
     rb.heard_any[r] = True
     rb.mem_x[r, j] = x
     rb.mem_y[r, j] = y

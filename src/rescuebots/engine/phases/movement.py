@@ -55,6 +55,7 @@ from rescuebots.engine.phases.coverage import enter, visits
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
+    bin_bodies,
     blocked_move,
     los,
     reveal,
@@ -78,6 +79,30 @@ GIVE_UP = 300
 HIDDEN_PENALTY = 3
 
 
+@njit(cache=True, error_model="numpy")
+def _bit_index(low: np.uint64) -> int:
+    """The index (0-63) of the one bit set in ``low``."""
+    k = 0
+    if low >> np.uint64(32):
+        k += 32
+        low >>= np.uint64(32)
+    if low >> np.uint64(16):
+        k += 16
+        low >>= np.uint64(16)
+    if low >> np.uint64(8):
+        k += 8
+        low >>= np.uint64(8)
+    if low >> np.uint64(4):
+        k += 4
+        low >>= np.uint64(4)
+    if low >> np.uint64(2):
+        k += 2
+        low >>= np.uint64(2)
+    if low >> np.uint64(1):
+        k += 1
+    return k
+
+
 @njit(cache=True, error_model="numpy", inline="always")
 def search_target(r: int, t: int, c, rb, pt, nav):
     """Where searching robot ``r`` heads: a part it heard of, else its search waypoint.
@@ -91,16 +116,28 @@ def search_target(r: int, t: int, c, rb, pt, nav):
     mem = -1
     md = np.inf
     own = c.own
-    for j in range(c.P if rb.heard_any[r] else 0):
-        if rb.heard_free[r, j]:
+    bits = rb.heard_bits
+    # the parts it keeps in mind, in id order: those of heard_free, found by their words' bits (a bit
+    # whose part was forgotten elsewhere is cleared on the way)
+    for wd in range(bits.shape[1] if rb.heard_any[r] else 0):
+        word = bits[r, wd]
+        while word != 0:
+            low = word & (~word + np.uint64(1))  # the lowest bit set
+            word = bits[r, wd] & ~(low | (low - np.uint64(1)))  # the bits above it, read again: a part put in mind on the way counts
+            j = 64 * wd + _bit_index(low)
+            if not rb.heard_free[r, j]:
+                bits[r, wd] &= ~low
+                continue
             if (gone(r, j, c, rb, pt) if own else pt.status[j] != LYING) or rb.taken_until[r, j] > t:
                 rb.heard_free[r, j] = False
+                bits[r, wd] &= ~low
                 continue
             if own and hyp(pt.px[j] - x[r], pt.py[j] - y[r]) - c.prad[j] <= c.rng[r]:
                 # it sees the part itself, wherever it believed it: lying, it was sensed above and not
                 # taken; pushed by others, or delivered, it is not free: forget it either way
                 see_part(r, j, c, rb, pt)
                 rb.heard_free[r, j] = False
+                bits[r, wd] &= ~low
                 continue
             # where it believes the part lies (knowledge own), or where it lies
             dd = hyp(rb.mem_x[r, j] - x[r], rb.mem_y[r, j] - y[r]) if own else hyp(pt.px[j] - x[r], pt.py[j] - y[r])
@@ -333,7 +370,7 @@ def robots_act(pol, t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
         bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)
         sc[SC_BINNED] = sc[SC_LYINGVER] + 1
     if c.collide and c.rnx * c.rny > 1:
-        bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)  # bodies (large teams)
+        bin_bodies(c, rb, pt)  # bodies (large teams)
     # this step's order: the ids from a random first one, up or down (one draw a step): each robot is
     # first as often as any other, and of any two robots each acts first in half the steps
     u = uniform(rb.ostream) * 2 * c.R

@@ -18,13 +18,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.common import C_FIELDS, MOVING, MSG_MAP, PUSH, SC_CUR, SC_T, hyp, map_of, post_at
+from rescuebots.engine.phases.common import C_FIELDS, DELIVERED, MOVING, MSG_MAP, PUSH, SC_CUR, SC_T, hyp, map_of, post_at
 from rescuebots.model.geometry import (
     point_obstacle_distance,
     point_segment_distance,
     segment_obstacle_distance,
 )
-from rescuebots.engine.phases.spatial import block, cell_index
+from rescuebots.engine.phases.spatial import bin_points, bin_points_except, block, cell_index
 from rescuebots.model.grid import cell_of, field_ready, mark_obstacle
 
 #: Lookahead of field descent (cells).
@@ -300,6 +300,15 @@ def _meets(qx: float, qy: float, rs: float, x0: float, y0: float, x1: float, y1:
 
 
 @njit(cache=True, error_model="numpy")
+def bin_bodies(c, rb, pt) -> None:
+    """Bin the bodies for :func:`bodies_hit` at the start of a phase that moves them (large teams,
+    bodies on): the robots, and the parts not delivered (lying ones too: a part set off during the
+    phase is a body where it lies)."""
+    bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)
+    bin_points_except(pt.px, pt.py, c.P, pt.status, DELIVERED, c.rcell, c.rnx, c.rny, pt.bstart, pt.bitems, pt.bfill)
+
+
+@njit(cache=True, error_model="numpy")
 def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, own: int, c, rb, pt) -> bool:
     """Whether a disc of radius ``rad`` moving from (x0, y0) to (x1, y1) touches another body at any
     point of the move (MODEL.md 2; the paper: robots transporting parts become obstacles themselves):
@@ -344,9 +353,23 @@ def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, 
     px = pt.px
     py = pt.py
     prad = c.prad
-    for k in range(c.P):
-        if k != own and status[k] == MOVING and _meets(px[k], py[k], rad + prad[k], x0, y0, x1, y1, reach):
-            return True
+    if c.rnx * c.rny == 1:  # one cell (small teams): every part
+        for k in range(c.P):
+            if k != own and status[k] == MOVING and _meets(px[k], py[k], rad + prad[k], x0, y0, x1, y1, reach):
+                return True
+        return False
+    # the parts binned as bodies (this phase) within reach of the move: a part moves only with its
+    # pushers, by at most c.preach less its radius since
+    gx0, gx1, gy0, gy1 = block(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (reach - rad) + rad + c.preach, c.rcell, c.rnx, c.rny)
+    start = pt.bstart
+    items = pt.bitems
+    for gy in range(gy0, gy1 + 1):
+        for gx in range(gx0, gx1 + 1):
+            g = gy * c.rnx + gx
+            for e in range(start[g], start[g + 1]):
+                k = items[e]
+                if k != own and status[k] == MOVING and _meets(px[k], py[k], rad + prad[k], x0, y0, x1, y1, reach):
+                    return True
     return False
 
 

@@ -76,6 +76,25 @@ def bin_points(x: np.ndarray, y: np.ndarray, n: int, cell: float, nx: int, ny: i
 
 
 @njit(cache=True, error_model="numpy")
+def bin_points_except(x: np.ndarray, y: np.ndarray, n: int, tag: np.ndarray, skip: int, cell: float, nx: int, ny: int,
+                      start: np.ndarray, items: np.ndarray, fill: np.ndarray) -> None:
+    """:func:`bin_points` for the points ``i`` whose ``tag[i]`` is not ``skip`` (the others are left out)."""
+    nc = nx * ny
+    start[: nc + 1] = 0
+    for i in range(n):
+        if tag[i] != skip:
+            start[cell_index(y[i], cell, ny) * nx + cell_index(x[i], cell, nx) + 1] += 1
+    for k in range(nc):
+        start[k + 1] += start[k]
+    fill[:nc] = start[:nc]
+    for i in range(n):
+        if tag[i] != skip:
+            k = cell_index(y[i], cell, ny) * nx + cell_index(x[i], cell, nx)
+            items[fill[k]] = i
+            fill[k] += 1
+
+
+@njit(cache=True, error_model="numpy")
 def bin_boxes(bb: np.ndarray, cell: float, nx: int, ny: int):
     """Bin boxes (n, 4) [x0, y0, x1, y1] into every cell they overlap; returns ``(start, items)``."""
     nc = nx * ny

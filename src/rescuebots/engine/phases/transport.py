@@ -54,12 +54,12 @@ from rescuebots.engine.phases.common import (
 from rescuebots.engine.phases.navigation import (
     SLIDE_C,
     SLIDE_S,
+    bin_bodies,
     blocked_move,
     reveal,
     steer,
     turn_toward,
 )
-from rescuebots.engine.phases.spatial import bin_points
 from rescuebots.engine.rng import STREAM_PATIENCE, draw
 from rescuebots.model.taskgraph import deliver
 
@@ -273,7 +273,7 @@ def parts_move(t: int, nb: int, c, rb, pt, dyn, nav, cm, mb, log):
     count = mb.count
     pushers(c, rb, pt)
     if c.collide and c.rnx * c.rny > 1 and pt.pstart[c.P] > 0:
-        bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)  # bodies (large teams)
+        bin_bodies(c, rb, pt)  # bodies (large teams)
     start = pt.pstart
     items = pt.pitems
     for j in range(c.P):
