@@ -1,8 +1,7 @@
-"""Shared fixtures: small scenarios built for one behaviour each."""
+"""Shared fixtures (the scenarios and checks several test modules share live in tests/helpers.py)."""
 
 from __future__ import annotations
 
-import copy
 import os
 from typing import Any
 
@@ -15,6 +14,7 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 from rescuebots.model.io import scenario_from_data
+from tests.helpers import base_data
 
 #: Runs before every other test: on a fresh machine it compiles the engine into the shared cache.
 FIRST = "tests/cli/test_first_run.py::test_the_first_run_says_it_compiles_and_a_later_run_does_not"
@@ -23,19 +23,6 @@ FIRST = "tests/cli/test_first_run.py::test_the_first_run_says_it_compiles_and_a_
 def pytest_collection_modifyitems(session, config, items):  # noqa: ANN001, ARG001
     """Put the first-run test first (it pays for the session's one compilation of the engine)."""
     items.sort(key=lambda item: item.nodeid != FIRST)
-
-
-def base_data(**over: Any) -> dict[str, Any]:
-    """A minimal valid scenario as plain data: one pusher, one part, goal at the right."""
-    d: dict[str, Any] = {
-        "name": "t",
-        "goal": {"position": [80.0, 50.0], "radius": 5.0},
-        "robots": [{"id": "a", "position": [20.0, 50.0], "heading": 0.0, "speed": 1.0, "capabilities": ["push"], "capacity": 2.0}],
-        "parts": [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "effort": 1.0, "capability": "push"}],
-        "communication": {"loss": 0.0},
-    }
-    d.update(copy.deepcopy(over))
-    return d
 
 
 @pytest.fixture

@@ -1,13 +1,18 @@
-"""Checks shared by the tests: the model's invariants on a traced mission, vectorised."""
+"""What the tests share: the model's invariants on a traced mission (vectorised), the small scenarios
+built for one behaviour each that several modules use, and the checks of killed and resumed runs."""
 
 from __future__ import annotations
 
+import copy
 import math
+from typing import Any
 
 import numpy as np
 
 from rescuebots.engine import kernel as K
+from rescuebots.cli.main import main
 from rescuebots.model.geometry import pack_obstacles
+from rescuebots.model.io import scenario_from_data
 from rescuebots.model.taskgraph import TaskGraph
 
 
@@ -128,3 +133,78 @@ def check_killed_run_resumes(cmd: list[str], tmp_path, table: str, after: int, t
     assert again.returncode == 0, again.stderr
     for f in files:
         assert (tmp_path / "killed" / f).read_text() == (tmp_path / "whole" / f).read_text(), f
+
+
+# Scenarios and checks shared by several test modules (one home for each).
+
+
+def base_data(**over: Any) -> dict[str, Any]:
+    """A minimal valid scenario as plain data: one pusher, one part, goal at the right."""
+    d: dict[str, Any] = {
+        "name": "t",
+        "goal": {"position": [80.0, 50.0], "radius": 5.0},
+        "robots": [{"id": "a", "position": [20.0, 50.0], "heading": 0.0, "speed": 1.0, "capabilities": ["push"], "capacity": 2.0}],
+        "parts": [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "effort": 1.0, "capability": "push"}],
+        "communication": {"loss": 0.0},
+    }
+    d.update(copy.deepcopy(over))
+    return d
+
+
+def events(res, kind):
+    return [e for e in res.trace.events if int(e[1]) == kind]
+
+
+def heavy_scenario(loss: float, step_limit: int = 800):
+    d = base_data()
+    d["parts"][0]["weight"] = 5.0
+    d["robots"][0]["capacity"] = 3.0
+    d["robots"].append({"id": "b", "position": [10.0, 90.0], "capabilities": ["push"], "capacity": 3.0, "detection_range": 0.0})
+    d["communication"] = {"loss": loss}
+    d["limits"] = {"step_limit": step_limit}
+    return scenario_from_data(d, "heavy")
+
+
+def incapable_finder(weights_far_wins: bool, loss: float = 0.0, step_limit: int = 5000):
+    d = base_data()
+    d["parts"][0]["capability"] = "grip"
+    d["robots"] += [
+        {"id": "far", "position": [10.0, 90.0], "capabilities": ["grip"], "capacity": 2.0, "detection_range": 0.0},
+        {"id": "near", "position": [45.0, 60.0], "capabilities": ["grip"], "capacity": 2.0, "detection_range": 0.0},
+    ]
+    d["communication"] = {"loss": loss}
+    d["limits"] = {"step_limit": step_limit}
+    return scenario_from_data(d, "incapable")
+
+
+def two_heavy_parts(patience, *, step_limit: int = 5000, mirrored: bool = True):
+    """Two robots of capacity 1, each beside a part of weight 2 it finds at once, far from the
+    other: each waits at its part for a helper who is waiting too (the paper's protocol deadlocks).
+    Mirrored about x = 50, so that the two robots would also leave their parts in step."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0}
+    d["goal"] = {"position": [50.0, 90.0], "radius": 5.0}
+    d["robots"] = [
+        {"id": "a", "position": [10.0, 20.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
+        {"id": "b", "position": [90.0, 20.0], "heading": np.pi, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
+    ]
+    d["parts"] = [
+        {"id": "p", "position": [14.0, 20.0], "radius": 1.0, "weight": 2.0, "capability": "push"},
+        {"id": "q", "position": [86.0 if mirrored else 80.0, 20.0], "radius": 1.0, "weight": 2.0, "capability": "push"},
+    ]
+    d["protocol"] = {"wait_patience": patience}
+    d["limits"] = {"step_limit": step_limit}
+    return scenario_from_data(d, "deadlock")
+
+
+def refused(capsys, argv, *needles):
+    assert main(argv) == 2, argv
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    for n in needles:
+        assert n in err, (n, err)
+    return err
+
+
+TINY_PRESET = ("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\nmax_generations: 2\n"
+               "final_trials: 4\nchunk_trials: 4\n")

@@ -106,7 +106,7 @@ def _has_evaluations(path) -> bool:
 
 
 def test_reading_a_store_on_read_only_media_works(db, ro_disk, tmp_path, capsys):
-    from tests.cli.test_outputs import TINY_PRESET
+    from tests.helpers import TINY_PRESET
 
     preset = tmp_path / "tiny.yaml"
     preset.write_text(TINY_PRESET)

@@ -9,9 +9,7 @@ import shutil
 import pytest
 
 from rescuebots.cli.main import main
-
-TINY_PRESET = ("base: quick\nregime: extended\ntest_suites: []\ndecisions: 0\nga_runs: 1\npopulation: 4\nmax_generations: 2\n"
-               "final_trials: 4\nchunk_trials: 4\n")
+from tests.helpers import TINY_PRESET
 
 
 def digest(folder):

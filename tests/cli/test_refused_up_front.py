@@ -14,7 +14,7 @@ import sys
 import pytest
 
 from rescuebots.cli.main import main
-from tests.cli.test_values import refused
+from tests.helpers import refused
 
 EXPERIMENTS = {
     "reproduce": ["reproduce", "--preset", "quick"],

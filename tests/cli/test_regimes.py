@@ -13,8 +13,7 @@ import pytest
 
 from rescuebots.cli.main import main
 from rescuebots.model.io import save_scenario, scenario_from_data
-from tests.cli.test_values import refused
-from tests.conftest import base_data
+from tests.helpers import base_data, refused
 
 LEGACY_NOTE = "recorded before regimes were named"
 

@@ -5,15 +5,7 @@ from __future__ import annotations
 import pytest
 
 from rescuebots.cli.main import main
-
-
-def refused(capsys, argv, *needles):
-    assert main(argv) == 2, argv
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "Traceback" not in err, err
-    for n in needles:
-        assert n in err, (n, err)
-    return err
+from tests.helpers import refused
 
 
 @pytest.mark.parametrize("argv", [

@@ -14,8 +14,7 @@ from rescuebots.engine.check import result_digest
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario
-from tests.conftest import base_data
-from tests.engine.test_behaviour import events, heavy_scenario, incapable_finder
+from tests.helpers import base_data, events, heavy_scenario, incapable_finder
 
 INTUITIVE = load_weights("intuitive")
 

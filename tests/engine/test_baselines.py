@@ -13,8 +13,7 @@ from rescuebots.engine.api import evaluate, run_mission
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario
-from tests.conftest import base_data
-from tests.engine.test_behaviour import events, heavy_scenario, incapable_finder
+from tests.helpers import base_data, events, heavy_scenario, incapable_finder
 
 INTUITIVE = load_weights("intuitive")
 BASELINES = ("auction", "oracle")

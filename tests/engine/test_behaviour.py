@@ -12,13 +12,9 @@ from rescuebots.engine.api import run_mission
 from rescuebots.model.cost import eq3, normalisation
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
-from tests.conftest import base_data
+from tests.helpers import base_data, events, heavy_scenario, incapable_finder
 
 INTUITIVE = load_weights("intuitive")
-
-
-def events(res, kind):
-    return [e for e in res.trace.events if int(e[1]) == kind]
 
 
 def test_lone_robot_pushes_one_part_straight_to_the_goal_in_the_predicted_steps():
@@ -42,16 +38,6 @@ def test_push_speed_follows_capacity_over_weight_times_effort():
     assert abs(res.steps - expected) <= 2, res.steps
 
 
-def heavy_scenario(loss: float, step_limit: int = 800):
-    d = base_data()
-    d["parts"][0]["weight"] = 5.0
-    d["robots"][0]["capacity"] = 3.0
-    d["robots"].append({"id": "b", "position": [10.0, 90.0], "capabilities": ["push"], "capacity": 3.0, "detection_range": 0.0})
-    d["communication"] = {"loss": loss}
-    d["limits"] = {"step_limit": step_limit}
-    return scenario_from_data(d, "heavy")
-
-
 def test_a_part_too_heavy_for_one_robot_is_delivered_by_two_together():
     res = run_mission(heavy_scenario(0.0), INTUITIVE, trace=True)
     assert res.completed
@@ -67,18 +53,6 @@ def test_a_part_too_heavy_for_one_robot_is_delivered_by_two_together():
     assert moved[-1] == last
     assert np.all(np.isin(moved[:-1], both))
     assert events(res, K.EV_DELIVER)[0][4] == 6.0  # delivered with both capacities
-
-
-def incapable_finder(weights_far_wins: bool, loss: float = 0.0, step_limit: int = 5000):
-    d = base_data()
-    d["parts"][0]["capability"] = "grip"
-    d["robots"] += [
-        {"id": "far", "position": [10.0, 90.0], "capabilities": ["grip"], "capacity": 2.0, "detection_range": 0.0},
-        {"id": "near", "position": [45.0, 60.0], "capabilities": ["grip"], "capacity": 2.0, "detection_range": 0.0},
-    ]
-    d["communication"] = {"loss": loss}
-    d["limits"] = {"step_limit": step_limit}
-    return scenario_from_data(d, "incapable")
 
 
 @pytest.mark.parametrize("far_wins", [False, True])

@@ -12,7 +12,7 @@ from rescuebots.errors import RescueError
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_suite
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 W = load_weights("intuitive")
 

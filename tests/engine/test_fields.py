@@ -16,7 +16,7 @@ from rescuebots.engine.stepping import SteppedMission
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 INTUITIVE = load_weights("intuitive")
 

@@ -14,7 +14,7 @@ from rescuebots.engine.phases.common import M_COST, M_FROM, M_KIND, M_PART, M_RO
 from rescuebots.engine.stepping import SteppedMission
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 INTUITIVE = load_weights("intuitive")
 

@@ -10,30 +10,9 @@ from rescuebots.engine.api import evaluate, failure_codes, run_mission
 from rescuebots.model.cost import normalisation
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
-from tests.conftest import base_data
-from tests.engine.test_behaviour import events
+from tests.helpers import base_data, events, two_heavy_parts
 
 INTUITIVE = load_weights("intuitive")
-
-
-def two_heavy_parts(patience, *, step_limit: int = 5000, mirrored: bool = True):
-    """Two robots of capacity 1, each beside a part of weight 2 it finds at once, far from the
-    other: each waits at its part for a helper who is waiting too (the paper's protocol deadlocks).
-    Mirrored about x = 50, so that the two robots would also leave their parts in step."""
-    d = base_data()
-    d["world"] = {"width": 100.0, "height": 100.0}
-    d["goal"] = {"position": [50.0, 90.0], "radius": 5.0}
-    d["robots"] = [
-        {"id": "a", "position": [10.0, 20.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
-        {"id": "b", "position": [90.0, 20.0], "heading": np.pi, "capabilities": ["push"], "capacity": 1.0, "detection_range": 6.0},
-    ]
-    d["parts"] = [
-        {"id": "p", "position": [14.0, 20.0], "radius": 1.0, "weight": 2.0, "capability": "push"},
-        {"id": "q", "position": [86.0 if mirrored else 80.0, 20.0], "radius": 1.0, "weight": 2.0, "capability": "push"},
-    ]
-    d["protocol"] = {"wait_patience": patience}
-    d["limits"] = {"step_limit": step_limit}
-    return scenario_from_data(d, "deadlock")
 
 
 def test_the_papers_protocol_deadlocks_and_says_so():
@@ -259,7 +238,6 @@ def test_the_swept_box_test_equals_the_exact_segment_distance():
         if abs(d - rad) < 1e-9:
             continue  # on the boundary either answer is right
         assert capsule_meets_box(x0, y0, x1, y1, rad, ax, ay, bx, by) == (d < rad), (x0, y0, x1, y1, rad, ax, ay, bx, by, d)
-
 
 
 def test_a_helper_heads_for_the_announced_position_and_finds_the_part_moved_from_it():

@@ -17,7 +17,7 @@ from rescuebots.engine.phases.navigation import bin_bodies, bodies_hit, crossing
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.scenario import MAX_ROBOTS
 from rescuebots.model.weights import load_weights
-from tests.engine.test_behaviour import events
+from tests.helpers import events
 
 W = load_weights("intuitive")
 N = 70  # beyond one 64-bit word of recipients

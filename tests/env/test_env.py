@@ -71,7 +71,7 @@ def test_the_result_of_an_environment_is_run_missions_result():
 
 def test_the_regime_is_applied_to_the_scenarios_and_its_missions_are_run_missions_under_it():
     from rescuebots.scenarios.regimes import get_regime
-    from tests.engine.test_second_edition import two_heavy_parts
+    from tests.helpers import two_heavy_parts
 
     sc = two_heavy_parts(100, step_limit=1500)  # with patience the robots give up waiting; in the paper regime, a deadlock
     assert BatchedRescueEnv([sc]).regime == "extended" and BatchedRescueEnv([sc]).scenarios == [sc]

@@ -17,7 +17,7 @@ from rescuebots.errors import RescueError
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.scenario import MAX_CAPABILITIES
 from reliability.attacks import beyond, bounds, full_data
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 
 CASES = [(p, kw, lim, kind) for p, kw, lim, kind in bounds()]

@@ -11,7 +11,7 @@ from rescuebots.errors import RescueError
 from rescuebots.model.cost import TERMS, eq2, eq3, normalisation
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import NAMED, as_mapping, as_vector, load_weights
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 
 def test_term_order_and_named_sets_match_the_paper():

@@ -8,7 +8,7 @@ import pytest
 
 from rescuebots.errors import RescueError
 from rescuebots.model.io import dump_scenario, load_scenario, parse_text, scenario_from_data, scenario_schema
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 
 def refused(data, source="bad.yaml"):

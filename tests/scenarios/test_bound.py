@@ -15,7 +15,7 @@ from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.bound import CONTACT, RESEAT, mission_bound, part_speed_bound, reach_speeds, suite_bounds
 from rescuebots.scenarios.library import HELD_OUT, load_named_scenario, load_suite
 from rescuebots.scenarios.regimes import get_regime
-from tests.conftest import base_data
+from tests.helpers import base_data
 
 TRACED = ["cart", "smoke-00", "smoke-02", "paper50-03", "paper50-12", "test50-43"]
 

@@ -103,7 +103,7 @@ def test_a_folder_whose_files_share_a_scenario_name_is_refused_naming_both(tmp_p
     import pytest
 
     from rescuebots.errors import RescueError
-    from tests.conftest import base_data
+    from tests.helpers import base_data
 
     (tmp_path / "a.yaml").write_text(json.dumps(base_data(name="same")))
     (tmp_path / "b.json").write_text(json.dumps(base_data(name="other")))
