@@ -30,7 +30,7 @@ def listing(folder):
 
 def deadlock_file(tmp_path, patience=100):
     """Two robots of capacity 1, each at a part of weight 2 far from the other (as in
-    tests/engine/test_second_edition.py): with patience they give up waiting and the mission ends;
+    tests/engine/phases/test_outcome.py): with patience they give up waiting and the mission ends;
     waiting for ever (the paper regime) they deadlock."""
     d = base_data()
     d["name"] = "two-heavy"

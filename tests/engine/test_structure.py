@@ -41,3 +41,19 @@ def test_no_engine_function_is_over_100_lines():
 def test_no_engine_function_takes_more_than_12_parameters():
     wide = sorted((n, name) for name, _, n in _functions() if n > MAX_PARAMETERS)
     assert not wide, f"group these arguments into a record or the mission's handle (parameters, function): {wide}"
+
+
+def test_the_engine_tests_mirror_the_engine():
+    """Each shipped policy's module has its test file in tests/engine/allocators/ (the driven policy, which
+    defines no hook, is tested through the learning environment), and each test file in
+    tests/engine/phases/ names a rule of the phases (no file of loose ends)."""
+    from rescuebots.engine.allocators.registry import policies
+
+    here = Path(__file__).parent
+    modules = {p.module.rsplit(".", 1)[1] for p in policies() if p.listed}
+    assert modules == {"immune", "greedy", "auction", "oracle", "cbba"}
+    missing = sorted(m for m in modules if not (here / "allocators" / f"test_{m}.py").exists())
+    assert not missing, f"no test file for the policies: {missing}"
+    phases = {p.stem for p in (SRC / "engine" / "phases").glob("*.py")}
+    for p in (here / "phases").glob("test_*.py"):
+        assert p.stem[5:] in phases | {"knowledge"}, f"{p.name} names no phase module (engine/phases/)"

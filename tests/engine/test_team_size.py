@@ -13,6 +13,7 @@ from numba import njit
 
 from rescuebots.engine import kernel as K
 from rescuebots.engine.api import run_mission
+from rescuebots.engine.phases.common import MOVING
 from rescuebots.engine.phases.navigation import bin_bodies, bodies_hit, crossing
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.scenario import MAX_ROBOTS
@@ -154,7 +155,7 @@ def _moving(m) -> np.ndarray:
     """The parts moving, and where: rows [part, x, y]."""
     rows = []
     for j in range(m.c.P):
-        if m.pt.status[j] == 1:
+        if m.pt.status[j] == MOVING:
             rows.append((float(j), m.pt.px[j], m.pt.py[j]))
     out = np.zeros((len(rows), 3))
     for i in range(len(rows)):

@@ -241,43 +241,66 @@ own view of the task graph (KR = R; KR = 0 otherwise).""", [
     ("mem_y", "f8", "R, P", EMPTY, "where it believes each part it keeps in mind lies, y (units; read only where heard_free)"),
 ])
 
-BIDS = _group("Bids", """The allocation policies' state, in groups by owner: the immune protocol's bids (R,), the
-auction's books (R, BOOK: at most ``BOOK`` bids each), the oracle's last signature, CBBA's tables
-(:mod:`rescuebots.engine.allocators.cbba`; per robot and task Rk x T, T = P x slots; per robot and
-part Rk x Pk; bundles and paths Rk x L), and the orders given from outside
-(:mod:`rescuebots.env`). A policy's arrays are empty (size 0) under the others; CBBA's knowledge
-(``cb_known``, ``cb_kx``, ``cb_ky``, ``cb_dirty``) is kept too in a mission driven from outside.""", [
-    ("part", "i8", "R", -1, "immune: the part of its bid (-1: none)"),
-    ("cost", "f8", "R", 0, "immune: its bid's cost (equation 1 or 3)"),
-    ("round", "i8", "R", 0, "immune: the call's round it bids in"),
-    ("need", "f8", "R", 0, "immune: the capacity the call needs (weight units)"),
-    ("better", "f8", "R", 0, "immune: capacity of better bids heard (weight units)"),
-    ("origin", "i8", "R", 0, "immune: the decision the bid comes from"),
+BIDS = _group("Bids", """The bid each robot holds or works on (R,): the immune protocol's and the auction's bids, and the
+part greedy's robots chose; shared by the policies that bid, and cleared by any that takes a robot off its
+part (a fault, an order).""", [
+    ("part", "i8", "R", -1, "the part of its bid (-1: none)"),
+    ("cost", "f8", "R", 0, "its bid's cost (equation 1 or 3)"),
+    ("round", "i8", "R", 0, "the call's round it bids in"),
     ("x", "f8", "R", 0, "where the call said the part was, x (units)"),
     ("y", "f8", "R", 0, "where the call said the part was, y (units)"),
-    ("seller", "i8", "R", -1, "auction: who called the part it bids for (-1: none)"),
-    ("sent", "b1", "R", False, "auction: whether its bid has gone"),
-    ("book_part", "i8", "R", -1, "auction: the part each auctioneer auctions (-1: none)"),
-    ("book_round", "i8", "R", 0, "auction: its round"),
-    ("book_n", "i8", "R", 0, "auction: bids in its book"),
-    ("book_who", "i8", "R, NBOOK", 0, "auction: the bidders in its book"),
-    ("book_cost", "f8", "R, NBOOK", 0, "auction: their costs"),
-    ("book_cap", "f8", "R, NBOOK", 0, "auction: their capacities (weight units)"),
-    ("osig", "i8", "4", -1, "oracle: the signature of the situation it last solved"),
-    ("cb_y", "f8", "Rk, T", 0, "CBBA: the winning bid each robot believes, per task"),
-    ("cb_z", "i8", "Rk, T", -1, "CBBA: the winner each robot believes, per task (-1: none)"),
-    ("cb_tau", "i8", "Rk, T", 0, "CBBA: step of the news (steps)"),
-    ("cb_wcap", "f8", "Rk, T", 0, "CBBA: the winner's capacity (weight units)"),
-    ("cb_changed", "b1", "Rk, T", False, "CBBA: whether to broadcast the entry"),
-    ("cb_known", "b1", "Rk, Pk", False, "CBBA (and driven missions): parts each robot knows of"),
-    ("cb_kx", "f8", "Rk, Pk", 0, "CBBA (and driven missions): where it knows each part to be, x (units)"),
-    ("cb_ky", "f8", "Rk, Pk", 0, "CBBA (and driven missions): where it knows each part to be, y (units)"),
-    ("cb_bundle", "i8", "Rk, L", 0, "CBBA: each robot's bundle of tasks"),
-    ("cb_nb", "i8", "Rk", 0, "CBBA: its bundle's length"),
-    ("cb_path", "i8", "Rk, L", 0, "CBBA: its path (the bundle in order of execution)"),
-    ("cb_np", "i8", "Rk", 0, "CBBA: its path's length"),
-    ("cb_dirty", "b1", "Rk", False, "CBBA (and driven missions): whether to build its bundle anew"),
-    ("order", "i8", "R", "NO_ORDER", "driven missions: the order for the next step (NO_ORDER, ORDER_SEARCH or a part)"),
+])
+
+IMMUNE = _group("Immune", """The immune protocol's own state (R,), beside its bid (:mod:`rescuebots.engine.allocators.immune`;
+empty under the other policies).""", [
+    ("need", "f8", "RI", 0, "the capacity the call it bids on needs (weight units)"),
+    ("better", "f8", "RI", 0, "capacity of better bids heard (weight units)"),
+    ("origin", "i8", "RI", 0, "the decision the bid comes from"),
+])
+
+AUCTION = _group("Auction", """The auction's own state (:mod:`rescuebots.engine.allocators.auction`; empty under the other
+policies): each bidder's seller (R,), and each auctioneer's book (R, NBOOK: at most ``BOOK`` bids).""", [
+    ("seller", "i8", "RA", -1, "who called the part it bids for (-1: none)"),
+    ("sent", "b1", "RA", False, "whether its bid has gone"),
+    ("book_part", "i8", "RA", -1, "the part each auctioneer auctions (-1: none)"),
+    ("book_round", "i8", "RA", 0, "its round"),
+    ("book_n", "i8", "RA", 0, "bids in its book"),
+    ("book_who", "i8", "RA, NBOOK", 0, "the bidders in its book"),
+    ("book_cost", "f8", "RA, NBOOK", 0, "their costs"),
+    ("book_cap", "f8", "RA, NBOOK", 0, "their capacities (weight units)"),
+])
+
+ORACLE = _group("Oracle", """The oracle's own state (:mod:`rescuebots.engine.allocators.oracle`; empty under the other
+policies).""", [
+    ("sig", "i8", "NSIG", -1, "the signature of the situation it last solved"),
+])
+
+CBBA = _group("Cbba", """CBBA's tables (:mod:`rescuebots.engine.allocators.cbba`; empty under the other policies): per robot
+and task (Rk, T; T = P x slots), and each robot's bundle and path (Rk, L). What each robot knows of
+the parts is :class:`Known`.""", [
+    ("y", "f8", "Rk, T", 0, "the winning bid each robot believes, per task"),
+    ("z", "i8", "Rk, T", -1, "the winner each robot believes, per task (-1: none)"),
+    ("tau", "i8", "Rk, T", 0, "step of the news (steps)"),
+    ("wcap", "f8", "Rk, T", 0, "the winner's capacity (weight units)"),
+    ("changed", "b1", "Rk, T", False, "whether to broadcast the entry"),
+    ("bundle", "i8", "Rk, L", 0, "each robot's bundle of tasks"),
+    ("nbundle", "i8", "Rk", 0, "its bundle's length"),
+    ("path", "i8", "Rk, L", 0, "its path (the bundle in order of execution)"),
+    ("npath", "i8", "Rk", 0, "its path's length"),
+])
+
+KNOWN = _group("Known", """What each robot knows of the parts (RK, PK), for the policies that keep it: CBBA's robots, and
+those of a mission driven from outside (:mod:`rescuebots.env`); empty under the other policies. A
+robot learns of a part it senses lying or hears called (:func:`rescuebots.engine.allocators.cbba.learn`).""", [
+    ("known", "b1", "RK, PK", False, "parts each robot knows of"),
+    ("x", "f8", "RK, PK", 0, "where it knows each part to be, x (units)"),
+    ("y", "f8", "RK, PK", 0, "where it knows each part to be, y (units)"),
+    ("dirty", "b1", "RK", False, "whether what it knows changed since its bundle was built (CBBA builds it anew)"),
+])
+
+ORDERS = _group("Orders", """The orders given from outside (:mod:`rescuebots.env`) to the robots of a driven mission, carried
+out at the next step (:func:`rescuebots.engine.phases.allocation.obey`); empty under the other policies.""", [
+    ("order", "i8", "RO", "NO_ORDER", "the order for the next step (NO_ORDER, ORDER_SEARCH or a part)"),
 ])
 
 PARTS = _group("Parts", """The parts (P,), and scratch rebuilt each step: the parts binned on their grid, the parts binned
@@ -369,7 +392,13 @@ MISSION = _group("Mission", """One mission between two steps: the records above,
 :mod:`rescuebots.engine.phases.common`), the counters and the fault stream.""", [
     ("c", "rec", "Scen", GIVEN, "the constants"),
     ("rb", "rec", "Robots", GIVEN, "the robots"),
-    ("bd", "rec", "Bids", GIVEN, "the allocation policies' state"),
+    ("bd", "rec", "Bids", GIVEN, "the robots' bids"),
+    ("immune", "rec", "Immune", GIVEN, "the immune protocol's own state"),
+    ("auction", "rec", "Auction", GIVEN, "the auction's own state"),
+    ("oracle", "rec", "Oracle", GIVEN, "the oracle's own state"),
+    ("cbba", "rec", "Cbba", GIVEN, "CBBA's tables"),
+    ("known", "rec", "Known", GIVEN, "what each robot knows of the parts"),
+    ("orders", "rec", "Orders", GIVEN, "the orders given from outside"),
     ("pt", "rec", "Parts", GIVEN, "the parts"),
     ("dyn", "rec", "Dynamic", GIVEN, "the moving obstacles"),
     ("nav", "rec", "Nav", GIVEN, "navigation"),
@@ -456,7 +485,7 @@ ENV_OUT = _group("EnvOut", """What one batch step of a learning environment retu
 ])
 
 #: Every record of a mission, in the order the generated module declares them.
-GROUPS: tuple[Group, ...] = (SCEN, ROBOTS, BIDS, PARTS, DYNAMIC, NAV, COMMS, LOG, MISSION)
+GROUPS: tuple[Group, ...] = (SCEN, ROBOTS, BIDS, IMMUNE, AUCTION, ORACLE, CBBA, KNOWN, ORDERS, PARTS, DYNAMIC, NAV, COMMS, LOG, MISSION)
 #: Records that carry a batch's inputs and outputs into compiled code (allocated, never copied).
 CARRIERS: tuple[Group, ...] = (SUITE, BATCH, OUTPUTS, ENV_CONFIG, ENV_SCRATCH, ENV_OBS, ENV_OUT)
 

@@ -69,7 +69,7 @@ def advance(m, k: int, pol) -> None:
         cur = nb
         sc[SC_CUR] = cur
         if log.on:
-            record(t, c, rb, bd, pt, dyn, nav, log)
+            record(t, c, rb, b.known, pt, dyn, nav, log)
     if t >= c.limit and sc[SC_DONE] < c.P:
         outcome(c, rb, pt, count)
 

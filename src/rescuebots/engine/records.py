@@ -226,48 +226,19 @@ structref.define_proxy(Robots, RobotsType, list(Robots.FIELDS))
 
 
 class Bids(structref.StructRefProxy):
-    """The allocation policies' state, in groups by owner: the immune protocol's bids (R,), the
-    auction's books (R, BOOK: at most ``BOOK`` bids each), the oracle's last signature, CBBA's tables
-    (:mod:`rescuebots.engine.allocators.cbba`; per robot and task Rk x T, T = P x slots; per robot and
-    part Rk x Pk; bundles and paths Rk x L), and the orders given from outside
-    (:mod:`rescuebots.env`). A policy's arrays are empty (size 0) under the others; CBBA's knowledge
-    (``cb_known``, ``cb_kx``, ``cb_ky``, ``cb_dirty``) is kept too in a mission driven from outside.
+    """The bid each robot holds or works on (R,): the immune protocol's and the auction's bids, and the
+    part greedy's robots chose; shared by the policies that bid, and cleared by any that takes a robot off its
+    part (a fault, an order).
 
     Attributes:
-        part: int64 (R,). Immune: the part of its bid (-1: none). Starts at ``-1``.
-        cost: float64 (R,). Immune: its bid's cost (equation 1 or 3). Starts at ``0``.
-        round: int64 (R,). Immune: the call's round it bids in. Starts at ``0``.
-        need: float64 (R,). Immune: the capacity the call needs (weight units). Starts at ``0``.
-        better: float64 (R,). Immune: capacity of better bids heard (weight units). Starts at ``0``.
-        origin: int64 (R,). Immune: the decision the bid comes from. Starts at ``0``.
+        part: int64 (R,). The part of its bid (-1: none). Starts at ``-1``.
+        cost: float64 (R,). Its bid's cost (equation 1 or 3). Starts at ``0``.
+        round: int64 (R,). The call's round it bids in. Starts at ``0``.
         x: float64 (R,). Where the call said the part was, x (units). Starts at ``0``.
         y: float64 (R,). Where the call said the part was, y (units). Starts at ``0``.
-        seller: int64 (R,). Auction: who called the part it bids for (-1: none). Starts at ``-1``.
-        sent: bool (R,). Auction: whether its bid has gone. Starts at ``False``.
-        book_part: int64 (R,). Auction: the part each auctioneer auctions (-1: none). Starts at ``-1``.
-        book_round: int64 (R,). Auction: its round. Starts at ``0``.
-        book_n: int64 (R,). Auction: bids in its book. Starts at ``0``.
-        book_who: int64 (R, NBOOK). Auction: the bidders in its book. Starts at ``0``.
-        book_cost: float64 (R, NBOOK). Auction: their costs. Starts at ``0``.
-        book_cap: float64 (R, NBOOK). Auction: their capacities (weight units). Starts at ``0``.
-        osig: int64 (4,). Oracle: the signature of the situation it last solved. Starts at ``-1``.
-        cb_y: float64 (Rk, T). CBBA: the winning bid each robot believes, per task. Starts at ``0``.
-        cb_z: int64 (Rk, T). CBBA: the winner each robot believes, per task (-1: none). Starts at ``-1``.
-        cb_tau: int64 (Rk, T). CBBA: step of the news (steps). Starts at ``0``.
-        cb_wcap: float64 (Rk, T). CBBA: the winner's capacity (weight units). Starts at ``0``.
-        cb_changed: bool (Rk, T). CBBA: whether to broadcast the entry. Starts at ``False``.
-        cb_known: bool (Rk, Pk). CBBA (and driven missions): parts each robot knows of. Starts at ``False``.
-        cb_kx: float64 (Rk, Pk). CBBA (and driven missions): where it knows each part to be, x (units). Starts at ``0``.
-        cb_ky: float64 (Rk, Pk). CBBA (and driven missions): where it knows each part to be, y (units). Starts at ``0``.
-        cb_bundle: int64 (Rk, L). CBBA: each robot's bundle of tasks. Starts at ``0``.
-        cb_nb: int64 (Rk,). CBBA: its bundle's length. Starts at ``0``.
-        cb_path: int64 (Rk, L). CBBA: its path (the bundle in order of execution). Starts at ``0``.
-        cb_np: int64 (Rk,). CBBA: its path's length. Starts at ``0``.
-        cb_dirty: bool (Rk,). CBBA (and driven missions): whether to build its bundle anew. Starts at ``False``.
-        order: int64 (R,). Driven missions: the order for the next step (NO_ORDER, ORDER_SEARCH or a part). Starts at ``NO_ORDER``.
     """
 
-    FIELDS = ('part', 'cost', 'round', 'need', 'better', 'origin', 'x', 'y', 'seller', 'sent', 'book_part', 'book_round', 'book_n', 'book_who', 'book_cost', 'book_cap', 'osig', 'cb_y', 'cb_z', 'cb_tau', 'cb_wcap', 'cb_changed', 'cb_known', 'cb_kx', 'cb_ky', 'cb_bundle', 'cb_nb', 'cb_path', 'cb_np', 'cb_dirty', 'order')
+    FIELDS = ('part', 'cost', 'round', 'x', 'y')
 
 
 @structref.register
@@ -276,6 +247,142 @@ class BidsType(_Record):
 
 
 structref.define_proxy(Bids, BidsType, list(Bids.FIELDS))
+
+
+class Immune(structref.StructRefProxy):
+    """The immune protocol's own state (R,), beside its bid (:mod:`rescuebots.engine.allocators.immune`;
+    empty under the other policies).
+
+    Attributes:
+        need: float64 (RI,). The capacity the call it bids on needs (weight units). Starts at ``0``.
+        better: float64 (RI,). Capacity of better bids heard (weight units). Starts at ``0``.
+        origin: int64 (RI,). The decision the bid comes from. Starts at ``0``.
+    """
+
+    FIELDS = ('need', 'better', 'origin')
+
+
+@structref.register
+class ImmuneType(_Record):
+    """The numba type of :class:`Immune`."""
+
+
+structref.define_proxy(Immune, ImmuneType, list(Immune.FIELDS))
+
+
+class Auction(structref.StructRefProxy):
+    """The auction's own state (:mod:`rescuebots.engine.allocators.auction`; empty under the other
+    policies): each bidder's seller (R,), and each auctioneer's book (R, NBOOK: at most ``BOOK`` bids).
+
+    Attributes:
+        seller: int64 (RA,). Who called the part it bids for (-1: none). Starts at ``-1``.
+        sent: bool (RA,). Whether its bid has gone. Starts at ``False``.
+        book_part: int64 (RA,). The part each auctioneer auctions (-1: none). Starts at ``-1``.
+        book_round: int64 (RA,). Its round. Starts at ``0``.
+        book_n: int64 (RA,). Bids in its book. Starts at ``0``.
+        book_who: int64 (RA, NBOOK). The bidders in its book. Starts at ``0``.
+        book_cost: float64 (RA, NBOOK). Their costs. Starts at ``0``.
+        book_cap: float64 (RA, NBOOK). Their capacities (weight units). Starts at ``0``.
+    """
+
+    FIELDS = ('seller', 'sent', 'book_part', 'book_round', 'book_n', 'book_who', 'book_cost', 'book_cap')
+
+
+@structref.register
+class AuctionType(_Record):
+    """The numba type of :class:`Auction`."""
+
+
+structref.define_proxy(Auction, AuctionType, list(Auction.FIELDS))
+
+
+class Oracle(structref.StructRefProxy):
+    """The oracle's own state (:mod:`rescuebots.engine.allocators.oracle`; empty under the other
+    policies).
+
+    Attributes:
+        sig: int64 (NSIG,). The signature of the situation it last solved. Starts at ``-1``.
+    """
+
+    FIELDS = ('sig',)
+
+
+@structref.register
+class OracleType(_Record):
+    """The numba type of :class:`Oracle`."""
+
+
+structref.define_proxy(Oracle, OracleType, list(Oracle.FIELDS))
+
+
+class Cbba(structref.StructRefProxy):
+    """CBBA's tables (:mod:`rescuebots.engine.allocators.cbba`; empty under the other policies): per robot
+    and task (Rk, T; T = P x slots), and each robot's bundle and path (Rk, L). What each robot knows of
+    the parts is :class:`Known`.
+
+    Attributes:
+        y: float64 (Rk, T). The winning bid each robot believes, per task. Starts at ``0``.
+        z: int64 (Rk, T). The winner each robot believes, per task (-1: none). Starts at ``-1``.
+        tau: int64 (Rk, T). Step of the news (steps). Starts at ``0``.
+        wcap: float64 (Rk, T). The winner's capacity (weight units). Starts at ``0``.
+        changed: bool (Rk, T). Whether to broadcast the entry. Starts at ``False``.
+        bundle: int64 (Rk, L). Each robot's bundle of tasks. Starts at ``0``.
+        nbundle: int64 (Rk,). Its bundle's length. Starts at ``0``.
+        path: int64 (Rk, L). Its path (the bundle in order of execution). Starts at ``0``.
+        npath: int64 (Rk,). Its path's length. Starts at ``0``.
+    """
+
+    FIELDS = ('y', 'z', 'tau', 'wcap', 'changed', 'bundle', 'nbundle', 'path', 'npath')
+
+
+@structref.register
+class CbbaType(_Record):
+    """The numba type of :class:`Cbba`."""
+
+
+structref.define_proxy(Cbba, CbbaType, list(Cbba.FIELDS))
+
+
+class Known(structref.StructRefProxy):
+    """What each robot knows of the parts (RK, PK), for the policies that keep it: CBBA's robots, and
+    those of a mission driven from outside (:mod:`rescuebots.env`); empty under the other policies. A
+    robot learns of a part it senses lying or hears called (:func:`rescuebots.engine.allocators.cbba.learn`).
+
+    Attributes:
+        known: bool (RK, PK). Parts each robot knows of. Starts at ``False``.
+        x: float64 (RK, PK). Where it knows each part to be, x (units). Starts at ``0``.
+        y: float64 (RK, PK). Where it knows each part to be, y (units). Starts at ``0``.
+        dirty: bool (RK,). Whether what it knows changed since its bundle was built (CBBA builds it anew). Starts at ``False``.
+    """
+
+    FIELDS = ('known', 'x', 'y', 'dirty')
+
+
+@structref.register
+class KnownType(_Record):
+    """The numba type of :class:`Known`."""
+
+
+structref.define_proxy(Known, KnownType, list(Known.FIELDS))
+
+
+class Orders(structref.StructRefProxy):
+    """The orders given from outside (:mod:`rescuebots.env`) to the robots of a driven mission, carried
+    out at the next step (:func:`rescuebots.engine.phases.allocation.obey`); empty under the other policies.
+
+    Attributes:
+        order: int64 (RO,). The order for the next step (NO_ORDER, ORDER_SEARCH or a part). Starts at ``NO_ORDER``.
+    """
+
+    FIELDS = ('order',)
+
+
+@structref.register
+class OrdersType(_Record):
+    """The numba type of :class:`Orders`."""
+
+
+structref.define_proxy(Orders, OrdersType, list(Orders.FIELDS))
 
 
 class Parts(structref.StructRefProxy):
@@ -440,7 +547,13 @@ class Mission(structref.StructRefProxy):
     Attributes:
         c: :class:`Scen`. The constants.
         rb: :class:`Robots`. The robots.
-        bd: :class:`Bids`. The allocation policies' state.
+        bd: :class:`Bids`. The robots' bids.
+        immune: :class:`Immune`. The immune protocol's own state.
+        auction: :class:`Auction`. The auction's own state.
+        oracle: :class:`Oracle`. The oracle's own state.
+        cbba: :class:`Cbba`. CBBA's tables.
+        known: :class:`Known`. What each robot knows of the parts.
+        orders: :class:`Orders`. The orders given from outside.
         pt: :class:`Parts`. The parts.
         dyn: :class:`Dynamic`. The moving obstacles.
         nav: :class:`Nav`. Navigation.
@@ -451,7 +564,7 @@ class Mission(structref.StructRefProxy):
         fstream: uint64 (1,). The fault stream. Given to the allocator.
     """
 
-    FIELDS = ('c', 'rb', 'bd', 'pt', 'dyn', 'nav', 'cm', 'log', 'sc', 'count', 'fstream')
+    FIELDS = ('c', 'rb', 'bd', 'immune', 'auction', 'oracle', 'cbba', 'known', 'orders', 'pt', 'dyn', 'nav', 'cm', 'log', 'sc', 'count', 'fstream')
 
 
 @structref.register
@@ -644,8 +757,8 @@ if numba_config.DISABLE_JIT:  # plain Python (the determinism checker's referenc
         return type(proxy.__name__, (), {"FIELDS": proxy.FIELDS, "__init__": __init__, "__doc__": proxy.__doc__,
                                          "__module__": __name__})
 
-    Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission, Suite, Batch, Outputs, EnvConfig, EnvScratch, EnvObs, EnvOut = (
-        _plain(p) for p in (Scen, Robots, Bids, Parts, Dynamic, Nav, Comms, Log, Mission, Suite, Batch, Outputs, EnvConfig, EnvScratch, EnvObs, EnvOut))
+    Scen, Robots, Bids, Immune, Auction, Oracle, Cbba, Known, Orders, Parts, Dynamic, Nav, Comms, Log, Mission, Suite, Batch, Outputs, EnvConfig, EnvScratch, EnvObs, EnvOut = (
+        _plain(p) for p in (Scen, Robots, Bids, Immune, Auction, Oracle, Cbba, Known, Orders, Parts, Dynamic, Nav, Comms, Log, Mission, Suite, Batch, Outputs, EnvConfig, EnvScratch, EnvObs, EnvOut))
 
 
 @njit(cache=True)
@@ -841,7 +954,7 @@ def load_robots(a, s, sf, si, rf, rcap, pf, pcap, df):
 
 
 @njit(cache=True)
-def alloc_bids(R, NBOOK, Rk, T, Pk, L):
+def alloc_bids(R):
     """A new :class:`Bids` at its declared initial values (sizes by name; see the table)."""
     return Bids(
         np.full(R, -1, dtype=np.int64),
@@ -849,32 +962,74 @@ def alloc_bids(R, NBOOK, Rk, T, Pk, L):
         np.zeros(R, dtype=np.int64),
         np.zeros(R, dtype=np.float64),
         np.zeros(R, dtype=np.float64),
-        np.zeros(R, dtype=np.int64),
-        np.zeros(R, dtype=np.float64),
-        np.zeros(R, dtype=np.float64),
-        np.full(R, -1, dtype=np.int64),
-        np.zeros(R, dtype=np.bool_),
-        np.full(R, -1, dtype=np.int64),
-        np.zeros(R, dtype=np.int64),
-        np.zeros(R, dtype=np.int64),
-        np.zeros((R, NBOOK), dtype=np.int64),
-        np.zeros((R, NBOOK), dtype=np.float64),
-        np.zeros((R, NBOOK), dtype=np.float64),
-        np.full(4, -1, dtype=np.int64),
+    )
+
+
+@njit(cache=True)
+def alloc_immune(RI):
+    """A new :class:`Immune` at its declared initial values (sizes by name; see the table)."""
+    return Immune(
+        np.zeros(RI, dtype=np.float64),
+        np.zeros(RI, dtype=np.float64),
+        np.zeros(RI, dtype=np.int64),
+    )
+
+
+@njit(cache=True)
+def alloc_auction(RA, NBOOK):
+    """A new :class:`Auction` at its declared initial values (sizes by name; see the table)."""
+    return Auction(
+        np.full(RA, -1, dtype=np.int64),
+        np.zeros(RA, dtype=np.bool_),
+        np.full(RA, -1, dtype=np.int64),
+        np.zeros(RA, dtype=np.int64),
+        np.zeros(RA, dtype=np.int64),
+        np.zeros((RA, NBOOK), dtype=np.int64),
+        np.zeros((RA, NBOOK), dtype=np.float64),
+        np.zeros((RA, NBOOK), dtype=np.float64),
+    )
+
+
+@njit(cache=True)
+def alloc_oracle(NSIG):
+    """A new :class:`Oracle` at its declared initial values (sizes by name; see the table)."""
+    return Oracle(
+        np.full(NSIG, -1, dtype=np.int64),
+    )
+
+
+@njit(cache=True)
+def alloc_cbba(Rk, T, L):
+    """A new :class:`Cbba` at its declared initial values (sizes by name; see the table)."""
+    return Cbba(
         np.zeros((Rk, T), dtype=np.float64),
         np.full((Rk, T), -1, dtype=np.int64),
         np.zeros((Rk, T), dtype=np.int64),
         np.zeros((Rk, T), dtype=np.float64),
         np.zeros((Rk, T), dtype=np.bool_),
-        np.zeros((Rk, Pk), dtype=np.bool_),
-        np.zeros((Rk, Pk), dtype=np.float64),
-        np.zeros((Rk, Pk), dtype=np.float64),
         np.zeros((Rk, L), dtype=np.int64),
         np.zeros(Rk, dtype=np.int64),
         np.zeros((Rk, L), dtype=np.int64),
         np.zeros(Rk, dtype=np.int64),
-        np.zeros(Rk, dtype=np.bool_),
-        np.full(R, NO_ORDER, dtype=np.int64),
+    )
+
+
+@njit(cache=True)
+def alloc_known(RK, PK):
+    """A new :class:`Known` at its declared initial values (sizes by name; see the table)."""
+    return Known(
+        np.zeros((RK, PK), dtype=np.bool_),
+        np.zeros((RK, PK), dtype=np.float64),
+        np.zeros((RK, PK), dtype=np.float64),
+        np.zeros(RK, dtype=np.bool_),
+    )
+
+
+@njit(cache=True)
+def alloc_orders(RO):
+    """A new :class:`Orders` at its declared initial values (sizes by name; see the table)."""
+    return Orders(
+        np.full(RO, NO_ORDER, dtype=np.int64),
     )
 
 
@@ -1228,11 +1383,25 @@ def copy_bids(a: Bids) -> Bids:
         a.part.copy(),
         a.cost.copy(),
         a.round.copy(),
+        a.x.copy(),
+        a.y.copy(),
+    )
+
+
+@njit(cache=True)
+def copy_immune(a: Immune) -> Immune:
+    """An independent copy of :class:`Immune` ``a``: every array copied."""
+    return Immune(
         a.need.copy(),
         a.better.copy(),
         a.origin.copy(),
-        a.x.copy(),
-        a.y.copy(),
+    )
+
+
+@njit(cache=True)
+def copy_auction(a: Auction) -> Auction:
+    """An independent copy of :class:`Auction` ``a``: every array copied."""
+    return Auction(
         a.seller.copy(),
         a.sent.copy(),
         a.book_part.copy(),
@@ -1241,20 +1410,48 @@ def copy_bids(a: Bids) -> Bids:
         a.book_who.copy(),
         a.book_cost.copy(),
         a.book_cap.copy(),
-        a.osig.copy(),
-        a.cb_y.copy(),
-        a.cb_z.copy(),
-        a.cb_tau.copy(),
-        a.cb_wcap.copy(),
-        a.cb_changed.copy(),
-        a.cb_known.copy(),
-        a.cb_kx.copy(),
-        a.cb_ky.copy(),
-        a.cb_bundle.copy(),
-        a.cb_nb.copy(),
-        a.cb_path.copy(),
-        a.cb_np.copy(),
-        a.cb_dirty.copy(),
+    )
+
+
+@njit(cache=True)
+def copy_oracle(a: Oracle) -> Oracle:
+    """An independent copy of :class:`Oracle` ``a``: every array copied."""
+    return Oracle(
+        a.sig.copy(),
+    )
+
+
+@njit(cache=True)
+def copy_cbba(a: Cbba) -> Cbba:
+    """An independent copy of :class:`Cbba` ``a``: every array copied."""
+    return Cbba(
+        a.y.copy(),
+        a.z.copy(),
+        a.tau.copy(),
+        a.wcap.copy(),
+        a.changed.copy(),
+        a.bundle.copy(),
+        a.nbundle.copy(),
+        a.path.copy(),
+        a.npath.copy(),
+    )
+
+
+@njit(cache=True)
+def copy_known(a: Known) -> Known:
+    """An independent copy of :class:`Known` ``a``: every array copied."""
+    return Known(
+        a.known.copy(),
+        a.x.copy(),
+        a.y.copy(),
+        a.dirty.copy(),
+    )
+
+
+@njit(cache=True)
+def copy_orders(a: Orders) -> Orders:
+    """An independent copy of :class:`Orders` ``a``: every array copied."""
+    return Orders(
         a.order.copy(),
     )
 
@@ -1366,6 +1563,12 @@ def copy_mission(m: Mission) -> Mission:
         copy_scen(m.c),
         copy_robots(m.rb),
         copy_bids(m.bd),
+        copy_immune(m.immune),
+        copy_auction(m.auction),
+        copy_oracle(m.oracle),
+        copy_cbba(m.cbba),
+        copy_known(m.known),
+        copy_orders(m.orders),
         copy_parts(m.pt),
         copy_dynamic(m.dyn),
         copy_nav(m.nav),

@@ -3,8 +3,10 @@
 The records are declared once, field by field (dtype, shape in named sizes, initial value or packed
 column, meaning and unit), in :mod:`rescuebots.engine.fields`, and generated into
 :mod:`rescuebots.engine.records`, which this module re-exports. A :class:`Mission` groups the
-mission's constants (:class:`Scen`), the robots (:class:`Robots`), the allocation policies' state
-(:class:`Bids`), the parts (:class:`Parts`), the moving obstacles (:class:`Dynamic`), navigation
+mission's constants (:class:`Scen`), the robots (:class:`Robots`), their bids (:class:`Bids`), the
+records of policy state (:class:`Immune`, :class:`Auction`, :class:`Oracle`, :class:`Cbba`, what
+each robot knows of the parts: :class:`Known`, and the orders from outside: :class:`Orders`; each
+empty under the policies that do not ask for it), the parts (:class:`Parts`), the moving obstacles (:class:`Dynamic`), navigation
 (:class:`Nav`), the two message buffers (:class:`Comms`), the trace (:class:`Log`), the scalars
 that change (``sc``: see ``SC_*`` in :mod:`.phases.common`) and the counters (``count``,
 ``COUNTER_NAMES``). Here: :func:`new_mission`, which computes what is derived from the packed
@@ -30,7 +32,17 @@ import numpy as np
 from numba import njit
 
 from rescuebots.engine.allocators.cbba import n_slots_for
-from rescuebots.engine.allocators.registry import FLAG_BOOK, FLAG_CONFLICTS, FLAG_FULL, FLAG_QUIET, FLAG_TABLES
+from rescuebots.engine.allocators.registry import (
+    FLAG_AUCTION,
+    FLAG_CBBA,
+    FLAG_CONFLICTS,
+    FLAG_FULL,
+    FLAG_IMMUNE,
+    FLAG_KNOWN,
+    FLAG_ORACLE,
+    FLAG_ORDERS,
+    FLAG_QUIET,
+)
 from rescuebots.engine.borrowed import borrow
 from rescuebots.engine.pack import (
     F_FPROB,
@@ -62,18 +74,30 @@ from rescuebots.engine.phases.navigation import bboxes
 from rescuebots.engine.phases.record import record
 from rescuebots.engine.phases.spatial import bin_boxes, grid_shape
 from rescuebots.engine.records import (  # noqa: F401  (re-exported: the records live there)
+    Auction,
     Bids,
+    Cbba,
     Comms,
     Dynamic,
+    Immune,
+    Known,
     Log,
     Mission,
     Nav,
+    Oracle,
+    Orders,
     Parts,
     Robots,
     Scen,
     Suite,
+    alloc_auction,
     alloc_bids,
+    alloc_cbba,
     alloc_comms,
+    alloc_immune,
+    alloc_known,
+    alloc_oracle,
+    alloc_orders,
     alloc_dynamic,
     alloc_log,
     alloc_nav,
@@ -115,7 +139,7 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         allocator: The allocation policy, its number in :func:`rescuebots.engine.allocators.registry.policies`
             (0 is the immune protocol).
         flags: What its missions need (:attr:`rescuebots.engine.allocators.registry.Policy.flags`): whether
-            the conflict switch applies, full information, no messages, and which groups of ``Bids`` are sized.
+            the conflict switch applies, full information, no messages, and which records of policy state are sized.
         trace: Whether the mission records every step and event in its :class:`Log`.
         q: The packed suite, one record (:class:`rescuebots.engine.records.Suite`: :func:`rescuebots.engine.kernel.suite_record`).
         ncount: The number of counters (``NCOUNT``).
@@ -147,11 +171,18 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
         rb.search[r] = stream(root, STREAM_SEARCH, r)
     rb.ostream[0] = stream(root, STREAM_ORDER, 0)
     c.fprob = draw_faults(rb.fail_at, rb.recover_at, s, si, sf[s, F_FPROB], fstream)
-    # the policies' state: the auction's books and CBBA's tables only under the policies that ask for them
-    L = si[s, I_BUNDLE] if flags & FLAG_TABLES else 0
+    # the policies' state: the robots' bids, and each record of policy state sized only under the policies that ask for it
+    bd = alloc_bids(R=R)
+    immune = alloc_immune(RI=R if flags & FLAG_IMMUNE else 0)
+    RA = R if flags & FLAG_AUCTION else 0
+    auction = alloc_auction(RA=RA, NBOOK=min(R, BOOK) if RA > 0 else 0)
+    oracle = alloc_oracle(NSIG=4 if flags & FLAG_ORACLE else 0)
+    L = si[s, I_BUNDLE] if flags & FLAG_CBBA else 0
     Rk = R if L > 0 else 0
-    bd = alloc_bids(R=R, NBOOK=min(R, BOOK) if flags & FLAG_BOOK else 0, Rk=Rk, T=P * n_slots_for(R) if L > 0 else 0,
-                    Pk=P if L > 0 else 0, L=L)
+    cbba = alloc_cbba(Rk=Rk, T=P * n_slots_for(R) if L > 0 else 0, L=L)
+    RK = R if flags & FLAG_KNOWN else 0
+    known = alloc_known(RK=RK, PK=P if RK > 0 else 0)
+    orders = alloc_orders(RO=R if flags & FLAG_ORDERS else 0)
     pt = alloc_parts(P=P, PG=c.pnx * c.pny, R=R, RG=c.rnx * c.rny)
     load_parts(pt, s, sf, si, rf, rcap, pf, pcap, df)
     dyn = alloc_dynamic(D=D)
@@ -172,10 +203,11 @@ def new_mission(s: int, w: np.ndarray, seed: np.uint64, trial: int, conflicts: i
     log.on = trace
     sc = np.zeros(NSC, dtype=np.int64)
     sc[SC_CUR] = 0
-    m = Mission(c, rb, bd, pt, dyn, nav, cm, log, sc, np.zeros(ncount, dtype=np.int64), fstream)
+    m = Mission(c, rb, bd, immune, auction, oracle, cbba, known, orders, pt, dyn, nav, cm, log, sc, np.zeros(ncount, dtype=np.int64),
+                fstream)
     if trace:
         h = borrow(m)  # handles, as every later step records through (one compiled recorder)
-        record(0, h.c, h.rb, h.bd, h.pt, h.dyn, h.nav, h.log)
+        record(0, h.c, h.rb, h.known, h.pt, h.dyn, h.nav, h.log)
     return m
 
 

@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 from numba.typed import List
 
+from rescuebots.engine.allocators.registry import FLAG_DRIVEN
 from rescuebots.engine.borrowed import borrow
 from rescuebots.engine.mission import advance
 from rescuebots.engine.per_policy import per_policy
@@ -72,26 +73,12 @@ MESSAGE_FEATURES = ("valid", "kind", "subtype", "sender", "part", "cost", "capac
 
 
 @njit(cache=True, error_model="numpy")
-def _knowing(m) -> None:
-    """Give mission ``m`` the tables of what each robot knows of the parts (CBBA's, which it may already have)."""
-    bd = m.bd
-    if bd.cb_known.shape[0] == 0:
-        R = m.c.R
-        P = m.c.P
-        bd.cb_known = np.zeros((R, P), dtype=np.bool_)
-        bd.cb_kx = np.zeros((R, P))
-        bd.cb_ky = np.zeros((R, P))
-        bd.cb_dirty = np.zeros(R, dtype=np.bool_)
-
-
-@njit(cache=True, error_model="numpy")
 def new_missions(scen: np.ndarray, trial: np.ndarray, w: np.ndarray, seed: np.uint64, conflicts: int, allocator: int,
                  flags: int, q, ncount: int, work: np.ndarray):
     """The missions at step 0 of environments 0 .. E-1 (scenario ``scen[e]``, trial ``trial[e]``), in a typed list."""
     out = List()
     for e in range(scen.shape[0]):
-        m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, flags, False, q, ncount, work[e])
-        _knowing(m)
+        m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, flags | FLAG_DRIVEN, False, q, ncount, work[e])
         out.append(m)
     return out
 
@@ -102,8 +89,7 @@ def renew(missions, which: np.ndarray, scen: np.ndarray, trial: np.ndarray, w: n
     """Environments ``e`` with ``which[e]`` start a new mission (scenario ``scen[e]``, trial ``trial[e]``)."""
     for e in range(which.shape[0]):
         if which[e]:
-            m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, flags, False, q, ncount, work[e])
-            _knowing(m)
+            m = new_mission(scen[e], w, seed, trial[e], conflicts, allocator, flags | FLAG_DRIVEN, False, q, ncount, work[e])
             missions[e] = m
 
 
@@ -112,7 +98,7 @@ def _available(m, r: int, j: int) -> bool:
     """Whether robot ``r`` of mission ``m`` may be sent to part ``j``: it knows of it, can move it,
     it does not know the part delivered, and the part is not already its task."""
     c = m.c
-    return (m.bd.cb_known[r, j] and not gone(r, j, c, m.rb, m.pt) and ((c.caps[r] >> c.pbit[j]) & 1) != 0
+    return (m.known.known[r, j] and not gone(r, j, c, m.rb, m.pt) and ((c.caps[r] >> c.pbit[j]) & 1) != 0
             and not (m.rb.target[r] == j and m.rb.state[r] != SEARCH))
 
 
@@ -154,7 +140,7 @@ def _watch(e: int, m, nknown: np.ndarray, newk: np.ndarray, freed: np.ndarray, w
     for r in range(R):
         k = 0
         for j in range(P):
-            if m.bd.cb_known[r, j]:
+            if m.known.known[r, j]:
                 k += 1
         if k > nknown[e, r]:
             newk[e, r] = True
@@ -229,10 +215,10 @@ def observe(e: int, m, decide: np.ndarray, msgs: np.ndarray, o_robot: np.ndarray
         if decide[e, r]:
             o_amask[e, r, SEARCH_ACTION] = True
         for j in range(P):
-            if not m.bd.cb_known[r, j]:
+            if not m.known.known[r, j]:
                 continue
-            x = m.bd.cb_kx[r, j]
-            y = m.bd.cb_ky[r, j]
+            x = m.known.x[r, j]
+            y = m.known.y[r, j]
             dxt = pt.px[j] - rb.x[r]
             dyt = pt.py[j] - rb.y[r]
             if math.sqrt(dxt * dxt + dyt * dyt) - c.prad[j] <= c.rng[r] or (rb.target[r] == j and (rb.state[r] == WAIT or rb.state[r] == PUSH)):
@@ -292,7 +278,7 @@ def _started(e: int, m, scratch: EnvScratch, out: EnvOut) -> None:
 @njit(cache=True, error_model="numpy")
 def _orders(e: int, m, alloc_act: np.ndarray, decide: np.ndarray, newk: np.ndarray, freed: np.ndarray) -> int:
     """Allocation mode: the actions of environment ``e``'s robots at a decision point become the
-    engine's orders (``bd.order``); the number refused (a part not available to the robot)."""
+    engine's orders (``orders.order``); the number refused (a part not available to the robot)."""
     bad = 0
     for r in range(m.c.R):
         if not decide[e, r]:
@@ -305,9 +291,9 @@ def _orders(e: int, m, alloc_act: np.ndarray, decide: np.ndarray, newk: np.ndarr
         newk[e, r] = False
         freed[e, r] = False
         if a == SEARCH_ACTION:
-            m.bd.order[r] = ORDER_SEARCH
+            m.orders.order[r] = ORDER_SEARCH
         elif a >= FIRST_PART:
-            m.bd.order[r] = a - FIRST_PART
+            m.orders.order[r] = a - FIRST_PART
     return bad
 
 

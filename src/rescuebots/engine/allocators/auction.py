@@ -68,10 +68,10 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb
     """Robot ``r`` hears the announcement ``m`` of part ``j`` by ``sender``: a free, capable robot
     without a bid keeps the one it reaches soonest of this step's announcements. Nobody keeps the
     part in mind as free: only an award sends a robot to it."""
-    c, rb, bd, pt, cm = mb.c, mb.rb, mb.bd, mb.pt, mb.cm
+    c, rb, bd, au, pt, cm = mb.c, mb.rb, mb.bd, mb.auction, mb.pt, mb.cm
     if ((c.caps[r] >> c.pbit[j]) & 1) == 0 or gone(r, j, c, rb, pt) or rb.target[r] == j:
         return
-    if rb.state[r] == SEARCH and not bd.sent[r]:
+    if rb.state[r] == SEARCH and not au.sent[r]:
         x = cm.msg[cur, m, M_X]
         y = cm.msg[cur, m, M_Y]
         tt = travel_time(r, hyp(x - rb.x[r], y - rb.y[r]), c)
@@ -79,7 +79,7 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb
             bd.part[r] = j
             bd.cost[r] = tt
             bd.round[r] = int(cm.msg[cur, m, M_ROUND])
-            bd.seller[r] = sender
+            au.seller[r] = sender
             bd.x[r] = x
             bd.y[r] = y
 
@@ -88,45 +88,45 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb
 def hear_bid(r: int, m: int, j: int, sender: int, cur: int, mb) -> None:
     """Robot ``r`` hears a bid: if it is addressed to ``r`` (the auctioneer, in ``M_SUB``), for the
     auction it runs (or opens), it goes into the book, which keeps the cheapest bids."""
-    bd, cm = mb.bd, mb.cm
+    au, cm = mb.auction, mb.cm
     if int(cm.msg[cur, m, M_SUB]) != r:
         return
     rnd = int(cm.msg[cur, m, M_ROUND])
-    if bd.book_part[r] < 0:
-        bd.book_part[r] = j
-        bd.book_round[r] = rnd
-        bd.book_n[r] = 0
-    elif bd.book_part[r] != j or bd.book_round[r] != rnd:
+    if au.book_part[r] < 0:
+        au.book_part[r] = j
+        au.book_round[r] = rnd
+        au.book_n[r] = 0
+    elif au.book_part[r] != j or au.book_round[r] != rnd:
         return  # one auction at a time
     cst = cm.msg[cur, m, M_COST]
-    K = bd.book_who.shape[1]
-    n = bd.book_n[r]
+    K = au.book_who.shape[1]
+    n = au.book_n[r]
     if n == K:  # full: the bid replaces the dearest kept, if cheaper
-        if cst > bd.book_cost[r, n - 1] or (cst == bd.book_cost[r, n - 1] and sender > bd.book_who[r, n - 1]):
+        if cst > au.book_cost[r, n - 1] or (cst == au.book_cost[r, n - 1] and sender > au.book_who[r, n - 1]):
             return
         n -= 1
     # insertion in (cost, id) order
     q = n
-    while q > 0 and (bd.book_cost[r, q - 1] > cst or (bd.book_cost[r, q - 1] == cst and bd.book_who[r, q - 1] > sender)):
-        bd.book_who[r, q] = bd.book_who[r, q - 1]
-        bd.book_cost[r, q] = bd.book_cost[r, q - 1]
-        bd.book_cap[r, q] = bd.book_cap[r, q - 1]
+    while q > 0 and (au.book_cost[r, q - 1] > cst or (au.book_cost[r, q - 1] == cst and au.book_who[r, q - 1] > sender)):
+        au.book_who[r, q] = au.book_who[r, q - 1]
+        au.book_cost[r, q] = au.book_cost[r, q - 1]
+        au.book_cap[r, q] = au.book_cap[r, q - 1]
         q -= 1
-    bd.book_who[r, q] = sender
-    bd.book_cost[r, q] = cst
-    bd.book_cap[r, q] = cm.msg[cur, m, M_CAP]
-    bd.book_n[r] = n + 1
+    au.book_who[r, q] = sender
+    au.book_cost[r, q] = cst
+    au.book_cap[r, q] = cm.msg[cur, m, M_CAP]
+    au.book_n[r] = n + 1
 
 
 @njit(cache=True, error_model="numpy")
 def hear_award(r: int, m: int, j: int, cur: int, t: int, mb) -> None:
     """Robot ``r`` hears an award of part ``j``: the winner (``M_SUB``), still free and holding that
     bid, goes to help; everyone else leaves the part alone for a while."""
-    c, rb, bd, pt, cm, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.log
+    c, rb, bd, au, pt, cm, log = mb.c, mb.rb, mb.bd, mb.auction, mb.pt, mb.cm, mb.log
     if int(cm.msg[cur, m, M_SUB]) == r:
-        if bd.sent[r] and bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]):
+        if au.sent[r] and bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]):
             bd.part[r] = -1
-            bd.sent[r] = False
+            au.sent[r] = False
             if rb.state[r] == SEARCH and not gone(r, j, c, rb, pt):
                 go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
                 if log.on:
@@ -140,36 +140,36 @@ def hear_award(r: int, m: int, j: int, cur: int, t: int, mb) -> None:
 def settle(nb: int, t: int, mb) -> None:
     """Step 1b: auctions due now are awarded; robots that chose an announcement bid on it; bids
     whose award is overdue lapse."""
-    c, rb, bd, pt, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.count, mb.log
+    c, rb, bd, au, pt, cm, count, log = mb.c, mb.rb, mb.bd, mb.auction, mb.pt, mb.cm, mb.count, mb.log
     for a in range(c.R):
-        j = bd.book_part[a]
-        if j < 0 or t < bd.book_round[a] + BID_DELAY:
+        j = au.book_part[a]
+        if j < 0 or t < au.book_round[a] + BID_DELAY:
             continue
-        bd.book_part[a] = -1
+        au.book_part[a] = -1
         if gone(a, j, c, rb, pt) or rb.state[a] == FAILED:
-            bd.book_n[a] = 0
+            au.book_n[a] = 0
             continue
         need = c.pw[j] - pt.att_cap[j]
         got = 0.0
-        for q in range(bd.book_n[a]):
+        for q in range(au.book_n[a]):
             if got >= need:
                 break
-            got += bd.book_cap[a, q]
-            post(nb, MSG_AWARD, int(bd.book_who[a, q]), a, j, bd.book_cost[a, q], bd.book_cap[a, q], bd.book_round[a], c, cm, count, pt)
-        bd.book_n[a] = 0
+            got += au.book_cap[a, q]
+            post(nb, MSG_AWARD, int(au.book_who[a, q]), a, j, au.book_cost[a, q], au.book_cap[a, q], au.book_round[a], c, cm, count, pt)
+        au.book_n[a] = 0
     for r in range(c.R):
         j = bd.part[r]
         if j < 0:
             continue
-        if bd.sent[r]:
+        if au.sent[r]:
             if t > bd.round[r] + BID_DELAY + 1:  # no award came
                 bd.part[r] = -1
-                bd.sent[r] = False
+                au.sent[r] = False
         elif rb.state[r] != SEARCH or gone(r, j, c, rb, pt):
             bd.part[r] = -1
         else:
-            bd.sent[r] = True
-            if post(nb, MSG_BID, int(bd.seller[r]), r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
+            au.sent[r] = True
+            if post(nb, MSG_BID, int(au.seller[r]), r, j, bd.cost[r], c.rcapy[r], bd.round[r], c, cm, count, pt) and log.on:
                 event(log, t, EV_BID, r, j, bd.cost[r], float(bd.round[r]))
 
 

@@ -90,13 +90,13 @@ def n_slots(c) -> int:
 
 
 @njit(cache=True, error_model="numpy")
-def learn(r: int, j: int, x: float, y: float, bd) -> None:
+def learn(r: int, j: int, x: float, y: float, kn) -> None:
     """Robot ``r`` knows of part ``j`` at (x, y) (it sensed it, or heard of it)."""
-    if not bd.cb_known[r, j] or bd.cb_kx[r, j] != x or bd.cb_ky[r, j] != y:
-        bd.cb_known[r, j] = True
-        bd.cb_kx[r, j] = x
-        bd.cb_ky[r, j] = y
-        bd.cb_dirty[r] = True
+    if not kn.known[r, j] or kn.x[r, j] != x or kn.y[r, j] != y:
+        kn.known[r, j] = True
+        kn.x[r, j] = x
+        kn.y[r, j] = y
+        kn.dirty[r] = True
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -108,7 +108,7 @@ def _better(y1: float, w1: int, y2: float, w2: int) -> bool:
 def hear_entry(r: int, m: int, cur: int, t: int, mb) -> None:
     """Robot ``r`` hears another's entry for a task (part ``M_PART``, slot and winner in ``M_SUB``):
     consensus on the highest bid, newer news of the same winner, withdrawals."""
-    c, bd, cm = mb.c, mb.bd, mb.cm
+    c, cb, kn, cm = mb.c, mb.cbba, mb.known, mb.cm
     msg = cm.msg
     j = int(msg[cur, m, M_PART])
     S = n_slots(c)
@@ -118,35 +118,35 @@ def hear_entry(r: int, m: int, cur: int, t: int, mb) -> None:
     k = j * S + s
     yb = msg[cur, m, M_COST]
     tau = int(msg[cur, m, M_ROUND])
-    learn(r, j, msg[cur, m, M_X], msg[cur, m, M_Y], bd)
-    z = bd.cb_z[r, k]
+    learn(r, j, msg[cur, m, M_X], msg[cur, m, M_Y], kn)
+    z = cb.z[r, k]
     if w < 0:
         who = int(msg[cur, m, M_CAP])  # the robot that withdrew
-        if z == who and z != r and tau > bd.cb_tau[r, k]:
-            bd.cb_z[r, k] = -1
-            bd.cb_y[r, k] = 0.0
-            bd.cb_wcap[r, k] = float(who)
-            bd.cb_tau[r, k] = tau
-            bd.cb_changed[r, k] = True
-            bd.cb_dirty[r] = True
+        if z == who and z != r and tau > cb.tau[r, k]:
+            cb.z[r, k] = -1
+            cb.y[r, k] = 0.0
+            cb.wcap[r, k] = float(who)
+            cb.tau[r, k] = tau
+            cb.changed[r, k] = True
+            kn.dirty[r] = True
         return
     if w == r:
         return  # news of itself: it knows better
-    if _better(yb, w, bd.cb_y[r, k], z) and not (z == r and bd.cb_y[r, k] >= HOLD):
-        bd.cb_z[r, k] = w
-        bd.cb_y[r, k] = yb
-        bd.cb_wcap[r, k] = msg[cur, m, M_CAP]
-        bd.cb_tau[r, k] = tau
-        bd.cb_changed[r, k] = True
-        bd.cb_dirty[r] = True
-    elif w == z and tau > bd.cb_tau[r, k]:
-        bd.cb_y[r, k] = yb
-        bd.cb_tau[r, k] = tau
-        bd.cb_changed[r, k] = z != r
+    if _better(yb, w, cb.y[r, k], z) and not (z == r and cb.y[r, k] >= HOLD):
+        cb.z[r, k] = w
+        cb.y[r, k] = yb
+        cb.wcap[r, k] = msg[cur, m, M_CAP]
+        cb.tau[r, k] = tau
+        cb.changed[r, k] = True
+        kn.dirty[r] = True
+    elif w == z and tau > cb.tau[r, k]:
+        cb.y[r, k] = yb
+        cb.tau[r, k] = tau
+        cb.changed[r, k] = z != r
 
 
 @njit(cache=True, error_model="numpy")
-def _path_score(r: int, path: np.ndarray, n: int, ins: int, at: int, c, bd, rb) -> float:
+def _path_score(r: int, path: np.ndarray, n: int, ins: int, at: int, c, kn, rb) -> float:
     """The score of robot ``r``'s path (``path[:n]``, task ``ins`` inserted before position ``at``
     when ``ins >= 0``): each task's reward discounted by its arrival step."""
     S = n_slots(c)
@@ -164,8 +164,8 @@ def _path_score(r: int, path: np.ndarray, n: int, ins: int, at: int, c, bd, rb) 
         else:
             k = path[q]
         j = k // S
-        px = bd.cb_kx[r, j]
-        py = bd.cb_ky[r, j]
+        px = kn.x[r, j]
+        py = kn.y[r, j]
         T += hyp(px - x, py - y) / v
         total += DISCOUNT ** T
         T += hyp(c.gx - px, c.gy - py) / v
@@ -175,96 +175,96 @@ def _path_score(r: int, path: np.ndarray, n: int, ins: int, at: int, c, bd, rb) 
 
 
 @njit(cache=True, error_model="numpy")
-def _open(r: int, k: int, t: int, c, rb, bd, pt) -> bool:
+def _open(r: int, k: int, t: int, c, rb, cb, kn, pt) -> bool:
     """Whether robot ``r`` may bid on task ``k`` (slot ``s`` of part ``j``)."""
     S = n_slots(c)
     j = k // S
     s = k - j * S
-    if not bd.cb_known[r, j] or gone(r, j, c, rb, pt) or ((c.caps[r] >> c.pbit[j]) & 1) == 0 or rb.taken_until[r, j] > t:
+    if not kn.known[r, j] or gone(r, j, c, rb, pt) or ((c.caps[r] >> c.pbit[j]) & 1) == 0 or rb.taken_until[r, j] > t:
         return False
     got = 0.0
     for q in range(S):
-        z = bd.cb_z[r, j * S + q]
+        z = cb.z[r, j * S + q]
         if q < s:
             if z < 0 or z == r:
                 return False  # an earlier slot is free, or its own
-            got += bd.cb_wcap[r, j * S + q]
+            got += cb.wcap[r, j * S + q]
         elif q > s and z == r:
             return False  # it holds a later slot of this part
     return got < c.pw[j]
 
 
 @njit(cache=True, error_model="numpy")
-def _withdraw(r: int, k: int, t: int, bd) -> None:
-    if bd.cb_z[r, k] == r:
-        bd.cb_z[r, k] = -1
-        bd.cb_y[r, k] = 0.0
-        bd.cb_wcap[r, k] = float(r)
-        bd.cb_tau[r, k] = t
-        bd.cb_changed[r, k] = True
+def _withdraw(r: int, k: int, t: int, cb) -> None:
+    if cb.z[r, k] == r:
+        cb.z[r, k] = -1
+        cb.y[r, k] = 0.0
+        cb.wcap[r, k] = float(r)
+        cb.tau[r, k] = t
+        cb.changed[r, k] = True
 
 
 @njit(cache=True, error_model="numpy")
-def _release_from(r: int, q0: int, t: int, bd) -> None:
+def _release_from(r: int, q0: int, t: int, cb, kn) -> None:
     """Robot ``r`` releases the tasks of its bundle from position ``q0`` on (and withdraws those it still holds)."""
-    n = bd.cb_nb[r]
+    n = cb.nbundle[r]
     for q in range(q0, n):
-        k = bd.cb_bundle[r, q]
-        _withdraw(r, k, t, bd)
+        k = cb.bundle[r, q]
+        _withdraw(r, k, t, cb)
         # out of the path too
-        m = bd.cb_np[r]
+        m = cb.npath[r]
         for a in range(m):
-            if bd.cb_path[r, a] == k:
+            if cb.path[r, a] == k:
                 for b in range(a, m - 1):
-                    bd.cb_path[r, b] = bd.cb_path[r, b + 1]
-                bd.cb_np[r] = m - 1
+                    cb.path[r, b] = cb.path[r, b + 1]
+                cb.npath[r] = m - 1
                 break
-    bd.cb_nb[r] = min(n, q0)
-    bd.cb_dirty[r] = True
+    cb.nbundle[r] = min(n, q0)
+    kn.dirty[r] = True
 
 
 @njit(cache=True, error_model="numpy")
-def _build(r: int, t: int, c, rb, bd, pt, log) -> None:
+def _build(r: int, t: int, c, rb, cb, kn, pt, log) -> None:
     """Phase 1: add tasks to the bundle, best marginal gain first, while they beat the winning bids."""
     S = n_slots(c)
     T = c.P * S
-    L = bd.cb_bundle.shape[1]
-    while bd.cb_nb[r] < L:
-        base = _path_score(r, bd.cb_path[r], bd.cb_np[r], -1, 0, c, bd, rb)
+    L = cb.bundle.shape[1]
+    while cb.nbundle[r] < L:
+        base = _path_score(r, cb.path[r], cb.npath[r], -1, 0, c, kn, rb)
         best_k = -1
         best_g = 0.0
         best_at = 0
         for k in range(T):
-            if bd.cb_z[r, k] == r or not _open(r, k, t, c, rb, bd, pt):
+            if cb.z[r, k] == r or not _open(r, k, t, c, rb, cb, kn, pt):
                 continue
             g = -1.0
             at = 0
-            for a in range(bd.cb_np[r] + 1):
-                if rb.state[r] != SEARCH and a == 0 and bd.cb_np[r] > 0:
+            for a in range(cb.npath[r] + 1):
+                if rb.state[r] != SEARCH and a == 0 and cb.npath[r] > 0:
                     continue  # the task under way stays first
-                v = _path_score(r, bd.cb_path[r], bd.cb_np[r], k, a, c, bd, rb) - base
+                v = _path_score(r, cb.path[r], cb.npath[r], k, a, c, kn, rb) - base
                 if v > g:
                     g = v
                     at = a
-            if g > 0.0 and _better(g, r, bd.cb_y[r, k], bd.cb_z[r, k]) and g > best_g:
+            if g > 0.0 and _better(g, r, cb.y[r, k], cb.z[r, k]) and g > best_g:
                 best_g = g
                 best_k = k
                 best_at = at
         if best_k < 0:
             break
-        n = bd.cb_nb[r]
-        bd.cb_bundle[r, n] = best_k
-        bd.cb_nb[r] = n + 1
-        m = bd.cb_np[r]
+        n = cb.nbundle[r]
+        cb.bundle[r, n] = best_k
+        cb.nbundle[r] = n + 1
+        m = cb.npath[r]
         for b in range(m, best_at, -1):
-            bd.cb_path[r, b] = bd.cb_path[r, b - 1]
-        bd.cb_path[r, best_at] = best_k
-        bd.cb_np[r] = m + 1
-        bd.cb_z[r, best_k] = r
-        bd.cb_y[r, best_k] = best_g
-        bd.cb_wcap[r, best_k] = c.rcapy[r]
-        bd.cb_tau[r, best_k] = t
-        bd.cb_changed[r, best_k] = True
+            cb.path[r, b] = cb.path[r, b - 1]
+        cb.path[r, best_at] = best_k
+        cb.npath[r] = m + 1
+        cb.z[r, best_k] = r
+        cb.y[r, best_k] = best_g
+        cb.wcap[r, best_k] = c.rcapy[r]
+        cb.tau[r, best_k] = t
+        cb.changed[r, best_k] = True
         if log.on:
             event(log, t, EV_BID, r, best_k // S, best_g, float(best_k - (best_k // S) * S))
 
@@ -273,7 +273,7 @@ def _build(r: int, t: int, c, rb, bd, pt, log) -> None:
 def settle(nb: int, t: int, mb) -> None:
     """Step 1b, robot by robot: lapsed entries freed, tasks done or outbid released, the bundle
     built, the first task of the path executed, and every changed entry broadcast."""
-    c, rb, bd, pt, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.count, mb.log
+    c, rb, cb, kn, pt, cm, count, log = mb.c, mb.rb, mb.cbba, mb.known, mb.pt, mb.cm, mb.count, mb.log
     S = n_slots(c)
     T = c.P * S
     lapse = 2 * c.recall
@@ -282,54 +282,54 @@ def settle(nb: int, t: int, mb) -> None:
             continue
         # entries of others not confirmed for two recall intervals lapse
         for k in range(T):
-            z = bd.cb_z[r, k]
-            if z >= 0 and z != r and t - bd.cb_tau[r, k] > lapse:
-                bd.cb_z[r, k] = -1
-                bd.cb_y[r, k] = 0.0
-                bd.cb_dirty[r] = True
+            z = cb.z[r, k]
+            if z >= 0 and z != r and t - cb.tau[r, k] > lapse:
+                cb.z[r, k] = -1
+                cb.y[r, k] = 0.0
+                kn.dirty[r] = True
         # a winner repeats its entries
         if t % c.recall == r % c.recall:
-            for q in range(bd.cb_nb[r]):
-                k = bd.cb_bundle[r, q]
-                bd.cb_tau[r, k] = t
-                bd.cb_changed[r, k] = True
+            for q in range(cb.nbundle[r]):
+                k = cb.bundle[r, q]
+                cb.tau[r, k] = t
+                cb.changed[r, k] = True
         # release: the first task of the bundle delivered, left, or won by another, and all after it
-        for q in range(bd.cb_nb[r]):
-            k = bd.cb_bundle[r, q]
+        for q in range(cb.nbundle[r]):
+            k = cb.bundle[r, q]
             j = k // S
-            if gone(r, j, c, rb, pt) or bd.cb_z[r, k] != r or (rb.taken_until[r, j] > t and rb.target[r] != j):
-                _release_from(r, q, t, bd)
+            if gone(r, j, c, rb, pt) or cb.z[r, k] != r or (rb.taken_until[r, j] > t and rb.target[r] != j):
+                _release_from(r, q, t, cb, kn)
                 break
-        if bd.cb_dirty[r]:
-            bd.cb_dirty[r] = False
-            _build(r, t, c, rb, bd, pt, log)
+        if kn.dirty[r]:
+            kn.dirty[r] = False
+            _build(r, t, c, rb, cb, kn, pt, log)
         # execution
         st = rb.state[r]
-        if bd.cb_np[r] > 0:
-            k = bd.cb_path[r, 0]
+        if cb.npath[r] > 0:
+            k = cb.path[r, 0]
             j = k // S
             if st == SEARCH:
-                go_for(r, j, HELP, t, bd.cb_kx[r, j], bd.cb_ky[r, j], rb)
+                go_for(r, j, HELP, t, kn.x[r, j], kn.y[r, j], rb)
                 if log.on:
-                    event(log, t, EV_CLAIM, r, j, bd.cb_y[r, k], float(k - j * S))
+                    event(log, t, EV_CLAIM, r, j, cb.y[r, k], float(k - j * S))
             elif (st == HELP or st == APPROACH) and rb.target[r] != j:
                 rb.state[r] = SEARCH  # outbid on the way: it turns back (and goes for its new first task next step)
                 rb.target[r] = -1
                 rb.wp_until[r] = 0
-            elif (st == WAIT or st == PUSH) and rb.target[r] == j and bd.cb_y[r, k] < HOLD:
-                bd.cb_y[r, k] = HOLD  # at its part: it holds the slot
-                bd.cb_tau[r, k] = t
-                bd.cb_changed[r, k] = True
+            elif (st == WAIT or st == PUSH) and rb.target[r] == j and cb.y[r, k] < HOLD:
+                cb.y[r, k] = HOLD  # at its part: it holds the slot
+                cb.tau[r, k] = t
+                cb.changed[r, k] = True
         elif st == HELP or st == APPROACH:
             rb.state[r] = SEARCH
             rb.target[r] = -1
             rb.wp_until[r] = 0
         # broadcast every entry that changed (the winner's capacity; for a withdrawal, who withdrew)
         for k in range(T):
-            if not bd.cb_changed[r, k]:
+            if not cb.changed[r, k]:
                 continue
-            bd.cb_changed[r, k] = False
+            cb.changed[r, k] = False
             j = k // S
-            code = (k - j * S) + S * (bd.cb_z[r, k] + 1)
-            post_at(nb, MSG_ENTRY, code, r, j, bd.cb_y[r, k], bd.cb_wcap[r, k], bd.cb_tau[r, k], (bd.cb_kx[r, j], bd.cb_ky[r, j]), c, cm,
+            code = (k - j * S) + S * (cb.z[r, k] + 1)
+            post_at(nb, MSG_ENTRY, code, r, j, cb.y[r, k], cb.wcap[r, k], cb.tau[r, k], (kn.x[r, j], kn.y[r, j]), c, cm,
                     count)

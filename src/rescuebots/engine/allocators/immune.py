@@ -7,7 +7,7 @@ equation 2 (in-process and aiding decisions), and a busy robot that senses a par
 own calls for it and bids (in-bound decision). Each decision is on when its bit of ``c.conflicts``
 is (:func:`~rescuebots.engine.phases.common.decides`): a busy robot answers an aid call by the
 aiding bit, any other call by the in-process bit, and a busy winner drops its part by the bit of
-the decision its bid came from (``bd.origin``; a bid made while searching counts as in-process).
+the decision its bid came from (``im.origin``; a bid made while searching counts as in-process).
 Bids are resolved two steps after the call: a bidder wins when the capacity of the bids better
 than its own (lower cost, ties to the lower id) is below what the part needs, so the cheapest
 robots that together suffice win; the others are suppressed. A winner broadcasts a claim and goes (``help``); a busy winner first drops its part
@@ -77,7 +77,7 @@ BID_DELAY = 2
 @njit(cache=True, error_model="numpy")
 def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, mb):
     """Robot ``r`` hears call ``m`` (about part ``j``) and bids, or keeps it in mind as a free part (``mb``: the mission's handle)."""
-    c, rb, bd, pt, dyn, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.dyn, mb.cm, mb.count, mb.log
+    c, rb, bd, im, pt, dyn, cm, count, log = mb.c, mb.rb, mb.bd, mb.immune, mb.pt, mb.dyn, mb.cm, mb.count, mb.log
     if ((c.caps[r] >> c.pbit[j]) & 1) != 0 and rb.target[r] != j and bd.part[r] < 0 and not gone(r, j, c, rb, pt):
         msg = cm.msg
         jx = msg[cur, m, M_X]  # where the call says the part is
@@ -92,9 +92,9 @@ def answer_call(r: int, m: int, j: int, cur: int, nb: int, t: int, mb):
             bd.part[r] = j
             bd.cost[r] = c3
             bd.round[r] = int(msg[cur, m, M_ROUND])
-            bd.need[r] = msg[cur, m, M_CAP]
-            bd.better[r] = 0.0
-            bd.origin[r] = origin
+            im.need[r] = msg[cur, m, M_CAP]
+            im.better[r] = 0.0
+            im.origin[r] = origin
             bd.x[r] = jx
             bd.y[r] = jy
             # broadcast the bid (into the buffer being filled)
@@ -152,11 +152,11 @@ def aim(r: int, c, rb, pt):
 def hear_bid(r: int, m: int, j: int, sender: int, cur: int, mb) -> None:
     """Robot ``r`` hears another's bid for the part it bids on: a better one (lower cost, ties to the
     lower id) adds its capacity to what ``r`` must stay under to win."""
-    bd, cm = mb.bd, mb.cm
+    bd, im, cm = mb.bd, mb.immune, mb.cm
     if bd.part[r] == j and bd.round[r] == int(cm.msg[cur, m, M_ROUND]) and sender != r:
         cst = cm.msg[cur, m, M_COST]
         if cst < bd.cost[r] or (cst == bd.cost[r] and sender < r):
-            bd.better[r] += cm.msg[cur, m, M_CAP]
+            im.better[r] += cm.msg[cur, m, M_CAP]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -170,13 +170,13 @@ def hear_claim(r: int, j: int, t: int, mb) -> None:
 @njit(cache=True, error_model="numpy")
 def _drop(r: int, o1: int, j: int, nb: int, t: int, mb):
     """A busy winner drops its part ``o1`` where it lies (a conflict decision) and announces it."""
-    c, rb, bd, pt, cm, sc, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb.sc, mb.count, mb.log
+    c, rb, im, pt, cm, sc, count, log = mb.c, mb.rb, mb.immune, mb.pt, mb.cm, mb.sc, mb.count, mb.log
     if rb.state[r] == WAIT or rb.state[r] == PUSH:
         detach(r, o1, c, pt)
     count[C_DROPS] += 1
-    count[C_INPROCESS + bd.origin[r]] += 1
+    count[C_INPROCESS + im.origin[r]] += 1
     if log.on:
-        event(log, t, EV_CONFLICT, r, j, float(bd.origin[r]), float(o1))
+        event(log, t, EV_CONFLICT, r, j, float(im.origin[r]), float(o1))
         event(log, t, EV_DROP, r, o1, 0.0, 0.0)
     ax, ay = aim(r, c, rb, pt)
     remember(r, o1, ax, ay, rb)  # the part it dropped, where it believes it lies
@@ -184,7 +184,7 @@ def _drop(r: int, o1: int, j: int, nb: int, t: int, mb):
 
 
 @njit(cache=True, error_model="numpy")
-def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
+def resolve_bids(nb: int, t: int, c, rb, bd, im, pt, cm, mb, log):
     """Step 1b: the bids due now are resolved; winners claim their part and go to help."""
     count = mb.count
     for r in range(c.R):
@@ -194,13 +194,13 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
         bd.part[r] = -1
         if rb.state[r] == FAILED:
             continue
-        won = bd.better[r] < bd.need[r] and not gone(r, j, c, rb, pt)
+        won = im.better[r] < im.need[r] and not gone(r, j, c, rb, pt)
         if not won:
             if log.on:
                 event(log, t, EV_SUPPRESS, r, j, bd.cost[r], 0.0)
             continue
         if rb.state[r] != SEARCH:
-            if not decides(c, bd.origin[r]) or rb.target[r] == j:  # the decision its bid came from
+            if not decides(c, im.origin[r]) or rb.target[r] == j:  # the decision its bid came from
                 continue
             _drop(r, rb.target[r], j, nb, t, mb)
         go_for(r, j, HELP, t, bd.x[r], bd.y[r], rb)
@@ -212,7 +212,7 @@ def resolve_bids(nb: int, t: int, c, rb, bd, pt, cm, mb, log):
 def inbound(r: int, best: int, best_c: float, nb: int, t: int, mb):
     """The in-bound decision: busy robot ``r`` sensed part ``best`` (equation-2 cost ``best_c``); if it is
     cheaper than its own part, it calls for it and bids at once (a competition)."""
-    c, rb, bd, pt, dyn, cm, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.dyn, mb.cm, mb.count, mb.log
+    c, rb, bd, im, pt, dyn, cm, count, log = mb.c, mb.rb, mb.bd, mb.immune, mb.pt, mb.dyn, mb.cm, mb.count, mb.log
     x = rb.x
     y = rb.y
     o1 = rb.target[r]
@@ -239,9 +239,9 @@ def inbound(r: int, best: int, best_c: float, nb: int, t: int, mb):
         bd.part[r] = j
         bd.cost[r] = c3
         bd.round[r] = t
-        bd.need[r] = need
-        bd.better[r] = 0.0
-        bd.origin[r] = CONF_INBOUND
+        im.need[r] = need
+        im.better[r] = 0.0
+        im.origin[r] = CONF_INBOUND
         bd.x[r] = pt.px[j]  # it sees it
         bd.y[r] = pt.py[j]
         if log.on:
@@ -267,7 +267,7 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb
 @njit(cache=True, error_model="numpy")
 def settle(nb: int, t: int, mb) -> None:
     """Step 1b: the bids due now are resolved (:func:`resolve_bids`)."""
-    resolve_bids(nb, t, mb.c, mb.rb, mb.bd, mb.pt, mb.cm, mb, mb.log)
+    resolve_bids(nb, t, mb.c, mb.rb, mb.bd, mb.immune, mb.pt, mb.cm, mb, mb.log)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

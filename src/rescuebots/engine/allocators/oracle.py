@@ -158,12 +158,12 @@ def _signature(c, rb, pt, sc: np.ndarray, sig: np.ndarray) -> None:
 @njit(cache=True, error_model="numpy")
 def settle(nb: int, t: int, mb) -> None:
     """Step 1b: if the situation changed, the free robots are matched to the slots of the work left."""
-    c, rb, bd, pt, sc, count, log = mb.c, mb.rb, mb.bd, mb.pt, mb.sc, mb.count, mb.log
+    c, rb, orc, pt, sc, count, log = mb.c, mb.rb, mb.oracle, mb.pt, mb.sc, mb.count, mb.log
     sig = np.empty(4, dtype=np.int64)
     _signature(c, rb, pt, sc, sig)
     same = True
     for k in range(4):
-        same = same and sig[k] == bd.osig[k]
+        same = same and sig[k] == orc.sig[k]
     if same:
         return
     R = c.R
@@ -206,7 +206,7 @@ def settle(nb: int, t: int, mb) -> None:
                 if log.on:
                     event(log, t, EV_CLAIM, r, j, hyp(pt.px[j] - rb.x[r], pt.py[j] - rb.y[r]) / c.spd[r], 0.0)
         _signature(c, rb, pt, sc, sig)
-    bd.osig[:] = sig
+    orc.sig[:] = sig
 
 
 @njit(cache=True, error_model="numpy")

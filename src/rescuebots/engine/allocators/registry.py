@@ -26,10 +26,11 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import ModuleType
 
-#: The hooks a policy may define, each with its signature (``mb``: the mission's handle, whose
-#: fields are the mission's records: ``mb.c``, ``mb.rb``, ``mb.bd``, ``mb.pt``, ``mb.cm``,
-#: ``mb.log``, ``mb.sc``, ``mb.count``; ``cur`` the buffer of the messages heard, ``nb`` the one
-#: being filled this step, ``t`` the step).
+#: The hooks a policy may define, each with its signature. ``mb`` is the mission's handle, whose
+#: fields are the mission's records: ``mb.c``, ``mb.rb``, ``mb.bd`` (the robots' bids), ``mb.pt``,
+#: ``mb.cm``, ``mb.log``, ``mb.sc``, ``mb.count``, and the records of policy state ``mb.immune``,
+#: ``mb.auction``, ``mb.oracle``, ``mb.cbba``, ``mb.known`` and ``mb.orders`` (:data:`STATE_GROUPS`);
+#: ``cur`` is the buffer of the messages heard, ``nb`` the one being filled this step, ``t`` the step.
 HOOKS = {
     "hear_call": "(r, m, j, sender, cur, nb, t, mb) -> None: robot r hears call m from sender for part j",
     "hear_bid": "(r, m, j, sender, cur, mb) -> None: robot r hears bid m for part j from sender",
@@ -44,9 +45,15 @@ HOOKS = {
 
 
 #: Bits of :attr:`Policy.flags`, read by :func:`rescuebots.engine.state.new_mission`.
-FLAG_CONFLICTS, FLAG_FULL, FLAG_QUIET, FLAG_TABLES, FLAG_BOOK = 1, 2, 4, 8, 16
-#: The groups of the shared ``Bids`` record a policy may ask for (:attr:`Policy.state`).
-STATE_GROUPS = ("book", "tables")
+FLAG_CONFLICTS, FLAG_FULL, FLAG_QUIET = 1, 2, 4
+#: The records of policy state a policy may ask for (:attr:`Policy.state`), each with its bit of
+#: :attr:`Policy.flags`: the mission's record of that name is sized under the policies that ask for
+#: it and empty under the others (:mod:`rescuebots.engine.fields`).
+STATE_GROUPS = {"immune": 8, "auction": 16, "oracle": 32, "cbba": 64, "known": 128, "orders": 256}
+FLAG_IMMUNE, FLAG_AUCTION, FLAG_ORACLE, FLAG_CBBA, FLAG_KNOWN, FLAG_ORDERS = STATE_GROUPS.values()
+#: What a mission driven from outside (:mod:`rescuebots.env`) needs whatever its policy: what each
+#: robot knows of the parts, and room for its orders.
+FLAG_DRIVEN = FLAG_KNOWN | FLAG_ORDERS
 
 
 @dataclass(frozen=True)
@@ -62,9 +69,11 @@ class Policy:
         conflicts: The conflict switch (MODEL.md 9) applies to it (only the immune protocol's robots make
             conflict decisions).
         quiet: Its robots send no messages (a centralised policy needs none).
-        state: The groups of the shared ``Bids`` record it needs sized
-            (:mod:`rescuebots.engine.fields`): ``"book"`` (an auctioneer's book of bids), ``"tables"``
-            (CBBA's bundles, bids and what each robot knows of the parts; ``protocol.bundle_length``).
+        state: The records of policy state it needs sized (:data:`STATE_GROUPS`; each declared in
+            :mod:`rescuebots.engine.fields`): ``"immune"``, ``"auction"`` (an auctioneer's book of bids),
+            ``"oracle"``, ``"cbba"`` (CBBA's bids, bundles and paths; ``protocol.bundle_length``),
+            ``"known"`` (what each robot knows of the parts) and ``"orders"`` (orders from outside). Every
+            policy has the robots' bids (``Bids``).
         listed: Offered to users (False: the learning environment's driven policy, which alone delivers nothing).
         key: Its compile-time constant (set by the registry, see :func:`register`).
     """
@@ -83,8 +92,7 @@ class Policy:
     def flags(self) -> int:
         """What the engine sets up for its missions, a bit mask of the ``FLAG_`` constants."""
         return ((FLAG_CONFLICTS if self.conflicts else 0) | (FLAG_FULL if self.full_information else 0)
-                | (FLAG_QUIET if self.quiet else 0) | (FLAG_TABLES if "tables" in self.state else 0)
-                | (FLAG_BOOK if "book" in self.state else 0))
+                | (FLAG_QUIET if self.quiet else 0) | sum(STATE_GROUPS[g] for g in set(self.state)))
 
     def hooks(self) -> ModuleType:
         """Its module of hooks, imported."""
@@ -93,16 +101,16 @@ class Policy:
 
 _SHIPPED = (
     Policy("immune", "rescuebots.engine.allocators.immune", "the paper's immune protocol: calls, bids, suppression and "
-           "the three conflict decisions", conflicts=True),
+           "the three conflict decisions", conflicts=True, state=("immune",)),
     Policy("greedy", "rescuebots.engine.allocators.greedy", "each free robot takes the known part it reaches soonest"),
     Policy("auction", "rescuebots.engine.allocators.auction", "a MURDOCH-style single-item auction over the lossy channel",
-           state=("book",)),
+           state=("auction",)),
     Policy("oracle", "rescuebots.engine.allocators.oracle", "a centralised, omniscient myopic matching (a reference, "
-           "neither optimal nor a bound)", full_information=True, quiet=True),
+           "neither optimal nor a bound)", full_information=True, quiet=True, state=("oracle",)),
     Policy("cbba", "rescuebots.engine.allocators.cbba", "the consensus-based bundle algorithm with coalition slots",
-           state=("tables",)),
+           state=("cbba", "known")),
     Policy("none", "rescuebots.engine.allocators.driven", "no policy of its own: robots search until an order from "
-           "outside sends them (the learning environment's)", listed=False),
+           "outside sends them (the learning environment's)", listed=False, state=("known", "orders")),
 )
 _POLICIES: list[Policy] = [replace(p, key=p.name) for p in _SHIPPED]
 

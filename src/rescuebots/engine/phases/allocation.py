@@ -194,9 +194,9 @@ def hear_call(h):
 
     def f(pol, r, m, j, sender, cur, nb, t, mb):
         h(r, m, j, sender, cur, nb, t, mb)
-        bd = mb.bd
-        if bd.cb_known.shape[0] > 0:  # CBBA's robots, and those of a driven mission, learn of the part
-            cbba.learn(r, j, mb.cm.msg[cur, m, M_X], mb.cm.msg[cur, m, M_Y], bd)
+        kn = mb.known
+        if kn.known.shape[0] > 0:  # CBBA's robots, and those of a driven mission, learn of the part
+            cbba.learn(r, j, mb.cm.msg[cur, m, M_X], mb.cm.msg[cur, m, M_Y], kn)
     return f
 
 
@@ -266,16 +266,16 @@ def compete(h):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def saw(r: int, j: int, c, bd, pt) -> None:
+def saw(r: int, j: int, c, kn, pt) -> None:
     """Robot ``r`` senses part ``j`` lying (every policy's robots see it; CBBA's, and those of a mission
     that keeps what each robot knows, learn of it)."""
-    if bd.cb_known.shape[0] > 0:
-        cbba.learn(r, j, pt.px[j], pt.py[j], bd)
+    if kn.known.shape[0] > 0:
+        cbba.learn(r, j, pt.px[j], pt.py[j], kn)
 
 
 @njit(cache=True, error_model="numpy")
 def obey(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
-    """Step 0b, after the faults and before anything else: the orders given from outside (``bd.order``, set by
+    """Step 0b, after the faults and before anything else: the orders given from outside (``orders.order``, set by
     :mod:`rescuebots.env` between two steps, on what the robots were doing then) are carried out,
     and cleared; messages go into buffer ``nb``, sent this step.
 
@@ -284,16 +284,20 @@ def obey(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
     announces it as free, as a conflict's loser does (MODEL.md 9); a robot given a new task drops
     its pending bid (the policy does not send it elsewhere on an old bid). Orders that change
     nothing are no-ops: searching while searching, the part it already has, a part delivered, a
-    part it cannot move, or a failed robot. Without orders (every mission but a driven one) this
-    is a loop over the robots that finds none.
+    part it cannot move, or a failed robot. A mission not driven from outside has no orders (its
+    record is empty).
     """
+    order = mb.orders.order
+    if order.shape[0] == 0:
+        return
+    kn = mb.known
     sc = mb.sc
     count = mb.count
     for r in range(c.R):
-        a = bd.order[r]
+        a = order[r]
         if a == NO_ORDER:
             continue
-        bd.order[r] = NO_ORDER
+        order[r] = NO_ORDER
         st = rb.state[r]
         j0 = rb.target[r]
         if st == FAILED or (a == ORDER_SEARCH and st == SEARCH):
@@ -315,9 +319,9 @@ def obey(nb: int, t: int, c, rb, bd, pt, cm, mb, log) -> None:
             continue
         x = pt.px[a]
         y = pt.py[a]
-        if bd.cb_known.shape[0] > 0 and bd.cb_known[r, a]:
-            x = bd.cb_kx[r, a]  # where it believes the part is (MODEL.md 14)
-            y = bd.cb_ky[r, a]
+        if kn.known.shape[0] > 0 and kn.known[r, a]:
+            x = kn.x[r, a]  # where it believes the part is (MODEL.md 14)
+            y = kn.y[r, a]
         go_for(r, a, HELP, t, x, y, rb)
         if post(nb, MSG_CLAIM, 0, r, a, 0.0, c.rcapy[r], t, c, cm, count, pt) and log.on:
             event(log, t, EV_CLAIM, r, a, 0.0, 0.0)

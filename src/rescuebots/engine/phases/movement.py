@@ -83,22 +83,8 @@ HIDDEN_PENALTY = 3
 def _bit_index(low: np.uint64) -> int:
     """The index (0-63) of the one bit set in ``low``."""
     k = 0
-    if low >> np.uint64(32):
-        k += 32
-        low >>= np.uint64(32)
-    if low >> np.uint64(16):
-        k += 16
-        low >>= np.uint64(16)
-    if low >> np.uint64(8):
-        k += 8
-        low >>= np.uint64(8)
-    if low >> np.uint64(4):
-        k += 4
-        low >>= np.uint64(4)
-    if low >> np.uint64(2):
-        k += 2
-        low >>= np.uint64(2)
-    if low >> np.uint64(1):
+    while low > np.uint64(1):
+        low >>= np.uint64(1)
         k += 1
     return k
 

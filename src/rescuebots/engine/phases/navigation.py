@@ -24,7 +24,7 @@ from rescuebots.model.geometry import (
     point_segment_distance,
     segment_obstacle_distance,
 )
-from rescuebots.engine.phases.spatial import bin_points, bin_points_except, block, cell_index
+from rescuebots.engine.phases.spatial import bin_points, block, cell_index
 from rescuebots.model.grid import cell_of, field_ready, mark_obstacle
 
 #: Lookahead of field descent (cells).
@@ -305,7 +305,7 @@ def bin_bodies(c, rb, pt) -> None:
     bodies on): the robots, and the parts not delivered (lying ones too: a part set off during the
     phase is a body where it lies)."""
     bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)
-    bin_points_except(pt.px, pt.py, c.P, pt.status, DELIVERED, c.rcell, c.rnx, c.rny, pt.bstart, pt.bitems, pt.bfill)
+    bin_points(pt.px, pt.py, c.P, c.rcell, c.rnx, c.rny, pt.bstart, pt.bitems, pt.bfill, pt.status, DELIVERED)
 
 
 @njit(cache=True, error_model="numpy")

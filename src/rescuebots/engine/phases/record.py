@@ -26,7 +26,7 @@ NKB = 7
 
 
 @njit(cache=True, error_model="numpy")
-def record(row: int, c, rb, bd, pt, dyn, nav, log) -> None:
+def record(row: int, c, rb, kn, pt, dyn, nav, log) -> None:
     """Write the state into row ``row`` of the log's trace arrays (robots' state and target from step
     1 on), note the obstacles each debris map has learnt since, and append a ``beliefs`` row
     (step, robot, part, ``KNOW_*`` code, believed x, believed y, believed priority (-1: the team's,
@@ -53,7 +53,7 @@ def record(row: int, c, rb, bd, pt, dyn, nav, log) -> None:
         for o in range(ka.shape[1]):
             if ka[m, o] < 0 and nav.known[m, o]:
                 ka[m, o] = row
-    cbk = bd.cb_known.shape[0] > 0
+    cbk = kn.known.shape[0] > 0
     last = log.klast
     for r in range(c.R):
         st = rb.state[r]
@@ -81,10 +81,10 @@ def record(row: int, c, rb, bd, pt, dyn, nav, log) -> None:
                 else:  # the team's knowledge: where the part is
                     x = pt.px[j]
                     y = pt.py[j]
-            elif cbk and bd.cb_known[r, j]:
+            elif cbk and kn.known[r, j]:
                 code = KNOW_FREE
-                x = bd.cb_kx[r, j]
-                y = bd.cb_ky[r, j]
+                x = kn.x[r, j]
+                y = kn.y[r, j]
             pr = rb.vprio[r, j] if c.own else -1.0
             if code != last[r, j, 0] or x != last[r, j, 1] or y != last[r, j, 2] or pr != last[r, j, 3]:
                 last[r, j, 0] = code

@@ -197,7 +197,7 @@ def sense_parts(pol, r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
             continue
         sp_f[r, 2] = 0.0
         pt.seen[j] = True
-        saw(r, j, c, bd, pt)
+        saw(r, j, c, mb.known, pt)
         if j == rb.target[r]:
             continue
         dist = math.sqrt(d2)

@@ -8,13 +8,21 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.api import run_mission
+from rescuebots.engine import kernel as K
+from rescuebots.engine.api import evaluate, run_mission
 from rescuebots.engine.check import result_digest
-from rescuebots.engine.phases.common import M_COST, M_FROM, M_KIND, M_PART, M_ROUND, MSG_CALL
+from rescuebots.engine.phases.common import (
+    M_COST,
+    M_FROM,
+    M_KIND,
+    M_PART,
+    M_ROUND,
+    MSG_CALL,
+)
 from rescuebots.engine.stepping import SteppedMission
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
-from tests.helpers import base_data
+from tests.helpers import base_data, events
 
 INTUITIVE = load_weights("intuitive")
 
@@ -63,6 +71,71 @@ def _known_after(s, steps: int):
     return m, _views(m.state)[0]
 
 
+def _two_parts_in_a_row(loss: float, knowledge: str, b_range: float, q: dict) -> dict:
+    """Robot a 10 units from part p, robot b slow and far at the top left, and part q (``q``: its
+    position and weight) behind p in the task graph."""
+    d = base_data()
+    d["world"] = {"width": 100.0, "height": 100.0}
+    d["robots"] = [
+        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
+        {"id": "b", "position": [10.0, 95.0], "heading": 0.0, "speed": 0.3, "capabilities": ["push"], "capacity": 2.0,
+         "detection_range": b_range},
+    ]
+    d["parts"] = [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+                  {"id": "q", "radius": 1.0, "capability": "push", **q}]
+    d["edges"] = [["p", "q"]]
+    d["communication"] = {"loss": loss, "knowledge": knowledge}
+    return d
+
+
+def delivery_and_a_bystander(loss: float):
+    """Robot a delivers part p (in 60-odd steps); robot b, slow and far, cannot come within sight of
+    the goal; part q, behind p in the task graph, is far from both (nobody finds it soon)."""
+    d = _two_parts_in_a_row(loss, "own", 1.0, {"position": [95.0, 5.0], "weight": 1.0})
+    d["limits"] = {"step_limit": 150}
+    return scenario_from_data(d, "bystander")
+
+
+@njit
+def _calls(m, r: int, j: int):
+    """The calls from robot ``r`` about part ``j`` in mission ``m``'s message buffers (both: the one
+    being delivered and the one being filled): their priority column (``M_COST``) and their step."""
+    out = []
+    for b in range(2):
+        for q in range(m.cm.nmsg[b]):
+            row = m.cm.msg[b, q]
+            if row[M_KIND] == MSG_CALL and int(row[M_FROM]) == r and int(row[M_PART]) == j:
+                out.append((row[M_COST], row[M_ROUND]))
+    return out
+
+
+def a_delivery_and_a_waiter(loss: float, knowledge: str = "own"):
+    """Robot a delivers part p (in 60-odd steps); robot b, slow and far from the goal, waits from the
+    start at part q, too heavy for it and behind p in the task graph, and calls for help every 20
+    steps."""
+    d = _two_parts_in_a_row(loss, knowledge, 1.5, {"position": [12.0, 95.0], "weight": 3.5})
+    d["protocol"] = {"recall_interval": 20}
+    d["limits"] = {"step_limit": 200}
+    return scenario_from_data(d, "waiter")
+
+
+@njit
+def _beliefs_now(m):
+    """Mission ``m``'s belief inputs, read inside compiled code: targets, states, aims, what each
+    robot keeps in mind and where, its delivered view and priorities, and the maps' known debris."""
+    rb = m.rb
+    return (rb.target.copy(), rb.state.copy(), rb.heard_free.copy(), rb.mem_x.copy(), rb.mem_y.copy(), rb.vrem.copy(),
+            m.nav.known.copy())
+
+
+def _belief_table(tr, R: int, P: int, t: int) -> np.ndarray:
+    """The recorded beliefs at step ``t``: (R, P, 4) code, x, y, priority (code 0 where nothing)."""
+    out = np.zeros((R, P, 4))
+    for row in tr.beliefs[tr.beliefs[:, 0] <= t]:
+        out[int(row[1]), int(row[2])] = row[3:]
+    return out
+
+
 def test_own_maps_hold_only_what_was_sensed_or_heard():
     """Every message lost: each robot knows only the debris it came within range of, so the two
     maps differ. No message lost: each knows both (the other's by a map update). Team knowledge:
@@ -91,31 +164,6 @@ def test_own_maps_hold_only_what_was_sensed_or_heard():
     assert m.result().counters["map_updates"] == 0
 
 
-def _two_parts_in_a_row(loss: float, knowledge: str, b_range: float, q: dict) -> dict:
-    """Robot a 10 units from part p, robot b slow and far at the top left, and part q (``q``: its
-    position and weight) behind p in the task graph."""
-    d = base_data()
-    d["world"] = {"width": 100.0, "height": 100.0}
-    d["robots"] = [
-        {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 2.0},
-        {"id": "b", "position": [10.0, 95.0], "heading": 0.0, "speed": 0.3, "capabilities": ["push"], "capacity": 2.0,
-         "detection_range": b_range},
-    ]
-    d["parts"] = [{"id": "p", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
-                  {"id": "q", "radius": 1.0, "capability": "push", **q}]
-    d["edges"] = [["p", "q"]]
-    d["communication"] = {"loss": loss, "knowledge": knowledge}
-    return d
-
-
-def delivery_and_a_bystander(loss: float):
-    """Robot a delivers part p (in 60-odd steps); robot b, slow and far, cannot come within sight of
-    the goal; part q, behind p in the task graph, is far from both (nobody finds it soon)."""
-    d = _two_parts_in_a_row(loss, "own", 1.0, {"position": [95.0, 5.0], "weight": 1.0})
-    d["limits"] = {"step_limit": 150}
-    return scenario_from_data(d, "bystander")
-
-
 def test_a_delivery_is_known_only_to_those_who_delivered_it_heard_of_it_or_saw_it():
     """With every message lost the bystander still believes p undelivered and q's priority
     unchanged, while the pusher knows both; with none lost the bystander's view of the priorities
@@ -140,7 +188,6 @@ def test_a_delivery_is_known_only_to_those_who_delivered_it_heard_of_it_or_saw_i
 
 def test_own_knowledge_is_the_same_mission_on_any_grid_and_in_any_batch():
     """The grids are ours (no answer may change); nor may the batch a mission runs in."""
-    from rescuebots.engine.api import evaluate
     from rescuebots.scenarios.library import load_named_scenario
 
     s0 = load_named_scenario("paper50-03")
@@ -181,29 +228,6 @@ def test_a_searching_robot_forgets_a_remembered_part_it_sees_pushed_by_others():
         assert res.completed, name
 
 
-@njit
-def _calls(m, r: int, j: int):
-    """The calls from robot ``r`` about part ``j`` in mission ``m``'s message buffers (both: the one
-    being delivered and the one being filled): their priority column (``M_COST``) and their step."""
-    out = []
-    for b in range(2):
-        for q in range(m.cm.nmsg[b]):
-            row = m.cm.msg[b, q]
-            if row[M_KIND] == MSG_CALL and int(row[M_FROM]) == r and int(row[M_PART]) == j:
-                out.append((row[M_COST], row[M_ROUND]))
-    return out
-
-
-def a_delivery_and_a_waiter(loss: float, knowledge: str = "own"):
-    """Robot a delivers part p (in 60-odd steps); robot b, slow and far from the goal, waits from the
-    start at part q, too heavy for it and behind p in the task graph, and calls for help every 20
-    steps."""
-    d = _two_parts_in_a_row(loss, knowledge, 1.5, {"position": [12.0, 95.0], "weight": 3.5})
-    d["protocol"] = {"recall_interval": 20}
-    d["limits"] = {"step_limit": 200}
-    return scenario_from_data(d, "waiter")
-
-
 def test_a_call_carries_the_part_s_priority_as_the_caller_knows_it():
     """b's calls for q carry q's priority as b knows it (issue 12: calls carry the priority at the
     time of the call): with every message lost, b never hears that p was delivered, so its calls go
@@ -231,23 +255,6 @@ def test_a_call_carries_the_part_s_priority_as_the_caller_knows_it():
                 assert cost == view, (loss, t)  # what b knows
             expect = s.priority if loss == 1.0 else truth
             assert cost == expect, (loss, knowledge, t, cost, truth)
-
-
-@njit
-def _beliefs_now(m):
-    """Mission ``m``'s belief inputs, read inside compiled code: targets, states, aims, what each
-    robot keeps in mind and where, its delivered view and priorities, and the maps' known debris."""
-    rb = m.rb
-    return (rb.target.copy(), rb.state.copy(), rb.heard_free.copy(), rb.mem_x.copy(), rb.mem_y.copy(), rb.vrem.copy(),
-            m.nav.known.copy())
-
-
-def _belief_table(tr, R: int, P: int, t: int) -> np.ndarray:
-    """The recorded beliefs at step ``t``: (R, P, 4) code, x, y, priority (code 0 where nothing)."""
-    out = np.zeros((R, P, 4))
-    for row in tr.beliefs[tr.beliefs[:, 0] <= t]:
-        out[int(row[1]), int(row[2])] = row[3:]
-    return out
 
 
 def test_the_trace_records_what_each_robot_knows_step_by_step():
@@ -296,3 +303,24 @@ def test_recording_knowledge_changes_no_mission():
         a = run_mission(s, INTUITIVE, trace=True, allocator=alloc, seed=3)
         b = run_mission(s, INTUITIVE, trace=False, allocator=alloc, seed=3)
         assert a.to_dict() == b.to_dict(), alloc
+
+
+def test_a_lone_robot_fetches_the_part_it_sensed_while_busy():
+    """On its way to the goal with part A, the robot passes part B, off its way (no in-bound
+    decision). After delivering A it goes straight back for B, out of its sight by then."""
+    d = base_data()
+    d["parts"] = [
+        {"id": "a", "position": [30.0, 50.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+        {"id": "b", "position": [50.0, 58.0], "radius": 1.0, "weight": 1.0, "capability": "push"},
+    ]
+    s = scenario_from_data(d, "memory")
+    for seed in range(3):
+        res = run_mission(s, INTUITIVE, seed=seed, trace=True)
+        assert res.completed
+        t_a = res.delivered["a"]
+        rob = res.trace.robots[:, 0, :2]
+        b = np.array([50.0, 58.0])
+        assert np.hypot(*(rob[t_a] - b)) > 20  # out of range when it is free again
+        assert np.hypot(*(rob[t_a] - b)) - np.hypot(*(rob[t_a + 20] - b)) > 12  # heading for it at once (after turning round)
+        join_b = [e for e in events(res, K.EV_JOIN) if int(e[3]) == 1]
+        assert join_b and join_b[0][0] - t_a < 40, (seed, t_a, join_b)

@@ -1,15 +1,13 @@
-"""The allocation seam (MODEL.md 15): the greedy policy, each behaviour on a scenario built for it,
-and the seam's own promises (a policy is a setting; the immune protocol is unchanged by it)."""
+"""The greedy policy (MODEL.md 15), each behaviour on a scenario built for it."""
 
 from __future__ import annotations
 
 import math
 
 import numpy as np
-import pytest
 
 from rescuebots.engine import kernel as K
-from rescuebots.engine.api import ALLOCATORS, evaluate, run_mission
+from rescuebots.engine.api import evaluate, run_mission
 from rescuebots.engine.check import result_digest
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
@@ -17,12 +15,6 @@ from rescuebots.scenarios.library import load_named_scenario
 from tests.helpers import base_data, events, heavy_scenario, incapable_finder
 
 INTUITIVE = load_weights("intuitive")
-
-
-def test_the_policies_are_named_and_an_unknown_name_is_refused():
-    assert ALLOCATORS == ("immune", "greedy", "auction", "oracle", "cbba")
-    with pytest.raises(ValueError, match="unknown allocator 'market': choose one of immune, greedy, auction, oracle, cbba"):
-        run_mission(scenario_from_data(base_data(), "lone"), INTUITIVE, allocator="market")
 
 
 def test_greedy_delivers_a_lone_light_part_as_the_immune_robot_does():

@@ -1,4 +1,5 @@
-"""The three conflict decisions (MODEL.md 9), each switchable on its own.
+"""The immune protocol (MODEL.md 8 and 9): who answers a call, the in-bound decision, and the three
+conflict decisions, each switchable on its own.
 
 The run's switch ``conflicts`` is True (all three), False (none) or a list of the names of
 :data:`~rescuebots.engine.api.CONFLICT_DECISIONS`; a scenario's ``protocol.conflicts`` lists the
@@ -9,24 +10,51 @@ carries out (``conflicts_in_process``, ``conflicts_in_bound``, ``conflicts_aidin
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
 
 from rescuebots.engine import kernel as K
-from rescuebots.engine.api import CONFLICT_DECISIONS, conflict_label, conflict_mask, evaluate, evaluate_packed, run_mission
+from rescuebots.engine.api import (
+    CONFLICT_DECISIONS,
+    conflict_label,
+    conflict_mask,
+    evaluate,
+    evaluate_packed,
+    run_mission,
+)
 from rescuebots.engine.check import evaluation_digest, result_digest
 from rescuebots.engine.pack import I_NP, I_NR, pack
 from rescuebots.engine.stepping import SteppedMission
 from rescuebots.engine.tracefile import write_trace
 from rescuebots.errors import RescueError
-from rescuebots.model.io import dump_scenario, load_scenario, scenario_from_data, to_data
+from rescuebots.model.cost import eq3, normalisation
+from rescuebots.model.io import (
+    dump_scenario,
+    load_scenario,
+    scenario_from_data,
+    to_data,
+)
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_named_scenario, load_suite
+from tests.helpers import base_data, events, incapable_finder
+
+
+def inbound_scenario():
+    d = base_data()
+    d["robots"][0]["detection_range"] = 10.0
+    d["parts"].append({"id": "q", "position": [55.0, 57.0], "radius": 1.0, "weight": 1.0, "capability": "push"})
+    return scenario_from_data(d, "inbound")
+
 
 INTUITIVE = load_weights("intuitive")
+
+
 #: Each decision's counter.
 COUNTER = {"in-process": "conflicts_in_process", "in-bound": "conflicts_in_bound", "aiding": "conflicts_aiding"}
+
+
 #: A paper50 mission in which, with intuitive weights and seed 0, all three decisions are made.
 ALL_FIRE = "paper50-10"
 
@@ -42,6 +70,55 @@ def _counts(ev, decision: str) -> np.ndarray:
 @pytest.fixture(scope="module")
 def paper50():
     return pack(list(load_suite("paper50").scenarios))
+
+
+def _with_protocol_conflicts(tmp_path, names, fname="s.yaml"):
+    """The scenario ALL_FIRE written to a file with ``protocol.conflicts: names`` and read back."""
+    d = to_data(load_named_scenario(ALL_FIRE)) | {"name": ALL_FIRE}
+    d.setdefault("protocol", {})["conflicts"] = names
+    f = tmp_path / fname
+    f.write_text(dump_scenario(scenario_from_data(d, "built")))
+    return f
+
+
+@pytest.mark.parametrize("far_wins", [False, True])
+def test_a_part_the_finder_cannot_move_goes_to_the_robot_the_cost_function_picks(far_wins):
+    s = incapable_finder(far_wins)
+    w = np.array([-1.0 if far_wins else 1.0, 0, 0, 0, 0, 0, 0])
+    res = run_mission(s, w, trace=True)
+    assert res.completed
+    calls = events(res, K.EV_CALL)
+    assert calls and int(calls[0][2]) == 0 and int(calls[0][4]) == K.CALL_FOUND  # the finder called
+    bids = {int(e[2]): e[4] for e in events(res, K.EV_BID)}
+    assert set(bids) == {1, 2}
+    # the bids are equation 3 of each robot at the moment it heard the call
+    step = int(events(res, K.EV_BID)[0][0])
+    norm = normalisation(s)
+    for r in (1, 2):
+        x, y, h = res.trace.robots[step - 1, r, :3]
+        px, py = s.parts[0].position
+        theta = abs(math.remainder(math.atan2(py - y, px - x) - h, 2 * math.pi))
+        assert bids[r] == pytest.approx(eq3(w, norm, math.hypot(px - x, py - y), 1.0, theta, 1.0, 1.0), abs=1e-9)
+    winner = min(bids, key=lambda r: (bids[r], r))
+    assert winner == (1 if far_wins else 2)
+    claims = events(res, K.EV_CLAIM)
+    assert [int(e[2]) for e in claims] == [winner]
+    delivered_by = int(events(res, K.EV_DELIVER)[0][2])
+    assert delivered_by == winner
+
+
+def test_the_in_bound_decision_plays_out_differently_with_conflicts_on_and_off():
+    s = inbound_scenario()
+    w = np.array([-1.0, 0, 0, 0, 0, 0, 0])  # a farther part is cheaper: the robot prefers the one it sees
+    on = run_mission(s, w, conflicts=True, trace=True)
+    off = run_mission(s, w, conflicts=False, trace=True)
+    assert on.completed and off.completed
+    conf = events(on, K.EV_CONFLICT)
+    assert conf and int(conf[0][4]) == K.CONF_INBOUND and int(conf[0][5]) == 0 and int(conf[0][3]) == 1
+    assert not events(off, K.EV_CONFLICT)
+    assert off.delivered["p"] < off.delivered["q"]  # without conflicts: the first part first
+    assert on.delivered["q"] < on.delivered["p"]  # with: it dropped p for q
+    assert on.counters["conflicts_in_bound"] == 1 and off.counters["drops"] == 0
 
 
 def test_the_names_are_the_engines_and_the_mask_is_one_bit_each():
@@ -112,15 +189,6 @@ def test_an_unknown_name_or_a_non_list_is_refused_with_one_line(bad):
         assert "\n" not in msg and e.value.field == "conflicts" and all(n in msg for n in CONFLICT_DECISIONS), msg
     with pytest.raises(RescueError, match="unknown decision 'sideways'"):
         conflict_mask(["sideways"])
-
-
-def _with_protocol_conflicts(tmp_path, names, fname="s.yaml"):
-    """The scenario ALL_FIRE written to a file with ``protocol.conflicts: names`` and read back."""
-    d = to_data(load_named_scenario(ALL_FIRE)) | {"name": ALL_FIRE}
-    d.setdefault("protocol", {})["conflicts"] = names
-    f = tmp_path / fname
-    f.write_text(dump_scenario(scenario_from_data(d, "built")))
-    return f
 
 
 def test_protocol_conflicts_in_a_scenario_file_restricts_the_decisions(tmp_path):

@@ -1,17 +1,25 @@
-"""The message buffers start small and grow as a step needs (engine/phases/common.py ``room``): a
-mission whose robots tell of hundreds of obstacles in one step grows them, and runs exactly as the
-same mission with buffers at their full room (MCAP) from the start."""
+"""Messages (MODEL.md 6): lost, unheard, and more in a step than the buffers hold."""
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
 
+from rescuebots.engine import kernel as K
+from rescuebots.engine.api import run_mission
 from rescuebots.engine.check import result_digest
 from rescuebots.engine.phases.common import room
 from rescuebots.engine.stepping import SteppedMission
 from rescuebots.model.io import scenario_from_data
 from rescuebots.model.weights import load_weights
+from tests.helpers import (
+    base_data,
+    events,
+    incapable_finder,
+)
+
+INTUITIVE = load_weights("intuitive")
+
 
 W = load_weights("intuitive")
 
@@ -48,6 +56,45 @@ def _rows(m):
 @njit
 def _full_room(m) -> None:
     room(m.cm, m.c.MCAP, m.c.MCAP)
+
+
+def test_with_every_message_lost_help_never_comes():
+    # The finder cannot move the part and calls; with every message lost no one hears it: no bid,
+    # no claim, no robot ever on its way to help. (A gripper may still stumble on the part while
+    # searching: whether it does is the mission's luck, so it is not asserted either way.)
+    s = incapable_finder(False, loss=1.0, step_limit=600)
+    for seed in range(4):
+        res = run_mission(s, INTUITIVE, seed=seed)
+        assert res.counters["calls"] > 0 and res.counters["messages_lost"] == res.counters["messages_sent"] > 0
+        assert res.counters["bids"] == 0 and res.counters["claims"] == 0
+        assert all(v["help"] == 0 for v in res.state_steps.values())
+        assert res.score == (res.steps if res.completed else s.limits.penalty)
+    # the same mission with messages delivered: a gripper wins the call, goes to help, and it completes
+    ok = run_mission(incapable_finder(False, loss=0.0, step_limit=600), INTUITIVE)
+    assert ok.completed and ok.counters["claims"] >= 1 and ok.state_steps["near"]["help"] + ok.state_steps["far"]["help"] > 0
+
+
+def test_a_robot_that_did_not_hear_a_call_does_not_act_on_it():
+    """Robot a waits at a part too heavy for it and calls; b is free, capable and far. With every
+    message lost b never bids nor helps; with none lost it does."""
+    def mission(loss: float):
+        d = base_data()
+        d["robots"] = [
+            {"id": "a", "position": [20.0, 50.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0},
+            {"id": "b", "position": [20.0, 90.0], "heading": 0.0, "capabilities": ["push"], "capacity": 1.0, "detection_range": 2.0},
+        ]
+        d["parts"][0]["weight"] = 2.0
+        d["communication"] = {"loss": loss}
+        d["limits"] = {"step_limit": 400}
+        d["protocol"] = {"wait_patience": None}
+        return run_mission(scenario_from_data(d, "deaf"), INTUITIVE, trace=True)
+
+    deaf = mission(1.0)
+    assert deaf.counters["calls"] >= 1 and deaf.counters["messages_lost"] == deaf.counters["messages_sent"] > 0
+    assert not [e for e in events(deaf, K.EV_BID) if int(e[2]) == 1]
+    assert not (deaf.trace.robots[:, 1, 3] == K.HELP).any()
+    heard = mission(0.0)
+    assert [e for e in events(heard, K.EV_BID) if int(e[2]) == 1] and (heard.trace.robots[:, 1, 3] == K.HELP).any()
 
 
 def test_a_step_that_sends_more_than_the_buffers_hold_grows_them_and_changes_nothing():
