@@ -63,6 +63,7 @@ nav:
       - Allocation policies: reference/policies.md
       - Scenarios: reference/scenarios.md
       - The learning environment: reference/env.md
+      - Experiments: reference/experiments.md
 markdown_extensions:
   - tables
   - admonition

@@ -3,7 +3,7 @@
     python benchmarks/bench_env.py [--envs 1,16,256,4096] [--teams 4,16,64] [--seconds 3] [--json]
 
 For each team size, the first eight paper50 sites get a team of that size (the studies' team
-builder, :func:`rescuebots.experiment.study.build_team`); the environment cycles through them.
+builder, :func:`rescuebots.experiment.study.design.build_team`); the environment cycles through them.
 Each row times :class:`rescuebots.env.BatchedRescueEnv` for about ``--seconds`` after a warm-up,
 in the allocation mode with ``allocator="immune"`` and every action ``KEEP`` (so that the
 missions are the engine's own, and the rates compare like with like), and reports environment
@@ -23,7 +23,8 @@ import numpy as np
 
 
 def sites(team: int) -> list:
-    from rescuebots.experiment.study import DEFAULT_TEAM, build_team
+    from rescuebots.experiment.study.spec import DEFAULT_TEAM
+    from rescuebots.experiment.study.design import build_team
     from rescuebots.model.io import scenario_from_data, to_data
     from rescuebots.scenarios.library import load_suite
 

@@ -41,7 +41,7 @@ def optimiser_ms(kind: str, generations: int, population: int) -> float:
 def generation_s(population: int, trials: int, validation: int) -> float:
     """Seconds of one robust generation's missions on paper50 (all cores), after a warm-up."""
     from rescuebots.engine.pack import pack
-    from rescuebots.optim.runners import LocalRunner
+    from rescuebots.runs.runners import LocalRunner
     from rescuebots.scenarios.library import load_suite
 
     runner = LocalRunner(pack(list(load_suite("paper50").scenarios)), True)

@@ -27,7 +27,8 @@ def main() -> None:
 
     from rescuebots.engine.api import evaluate, warm_up
     from rescuebots.engine.pack import pack
-    from rescuebots.experiment.study import base_suite, cell_label, cell_scenarios, cells, load_study, run_of
+    from rescuebots.experiment.study.design import base_suite, cell_label, cell_scenarios, cells, run_of
+    from rescuebots.experiment.study.spec import load_study
 
     warm_up()
     t0 = time.perf_counter()

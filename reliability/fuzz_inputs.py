@@ -93,7 +93,9 @@ def spec_bases():
     full ones hold the same fields, and take seconds to check) and every compare and reproduce preset
     written out whole (the full presets on the smoke suite, and cart as the held-out suite, to keep
     each load short)."""
-    from rescuebots.experiment import compare, reproduce, study
+    from rescuebots.experiment.compare import spec as compare
+    from rescuebots.experiment.reproduce import spec as reproduce
+    from rescuebots.experiment.study import spec as study
 
     out = [("study", parse_text(p.read_text(), str(p))) for name, p in study.shipped().items() if name.endswith("-quick")]
     out += [("compare", {"base": n, **v, "suite": "smoke"}) for n, v in compare.PRESETS.items()]
@@ -105,9 +107,10 @@ def load_spec(loader, data, folder, rng):
     """Write ``data`` as a YAML or JSON file and load it as the command line would; check what loads."""
     import yaml
 
-    from rescuebots.experiment.compare import conditions, load_compare_preset
-    from rescuebots.experiment.reproduce import load_preset
-    from rescuebots.experiment.study import cells, load_study
+    from rescuebots.experiment.compare.spec import conditions, load_compare_preset
+    from rescuebots.experiment.reproduce.spec import load_preset
+    from rescuebots.experiment.study.design import cells
+    from rescuebots.experiment.study.spec import load_study
 
     if rng.random() < 0.5:
         f = folder / f"{loader}.json"
@@ -199,7 +202,7 @@ class Fuzzer:
                 elif reader == 1:
                     weights_from_data(parse_text(text, name), name)
                 else:
-                    from rescuebots.experiment.reproduce import load_preset
+                    from rescuebots.experiment.reproduce.spec import load_preset
 
                     f = self.folder / ("p" + Path(name).suffix)
                     f.write_text(text)

@@ -44,7 +44,7 @@ def test_pure_python_beside_the_engine_recompiles_nothing(tmp_path, monkeypatch)
     root = _copy(tmp_path, monkeypatch)
     before = _jitcache.source_hash()
     for rel in ("engine/check.py", "engine/bench.py", "engine/tracefile.py", "engine/api.py", "model/weights.py",
-                "experiment/report.py", "cli/main.py"):
+                "experiment/reproduce/report.py", "cli/main.py"):
         _edit(root / rel)
         assert _jitcache.source_hash() == before, rel
 

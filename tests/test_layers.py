@@ -17,10 +17,11 @@ ALLOWED = {
     "engine": {"model"},
     "env": {"model", "engine", "scenarios"},
     "store": {"model"},
-    "optim": {"model", "scenarios", "engine", "store"},
+    "runs": {"model", "scenarios", "engine", "store"},
+    "optim": {"model", "scenarios", "engine", "store", "runs"},
     "formatting": {"scenarios"},
     "viz": {"model", "scenarios", "engine", "formatting"},
-    "experiment": {"model", "scenarios", "engine", "store", "optim", "formatting", "viz"},
+    "experiment": {"model", "scenarios", "engine", "store", "runs", "optim", "formatting", "viz"},
 }
 LEAVES = {"errors", "fileio", "_jitcache"}
 #: The engine's tools that load the shipped scenarios by name (the determinism checker, the benchmark's suites).
@@ -63,7 +64,6 @@ def test_no_layer_imports_one_above_it():
 
 #: Files that import each other today, each loop with its reason (a new loop fails the test below).
 KNOWN_CIRCLES = {
-    frozenset({"experiment/reproduce.py", "experiment/robust.py"}),  # the robust edition is an option of the reproduction
     frozenset({"model/geometry.py", "model/grid.py", "model/scenario.py"}),  # validation asks geometry and the grid
 }
 

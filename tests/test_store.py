@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -98,7 +99,7 @@ def _has_evaluations(path) -> bool:
     try:
         con = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=1)
         try:
-            return con.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0] > 0
+            return con.execute("SELECT COUNT(*) FROM chunks").fetchone()[0] > 0
         finally:
             con.close()
     except sqlite3.Error:
@@ -188,3 +189,100 @@ def test_a_write_ahead_log_left_from_a_deleted_store_is_not_replayed_into_a_new_
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "ga.db-wal" in err[0] and "Traceback" not in err[0], err
     assert not (tmp_path / "ga.db").exists() and wal.read_bytes() == before
+
+
+#: A store of the earlier format (``rescuebots-store-3``: a chunk table per kind of experiment), made
+#: by the release before the one chunk table, on 2026-12-21: ``rescuebots compare --preset
+#: compare-quick``, ``rescuebots study patience-quick`` and ``rescuebots reproduce --preset quick``
+#: into one store (gzipped).
+STORE_3 = Path(__file__).parent / "data" / "store-3.sqlite.gz"
+
+
+def _store_3(tmp_path) -> Path:
+    import gzip
+    import shutil
+
+    out = tmp_path / "old.sqlite"
+    with gzip.open(STORE_3) as f, open(out, "wb") as g:
+        shutil.copyfileobj(f, g)
+    return out
+
+
+def _reports(path, out, kinds=("reproduce", "compare", "study")) -> dict[str, bytes]:
+    """The reports of ``kinds`` the store holds, built from it read-only: each table's CSV, by kind and name."""
+    from rescuebots.runs.kinds import kind
+
+    got = {}
+    with Store(path, readonly=True) as st:
+        for e in st.experiment_list():
+            if e["kind"] in kinds:
+                folder = kind(e["kind"]).function("report")(st, out / e["kind"], e["key"]).parent
+                got |= {f"{e['kind']}/{p.name}": p.read_bytes() for p in sorted((folder / "tables").glob("*.csv"))}
+    return got
+
+
+def _old_rows(path) -> list[tuple[str, str, int, dict]]:
+    """The chunks as the earlier format's own tables hold them: (experiment, part, chunk, arrays)."""
+    import json
+    import sqlite3
+
+    con = sqlite3.connect(path)
+    rows = []
+    for e, label, ch, ms, mf in con.execute("SELECT experiment, label, chunk, mission_scores, mission_failures FROM evaluations"):
+        rows.append((e, label, ch, {"scores": json.loads(ms), "failures": json.loads(mf)}))
+    for e, arm, cond, ch, ms, mm in con.execute("SELECT experiment, arm, condition, chunk, mission_scores, mission_messages FROM comparisons"):
+        rows.append((e, f"{arm}/{cond}", ch, {"scores": json.loads(ms), "messages": json.loads(mm), "arm": arm, "condition": cond}))
+    for e, cell, ch, lv, mc in con.execute("SELECT experiment, cell, chunk, levels, mission_counters FROM study_chunks"):
+        rows.append((e, str(cell), ch, {"counters": json.loads(mc), "levels": json.loads(lv), "cell": cell}))
+    con.close()
+    return rows
+
+
+def test_a_store_of_the_earlier_format_is_read_whole_and_never_written(tmp_path):
+    """Read-only, the earlier format's three chunk tables are read as the one table of chunks (a copy in
+    memory): every chunk with its numbers and what ran, every report built, the file untouched."""
+    path = _store_3(tmp_path)
+    before = fingerprint(path)
+    old = _old_rows(path)
+    assert len({r[0] for r in old}) == 3 and len(old) > 20  # a reproduction, a comparison and a study
+    with Store(path, readonly=True) as st:
+        for e, part, ch, want in old:
+            (got,) = [c for c in st.chunks(e, part) if c["chunk"] == ch]
+            assert {k: got[k] for k in want} == want, (e, part, ch)
+    reports = _reports(path, tmp_path / "ro")
+    assert {k.split("/")[0] for k in reports} == {"reproduce", "compare", "study"} and all(reports.values())
+    assert fingerprint(path) == before
+
+
+def test_a_writer_brings_an_earlier_store_to_this_format_and_its_reports_stay_the_same(tmp_path):
+    import sqlite3
+
+    from rescuebots import store as store_module
+
+    path = _store_3(tmp_path)
+    read_only = _reports(path, tmp_path / "ro", ("compare", "study"))  # (the reproduction's report: the test above)
+    with Store(path, readonly=True) as st:
+        chunks = {e: st.chunks(e) for e in st.experiments()}
+    with Store(path) as st:
+        assert st.integrity() == "ok"
+        assert {e: st.chunks(e) for e in st.experiments()} == chunks  # every chunk, field for field
+    con = sqlite3.connect(path)
+    tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    fmt = con.execute("SELECT value FROM meta WHERE key='format'").fetchone()[0]
+    con.close()
+    assert fmt == store_module.FORMAT and "chunks" in tables and not tables & {"evaluations", "comparisons", "study_chunks"}
+    assert _reports(path, tmp_path / "rw", ("compare", "study")) == read_only  # the same reports, table for table
+
+
+def test_a_store_of_an_unknown_format_is_refused_with_the_formats_this_version_reads(tmp_path):
+    import sqlite3
+
+    path = _store_3(tmp_path)
+    con = sqlite3.connect(path)
+    con.execute("UPDATE meta SET value='rescuebots-store-2' WHERE key='format'")
+    con.commit()
+    con.close()
+    before = fingerprint(path)
+    with pytest.raises(RescueError, match="another format .rescuebots-store-2; this version reads rescuebots-store-4 and rescuebots-store-3"):
+        Store(path)
+    assert fingerprint(path) == before

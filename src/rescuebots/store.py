@@ -7,12 +7,10 @@ Tables: ``meta`` (format, the current writer), ``experiments`` (settings by key)
 full data of every scenario an experiment ran, by suite hash: a report needs no scenario file),
 ``runs`` (one optimiser run each, with its seed, versions, status and result), ``generations``
 (best and mean score, wall time and the optimiser's full state after each generation),
-``individuals`` (every weight set scored, with its per-trial scores), ``evaluations`` (chunks of
-trials of a weight set, with every mission's score, steps and completion), ``comparisons`` (chunks
-of trials of one policy under one condition of a comparison, with every mission's score, steps,
-completion, failure, messages and bytes, and the versions that made them), ``study_chunks``
-(chunks of trials of one cell of a study, with its levels and every mission's score, steps,
-completion, failure and engine counters) and ``sessions`` (each
+``individuals`` (every weight set scored, with its per-trial scores), ``chunks`` (a chunk of
+trials of one part of an experiment, whatever its kind: a reproduction's evaluation, a
+comparison's arm under a condition, a study's cell; with what ran, every mission's numbers and
+the versions that made them) and ``sessions`` (each
 process that worked on an experiment and for how long: wall time survives a resume).
 
 A generation or a chunk is written in one transaction, so a run killed at any moment loses at most
@@ -45,7 +43,12 @@ from typing import Any, Iterator, Sequence
 
 from rescuebots.errors import RescueError
 
-FORMAT = "rescuebots-store-3"
+FORMAT = "rescuebots-store-4"
+#: The one table of chunks, whatever the experiment's kind (see :meth:`Store.add_chunk`).
+CHUNKS = """CREATE TABLE IF NOT EXISTS {schema}chunks(
+    experiment TEXT NOT NULL, part TEXT NOT NULL, chunk INTEGER NOT NULL, run TEXT NOT NULL, seed INTEGER NOT NULL,
+    trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, missions TEXT NOT NULL, versions TEXT NOT NULL, wall_s REAL NOT NULL,
+    PRIMARY KEY(experiment, part, chunk));"""
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS experiments(key TEXT PRIMARY KEY, kind TEXT NOT NULL, settings TEXT NOT NULL, created REAL NOT NULL);
@@ -61,30 +64,49 @@ CREATE TABLE IF NOT EXISTS generations(
 CREATE TABLE IF NOT EXISTS validations(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, weights TEXT NOT NULL, score REAL NOT NULL,
     trial_scores TEXT NOT NULL, PRIMARY KEY(run_id, gen));
-CREATE TABLE IF NOT EXISTS evaluations(
-    experiment TEXT NOT NULL, label TEXT NOT NULL, chunk INTEGER NOT NULL, weights TEXT NOT NULL, conflicts INTEGER NOT NULL,
-    seed INTEGER NOT NULL, trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, suite_scores TEXT NOT NULL,
-    completed TEXT NOT NULL, mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL, mission_done TEXT NOT NULL,
-    mission_failures TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, label, chunk));
 CREATE TABLE IF NOT EXISTS individuals(
     run_id INTEGER NOT NULL REFERENCES runs(id), gen INTEGER NOT NULL, idx INTEGER NOT NULL, weights TEXT NOT NULL,
     score REAL NOT NULL, trial_scores TEXT NOT NULL, PRIMARY KEY(run_id, gen, idx));
-CREATE TABLE IF NOT EXISTS comparisons(
-    experiment TEXT NOT NULL, arm TEXT NOT NULL, condition TEXT NOT NULL, chunk INTEGER NOT NULL, allocator TEXT NOT NULL,
-    weights TEXT NOT NULL, conflicts INTEGER NOT NULL, loss REAL NOT NULL, range REAL, seed INTEGER NOT NULL,
-    trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL, mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL,
-    mission_done TEXT NOT NULL, mission_failures TEXT NOT NULL, mission_messages TEXT NOT NULL, mission_bytes TEXT NOT NULL,
-    versions TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, arm, condition, chunk));
-CREATE TABLE IF NOT EXISTS study_chunks(
-    experiment TEXT NOT NULL, cell INTEGER NOT NULL, chunk INTEGER NOT NULL, levels TEXT NOT NULL, allocator TEXT NOT NULL,
-    weights TEXT NOT NULL, conflicts INTEGER NOT NULL, seed INTEGER NOT NULL, trial_offset INTEGER NOT NULL, trials INTEGER NOT NULL,
-    mission_scores TEXT NOT NULL, mission_steps TEXT NOT NULL, mission_done TEXT NOT NULL, mission_failures TEXT NOT NULL,
-    mission_counters TEXT NOT NULL, versions TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY(experiment, cell, chunk));
 CREATE TABLE IF NOT EXISTS sessions(
     id INTEGER PRIMARY KEY, experiment TEXT NOT NULL, command TEXT NOT NULL, started REAL NOT NULL, elapsed REAL NOT NULL);
-"""
-_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "validations", "evaluations", "comparisons", "study_chunks",
-           "sessions")
+""" + CHUNKS.format(schema="")
+_TABLES = ("experiments", "suites", "runs", "generations", "individuals", "validations", "chunks", "sessions")
+
+
+def _chunks_of_store_3(db: sqlite3.Connection, schema: str) -> None:
+    """Copy the chunk tables of a ``rescuebots-store-3`` store (``evaluations``, ``comparisons``,
+    ``study_chunks``: one per kind) into the table ``chunks`` of ``schema`` (``main``, or ``temp`` to
+    read a store it may not write), each row as :meth:`Store.add_chunk` would have written it."""
+    db.execute(CHUNKS.format(schema=f"{schema}."))
+    tables = {r[0] for r in db.execute("SELECT name FROM main.sqlite_master WHERE type='table'")}
+
+    def arrays(**cols: str) -> str:  # the stored JSON arrays, joined as they are (no parse, no dump)
+        return "{" + ",".join(f'"{k}":{v}' for k, v in cols.items()) + "}"
+
+    rows: list[tuple[Any, ...]] = []
+    if "evaluations" in tables:
+        for e, label, ch, w, cf, seed, off, n, ms, mt, md, mf, wall in db.execute(
+                "SELECT experiment, label, chunk, weights, conflicts, seed, trial_offset, trials, mission_scores, mission_steps, "
+                "mission_done, mission_failures, wall_s FROM main.evaluations"):
+            run = {"weights": json.loads(w), "conflicts": _conflicts_value(cf)}
+            rows.append((e, label, ch, _dumps(run), seed, off, n, arrays(scores=ms, steps=mt, done=md, failures=mf), "{}", wall))
+    if "comparisons" in tables:
+        for (e, arm, cond, ch, alloc, w, cf, loss, rng, seed, off, n, ms, mt, md, mf, mm, mb, ver, wall) in db.execute(
+                "SELECT * FROM main.comparisons"):
+            run = {"arm": arm, "condition": cond, "allocator": alloc, "weights": json.loads(w), "conflicts": bool(cf), "loss": loss,
+                   "range": rng}
+            rows.append((e, f"{arm}/{cond}", ch, _dumps(run), seed, off, n,
+                         arrays(scores=ms, steps=mt, done=md, failures=mf, messages=mm, bytes=mb), ver, wall))
+    if "study_chunks" in tables:
+        for e, cell, ch, lv, alloc, w, cf, seed, off, n, ms, mt, md, mf, mc, ver, wall in db.execute("SELECT * FROM main.study_chunks"):
+            run = {"cell": cell, "levels": json.loads(lv), "allocator": alloc, "weights": json.loads(w), "conflicts": bool(cf)}
+            rows.append((e, str(cell), ch, _dumps(run), seed, off, n, arrays(scores=ms, steps=mt, done=md, failures=mf, counters=mc),
+                         ver, wall))
+    db.executemany(f"INSERT INTO {schema}.chunks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+
+
+#: The earlier formats this version opens, each with what brings its chunks to this format's table.
+_EARLIER = {"rescuebots-store-3": ("evaluations", "comparisons", "study_chunks")}
 
 
 def versions() -> dict[str, str]:
@@ -119,16 +141,9 @@ def _writes(method):  # noqa: ANN001, ANN201
     return wrapper
 
 
-def _conflicts_column(conflicts: Any) -> int | str:
-    """The conflict switch as stored: 1 or 0 for all or none (as before the decisions were taken
-    apart), else the names of the decisions that are on, joined by ``+``."""
-    if isinstance(conflicts, (bool, int)):
-        return int(bool(conflicts))
-    return "+".join(conflicts)
-
-
 def _conflicts_value(column: int | str) -> bool | list[str]:
-    """What :func:`_conflicts_column` stored, back: True, False, or the list of decisions on."""
+    """The conflict switch as a ``rescuebots-store-3`` store kept it, back: 1 or 0 for all or none,
+    else the names of the decisions on joined by ``+``; as True, False or the list of decisions on."""
     return bool(column) if isinstance(column, int) else [d for d in column.split("+") if d]
 
 
@@ -269,10 +284,30 @@ class Store:
         if fmt is None:
             self._release()
             raise RescueError("is an SQLite file but not a rescuebots store; give a new file name", source=str(self.path))
-        if fmt != FORMAT:
+        if fmt in _EARLIER:
+            self._open_earlier(fmt)
+        elif fmt != FORMAT:
             self._release()
-            raise RescueError(f"is a store of another format ({fmt}; this version reads {FORMAT}); run again into a new store",
-                              source=str(self.path))
+            raise RescueError(f"is a store of another format ({fmt}; this version reads {FORMAT} and "
+                              f"{', '.join(_EARLIER)}); run again into a new store", source=str(self.path))
+
+    def _open_earlier(self, fmt: str) -> None:
+        """A store of an earlier format (:data:`_EARLIER`): a writer brings it to this format in one
+        transaction (its chunks moved into ``chunks``, the old tables dropped: killed half-way, it
+        is left as it was); a reader, which never writes, reads its chunks from a copy in memory."""
+        if self.readonly:
+            _chunks_of_store_3(self.db, "temp")
+            return
+        self.db.execute("BEGIN IMMEDIATE")
+        try:
+            _chunks_of_store_3(self.db, "main")
+            for t in _EARLIER[fmt]:
+                self.db.execute(f"DROP TABLE IF EXISTS {t}")
+            self.db.execute("UPDATE meta SET value=? WHERE key='format'", (FORMAT,))
+            self.db.execute("COMMIT")
+        except BaseException:
+            self.db.execute("ROLLBACK")
+            raise
 
     def _writer_info(self, command: str | None) -> dict[str, Any]:
         cmd = command or " ".join([Path(sys.argv[0]).name if sys.argv and sys.argv[0] else "python", *sys.argv[1:]])
@@ -385,25 +420,6 @@ class Store:
         return [{"key": k, "kind": kd, "settings": json.loads(s), "created": c}
                 for k, kd, s, c in self.db.execute("SELECT key, kind, settings, created FROM experiments ORDER BY created, key")]
 
-    def find_experiment(self, kind: str, prefix: str | None) -> str:
-        """The key of the one experiment of ``kind`` (or the one whose key starts with ``prefix``).
-
-        Raises:
-            RescueError: none, or several without a prefix that picks one (listing them).
-        """
-        keys = list(self.experiments(kind))
-        if prefix is not None:
-            keys = [k for k in keys if k.startswith(prefix)]
-        if len(keys) == 1:
-            return keys[0]
-        name = {"reproduce": "reproduction"}.get(kind, f"{kind} experiment")
-        if not keys:
-            what = f"no {name}" + (f" with id {prefix!r}" if prefix else "")
-            raise RescueError(f"holds {what}; see 'rescuebots runs list --store {self.path}'", source=str(self.path),
-                              field="--experiment" if prefix else None)
-        raise RescueError(f"holds {len(keys)} {name}s ({', '.join(keys)}); choose one with --experiment ID",
-                          source=str(self.path), field="--experiment")
-
     @_writes
     def add_experiment(self, key: str, kind: str, settings: dict[str, Any]) -> None:
         """Record an experiment's settings and the model that runs it (once).
@@ -508,7 +524,8 @@ class Store:
                 self.db.execute("SELECT gen, weights, score, trial_scores FROM validations WHERE run_id=? ORDER BY gen", (run_id,))]
 
     def _has_table(self, name: str) -> bool:
-        return self.db.execute("SELECT 1 FROM sqlite_master WHERE type='table' AND name=?", (name,)).fetchone() is not None
+        return self.db.execute("SELECT 1 FROM sqlite_master WHERE type='table' AND name=? UNION ALL "
+                               "SELECT 1 FROM sqlite_temp_master WHERE type='table' AND name=?", (name, name)).fetchone() is not None
 
     @_writes
     def commit_generation(self, run_id: int, gen: int, weights: Any, scores: Any, trial_scores: Any, state: dict[str, Any],
@@ -538,110 +555,45 @@ class Store:
                         (time.time(), best_score, json.dumps(best_weights), reason, run_id))
 
     @_writes
-    def add_evaluation(self, experiment: str, label: str, chunk: int, weights: list[float], conflicts: bool, seed: int,
-                       trial_offset: int, scores: Any, steps: Any, done: Any, failures: Any, wall_s: float) -> None:
-        """Store one chunk of trials of a weight set.
+    def add_chunk(self, experiment: str, part: str, chunk: int, *, run: dict[str, Any], seed: int, trial_offset: int,
+                  missions: dict[str, Any], wall_s: float) -> None:
+        """Store chunk ``chunk`` of trials of one part of an experiment, in one transaction.
 
         Args:
-            scores, steps, done, failures: Each mission's score, steps, completion and failure cause
-                (-1 completed, else an index of :data:`rescuebots.engine.api.FAILURE_CAUSES`),
-                shape (trials, scenarios).
+            experiment: The experiment's key.
+            part: What of the experiment the trials are of (a reproduction's evaluation label, a
+                comparison's ``arm/condition``, a study's cell number).
+            run: What ran, as JSON (the policy, weights, conflict switch, a condition's loss and
+                range, a cell's levels, ...); read back as fields of the chunk.
+            seed, trial_offset: The missions' seed and first trial.
+            missions: Each mission's numbers by name (``scores``, ``steps``, ``done``, ``failures``, and
+                ``messages``, ``bytes`` or the engine's ``counters``), each of shape (trials, scenarios,
+                ...), stored as int64 lists; read back as fields of the chunk.
+            wall_s: Its wall time (s).
         """
         import numpy as np
 
-        sc = np.asarray(scores, dtype=np.int64)
-        st = np.asarray(steps, dtype=np.int64)
-        dn = np.asarray(done, dtype=bool)
-        fl = np.asarray(failures, dtype=np.int64)
+        arrays = {k: np.asarray(v, dtype=np.int64).tolist() for k, v in missions.items()}
+        trials = len(next(iter(arrays.values()))) if arrays else 0
         with self._transaction():
-            self.db.execute("INSERT INTO evaluations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                            (experiment, label, chunk, json.dumps(weights), _conflicts_column(conflicts), seed, trial_offset, int(sc.shape[0]),
-                             _dumps(sc.sum(axis=1).tolist()), _dumps(dn.sum(axis=1).tolist()), _dumps(sc.tolist()),
-                             _dumps(st.tolist()), _dumps(dn.astype(int).tolist()), _dumps(fl.tolist()), wall_s))
+            self.db.execute("INSERT INTO chunks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                            (experiment, str(part), chunk, _dumps(run), seed, trial_offset, trials, _dumps(arrays), _dumps(versions()),
+                             wall_s))
             self._tick()
 
-    def evaluation_chunks(self, experiment: str, label: str) -> list[dict[str, Any]]:
-        """The stored chunks of one evaluation, in order (per-mission arrays as nested lists)."""
-        cur = self.db.execute("SELECT chunk, weights, conflicts, seed, trial_offset, trials, suite_scores, completed, mission_scores, "
-                              "mission_steps, mission_done, mission_failures, wall_s FROM evaluations WHERE experiment=? AND label=? ORDER BY chunk",
-                              (experiment, label))
-        return [{"chunk": c, "weights": json.loads(w), "conflicts": _conflicts_value(cf), "seed": sd, "trial_offset": to, "trials": n,
-                 "suite_scores": json.loads(ss), "completed": json.loads(cp), "scores": json.loads(ms), "steps": json.loads(mt),
-                 "done": json.loads(md), "failures": json.loads(mf), "wall_s": ws}
-                for c, w, cf, sd, to, n, ss, cp, ms, mt, md, mf, ws in cur]
-
-    @_writes
-    def add_comparison(self, experiment: str, arm: str, condition: str, chunk: int, *, allocator: str, weights: list[float],
-                       conflicts: bool, loss: float, crange: float | None, seed: int, trial_offset: int, missions: Sequence[Any],
-                       wall_s: float) -> None:
-        """Store one chunk of trials of one arm (policy and weights) under one condition of a comparison.
-
-        Args:
-            missions: Each mission's score, steps, completion, failure cause, messages and bytes,
-                six arrays of shape (trials, scenarios).
-        """
-        import numpy as np
-
-        arrays = [np.asarray(a, dtype=np.int64).tolist() for a in missions]
-        with self._transaction():
-            self.db.execute("INSERT INTO comparisons VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                            (experiment, arm, condition, chunk, allocator, json.dumps(weights), int(conflicts), float(loss),
-                             None if crange is None else float(crange), seed, trial_offset, len(arrays[0]),
-                             *(_dumps(a) for a in arrays), _dumps(versions()), wall_s))
-            self._tick()
-
-    def comparison_chunks(self, experiment: str) -> list[dict[str, Any]]:
-        """Every stored chunk of a comparison, by arm, condition and chunk (per-mission arrays as nested lists)."""
-        cur = self.db.execute("SELECT arm, condition, chunk, allocator, weights, conflicts, loss, range, seed, trial_offset, trials, "
-                              "mission_scores, mission_steps, mission_done, mission_failures, mission_messages, mission_bytes, "
-                              "versions, wall_s FROM comparisons WHERE experiment=? ORDER BY arm, condition, chunk", (experiment,))
-        keys = ("arm", "condition", "chunk", "allocator", "weights", "conflicts", "loss", "range", "seed", "trial_offset", "trials",
-                "scores", "steps", "done", "failures", "messages", "bytes", "versions", "wall_s")
+    def chunks(self, experiment: str, part: str | None = None, *, arrays: bool = True) -> list[dict[str, Any]]:
+        """The stored chunks of ``experiment`` (of one ``part``, or all), by part and chunk: each a dict of
+        ``part``, ``chunk``, ``seed``, ``trial_offset``, ``trials``, ``versions``, ``wall_s``, the fields of
+        its ``run`` and, with ``arrays``, each mission's numbers (nested lists, (trials, scenarios, ...))."""
+        cols = "part, chunk, run, seed, trial_offset, trials, versions, wall_s" + (", missions" if arrays else "")
+        where, args = ("experiment=?", (experiment,)) if part is None else ("experiment=? AND part=?", (experiment, str(part)))
         out = []
-        for row in cur:
-            d = dict(zip(keys, row))
-            for k in ("weights", "scores", "steps", "done", "failures", "messages", "bytes", "versions"):
-                d[k] = json.loads(d[k])
-            d["conflicts"] = bool(d["conflicts"])
-            out.append(d)
-        return out
-
-    @_writes
-    def add_study_chunk(self, experiment: str, cell: int, chunk: int, *, levels: dict[str, Any], allocator: str, weights: list[float],
-                        conflicts: bool, seed: int, trial_offset: int, missions: Sequence[Any], wall_s: float) -> None:
-        """Store one chunk of trials of one cell of a study.
-
-        Args:
-            missions: Each mission's score, steps, completion and failure cause, four arrays of
-                shape (trials, scenarios), and its engine counters (trials, scenarios, counters;
-                :data:`rescuebots.engine.kernel.COUNTER_NAMES`).
-        """
-        import numpy as np
-
-        arrays = [np.asarray(a, dtype=np.int64).tolist() for a in missions]
-        with self._transaction():
-            self.db.execute("INSERT INTO study_chunks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                            (experiment, cell, chunk, json.dumps(levels), allocator, json.dumps(weights), int(conflicts), seed, trial_offset,
-                             len(arrays[0]), *(_dumps(a) for a in arrays), _dumps(versions()), wall_s))
-            self._tick()
-
-    def study_chunks(self, experiment: str, arrays: bool = True) -> list[dict[str, Any]]:
-        """Every stored chunk of a study, by cell and chunk (per-mission arrays as nested lists; none with ``arrays=False``)."""
-        if not self._has_table("study_chunks"):
-            return []
-        cols = ["cell", "chunk", "levels", "allocator", "weights", "conflicts", "seed", "trial_offset", "trials", "versions", "wall_s"]
-        names = {"mission_scores": "scores", "mission_steps": "steps", "mission_done": "done", "mission_failures": "failures",
-                 "mission_counters": "counters"}
-        if arrays:
-            cols += list(names)
-        cur = self.db.execute(f"SELECT {', '.join(cols)} FROM study_chunks WHERE experiment=? ORDER BY cell, chunk",  # noqa: S608
-                              (experiment,))
-        out = []
-        for row in cur:
-            d = {names.get(k, k): v for k, v in zip(cols, row)}
-            for k in ("levels", "weights", "versions", *(names.values() if arrays else ())):
-                d[k] = json.loads(d[k])
-            d["conflicts"] = bool(d["conflicts"])
+        for row in self.db.execute(f"SELECT {cols} FROM chunks WHERE {where} ORDER BY part, chunk", args):  # noqa: S608 - fixed names
+            d = {"part": row[0], "chunk": row[1], "seed": row[3], "trial_offset": row[4], "trials": row[5],
+                 "versions": json.loads(row[6]), "wall_s": row[7]}
+            d.update(json.loads(row[2]))
+            if arrays:
+                d.update(json.loads(row[8]))
             out.append(d)
         return out
 

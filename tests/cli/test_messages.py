@@ -37,7 +37,7 @@ def compared(tmp_path_factory):
 
 
 def test_progress_into_a_pipe_is_a_plain_line_per_step_with_elapsed_and_remaining_time(compared):
-    from rescuebots.experiment.compare import PRESETS, conditions
+    from rescuebots.experiment.compare.spec import PRESETS, conditions
 
     _, out = compared
     lines = out.splitlines()
@@ -99,8 +99,8 @@ def _flat(text: str) -> str:
 
 def test_the_help_lists_every_policy_arm_and_study_from_the_registries(capsys):
     from rescuebots.engine.api import ALLOCATORS
-    from rescuebots.experiment.compare import ARMS
-    from rescuebots.experiment.study import shipped
+    from rescuebots.experiment.compare.spec import ARMS
+    from rescuebots.experiment.study.spec import shipped
 
     assert {policy for policy, *_ in ARMS.values()} == set(ALLOCATORS)  # "every allocation policy of the engine"
     _, out, _ = run(capsys, "compare", "--help")
@@ -139,7 +139,7 @@ def test_report_of_an_unfinished_comparison_gives_the_command_that_finishes_it(c
     db = tmp_path / "cut.db"
     shutil.copy(d / "s.db", db)
     con = sqlite3.connect(db)
-    con.execute("DELETE FROM comparisons WHERE chunk = 1 AND arm = 'cbba'")  # as if stopped before those chunks
+    con.execute("DELETE FROM chunks WHERE chunk = 1 AND part LIKE 'cbba/%'")  # as if stopped before those chunks
     con.commit()
     con.close()
     code, _, err = run(capsys, "report", "--store", str(db), "--out", str(tmp_path / "r"))

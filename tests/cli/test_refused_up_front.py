@@ -58,7 +58,7 @@ def test_a_level_listed_twice_in_a_compare_preset_is_refused_on_loading(tmp_path
 
 
 def test_a_compare_preset_that_overrides_plain_settings_still_loads(tmp_path):
-    from rescuebots.experiment.compare import load_compare_preset
+    from rescuebots.experiment.compare.spec import load_compare_preset
 
     f = tmp_path / "p.yaml"
     f.write_text("base: compare-quick\ntrials: 3\nsuite: smoke\nga_weights: paper-ga\nlosses: [0, 0.25]\nranges: [null, 30]\n")
@@ -219,7 +219,7 @@ def test_square_brackets_in_a_study_and_its_paths_are_printed_as_they_are(tmp_pa
     assert f"study {BRACKETS}" in out and f"in store {store}" in out, out
     assert (tmp_path / "r" / "report.md").is_file()
 
-    from rescuebots.experiment import study
+    from rescuebots.experiment.study import spec as study
 
     shipped = tmp_path / "studies"
     shipped.mkdir()

@@ -201,7 +201,7 @@ def test_an_optimisation_records_its_regime_and_is_never_resumed_in_another(tmp_
 def test_an_optimisation_stored_before_regimes_were_named_resumes_in_extended_only(tmp_path, capsys):
     from rescuebots.engine.pack import pack
     from rescuebots.optim.loop import optimize
-    from rescuebots.optim.runners import LocalRunner
+    from rescuebots.runs.runners import LocalRunner
     from rescuebots.scenarios.library import load_suite
     from rescuebots.store import Store
 
@@ -228,7 +228,7 @@ def first_lines(report, n=4):
 
 
 def test_a_comparison_records_its_regime_and_its_report_names_it(tmp_path, capsys):
-    from rescuebots.experiment.compare_report import build_compare_report
+    from rescuebots.experiment.compare.report import build_compare_report
     from rescuebots.store import Store
 
     f = tmp_path / "c.yaml"
@@ -249,7 +249,7 @@ def test_a_comparison_records_its_regime_and_its_report_names_it(tmp_path, capsy
 
 
 def test_a_comparison_applies_its_regime_before_its_conditions():
-    from rescuebots.experiment.compare import Condition, condition_suite
+    from rescuebots.experiment.compare.spec import Condition, condition_suite
     from rescuebots.scenarios.library import load_suite
 
     suite = load_suite("smoke")
@@ -262,8 +262,9 @@ STUDY = "name: tiny\nbase: {suite: smoke}\nfactors: {protocol.wait_patience: [50
 
 
 def test_a_study_records_its_regime_and_its_report_names_it_and_its_levels_still_vary(tmp_path, capsys):
-    from rescuebots.experiment.study import base_suite, cell_scenarios, cells, load_study
-    from rescuebots.experiment.study_report import build_study_report
+    from rescuebots.experiment.study.design import base_suite, cell_scenarios, cells
+    from rescuebots.experiment.study.spec import load_study
+    from rescuebots.experiment.study.report import build_study_report
     from rescuebots.store import Store
 
     f = tmp_path / "s.yaml"
@@ -285,7 +286,7 @@ def test_a_study_records_its_regime_and_its_report_names_it_and_its_levels_still
 
 
 def test_a_study_without_a_regime_key_runs_in_extended(tmp_path):
-    from rescuebots.experiment.study import load_study
+    from rescuebots.experiment.study.spec import load_study
 
     f = tmp_path / "s.yaml"
     f.write_text(STUDY)

@@ -13,8 +13,9 @@ import pytest
 from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
 from rescuebots.experiment import stats
-from rescuebots.experiment.compare import ARMS, REFERENCE, Condition, condition_suite, conditions, run_compare
-from rescuebots.experiment.compare_report import build_compare_report, load_compare_data
+from rescuebots.experiment.compare.spec import ARMS, REFERENCE, Condition, condition_suite, conditions
+from rescuebots.experiment.compare.runner import run_compare
+from rescuebots.experiment.compare.report import build_compare_report, load_compare_data
 from rescuebots.model.weights import load_weights
 from rescuebots.scenarios.library import load_suite
 from rescuebots.store import Store
@@ -102,9 +103,9 @@ def test_the_comparison_repeats_under_its_seed(tiny, tmp_path):
 
 def test_running_a_finished_comparison_again_only_rebuilds_its_report(tiny):
     st, _, _, key = tiny
-    before = st.db.execute("SELECT COUNT(*) FROM comparisons").fetchone()[0]
+    before = st.db.execute("SELECT COUNT(*) FROM chunks").fetchone()[0]
     assert run_compare(dict(TINY), st) == key
-    assert st.db.execute("SELECT COUNT(*) FROM comparisons").fetchone()[0] == before == len(ARMS) * 4 * 2
+    assert st.db.execute("SELECT COUNT(*) FROM chunks").fetchone()[0] == before == len(ARMS) * 4 * 2
 
 
 def test_bad_presets_are_refused_before_anything_is_written(tmp_path, capsys):
@@ -129,7 +130,7 @@ def test_a_killed_comparison_resumes_to_the_same_report(tmp_path):
     preset = tmp_path / "mid.yaml"
     preset.write_text("base: compare-quick\nsuite: paper50\ntrials: 6\nchunk_trials: 2\nlosses: [0, 0.1]\nranges: [null]\n")
     cmd = [sys.executable, "-m", "rescuebots.cli.main", "compare", "--preset", str(preset)]
-    check_killed_run_resumes(cmd, tmp_path, "comparisons", 7, 6 * 2 * 3, ["tables/results.csv"])
+    check_killed_run_resumes(cmd, tmp_path, "chunks", 7, 6 * 2 * 3, ["tables/results.csv"])
 
 
 def test_a_real_local_dask_cluster_gives_the_same_comparison(tiny, tmp_path):

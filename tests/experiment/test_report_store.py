@@ -10,7 +10,7 @@ import sys
 import pytest
 
 from rescuebots.cli.main import main
-from rescuebots.experiment.report import load_report_data
+from rescuebots.experiment.reproduce.report import load_report_data
 from rescuebots.store import Store
 from tests.helpers import kill_after_generations
 

@@ -12,8 +12,9 @@ import pytest
 
 from rescuebots.cli.main import main
 from tests.helpers import kill_after_generations, read_csv
-from rescuebots.experiment.report import build_report, load_report_data
-from rescuebots.experiment.reproduce import DECISION_ARMS, EVALUATIONS, run_reproduce
+from rescuebots.experiment.reproduce.report import build_report, load_report_data
+from rescuebots.experiment.reproduce.spec import DECISION_ARMS, EVALUATIONS
+from rescuebots.experiment.reproduce.runner import run_reproduce
 from rescuebots.experiment.stats import bootstrap_median, compare, paired_finding
 from rescuebots.store import Store
 
@@ -116,7 +117,7 @@ def test_the_failure_table_counts_each_stored_cause(tmp_path):
     run_reproduce(dict(TINY, final_trials=3, chunk_trials=3), st)
     data = load_report_data(st)
     rows = {(r[0], r[1], r[2]): r for r in read_csv(build_report(st, tmp_path / "rep").parent / "tables" / "failures.csv")[1:]}
-    from rescuebots.experiment.report import LABELS
+    from rescuebots.experiment.reproduce.report import LABELS
 
     for label, e in data.evals.items():
         regime, tag, arm = label.split("/")
@@ -207,7 +208,7 @@ def test_a_reproduction_stored_before_regimes_is_reported_as_the_extended_one_it
     for k, settings in st.experiments().items():
         old = {n: v for n, v in settings.items() if n not in ("regime", "test_suites", "test_suite_hashes")}
         st.db.execute("UPDATE experiments SET settings=? WHERE key=?", (json.dumps(old, sort_keys=True), k))
-    st.db.execute("UPDATE evaluations SET label=substr(label, length('extended/train/') + 1)")
+    st.db.execute("UPDATE chunks SET part=substr(part, length('extended/train/') + 1)")
     st.db.commit()
     data = load_report_data(st)
     assert data.legacy and data.regimes == ["extended"] and set(data.evals) == set(before.evals)
@@ -232,9 +233,9 @@ def test_a_stored_regime_this_version_does_not_know_is_refused_not_guessed(tmp_p
 
 
 def test_the_regime_option_and_key_choose_what_runs_and_unknown_ones_are_refused(tmp_path, capsys):
-    from rescuebots.experiment.reproduce import load_preset
+    from rescuebots.experiment.reproduce.spec import load_preset
 
-    from rescuebots.experiment.reproduce import PRESETS
+    from rescuebots.experiment.reproduce.spec import PRESETS
 
     assert PRESETS["paper"]["regime"] == PRESETS["quick"]["regime"] == ["paper", "extended"]  # the paper's regime first
     assert load_preset("quick")["regime"] == ["paper", "extended"] and load_preset("quick", "extended")["regime"] == ["extended"]

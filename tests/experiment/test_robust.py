@@ -12,9 +12,10 @@ import pytest
 from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate_packed
 from rescuebots.engine.pack import pack, suite_hash
-from rescuebots.experiment.report import build_report, load_report_data
-from rescuebots.experiment.reproduce import PRESETS, evaluation_plan, run_reproduce
-from rescuebots.experiment.robust import STUDY_LABEL, STUDY_SETS, reliability
+from rescuebots.experiment.reproduce.report import build_report, load_report_data
+from rescuebots.experiment.reproduce.spec import PRESETS, evaluation_plan
+from rescuebots.experiment.reproduce.runner import run_reproduce
+from rescuebots.experiment.reproduce.robust import STUDY_LABEL, STUDY_SETS, reliability
 from rescuebots.optim.nsga2 import dominates
 from rescuebots.scenarios.library import load_suite
 from rescuebots.store import Store
@@ -56,7 +57,7 @@ def test_no_optimiser_ever_touches_the_test_suite(robust):
                             conflicts=True, trial_offset=gen * T).suite_scores[0]
     assert again.tolist() == json.loads(ts)
     # the test suite is scored only in the final evaluations, each weight set on both suites
-    labels = [lab for (lab,) in st.db.execute("SELECT DISTINCT label FROM evaluations")]
+    labels = [lab for (lab,) in st.db.execute("SELECT DISTINCT part FROM chunks WHERE experiment=?", (key,))]
     plan = evaluation_plan(TINY)
     tested = sorted(lab for lab in labels if "/test-" in lab)
     assert tested == sorted(lab.replace("/train/", "/test-1/") for lab, _, _, which, _ in plan if which == "train")
@@ -66,9 +67,9 @@ def test_no_optimiser_ever_touches_the_test_suite(robust):
 
 def test_the_trials_study_chooses_the_trials_the_ga_uses(robust):
     st, _, key, _ = robust
-    chunks = st.evaluation_chunks(key, f"extended/{STUDY_LABEL}")
+    chunks = st.chunks(key, f"extended/{STUDY_LABEL}")
     assert len(chunks) == STUDY_SETS
-    figures = reliability(np.array([c["suite_scores"] for c in chunks]))
+    figures = reliability(np.array([c["scores"] for c in chunks]).sum(axis=2))
     for kind in ("reproduce-ga-cr", "reproduce-ga-nocr", "reproduce-opt-cma", "reproduce-opt-random", "reproduce-opt-nsga2"):
         (exp,) = st.experiments(kind).values()
         assert exp["trials"] == figures["chosen"]
@@ -155,7 +156,7 @@ def test_the_robust_edition_on_a_real_local_dask_cluster_gives_the_local_numbers
     k1 = run_reproduce(dict(small), local)
     k2 = run_reproduce(dict(small), remote, dask="local")
     assert k1 == k2
-    q = "SELECT label, chunk, suite_scores, mission_failures FROM evaluations ORDER BY label, chunk"
+    q = "SELECT part, chunk, run, missions FROM chunks ORDER BY part, chunk"
     assert local.db.execute(q).fetchall() == remote.db.execute(q).fetchall()
     q = "SELECT gen, weights, score, trial_scores FROM validations ORDER BY run_id, gen"
     assert local.db.execute(q).fetchall() == remote.db.execute(q).fetchall()

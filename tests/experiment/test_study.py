@@ -16,8 +16,10 @@ from rescuebots.engine.api import evaluate
 from rescuebots.errors import RescueError
 from rescuebots.experiment import stats
 from rescuebots.formatting import percent
-from rescuebots.experiment.study import base_suite, build_team, cell_scenarios, cells, load_study, run_of, run_study, shipped
-from rescuebots.experiment.study_report import build_study_report, load_study_data, usl_fit, wilson
+from rescuebots.experiment.study.design import base_suite, build_team, cell_scenarios, cells, run_of
+from rescuebots.experiment.study.spec import load_study, shipped
+from rescuebots.experiment.study.runner import run_study
+from rescuebots.experiment.study.report import build_study_report, load_study_data, usl_fit, wilson
 from rescuebots.store import Store
 from tests.helpers import check_killed_run_resumes, read_csv
 
@@ -111,15 +113,15 @@ def test_a_study_repeats_under_its_seed_and_a_finished_one_only_rebuilds_its_rep
     build_study_report(st2, tmp_path / "again", key)
     for t in ("cells.csv", "team_size.csv", "comparisons.csv"):
         assert (tmp_path / "again" / "tables" / t).read_text() == (d / "report" / "tables" / t).read_text()
-    n = len(st2.study_chunks(key, arrays=False))
-    assert run_study(str(f), st2) == key and len(st2.study_chunks(key, arrays=False)) == n
+    n = len(st2.chunks(key, arrays=False))
+    assert run_study(str(f), st2) == key and len(st2.chunks(key, arrays=False)) == n
 
 
 def test_a_study_stopped_mid_way_resumes_to_the_same_report(small, tmp_path):
     f, _, key, d = small
     st = Store(tmp_path / "stopped.db")
     run_study(str(f), st, stop_after=lambda n: n == 5)
-    assert len(st.study_chunks(key, arrays=False)) == 5
+    assert len(st.chunks(key, arrays=False)) == 5
     with pytest.raises(Exception, match="not finished"):
         build_study_report(st, tmp_path / "early", key)
     assert not (tmp_path / "early").exists()
@@ -134,7 +136,7 @@ def test_a_killed_study_resumes_to_the_same_report(tmp_path):
     f.write_text(SMALL.replace("trials: 3\nchunk_trials: 2", "trials: 8\nchunk_trials: 1").replace("[5, 5]", "[8, 8]")
                  .replace("count: 3", "count: 12").replace("[1, 3, 6]", "[1, 2, 3, 6]"))
     cmd = [sys.executable, "-m", "rescuebots.cli.main", "study", str(f)]
-    check_killed_run_resumes(cmd, tmp_path, "study_chunks", 5, 8 * 8, ["tables/cells.csv", "tables/team_size.csv", "answer.md"])
+    check_killed_run_resumes(cmd, tmp_path, "chunks", 5, 8 * 8, ["tables/cells.csv", "tables/team_size.csv", "answer.md"])
 
 
 BAD = [
@@ -247,7 +249,7 @@ def test_shares_never_round_to_a_whole_they_are_not():
 
 def test_a_weights_level_may_change_terms_of_a_named_set():
     """``NAME:TERM=VALUE`` is the set with those terms changed (an ablation); a bad one is refused in one line."""
-    from rescuebots.experiment.study import study_weights
+    from rescuebots.experiment.study.design import study_weights
     from rescuebots.model.weights import load_weights
 
     w = load_weights("intuitive")

@@ -87,8 +87,8 @@ def test_weights_beyond_the_bound_are_refused(tmp_path, text, field):
 
 
 def test_weights_named_in_presets_and_studies_are_bounded_too(tmp_path):
-    from rescuebots.experiment.compare import load_compare_preset
-    from rescuebots.experiment.study import load_study
+    from rescuebots.experiment.compare.spec import load_compare_preset
+    from rescuebots.experiment.study.spec import load_study
 
     w = tmp_path / "huge.yaml"
     w.write_text("[1.0e+308, 0, 0, 0, 0, 0, 0]\n")

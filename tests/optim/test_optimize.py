@@ -17,7 +17,7 @@ from rescuebots.engine.api import evaluate, evaluate_packed
 from rescuebots.engine.pack import pack
 from rescuebots.store import Store
 from rescuebots.optim.loop import optimize
-from rescuebots.optim.runners import DaskRunner, LocalRunner
+from rescuebots.runs.runners import DaskRunner, LocalRunner
 from rescuebots.scenarios.library import load_suite
 
 SETTINGS = {"suite": "smoke", "conflicts": True, "optimizer": "ga", "runs": 2, "population": 8, "max_generations": 8,
@@ -151,5 +151,5 @@ def test_runs_commands(tmp_path, capsys):
     assert shown["settings"]["optimizer"] == "random" and len(shown["generations_detail"]) == 3
     assert main(["runs", "export", "--store", str(db), "--out", str(tmp_path / "csv")]) == 0
     assert {p.name for p in (tmp_path / "csv").iterdir()} == {"experiments.csv", "suites.csv", "runs.csv", "generations.csv", "individuals.csv", "validations.csv",
-                                                            "evaluations.csv", "comparisons.csv", "study_chunks.csv", "sessions.csv", ".rescuebots-output"}
+                                                            "chunks.csv", "sessions.csv", ".rescuebots-output"}
     assert main(["runs", "show", "99", "--store", str(db)]) == 2

@@ -12,7 +12,7 @@ from rescuebots.optim.ga import PaperGA
 from rescuebots.optim.loop import optimize, run_seed, validation_seed
 from rescuebots.optim.nsga2 import NSGA2, crowding_distance, dominates, non_dominated_sort
 from rescuebots.optim.objectives import fitness, objective_matrix
-from rescuebots.optim.runners import LocalRunner
+from rescuebots.runs.runners import LocalRunner
 from rescuebots.scenarios.library import load_suite
 from rescuebots.store import Store
 

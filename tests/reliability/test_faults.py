@@ -22,7 +22,7 @@ from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate
 from rescuebots.engine.pack import pack
 from rescuebots.model.weights import load_weights
-from rescuebots.optim.runners import DaskRunner
+from rescuebots.runs.runners import DaskRunner
 from rescuebots.scenarios.library import load_suite
 
 

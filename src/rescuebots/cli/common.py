@@ -278,7 +278,7 @@ def run_stored_experiment(store_path: Any, command: str, run: Any, build: Any) -
     from rich.markup import escape
     from rich.progress import Progress
 
-    from rescuebots.experiment.reproduce import Progress as Hooks
+    from rescuebots.runs.kinds import Progress as Hooks
     from rescuebots.store import Store
 
     st = Store(store_path, command=command)

@@ -28,8 +28,9 @@ def compare(
     the scenarios' lower bounds). Every arm runs in one regime (the preset's regime: key, or
     --regime), which the store records and the report names."""
     from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
-    from rescuebots.experiment.compare import load_compare_preset, run_compare
-    from rescuebots.experiment.compare_report import build_compare_report
+    from rescuebots.experiment.compare.spec import load_compare_preset
+    from rescuebots.experiment.compare.runner import run_compare
+    from rescuebots.experiment.compare.report import build_compare_report
     from rescuebots.fileio import check_output_folder
 
     settings = load_compare_preset(preset, regime)  # bad input is refused before anything is written

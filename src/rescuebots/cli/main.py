@@ -31,13 +31,13 @@ def _policies() -> str:
 
 
 def _arms() -> str:
-    from rescuebots.experiment.compare import ARMS
+    from rescuebots.experiment.compare.spec import ARMS
 
     return ", ".join(ARMS)
 
 
 def _studies() -> str:
-    from rescuebots.experiment.study import shipped
+    from rescuebots.experiment.study.spec import shipped
 
     names = list(shipped())
     full = [n for n in names if not n.endswith("-quick")]

@@ -48,7 +48,7 @@ def optimize(
     from rescuebots.model.weights import as_mapping
     from rescuebots.optim.loop import OPTIMIZERS, optimize as run_optimize
     from rescuebots.optim.objectives import OBJECTIVES
-    from rescuebots.optim.runners import DaskRunner, LocalRunner
+    from rescuebots.runs.runners import DaskRunner, LocalRunner
     from rescuebots.scenarios.library import load_suite
     from rescuebots.scenarios.regimes import get_regime
 

@@ -21,8 +21,9 @@ def reproduce(
     """Run the paper's six-step experiment into the store, in each regime of the preset, then
     write its report from the store."""
     from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
-    from rescuebots.experiment.report import build_report
-    from rescuebots.experiment.reproduce import load_preset, run_reproduce
+    from rescuebots.experiment.reproduce.report import build_report
+    from rescuebots.experiment.reproduce.spec import load_preset
+    from rescuebots.experiment.reproduce.runner import run_reproduce
     from rescuebots.fileio import check_output_folder
 
     # Bad input is refused before anything is written or simulated.
@@ -44,39 +45,33 @@ def report(
 ) -> None:
     """Rebuild the report from a store alone, without simulating again: of a reproduction, a
     comparison or a study (the kind the store holds, or the one --experiment names)."""
-    from rescuebots.experiment.compare_report import build_compare_report
-    from rescuebots.experiment.report import build_report
-    from rescuebots.experiment.study_report import build_study_report
     from rescuebots.fileio import check_output_folder
+    from rescuebots.runs.kinds import kind, kinds
     from rescuebots.store import Store
 
     check_output_folder(out, kind="report")
-    builders = {"reproduce": build_report, "compare": build_compare_report, "study": build_study_report}
+    reported = {k.name for k in kinds(reported=True)}
     st = Store(store, readonly=True)
     try:
         listed = st.experiment_list()
-        chosen = [e for e in listed if e["kind"] in builders and (experiment is None or e["key"].startswith(experiment))]
+        chosen = [e for e in listed if e["kind"] in reported and (experiment is None or e["key"].startswith(experiment))]
         if len(chosen) != 1:  # none, or several: say exactly what the store holds
             raise _not_one_report(store, listed, chosen, experiment)
-        path = builders[chosen[0]["kind"]](st, out, chosen[0]["key"])
+        path = kind(chosen[0]["kind"]).function("report")(st, out, chosen[0]["key"])
     finally:
         st.close()
     console.print(f"report written to {path}", markup=False)
 
 
-#: What ``report`` calls each kind of experiment: one, several.
-_KINDS = {"reproduce": ("reproduction", "reproductions"), "compare": ("comparison", "comparisons"), "study": ("study", "studies"),
-          "optimize": ("optimisation", "optimisations")}
-
-
 def _holdings(exps: list[dict]) -> str:
     """``a comparison (dd963193ff36b4a2) and 2 studies (…, …)``: the experiments ``exps`` in words."""
+    from rescuebots.runs.kinds import kinds
+
     parts = []
-    for kind, (one, many) in _KINDS.items():
-        keys = [e["key"] for e in exps if e["kind"] == kind]
+    for k in kinds():
+        keys = [e["key"] for e in exps if e["kind"] == k.name]
         if keys:
-            parts.append(f"{('an' if one[0] in 'aeiou' else 'a') if len(keys) == 1 else len(keys)} {one if len(keys) == 1 else many} "
-                         f"({', '.join(keys)})")
+            parts.append(f"{k.count(len(keys))} ({', '.join(keys)})")
     return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
@@ -87,7 +82,9 @@ def _not_one_report(store: Path, listed: list[dict], chosen: list[dict], experim
     if chosen:
         return fail(f"holds {_holdings(chosen)}; choose one with --experiment ID", source=str(store),
                     field=None if experiment is None else "--experiment")
-    top = [e for e in listed if e["kind"] in _KINDS]  # not the parts of a reproduction (its GA runs)
+    from rescuebots.runs.kinds import kinds
+
+    top = [e for e in listed if e["kind"] in {k.name for k in kinds()}]  # not the parts of a reproduction (its GA runs)
     held = f"it holds {_holdings(top)}" if top else "it holds no experiment yet"
     runs = f"; see 'rescuebots runs list --store {store}'" if top else ""
     if experiment is not None:

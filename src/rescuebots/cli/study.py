@@ -25,8 +25,9 @@ def study(
     Every cell runs in one regime (the study file's regime: key, or --regime), applied first, the study's own
     settings and levels after: a study of patience in the paper regime still varies patience."""
     from rescuebots.cli.common import check_dask, experiment_store, run_stored_experiment
-    from rescuebots.experiment.study import load_study, run_study
-    from rescuebots.experiment.study_report import build_study_report
+    from rescuebots.experiment.study.spec import load_study
+    from rescuebots.experiment.study.runner import run_study
+    from rescuebots.experiment.study.report import build_study_report
     from rescuebots.fileio import check_output_folder
 
     settings = load_study(spec, regime)  # bad input is refused before anything is written
@@ -41,7 +42,7 @@ def study(
 def study_list() -> None:
     """The shipped studies, each with its question."""
     from rescuebots.cli.common import console
-    from rescuebots.experiment.study import shipped
+    from rescuebots.experiment.study.spec import shipped
     from rescuebots.model.io import parse_text, read_text
 
     for name, path in shipped().items():

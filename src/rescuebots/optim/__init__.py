@@ -1,7 +1,8 @@
-"""Weight optimisers behind one ``ask()``/``tell()`` interface, their termination, and runners.
+"""Weight optimisers behind one ``ask()``/``tell()`` interface, and their termination.
 
-Data flow: an optimiser asks for weight sets to score (shape (n, 7)); a runner scores them on a
-suite with the engine (locally or on a Dask cluster); the optimiser is told the scores (lower is
+Data flow: an optimiser asks for weight sets to score (shape (n, 7)); a runner
+(:mod:`rescuebots.runs.runners`, injected) scores them on a suite with the engine (locally or on a
+Dask cluster); the optimiser is told the scores (lower is
 better). :func:`rescuebots.optim.loop.optimize` drives this and checkpoints every generation.
 """
 

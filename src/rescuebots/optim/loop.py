@@ -26,8 +26,6 @@ so two regimes are two experiments and an experiment is never resumed in another
 
 from __future__ import annotations
 
-import hashlib
-import json
 import time
 from dataclasses import dataclass
 from typing import Any, Callable
@@ -38,6 +36,7 @@ from rescuebots.errors import RescueError
 from rescuebots.store import Store
 from rescuebots.optim.base import Termination
 from rescuebots.optim.objectives import fitness, objective_matrix
+from rescuebots.runs.kinds import open_experiment
 
 OPTIMIZERS = ("ga", "cma", "random", "nsga2")
 #: The run index whose seed is the validation batch's (beyond any run: ``runs`` is at most 1000).
@@ -74,9 +73,6 @@ def objectives_of(settings: dict[str, Any]) -> list[str]:
     return list(settings.get("objectives", ["time", "messages"]))
 
 
-def settings_key(settings: dict[str, Any]) -> str:
-    """A stable key of an experiment's settings."""
-    return hashlib.sha256(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:16]
 
 
 def run_seed(seed: int, k: int) -> int:
@@ -103,44 +99,8 @@ class RunResult:
     reason: str
 
 
-def legacy_key(settings: dict[str, Any], existing: dict[str, dict[str, Any]]) -> str | None:
-    """The key in ``existing`` of the experiment of ``settings`` stored before regimes were named:
-    one whose settings are these without ``regime``, when these are in the regime such an
-    experiment ran in (:data:`rescuebots.scenarios.regimes.LEGACY`, ``extended``); else None."""
-    from rescuebots.scenarios.regimes import LEGACY
-
-    if settings.get("regime") != LEGACY:
-        return None
-    old = settings_key({k: v for k, v in settings.items() if k != "regime"})
-    return old if old in existing and "regime" not in existing[old] else None
 
 
-def open_experiment(store: Store, settings: dict[str, Any], resume: bool, kind: str = "optimize") -> str:
-    """Register (or, with ``resume``, find) the experiment of ``settings`` in ``store``.
-
-    With ``resume``, an experiment of these settings stored before regimes were named (no
-    ``regime`` in its settings: it ran in ``extended``) is the one resumed when ``settings`` are in
-    ``extended`` (:func:`legacy_key`); in another regime it is a different experiment, refused.
-
-    Raises:
-        RescueError: without ``resume`` when the store already holds this experiment; with
-            ``resume`` when it holds one of this kind with other settings (naming them).
-    """
-    key = settings_key(settings)
-    existing = store.experiments(kind)
-    old = legacy_key(settings, existing) if resume and key not in existing else None
-    if old is not None:
-        store.add_experiment(old, kind, existing[old])
-        return old
-    if key in existing and not resume:
-        raise RescueError("already holds this experiment; add --resume to continue it, or give a new store", source=str(store.path))
-    if resume and existing and key not in existing:
-        other = next(iter(existing.values()))
-        diff = sorted(k for k in set(other) | set(settings) if other.get(k) != settings.get(k))
-        raise RescueError(f"holds an experiment with other settings ({', '.join(diff)}); resume with the same settings or use a new store",
-                          source=str(store.path))
-    store.add_experiment(key, kind, settings)
-    return key
 
 
 def optimize(
@@ -160,7 +120,7 @@ def optimize(
             ``mutation_rate``); anything else (the suite's identity, the switch, the ``regime``
             the runner's scenarios are in) is recorded.
         store: Where everything goes.
-        runner: Scores weight sets (see :mod:`rescuebots.optim.runners`).
+        runner: Scores weight sets (see :mod:`rescuebots.runs.runners`).
         resume: Continue a stored experiment with the same settings.
         on_generation: Called as ``(run index, generation, best so far, termination)``.
         kind: The experiment's kind in the store (experiments of one kind are compared on resume).

@@ -100,7 +100,7 @@ def neighbourhoods(c, rb, cm) -> None:
     nx = cm.grid[0]
     ny = cm.grid[1]
     cell = cm.cellw[0]
-    bin_points(x, y, R, cell, nx, ny, start, items, cm.fill)
+    bin_points(x, y, R, cell, nx, ny, start, items, cm.fill, state, -1)  # every robot
     comp = cm.comp
     if c.relay:
         comp[:] = -1

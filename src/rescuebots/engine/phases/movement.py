@@ -353,7 +353,7 @@ def robots_act(pol, t: int, nb: int, c, rb, bd, pt, dyn, nav, cm, mb, log):
         # only lying parts are sensed, and a part comes to lie somewhere new only with a new
         # SC_LYINGVER: binned then, the grid holds every lying part where it lies (the others,
         # wherever they were, are passed over as not lying)
-        bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill)
+        bin_points(pt.px, pt.py, c.P, c.pcell, c.pnx, c.pny, pt.gstart, pt.gitems, pt.gfill, pt.status, -1)  # every part
         sc[SC_BINNED] = sc[SC_LYINGVER] + 1
     if c.collide and c.rnx * c.rny > 1:
         bin_bodies(c, rb, pt)  # bodies (large teams)

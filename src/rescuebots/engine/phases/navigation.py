@@ -304,7 +304,7 @@ def bin_bodies(c, rb, pt) -> None:
     """Bin the bodies for :func:`bodies_hit` at the start of a phase that moves them (large teams,
     bodies on): the robots, and the parts not delivered (lying ones too: a part set off during the
     phase is a body where it lies)."""
-    bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill)
+    bin_points(rb.x, rb.y, c.R, c.rcell, c.rnx, c.rny, rb.rgstart, rb.rgitems, rb.rgfill, rb.state, -1)  # every robot
     bin_points(pt.px, pt.py, c.P, c.rcell, c.rnx, c.rny, pt.bstart, pt.bitems, pt.bfill, pt.status, DELIVERED)
 
 

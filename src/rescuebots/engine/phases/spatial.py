@@ -57,26 +57,25 @@ def around(x: float, y: float, cell: float, nx: int, ny: int):
 
 @njit(cache=True, error_model="numpy")
 def bin_points(x: np.ndarray, y: np.ndarray, n: int, cell: float, nx: int, ny: int, start: np.ndarray, items: np.ndarray,
-               fill: np.ndarray, tag=None, skip: int = 0) -> None:
-    """Bin points 0 .. n-1 at (x, y) into the grid: cell ``k`` holds ``items[start[k]:start[k + 1]]``, in index order.
+               fill: np.ndarray, tag: np.ndarray, skip: int) -> None:
+    """Bin points 0 .. n-1 at (x, y) into the grid, but those ``i`` whose ``tag[i]`` (n,) is ``skip``:
+    cell ``k`` holds ``items[start[k]:start[k + 1]]``, in index order. (Every point: a ``skip`` no tag
+    has, such as -1 for a state or a status.)
 
     ``start`` and ``fill`` are scratch of at least nx * ny + 1 elements, ``items`` of at least ``n``.
-    Given ``tag`` (n,), the points ``i`` whose ``tag[i]`` is ``skip`` are left out.
     """
     nc = nx * ny
     start[: nc + 1] = 0
     for i in range(n):
-        if tag is not None:
-            if tag[i] == skip:
-                continue
+        if tag[i] == skip:
+            continue
         start[cell_index(y[i], cell, ny) * nx + cell_index(x[i], cell, nx) + 1] += 1
     for k in range(nc):
         start[k + 1] += start[k]
     fill[:nc] = start[:nc]
     for i in range(n):
-        if tag is not None:
-            if tag[i] == skip:
-                continue
+        if tag[i] == skip:
+            continue
         k = cell_index(y[i], cell, ny) * nx + cell_index(x[i], cell, nx)
         items[fill[k]] = i
         fill[k] += 1

@@ -1,35 +1,16 @@
-"""The comparison of allocation policies (MODEL.md 15; ``rescuebots compare``), stored chunk by chunk.
-
-Every *arm* (a policy with its weights: the immune protocol with the intuitive weights and with its
-best GA weights, the greedy policy, the auction, the oracle) runs the same suite under every
-*condition* (a message-loss level and a communication range), on the same missions: one seed, and
-trials 0 .. trials - 1 under every arm and condition (common random numbers: a scenario's luck
-comes from its name, the seed and the trial, never from the loss or the range, MODEL.md 16).
-
-Every chunk of ``chunk_trials`` trials of an arm under a condition is committed to the store
-before the next begins, so a killed run resumes where it stopped and finishes with the same
-numbers. The report is built from the store alone (:mod:`rescuebots.experiment.compare_report`).
-
-A comparison runs in one regime (MODEL.md 17; the setting ``regime``, default ``extended``):
-applied to every scenario first, the condition's loss and range after. The regime is part of the
-settings, so a comparison in another regime is another experiment.
-"""
+"""A comparison's settings: the arms (a policy with its weights), the presets, the conditions
+(message loss and range), and reading a preset."""
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
-from rescuebots.engine.pack import pack, suite_hash
+from rescuebots.engine.pack import suite_hash
 from rescuebots.errors import RescueError
 from rescuebots.model.scenario import MAX_LENGTH
-from rescuebots.experiment.reproduce import Progress
 from rescuebots.scenarios.library import Suite, load_suite
 from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
-from rescuebots.store import Store
 
 #: The arms, by label: (policy, weights: ``intuitive`` or ``ga``, what it is).
 ARMS: dict[str, tuple[str, str, str]] = {
@@ -43,8 +24,11 @@ ARMS: dict[str, tuple[str, str, str]] = {
     "oracle": ("oracle", "intuitive", "full information: centralised, knows every part and the whole map from the start, and "
                                       "matches free robots to parts by travel time (myopic); neither optimal nor a bound"),
 }
+
+
 #: The arm every other is measured against.
 REFERENCE = "immune-intuitive"
+
 
 PRESETS: dict[str, dict[str, Any]] = {
     "compare-paper": {"suite": "paper50", "trials": 200, "chunk_trials": 50, "seed": 2013, "losses": [0.0, 0.01, 0.1, 0.3],
@@ -52,6 +36,8 @@ PRESETS: dict[str, dict[str, Any]] = {
     "compare-quick": {"suite": "smoke", "trials": 8, "chunk_trials": 4, "seed": 2013, "losses": [0.0, 0.3],
                       "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga", "regime": "extended"},
 }
+
+
 _INTS = {"trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1)}
 
 
@@ -84,7 +70,7 @@ def load_compare_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
         RescueError: naming the file and the field, for an unknown name, key or regime, a bad
             value, or a loss, range or arm listed twice (or two that the report writes alike).
     """
-    from rescuebots.experiment.reproduce import read_preset
+    from rescuebots.experiment.presets import read_preset
     from rescuebots.model.weights import load_weights
 
     out, data = read_preset(spec, PRESETS, "compare-quick")
@@ -169,61 +155,3 @@ def condition_suite(suite: Suite, cond: Condition, regime: str = LEGACY) -> list
     (everything else as it is)."""
     return [s.model_copy(update={"communication": s.communication.model_copy(update={"loss": cond.loss, "range": cond.crange})})
             for s in get_regime(regime).apply_all(suite.scenarios)]
-
-
-def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
-    """Whether every arm under every condition of the comparison ``key`` is stored in full."""
-    got: dict[tuple[str, str], int] = {}
-    for c in store.comparison_chunks(key):
-        got[(c["arm"], c["condition"])] = got.get((c["arm"], c["condition"]), 0) + c["trials"]
-    return all(got.get((a, cd.label), 0) == settings["trials"] for a in settings["arms"] for cd in conditions(settings))
-
-
-def run_compare(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
-                progress: Progress | None = None, command: str = "compare") -> str:
-    """Run (or resume) the comparison into ``store``; returns its key."""
-    from rescuebots.optim.loop import open_experiment, settings_key
-    from rescuebots.optim.runners import DaskRunner, LocalRunner
-
-    progress = progress or Progress()
-    settings, suite = compare_settings(preset)
-    key = settings_key(settings)
-    if not resume and key in store.experiments("compare") and is_finished(store, key, settings):
-        return key  # already whole in the store: nothing to simulate
-    key = open_experiment(store, settings, resume, kind="compare")
-    store.add_suite(settings["suite_hash"], suite.scenarios)
-    store.begin_session(key, command)
-    runner: Any = None
-    done: dict[tuple[str, str], int] = {}
-    for c in store.comparison_chunks(key):
-        done[(c["arm"], c["condition"])] = max(done.get((c["arm"], c["condition"]), -1), c["chunk"])
-    total, step = settings["trials"], settings["chunk_trials"]
-    n_chunks = (total + step - 1) // step
-    try:
-        for cond in conditions(settings):
-            packed = pack(condition_suite(suite, cond, settings["regime"]))
-            progress.step(cond.label, len(settings["arms"]) * total)
-            for arm in settings["arms"]:
-                allocator = ARMS[arm][0]
-                w = arm_weights(settings, arm)
-                first = done.get((arm, cond.label), -1) + 1
-                progress.advance(cond.label, min(total, first * step))
-                if first >= n_chunks:
-                    continue
-                if runner is None:
-                    runner = DaskRunner(packed, True, dask, allocator=allocator) if dask else LocalRunner(packed, True, allocator)
-                runner.packed, runner.allocator = packed, allocator  # one runner (one cluster) for every job
-                for ch in range(first, n_chunks):
-                    off = ch * step
-                    n = min(step, total - off)
-                    t0 = time.perf_counter()
-                    out = runner.missions_and_messages(np.array([w]), trials=n, seed=settings["seed"], trial_offset=off)
-                    store.add_comparison(key, arm, cond.label, ch, allocator=allocator, weights=w, conflicts=True, loss=cond.loss,
-                                         crange=cond.crange, seed=settings["seed"], trial_offset=off, missions=[a[0] for a in out],
-                                         wall_s=time.perf_counter() - t0)
-                    progress.advance(cond.label, n)
-    finally:
-        if runner is not None:
-            runner.close()
-        store.end_session()
-    return key

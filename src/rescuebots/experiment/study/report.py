@@ -31,12 +31,23 @@ import numpy as np
 
 from rescuebots.engine.api import FAILURE_CAUSES
 from rescuebots.experiment import stats
-from rescuebots.experiment.compare_report import regime_sentence, scenario_floor
-from rescuebots.experiment.report import finding_cells, holm_adjust
-from rescuebots.experiment.report import ALPHA, FINDING_HEADER, Finding, _interval, wall_text, write_table
+from rescuebots.experiment.findings import (
+    ALPHA,
+    FINDING_HEADER,
+    Finding,
+    finding_cells,
+    holm_adjust,
+    interval_text,
+    regime_sentence,
+    scenario_floor,
+    wall_text,
+    write_table,
+)
 from rescuebots.experiment.stats import median_interval
-from rescuebots.experiment.study import Cell, cell_label, cells, factor_names, load_cells
+from rescuebots.experiment.study.design import cell_label, cells, factor_names
+from rescuebots.experiment.study.runner import Cell, load_cells
 from rescuebots.formatting import level_text, percent
+from rescuebots.runs.kinds import find_experiment
 from rescuebots.store import Store
 
 
@@ -63,9 +74,9 @@ def load_study_data(store: Store, key: str | None = None) -> StudyData:
     Raises:
         RescueError: when the store holds no such finished study, or several and no key.
     """
-    from rescuebots.experiment.study import team_size
+    from rescuebots.experiment.study.design import team_size
 
-    key = store.find_experiment("study", key)
+    key = find_experiment(store, "study", key)
     settings = store.experiments("study")[key]
     base = store.suite(settings["suite_hash"])
     data = StudyData(key=key, settings=settings, cells=load_cells(store, key, settings),
@@ -73,7 +84,7 @@ def load_study_data(store: Store, key: str | None = None) -> StudyData:
     data.robots = [team_size(settings, c.levels, base) for c in data.cells]
     data.names = [sc.name for sc in base]
     data.wall_s, data.sessions = store.wall_time(key)
-    first = store.study_chunks(key, arrays=False)
+    first = store.chunks(key, arrays=False)
     data.versions = first[0]["versions"] if first else {}
     return data
 
@@ -179,9 +190,6 @@ def _pooled(data: StudyData, group: list[Cell], factor: str, level: Any) -> dict
     return cell_row(data, pooled, robots, parts) | {factor: level}
 
 
-# --- the family of tests ------------------------------------------------------------------------
-
-
 def reference(settings: dict[str, Any], factor: str) -> Any:
     """The level every other level of ``factor`` is compared with: 0 (no failure) for
     ``faults.count`` when studied, else the first level listed."""
@@ -248,13 +256,14 @@ def _where(settings: dict[str, Any], factor: str, label: str) -> str:
 
 #: A call in words of a level against the reference.
 _AGAINST = {"first better": "better", "second better": "worse", "no difference": "no difference"}
+
+
 #: The column of the time ratio on missions both sides complete.
 _TIME_RATIO = "time ratio on missions both complete [95% CI]"
+
+
 #: A count of failures against none, in words.
 _FAILURE_CALL = {"first better": "faster than none", "second better": "slower than none", "no difference": "no difference"}
-
-
-# --- the analyses -------------------------------------------------------------------------------
 
 
 def usl_fit(n: np.ndarray, speedup: np.ndarray) -> dict[str, float] | None:
@@ -340,9 +349,6 @@ def failure_rows(data: StudyData, sub: dict[str, Any]) -> list[dict[str, Any]]:
         r["effectiveness"] = float(eff.mean())
         rows.append(r)
     return rows
-
-
-# --- writing ------------------------------------------------------------------------------------
 
 
 def build_study_report(store: Store, out: Path, key: str | None = None) -> Path:
@@ -479,7 +485,7 @@ def _write(data: StudyData, tmp: Path) -> None:
                                                                        "time ratio on missions both complete [95% CI]", "effectiveness"],
                              [[r["k"], percent(r['completed']), _fmt_interval(r["completed_low"], r["completed_high"], pct=True),
                                round(r["time"], 1), round(r["lost"], 1),
-                               "-" if r["finding"] is None else _interval(r["lost_low"], r["lost_high"]),
+                               "-" if r["finding"] is None else interval_text(r["lost_low"], r["lost_high"]),
                                "-" if r["finding"] is None else f"{r['finding'].p_adjusted:.3g}",
                                "-" if r["finding"] is None else _FAILURE_CALL[r["finding"].call],
                                "-" if r["finding"] is None else finding_cells(r["finding"])[FINDING_HEADER[5:].index(_TIME_RATIO)],
@@ -492,7 +498,7 @@ def _write(data: StudyData, tmp: Path) -> None:
                           f"with none); "
                           + ("" if last["finding"] is None else
                              f"the time lost per mission on the same missions is {last['lost']:,.0f} steps on average "
-                             f"{_interval(last['lost_low'], last['lost_high'])} ({_FAILURE_CALL[last['finding'].call]}, "
+                             f"{interval_text(last['lost_low'], last['lost_high'])} ({_FAILURE_CALL[last['finding'].call]}, "
                              f"Holm-adjusted p {last['finding'].p_adjusted:.2g}), and ")
                           + f"the effectiveness falls from {frows[0]['effectiveness']:.2f} to {last['effectiveness']:.2f}.")
     if s["analysis"] == "failures":

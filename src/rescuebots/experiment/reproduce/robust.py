@@ -2,7 +2,7 @@
 
 * :func:`trials_study`: how many trials per weight set per generation the robust GA uses, chosen by
   a small measured study (``ga_trials: 0`` in a preset).
-* :data:`OPTIMIZER_ARMS`: the other optimisers run at the GA's budget, with conflict resolution.
+* the other optimisers run at the GA's budget, with conflict resolution (:data:`rescuebots.experiment.reproduce.spec.OPTIMIZER_ARMS`).
 * :func:`run_optimizer_comparison`: those runs, stored, resumable.
 
 The trials study. ``STUDY_SETS`` weight sets near the intuitive ones (each weight plus N(0, 0.3),
@@ -28,18 +28,19 @@ from rescuebots.model.weights import NAMED, as_vector
 from rescuebots.store import Store
 
 STUDY_SETS = 24
+
+
 STUDY_TRIALS = 16
+
+
 STUDY_CHOICES = (1, 2, 4, 8)
+
+
 #: The reliability a score must reach: half of what separates two scores is then the weights.
 RELIABILITY = 0.5
-STUDY_LABEL = "trials-study"
 
-#: The optimisers compared at the GA's budget: label -> optimiser settings.
-OPTIMIZER_ARMS: dict[str, dict[str, Any]] = {
-    "cma": {"optimizer": "cma"},
-    "random": {"optimizer": "random"},
-    "nsga2": {"optimizer": "nsga2", "objectives": ["time", "messages"]},
-}
+
+STUDY_LABEL = "trials-study"
 
 
 def study_weights(seed: int) -> np.ndarray:
@@ -74,29 +75,24 @@ def trials_study(store: Store, key: str, runner: Any, seed: int, label: str = ST
     """Run (or read back) the trials study of experiment ``key``, stored under ``label`` (one per
     regime); returns :func:`reliability`'s figures."""
     W = study_weights(seed)
-    done = store.evaluation_chunks(key, label)
+    done = store.chunks(key, label, arrays=False)
     for i in range(len(done), STUDY_SETS):
         t0 = time.perf_counter()
         sc, steps, ok, fail = runner.missions(W[i : i + 1], trials=STUDY_TRIALS, seed=seed, trial_offset=0)
-        store.add_evaluation(key, label, i, [float(v) for v in W[i]], True, seed, 0, sc[0], steps[0], ok[0], fail[0],
-                             time.perf_counter() - t0)
+        store.add_chunk(key, label, i, run={"weights": [float(v) for v in W[i]], "conflicts": True}, seed=seed, trial_offset=0,
+                        missions={"scores": sc[0], "steps": steps[0], "done": ok[0], "failures": fail[0]}, wall_s=time.perf_counter() - t0)
     return study_figures(store, key, label)
 
 
 def study_figures(store: Store, key: str, label: str = STUDY_LABEL) -> dict[str, Any]:
     """The trials study's figures, from the store, with ``failed_trials``: the share of the
     study's trials in which some mission failed (each adds its penalty to S)."""
-    chunks = store.evaluation_chunks(key, label)
-    out = reliability(np.array([c["suite_scores"] for c in chunks]))
+    chunks = store.chunks(key, label)
+    S = np.array([c["scores"] for c in chunks], dtype=np.int64).sum(axis=2)  # (sets, trials): each trial's suite score
+    out = reliability(S)
     done = np.array([c["done"] for c in chunks], dtype=bool)  # (sets, trials, scenarios)
     out["failed_trials"] = float((~done.all(axis=2)).mean())
-    out["sd_median"] = float(np.median(np.array([c["suite_scores"] for c in chunks], dtype=np.float64).std(axis=1, ddof=1)))
+    out["sd_median"] = float(np.median(S.astype(np.float64).std(axis=1, ddof=1)))
     return out
 
 
-def arm_settings(settings: dict[str, Any], arm: str, trials: int, regime: str = "extended") -> dict[str, Any]:
-    """The optimiser settings of one arm of the optimiser comparison (the robust GA's budget), in ``regime``."""
-    from rescuebots.experiment.reproduce import ga_settings
-
-    base = ga_settings(settings, True, trials, regime)
-    return base | OPTIMIZER_ARMS[arm] | {"runs": settings["optimizer_runs"], "seed": settings["seed"] + 10 + list(OPTIMIZER_ARMS).index(arm)}

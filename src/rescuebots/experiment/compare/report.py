@@ -9,7 +9,7 @@ trials, a scenario's luck from its name: common random numbers), so each arm is 
 reference, condition by condition, paired mission by mission, with the scenario as the unit of
 inference (:func:`rescuebots.experiment.stats.paired_finding`, MODEL.md 18), and the report's
 whole family of those tests is Holm-corrected together (:func:`findings`). A comparison's call is
-the reproduction's (:class:`rescuebots.experiment.report.Finding`), and its table has the
+the reproduction's (:class:`rescuebots.experiment.findings.Finding`), and its table has the
 reproduction's columns (:func:`finding_cells`).
 """
 
@@ -22,11 +22,24 @@ from typing import Any
 import numpy as np
 
 from rescuebots.experiment import stats
-from rescuebots.experiment.compare import ARMS, REFERENCE, conditions
-from rescuebots.experiment.report import (ALPHA, FINDING_HEADER, Finding, _interval, _signed, finding_cells, holm_adjust,
-                                          unfinished, wall_text, write_table)
+from rescuebots.experiment.compare.spec import ARMS, REFERENCE, conditions
+from rescuebots.experiment.findings import (
+    ALPHA,
+    FINDING_HEADER,
+    Finding,
+    finding_cells,
+    holm_adjust,
+    interval_text,
+    regime_sentence,
+    scenario_floor,
+    signed_text,
+    unfinished,
+    wall_text,
+    write_table,
+)
 from rescuebots.formatting import percent
 from rescuebots.scenarios.bound import suite_bounds
+from rescuebots.runs.kinds import find_experiment
 from rescuebots.store import Store
 
 #: The presets whose report opens with the warning that it is a smoke test, not a result.
@@ -56,7 +69,7 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     Raises:
         RescueError: when the store holds no such finished comparison, or several and no key.
     """
-    key = store.find_experiment("compare", key)
+    key = find_experiment(store, "compare", key)
     settings = store.experiments("compare")[key]
     data = CompareData(key=key, settings=settings)
     suite = store.suite(settings["suite_hash"])
@@ -64,7 +77,7 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     data.names = [sc.name for sc in suite]
     data.bounds = suite_bounds(suite)
     chunks: dict[tuple[str, str], list[dict[str, Any]]] = {}
-    for c in store.comparison_chunks(key):
+    for c in store.chunks(key):
         chunks.setdefault((c["arm"], c["condition"]), []).append(c)
     for arm in settings["arms"]:
         for cond in conditions(settings):
@@ -79,40 +92,12 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     return data
 
 
-def regime_sentence(settings: dict[str, Any]) -> str:
-    """The report's line naming the regime its results hold in (MODEL.md 17): the stored one, or
-    ``extended`` for an experiment stored before regimes were named, said so."""
-    from rescuebots.errors import RescueError
-    from rescuebots.scenarios.regimes import get_regime, stored_regime
-
-    name = stored_regime(settings)
-    try:
-        reg = get_regime(name)
-        what = reg.summary + "".join(f"; {k} {'none' if v is None else v}" for k, v in reg.settings.items())
-    except RescueError:  # a regime this version does not know
-        what = "a regime this version of rescuebots does not know"
-    legacy = "recorded before regimes were named; " if "regime" not in settings else ""
-    return f"Regime **{name}** ({legacy}{what}): every result below holds in this regime (MODEL.md 17)."
-
-
 #: A call in words of the arm against the reference.
 _AGAINST = {"first better": "better", "second better": "worse", "no difference": "no difference"}
 
 
 def _name(arm: str) -> str:
     return f"{arm} (full information)" if ARMS[arm][0] == "oracle" else arm
-
-
-# --- the family of tests ------------------------------------------------------------------------
-
-
-def scenario_floor(n_scenarios: int) -> str:
-    """A sentence for suites too small for the test across scenarios to reach ``ALPHA`` (its
-    smallest two-sided p is 2 / 2^n), else the empty string."""
-    if 2.0 / 2**n_scenarios < ALPHA:
-        return ""
-    return (f" With {n_scenarios} scenario{'s' if n_scenarios != 1 else ''} the signed-rank test across scenarios cannot give "
-            f"p below {2.0 / 2**n_scenarios:.3g}, so no comparison here can hold, whatever the trials say.")
 
 
 def _evaluation(data: CompareData, arm: str, label: str) -> dict[str, np.ndarray]:
@@ -218,8 +203,8 @@ def summary(rows: list[dict[str, Any]], settings: dict[str, Any], n_tests: int) 
             for call, words in _AGAINST.items():
                 if call in by_call:
                     parts.append(f"{words}{f' than {REFERENCE}' if call == 'first better' else ''} at loss {', '.join(by_call[call])}")
-            diffs = ", ".join(f"{_signed(r['finding'].result['mean_diff'])} "
-                              f"{_interval(r['finding'].result['mean_diff_low'], r['finding'].result['mean_diff_high'])}" for r in vs)
+            diffs = ", ".join(f"{signed_text(r['finding'].result['mean_diff'])} "
+                              f"{interval_text(r['finding'].result['mean_diff_low'], r['finding'].result['mean_diff_high'])}" for r in vs)
             hinge = [f"at loss {r['loss']:g} without {', '.join(r['finding'].result['leave_one_out']['flip_names'])}" for r in vs
                      if r["finding"].call != "no difference" and r["finding"].result["leave_one_out"]["flip_names"]]
             lines.append(f"  - {_name(arm)}: {'; '.join(parts)} (paired, Holm-corrected over the report's {n_tests} tests); "
@@ -255,7 +240,7 @@ def _write(data: CompareData, tmp: Path) -> None:
     header = ["condition", "policy", "median S", "95% interval (over trials)", "mean S", "95% interval (two-level)", "completed",
               "messages / mission", "bytes / mission", f"call against {REFERENCE} (paired, Holm-corrected)"]
     body = [[r["condition"], _name(r["arm"]), r["median"], f"[{r['low']:,.0f}, {r['high']:,.0f}]", round(r["mean"], 1),
-             _interval(r["mean_low"], r["mean_high"]).replace("+", ""), percent(r["completed"]),
+             interval_text(r["mean_low"], r["mean_high"]).replace("+", ""), percent(r["completed"]),
              round(r["messages"] / s["n_scenarios"], 1), round(r["bytes"] / s["n_scenarios"], 1),
              "(the reference)" if r["finding"] is None else _AGAINST[r["finding"].call]] for r in rows]
     md_results = write_table(tmp / "tables" / "results", header, body)

@@ -20,7 +20,6 @@ A reproduction stored before regimes were named (one regime, labels without one)
 
 from __future__ import annotations
 
-import csv
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,22 +27,36 @@ from typing import Any
 
 import numpy as np
 
-from rescuebots.errors import RescueError
 from rescuebots.experiment import stats
+from rescuebots.experiment.findings import (
+    FINDING_HEADER,
+    Finding,
+    finding_cells,
+    holm_adjust,
+    interval_text,
+    signed_text,
+    unfinished,
+    write_table,
+)
 from rescuebots.formatting import percent
 from rescuebots.model.cost import TERMS
 from rescuebots.model.weights import NAMED, as_mapping, as_vector
 from rescuebots.scenarios.regimes import LEGACY, get_regime
+from rescuebots.runs.kinds import find_experiment
 from rescuebots.store import Store
 
 #: The paper's reported figures (Table 3 and the findings of section 5).
 PAPER_TABLE3 = {"std": 1368.7, "median": 90623.0, "mean": 90535.63}
+
+
 #: The paper's comparisons: (figure, the side the finding says is better, the other, the finding).
 COMPARISONS = (
     ("Figure 3", "ga-nocr", "intuitive-nocr", "GA weights beat intuitive ones without conflict resolution"),
     ("Figure 4", "ga-cr", "intuitive-cr", "GA weights beat intuitive ones with conflict resolution"),
     ("Figure 5", "ga-cr", "ga-nocr", "conflict resolution beats none (GA weights of each)"),
 )
+
+
 LABELS = {"ga-cr": "GA weights, conflict resolution", "ga-nocr": "GA weights, no conflict resolution",
           "intuitive-cr": "intuitive weights, conflict resolution", "intuitive-nocr": "intuitive weights, no conflict resolution",
           "opt-cma": "CMA-ES weights, conflict resolution", "opt-random": "random-search weights, conflict resolution",
@@ -51,20 +64,28 @@ LABELS = {"ga-cr": "GA weights, conflict resolution", "ga-nocr": "GA weights, no
           "intuitive-only-in-process": "intuitive weights, the in-process decision alone",
           "intuitive-only-in-bound": "intuitive weights, the in-bound decision alone",
           "intuitive-only-aiding": "intuitive weights, the aiding decision alone"}
+
+
 SHORT = {"ga-cr": "GA (CR)", "ga-nocr": "GA (no CR)", "intuitive-cr": "intuitive (CR)", "intuitive-nocr": "intuitive (no CR)",
          "opt-cma": "CMA-ES (CR)", "opt-random": "random search (CR)", "opt-nsga2": "NSGA-II (CR)",
          "intuitive-only-in-process": "in-process only", "intuitive-only-in-bound": "in-bound only",
          "intuitive-only-aiding": "aiding only"}
+
+
 #: Figures 6 to 11 of the paper, then ours for obstacles.
 WEIGHT_FIGURES = (("Figure 6", "angle"), ("Figure 7", "distance"), ("Figure 8", "velocity"), ("Figure 9", "priority"),
                   ("Figure 10", "cost"), ("Figure 11", "effort"), ("Figure 12 (ours)", "obstacles"))
+
+
 #: Terms the cost never uses without conflict resolution: equation 3 (the bid) has neither.
 UNUSED_WITHOUT_CR = ("priority", "obstacles")
+
+
 ARM_NAMES = {"ga": "GA (robust)", "cma": "CMA-ES", "random": "random search", "nsga2": "NSGA-II"}
+
+
 #: The tag of the held-out suites pooled (their scenarios taken together).
 POOLED = "pooled"
-#: The level of every test and interval.
-ALPHA = 0.05
 
 
 @dataclass
@@ -126,29 +147,6 @@ class ReportData:
         return self.tags + ([POOLED] if len(self.held_out) > 1 else [])
 
 
-def unfinished(store: Store, key: str, kind: str, what: str) -> RescueError:
-    """The error for the experiment ``key`` (of ``kind``: reproduce, compare or study) not stored in
-    full (``what`` is missing), with the command that finishes it: the last one that worked on it,
-    with ``--store`` and ``--resume`` (``report`` itself only reads)."""
-    import shlex
-
-    name = {"reproduce": "reproduction", "compare": "comparison"}.get(kind, kind)
-    sessions = store.sessions(key)
-    if not sessions:
-        return RescueError(f"its {name} is not finished ({what}); finish it with 'rescuebots {kind}', its settings, "
-                           f"--store {shlex.quote(str(store.path))} and --resume", source=str(store.path))
-    cmd = " ".join(sessions[-1]["command"].split())
-    try:
-        words = shlex.split(cmd)
-    except ValueError:
-        words = cmd.split()
-    if "--store" not in words and not any(w.startswith("--store=") for w in words):
-        cmd += f" --store {shlex.quote(str(store.path))}"
-    if "--resume" not in words:
-        cmd += " --resume"
-    return RescueError(f"its {name} is not finished ({what}); finish it with '{cmd}'", source=str(store.path))
-
-
 def _runs(store: Store, key: str, kind: str, regime: str, expect: int, what: str) -> list[dict[str, Any]]:
     runs = []
     for exp_key, exp in store.experiments(kind).items():
@@ -182,10 +180,17 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
     Raises:
         RescueError: when the store holds no such finished reproduction, or several and no key.
     """
-    from rescuebots.experiment.reproduce import evaluation_plan, option, suite_name, suite_tags, trials_of
-    from rescuebots.experiment.robust import OPTIMIZER_ARMS, STUDY_LABEL, study_figures
+    from rescuebots.experiment.reproduce.robust import STUDY_LABEL, study_figures
+    from rescuebots.experiment.reproduce.spec import (
+        OPTIMIZER_ARMS,
+        evaluation_plan,
+        option,
+        suite_name,
+        suite_tags,
+        trials_of,
+    )
 
-    key = store.find_experiment("reproduce", key)
+    key = find_experiment(store, "reproduce", key)
     settings = dict(store.experiments("reproduce")[key])
     legacy = "regime" not in settings
     if legacy:  # stored before regimes and several held-out suites: what it ran, in today's terms
@@ -214,7 +219,7 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
                 data.opt[regime, arm] = _runs(store, key, f"reproduce-opt-{arm}", regime, settings["optimizer_runs"],
                                               f"{regime}: optimiser {arm}")
     for label, _, _, tag, _ in evaluation_plan(settings):
-        chunks = store.evaluation_chunks(key, _stored_label(data, label))
+        chunks = store.chunks(key, _stored_label(data, label))
         if sum(c["trials"] for c in chunks) != trials_of(settings, tag):
             raise unfinished(store, key, "reproduce", f"evaluation {label}")
         arrays = {k: np.array([row for c in chunks for row in c[k]]) for k in ("scores", "steps", "done", "failures")}
@@ -223,52 +228,6 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
                              "S": arrays["scores"].sum(axis=1)} | arrays
     data.wall_s, data.sessions = store.wall_time(key)
     return data
-
-
-def wall_text(wall_s: float, sessions: int) -> str:
-    """``1,234 s of wall time in 2 sessions``: what a report says of the time its experiment took."""
-    return f"{wall_s:,.0f} s of wall time in {sessions} session{'s' if sessions != 1 else ''}"
-
-
-def write_table(path: Path, header: list[str], rows: list[list[Any]]) -> str:
-    """Write a table as CSV and Markdown; returns the Markdown."""
-    with open(path.with_suffix(".csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
-
-    def cell(v: Any) -> str:
-        return f"{v:,.2f}" if isinstance(v, float) else str(v)
-
-    md = "| " + " | ".join(header) + " |\n| " + " | ".join("---" for _ in header) + " |\n"
-    md += "".join("| " + " | ".join(cell(v) for v in r) + " |\n" for r in rows)
-    path.with_suffix(".md").write_text(md)
-    return md
-
-
-# ---------------------------------------------------------------------------------------------
-# The family of tests
-
-
-@dataclass
-class Finding:
-    """One paired comparison of the report: ``first`` against ``second`` on one suite in one regime."""
-
-    kind: str  # "paper" (one of the paper's findings) or "decision" (conflict resolution taken apart)
-    regime: str
-    tag: str
-    name: str  # the figure (Figure 3 ...) or the decision's label
-    first: str
-    second: str
-    text: str
-    result: dict[str, Any]
-    p_adjusted: float = float("nan")
-
-    @property
-    def call(self) -> str:
-        """What the data say: ``first better``, ``second better`` or ``no difference`` (Holm-corrected)."""
-        c = stats.call(self.result, self.p_adjusted, alpha=ALPHA)
-        return {"a better": "first better", "b better": "second better"}.get(c, c)
 
 
 def _pair(data: ReportData, regime: str, tag: str, first: str, second: str) -> dict[str, Any]:
@@ -281,7 +240,7 @@ def findings(data: ReportData) -> list[Finding]:
     """Every test of the report, Holm-corrected together: the paper's three findings in each regime
     on each suite (and the held-out suites pooled), then, with ``decisions: 1``, each conflict
     decision alone against none and all three against none (intuitive weights, training suite)."""
-    from rescuebots.experiment.reproduce import DECISION_ARMS, option
+    from rescuebots.experiment.reproduce.spec import DECISION_ARMS, option
 
     out = []
     for regime in data.regimes:
@@ -296,62 +255,15 @@ def findings(data: ReportData) -> list[Finding]:
     return holm_adjust(out)
 
 
-def _signed(v: float) -> str:
-    return "nan" if not np.isfinite(v) else f"{v:+,.0f}"
-
-
-def _interval(lo: float, hi: float) -> str:
-    return f"[{_signed(lo)}, {_signed(hi)}]"
-
-
 def _short_cell(f: Finding) -> str:
     """A finding in a cell of the 'what holds' table: the call and the mean paired difference."""
     r = f.result
     word = {"first better": "holds", "second better": "reversed", "no difference": "no"}[f.call]
-    return f"{word}: {_signed(r['mean_diff'])} {_interval(r['mean_diff_low'], r['mean_diff_high'])}, p(Holm) {f.p_adjusted:.2g}"
-
-
-def holm_adjust(family: list[Finding]) -> list[Finding]:
-    """Set every finding's ``p_adjusted``: its scenario-level p, Holm-corrected over ``family``
-    (a report's whole family of tests, :func:`rescuebots.experiment.stats.holm`), and redo its
-    leave-one-scenario-out check against the corrected call (:func:`~rescuebots.experiment.stats.holm_leave_one_out`)."""
-    adjusted = stats.holm([f.result["scenario_p"] for f in family])
-    for f, p in zip(family, adjusted):
-        f.p_adjusted = float(p)
-    stats.holm_leave_one_out([f.result for f in family], adjusted, ALPHA)
-    return family
-
-
-def finding_cells(f: Finding) -> list[Any]:
-    """A finding's cells under ``FINDING_HEADER[5:]`` (from the medians of S to the call): the
-    columns every report's comparison table shares."""
-    r = f.result
-    flips = r["leave_one_out"]["flip_names"]
-    eff = np.asarray(r["scenario_effects"])
-    return [round(r["median_a"], 1), round(r["median_b"], 1), round(r["mean_a"], 1), round(r["mean_b"], 1),
-            _signed(r["median_diff"]), _interval(r["median_diff_low"], r["median_diff_high"]),
-            _signed(r["mean_diff"]), _interval(r["mean_diff_low"], r["mean_diff_high"]),
-            f"{int((eff < 0).sum())} / {int((eff > 0).sum())}",
-            f"{r['scenario_p']:.3g}", f"{f.p_adjusted:.3g}", f"{r['trial_p']:.3g}",
-            f"{percent(r['completion_a'])} / {percent(r['completion_b'])}", f"{r['mcnemar_p']:.3g}",
-            "nan" if not np.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.3f} [{r['time_ratio_low']:.3f}, {r['time_ratio_high']:.3f}]",
-            ", ".join(flips) if flips else "none", f.call]
+    return f"{word}: {signed_text(r['mean_diff'])} {interval_text(r['mean_diff_low'], r['mean_diff_high'])}, p(Holm) {f.p_adjusted:.2g}"
 
 
 def _finding_row(data: ReportData, f: Finding) -> list[Any]:
     return [f.regime, data.suite_label(f.tag), f.name, LABELS[f.first], LABELS[f.second]] + finding_cells(f)
-
-
-FINDING_HEADER = ["regime", "suite", "comparison", "first", "second", "median S (first)", "median S (second)", "mean S (first)",
-                  "mean S (second)", "median paired difference (trials)", "95% CI (two-level)", "mean paired difference",
-                  "95% CI (two-level)", "scenarios where first / second is better", "signed-rank p across scenarios",
-                  "Holm-adjusted p", "signed-rank p across trials (for comparison)", "missions completed (first / second)",
-                  "McNemar p", "time ratio on missions both complete [95% CI]", "leave-one-scenario-out: the call flips without",
-                  "call"]
-
-
-# ---------------------------------------------------------------------------------------------
-# Tables
 
 
 def _penalised(e: dict[str, Any]) -> np.ndarray:
@@ -458,7 +370,7 @@ def tables(data: ReportData, folder: Path, family: list[Finding]) -> dict[str, s
                 cells = []
                 for tag in ["train", POOLED if len(data.held_out) > 1 else data.held_out[0]]:
                     r = _pair(data, regime, tag, arm, base)
-                    cells.append(f"{_signed(r['mean_diff'])} {_interval(r['mean_diff_low'], r['mean_diff_high'])}")
+                    cells.append(f"{signed_text(r['mean_diff'])} {interval_text(r['mean_diff_low'], r['mean_diff_high'])}")
                 gap.append([regime, LABELS[arm], *cells])
         held = data.suite_label(POOLED if len(data.held_out) > 1 else data.held_out[0])
         out["gap"] = write_table(folder / "train_test_gap", ["regime", "weights and setting",
@@ -486,7 +398,7 @@ def tables(data: ReportData, folder: Path, family: list[Finding]) -> dict[str, s
                         row += ["-", "-"]
                     else:
                         r = _pair(data, regime, test_tag, label, "ga-cr")
-                        row += [f"{_signed(r['mean_diff'])} {_interval(r['mean_diff_low'], r['mean_diff_high'])}", f"{r['scenario_p']:.3g}"]
+                        row += [f"{signed_text(r['mean_diff'])} {interval_text(r['mean_diff_low'], r['mean_diff_high'])}", f"{r['scenario_p']:.3g}"]
                 rows.append(row)
         out["optimizers"] = write_table(folder / "optimizers", ["regime", "optimiser", "runs", "missions simulated per run",
                                                                 "validated S of the winners (median of runs)", "best validated S",
@@ -563,7 +475,7 @@ def _history(run: dict[str, Any], validated: bool) -> list[float]:
 
 def _stopping(runs: list[dict[str, Any]], settings: dict[str, Any]) -> str:
     """How the GA runs ended, in words (Figure 2 and the text)."""
-    from rescuebots.experiment.reproduce import option
+    from rescuebots.experiment.reproduce.spec import option
 
     fired = sum(r["reason"] == "converged" for r in runs)
     if not option(settings, "converge"):
@@ -647,8 +559,12 @@ def _scale_text(data: ReportData) -> list[str]:
 
 def _write_report(data: ReportData, tmp: Path) -> None:
     """Every file of the report, into the folder ``tmp``."""
-    from rescuebots.experiment.reproduce import SMOKE_PRESETS, trials_of
-    from rescuebots.experiment.robust import RELIABILITY, STUDY_SETS, STUDY_TRIALS
+    from rescuebots.experiment.reproduce.robust import (
+        RELIABILITY,
+        STUDY_SETS,
+        STUDY_TRIALS,
+    )
+    from rescuebots.experiment.reproduce.spec import SMOKE_PRESETS, trials_of
 
     family = findings(data)
     md = tables(data, tmp / "tables", family)

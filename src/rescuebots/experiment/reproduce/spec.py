@@ -1,38 +1,12 @@
-"""The paper's experiment (section 4.2; MODEL.md section 13), stored step by step.
-
-1. The GA with conflict resolution, ``ga_runs`` times (the paper: fifteen).
-2. The best weight set of those runs, ``final_trials`` trials of the suite, with conflict resolution.
-3. The GA without conflict resolution, ``ga_runs`` times.
-4. Its best weight set, ``final_trials`` trials, without conflict resolution.
-5. The intuitive weights (Table 1), ``final_trials`` trials, without conflict resolution.
-6. The intuitive weights, ``final_trials`` trials, with conflict resolution.
-
-The robust edition (preset ``robust``; issue "weights that hold on fresh missions") adds, through
-optional settings whose defaults are the paper's (:data:`ROBUST_DEFAULTS`): the GA's trials per
-generation chosen by a measured study (``ga_trials: 0``), parents re-evaluated, the winner of each
-run chosen on a validation batch, a fixed budget of generations (``converge: 0``), the other
-optimisers at the same budget (``optimizer_runs``), and every reported weight set scored also on a
-held-out suite (``test_suite``) that no optimiser sees. See :mod:`rescuebots.experiment.robust`.
-
-Every generation of every GA run and every chunk of ``chunk_trials`` trials is committed to the
-store before the next begins, so a killed run resumes where it stopped and finishes with the same
-numbers. Steps 2, 4, 5 and 6 use one evaluation seed and trials 0 .. final_trials - 1, so the
-pairs the paper compares are scored on the same missions. The report is built from the store
-alone (:mod:`rescuebots.experiment.report`).
-"""
+"""The reproduction's settings: the presets (the paper's experiment, its robust edition and their
+quick versions), what each evaluation scores and their plan, and reading a preset."""
 
 from __future__ import annotations
 
-import time
-from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
-import numpy as np
-
-from rescuebots.engine.pack import pack, suite_hash
-from rescuebots.store import Store
-from rescuebots.model.weights import load_weights
-from rescuebots.optim.loop import open_experiment, optimize, settings_key
+from rescuebots.engine.pack import suite_hash
+from rescuebots.experiment.presets import read_preset
 from rescuebots.scenarios.library import HELD_OUT, Suite, load_suite
 from rescuebots.scenarios.regimes import get_regime, read_regimes
 
@@ -49,12 +23,17 @@ PRESETS: dict[str, dict[str, Any]] = {
                      "max_generations": 4, "ga_trials": 0, "reevaluate": 1, "validation_trials": 4, "objective": "mean", "converge": 0,
                      "optimizer_runs": 1, "final_trials": 6, "test_trials": 3, "chunk_trials": 6, "seed": 2013},
 }
+
+
 #: The robust edition's settings and their defaults (the paper's experiment): a preset without
 #: them is the paper's.
 ROBUST_DEFAULTS: dict[str, Any] = {"test_suites": [], "objective": "mean", "reevaluate": 0, "validation_trials": 0, "converge": 1,
                                    "optimizer_runs": 0, "regime": ["extended"], "test_trials": 0, "decisions": 0}
+
+
 #: Presets that are smoke tests: their reports say so at the top.
 SMOKE_PRESETS = ("quick", "robust-quick")
+
 
 #: The four evaluations: label -> (weights source, conflicts).
 EVALUATIONS: dict[str, tuple[str, bool]] = {
@@ -63,6 +42,8 @@ EVALUATIONS: dict[str, tuple[str, bool]] = {
     "intuitive-nocr": ("intuitive", False),
     "intuitive-cr": ("intuitive", True),
 }
+
+
 GA_KINDS = {"ga-cr": True, "ga-nocr": False}
 
 
@@ -74,6 +55,8 @@ BOUNDS: dict[str, tuple[int, int]] = {
     "reevaluate": (0, 1), "validation_trials": (0, 100_000), "converge": (0, 1), "optimizer_runs": (0, 1000),
     "test_trials": (0, 1_000_000), "decisions": (0, 1),
 }
+
+
 #: The conflict decisions taken apart (``decisions: 1``): label -> the one decision on. Scored with
 #: the intuitive weights, so that the weights stay fixed and only the decisions change.
 DECISION_ARMS: dict[str, str] = {"intuitive-only-in-process": "in-process", "intuitive-only-in-bound": "in-bound",
@@ -83,37 +66,6 @@ DECISION_ARMS: dict[str, str] = {"intuitive-only-in-process": "in-process", "int
 def option(settings: dict[str, Any], key: str) -> Any:
     """A robust-edition setting of ``settings``, or its default (the paper's)."""
     return settings.get(key, ROBUST_DEFAULTS[key])
-
-
-def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str) -> tuple[dict[str, Any], dict[str, Any]]:
-    """A preset by name, or a preset file's ``base`` preset and the settings it overrides (unchecked).
-
-    Returns:
-        ``(settings, overrides)``: the named preset's settings with ``preset`` (its name, or the
-        file's stem), and the file's other keys (none for a name).
-
-    Raises:
-        RescueError: for an unknown name, a file that is missing, unreadable or not a mapping, or
-            an unknown ``base``, naming the file and the field.
-    """
-    from pathlib import Path
-
-    from rescuebots.errors import RescueError
-    from rescuebots.model.io import parse_text, read_text
-
-    if spec in presets:
-        return dict(presets[spec]) | {"preset": spec}, {}
-    p = Path(spec)
-    if not p.exists() and p.suffix.lower() not in (".yaml", ".yml", ".json"):
-        raise RescueError(f"unknown preset; use one of {', '.join(presets)} or a .yaml/.json file", source=spec, field="--preset")
-    data = parse_text(read_text(p), spec)
-    if not isinstance(data, dict):
-        raise RescueError("a preset file is a mapping of settings", source=spec)
-    data = dict(data)
-    base = data.pop("base", default_base)
-    if not isinstance(base, str) or base not in presets:
-        raise RescueError(f"must be one of {', '.join(presets)}", source=spec, field="base")
-    return dict(presets[base]) | {"preset": p.stem}, data
 
 
 def load_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
@@ -133,9 +85,8 @@ def load_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
             the field.
     """
     from rescuebots.errors import RescueError
-    from rescuebots.scenarios.library import held_out_hashes, load_suite
-
     from rescuebots.optim.objectives import OBJECTIVES
+    from rescuebots.scenarios.library import held_out_hashes, load_suite
 
     out, data = read_preset(spec, PRESETS, "quick")
     keys = list(dict.fromkeys([k for k in out if k != "preset"] + list(ROBUST_DEFAULTS)))
@@ -242,8 +193,6 @@ def evaluation_plan(settings: dict[str, Any]) -> list[tuple[str, str, Any, str, 
     suite come first; with ``decisions: 1`` the intuitive weights with each conflict decision alone
     (on the training suite); with the optimiser comparison, each optimiser's winner (with conflict
     resolution); then every arm but the decisions' on each held-out suite."""
-    from rescuebots.experiment.robust import OPTIMIZER_ARMS
-
     plan = []
     for regime in option(settings, "regime"):
         arms = [(label, f"{regime}/{source}" if source.startswith("ga-") else source, conflicts)
@@ -256,104 +205,15 @@ def evaluation_plan(settings: dict[str, Any]) -> list[tuple[str, str, Any, str, 
     return plan
 
 
-@dataclass
-class Progress:
-    """Progress callbacks: ``step(label, total)`` starts a step, ``advance(label, n)`` moves it."""
-
-    step: Callable[[str, int], None] = lambda label, total: None
-    advance: Callable[[str, int], None] = lambda label, n: None
-
-
-def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
-    """Whether every evaluation of the reproduction ``key`` is stored in full."""
-    return all(sum(c["trials"] for c in store.evaluation_chunks(key, label)) == trials_of(settings, tag)
-               for label, _, _, tag, _ in evaluation_plan(settings))
+#: The optimisers compared at the GA's budget: label -> optimiser settings.
+OPTIMIZER_ARMS: dict[str, dict[str, Any]] = {
+    "cma": {"optimizer": "cma"},
+    "random": {"optimizer": "random"},
+    "nsga2": {"optimizer": "nsga2", "objectives": ["time", "messages"]},
+}
 
 
-def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = False, dask: str | None = None,
-                  progress: Progress | None = None, command: str = "reproduce") -> str:
-    """Run (or resume) the experiment into ``store``; returns its key.
-
-    The suites' scenarios are kept in the store (as their files give them; each regime is applied
-    on top, and recorded in the settings), every mission's result too, and the time of this
-    process is added to the experiment's sessions as it goes (a killed run keeps the time up to
-    its last commit). Each regime runs whole before the next: its trials study, its GA runs (and
-    other optimisers), then its evaluations. No optimiser is ever given a runner on a held-out
-    suite: those are scored only in the final evaluations.
-    """
-    from rescuebots.experiment.robust import OPTIMIZER_ARMS, arm_settings, trials_study
-    from rescuebots.optim.runners import DaskRunner, LocalRunner
-
-    progress = progress or Progress()
-    settings, suite, tests = reproduce_settings(preset)
-    key = settings_key(settings)
-    if not resume and key in store.experiments("reproduce") and is_finished(store, key, settings):
-        return key  # the same experiment, already whole in the store: nothing to simulate
-    key = open_experiment(store, settings, resume, kind="reproduce")
-    suites = {"train": suite} | {tag: t for tag, t in zip(suite_tags(settings)[1:], tests)}
-    store.add_suite(settings["suite_hash"], suite.scenarios)
-    for h, t in zip(settings["test_suite_hashes"], tests):
-        store.add_suite(h, t.scenarios)
-    packed: dict[tuple[str, str], Any] = {}
-    store.begin_session(key, command)
-    best: dict[str, list[float]] = {}
-    runners: dict[tuple[str, str, Any], Any] = {}
-
-    def runner(regime: str, conflicts: Any, which: str = "train") -> Any:
-        ck = tuple(conflicts) if isinstance(conflicts, list) else conflicts
-        if (regime, which, ck) not in runners:
-            if (regime, which) not in packed:
-                packed[regime, which] = pack(list(get_regime(regime).apply_all(suites[which].scenarios)))
-            p = packed[regime, which]
-            runners[regime, which, ck] = DaskRunner(p, conflicts, dask) if dask else LocalRunner(p, conflicts)
-        return runners[regime, which, ck]
-
-    def optimise(gs: dict[str, Any], label: str, kind: str) -> list[Any]:
-        progress.step(label, gs["runs"] * gs["max_generations"])
-
-        def on_gen(k: int, g: int, b: float, term: Any, _cap: int = gs["max_generations"]) -> None:
-            progress.advance(label, 1 if not term.done else _cap - g)
-
-        return optimize(gs, store, runner(gs["regime"], gs["conflicts"]), resume=settings_key(gs) in store.experiments(kind),
-                        on_generation=on_gen, kind=kind)
-
-    try:
-        plan = evaluation_plan(settings)
-        for regime in settings["regime"]:
-            trials = settings["ga_trials"]
-            if trials == 0:
-                progress.step(f"{regime}: trials study", 1)
-                trials = trials_study(store, key, runner(regime, True), settings["seed"], label=f"{regime}/trials-study")["chosen"]
-                progress.advance(f"{regime}: trials study", 1)
-            for label, conflicts in GA_KINDS.items():
-                results = optimise(ga_settings(settings, conflicts, trials, regime) | {"parent": key}, f"{regime}: {label}",
-                                   f"reproduce-{label}")
-                best[f"{regime}/{label}"] = min(results, key=lambda r: r.best_score).best_weights
-            if option(settings, "optimizer_runs"):
-                for arm in OPTIMIZER_ARMS:
-                    results = optimise(arm_settings(settings, arm, trials, regime) | {"parent": key}, f"{regime}: opt {arm}",
-                                       f"reproduce-opt-{arm}")
-                    best[f"{regime}/opt-{arm}"] = min(results, key=lambda r: r.best_score).best_weights
-            for label, source, conflicts, which, reg in plan:
-                if reg != regime:
-                    continue
-                w = best[source] if source in best else [float(v) for v in load_weights(source)]
-                chunks = store.evaluation_chunks(key, label)
-                total = trials_of(settings, which)
-                step = settings["chunk_trials"]
-                progress.step(f"eval {label}", total)
-                progress.advance(f"eval {label}", sum(c["trials"] for c in chunks))
-                for c in range(len(chunks), (total + step - 1) // step):
-                    off = c * step
-                    n = min(step, total - off)
-                    t0 = time.perf_counter()
-                    sc, steps, done, fail = runner(regime, conflicts, which).missions(np.array([w]), trials=n, seed=settings["seed"],
-                                                                                      trial_offset=off)
-                    store.add_evaluation(key, label, c, w, conflicts, settings["seed"], off, sc[0], steps[0], done[0], fail[0],
-                                         time.perf_counter() - t0)
-                    progress.advance(f"eval {label}", n)
-    finally:
-        for r in runners.values():
-            r.close()
-        store.end_session()
-    return key
+def arm_settings(settings: dict[str, Any], arm: str, trials: int, regime: str = "extended") -> dict[str, Any]:
+    """The optimiser settings of one arm of the optimiser comparison (the robust GA's budget), in ``regime``."""
+    base = ga_settings(settings, True, trials, regime)
+    return base | OPTIMIZER_ARMS[arm] | {"runs": settings["optimizer_runs"], "seed": settings["seed"] + 10 + list(OPTIMIZER_ARMS).index(arm)}
