@@ -15,6 +15,7 @@ import numpy as np
 from rescuebots.errors import RescueError
 from rescuebots.experiment import stats
 from rescuebots.formatting import percent
+from rescuebots.runs.kinds import kind as kind_of
 from rescuebots.store import Store
 
 #: The level of every test and interval.
@@ -26,8 +27,6 @@ def unfinished(store: Store, key: str, kind: str, what: str) -> RescueError:
     full (``what`` is missing), with the command that finishes it: the last one that worked on it,
     with ``--store`` and ``--resume`` (``report`` itself only reads)."""
     import shlex
-
-    from rescuebots.runs.kinds import kind as kind_of
 
     name = kind_of(kind).one
     sessions = store.sessions(key)
