@@ -83,6 +83,7 @@ FILE_COMMANDS = {
     "run trace": (["run", "cart", "--trace"], "x.jsonl"),
     "run timeline": (["run", "cart", "--timeline"], "x.png"),
     "schema": (["scenarios", "schema", "--out"], "x.json"),
+    "study schema": (["schema", "study", "--out"], "x.json"),
 }
 if shutil.which("ffmpeg"):
     FILE_COMMANDS["replay mp4"] = (["replay", "cart", "--out"], "x.mp4")

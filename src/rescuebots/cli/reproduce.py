@@ -93,7 +93,25 @@ def _not_one_report(store: Path, listed: list[dict], chosen: list[dict], experim
     return fail(f"holds no reproduction, comparison or study to report ({held}){runs}", source=str(store))
 
 
+def schema(
+    what: str = typer.Argument(..., help="scenario, or a kind of experiment: reproduce, compare, study."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Write to this file instead of standard output."),
+) -> None:
+    """Print the JSON Schema of a file the program reads (a scenario, a reproduction's or a
+    comparison's preset file, a study file), for editors and for checking files before a run."""
+    from rescuebots.cli.common import fail
+    from rescuebots.cli.scenarios import emit_schema
+    from rescuebots.model.io import scenario_schema
+    from rescuebots.runs.kinds import kinds
+
+    makers = {"scenario": scenario_schema} | {k.name: k.function("schema") for k in kinds() if k.schema}
+    if what not in makers:
+        raise fail(f"unknown file kind {what!r}; use one of {', '.join(makers)}", field="WHAT")
+    emit_schema(makers[what](), out)
+
+
 def register(app: typer.Typer) -> None:
     """Add the commands to ``app``."""
     app.command("reproduce")(reproduce)
     app.command("report")(report)
+    app.command("schema")(schema)

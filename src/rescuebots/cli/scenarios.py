@@ -175,13 +175,20 @@ def bound(
 
 @app.command("schema")
 def schema(out: Optional[Path] = typer.Option(None, "--out", help="Write to this file instead of standard output.")) -> None:
-    """Print the JSON Schema of the scenario format (for editors)."""
-    from rescuebots.fileio import atomic_write, signature
+    """Print the JSON Schema of the scenario format (for editors); ``rescuebots schema`` gives the
+    experiments' files' too."""
     from rescuebots.model.io import scenario_schema
 
+    emit_schema(scenario_schema(), out)
+
+
+def emit_schema(data: dict, out: Optional[Path]) -> None:
+    """Print a JSON Schema, or write it to ``out`` sealed (its ``$comment`` names the writer)."""
+    from rescuebots.fileio import atomic_write, signature
+
     if out is None:
-        typer.echo(json.dumps(scenario_schema(), indent=2) + "\n", nl=False)
+        typer.echo(json.dumps(data, indent=2) + "\n", nl=False)
         return
-    text = json.dumps({"$comment": f"written by {signature()}"} | scenario_schema(), indent=2) + "\n"  # the seal opens the file
+    text = json.dumps({"$comment": f"written by {signature()}"} | data, indent=2) + "\n"  # the seal opens the file
     atomic_write(out, lambda tmp: tmp.write_text(text, encoding="utf-8"), option="--out")
     console.print(f"wrote {out}", markup=False)

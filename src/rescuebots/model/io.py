@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -21,7 +21,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from rescuebots.errors import RescueError, field_path
-from rescuebots.model.scenario import Scenario, _LocatedError
+from rescuebots.model.scenario import Scenario, LocatedError
 
 
 class _StrictLoader(yaml.SafeLoader):
@@ -206,7 +206,7 @@ def _friendly(err: dict[str, Any]) -> tuple[tuple[object, ...], str]:
     loc = tuple(x for x in err.get("loc", ()) if x not in ("circle", "rect"))
     ctx = err.get("ctx") or {}
     inner = ctx.get("error")
-    if isinstance(inner, _LocatedError):
+    if isinstance(inner, LocatedError):
         return inner.loc, inner.message
     kind = err.get("type", "")
     value = err.get("input")
@@ -226,10 +226,17 @@ def _friendly(err: dict[str, Any]) -> tuple[tuple[object, ...], str]:
     return loc, f"{msg[0].lower() + msg[1:]} (got {shown})"
 
 
-def validation_error(e: ValidationError, source: str) -> RescueError:
-    """Turn pydantic's error into our one-line error about its first problem."""
+def validation_error(e: ValidationError, source: str, unknown: Callable[[tuple[object, ...]], str] | None = None) -> RescueError:
+    """Turn pydantic's error into our one-line error about its first problem.
+
+    With ``unknown`` (the refusal of an unknown key, given the key's location), an unknown key is
+    the problem named first, whatever pydantic lists before it: a misspelt key is the likely cause.
+    """
     errs = e.errors()
-    loc, msg = _friendly(errs[0])
+    err = next((x for x in errs if x["type"] == "extra_forbidden"), errs[0]) if unknown else errs[0]
+    loc, msg = _friendly(err)
+    if unknown and err["type"] == "extra_forbidden":
+        msg = unknown(loc)
     more = f" (and {len(errs) - 1} more problem{'s' if len(errs) > 2 else ''})" if len(errs) > 1 else ""
     return RescueError(msg + more, source=source, field=field_path(loc))
 
@@ -246,7 +253,7 @@ def scenario_from_data(data: Any, source: str = "<data>") -> Scenario:
         return Scenario.model_validate(data)
     except ValidationError as e:
         raise validation_error(e, source) from None
-    except _LocatedError as e:  # raised outside pydantic's wrapping
+    except LocatedError as e:  # raised outside pydantic's wrapping
         raise RescueError(e.message, source=source, field=field_path(e.loc)) from None
 
 

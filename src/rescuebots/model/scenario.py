@@ -436,7 +436,7 @@ def check_suite_capabilities(scenarios: "list[Scenario] | tuple[Scenario, ...]",
                           f"{MAX_CAPABILITIES} in one suite (split it)", source=source)
 
 
-class _LocatedError(ValueError):
+class LocatedError(ValueError):
     """A validation error that carries its own field path (see :mod:`rescuebots.model.io`)."""
 
     def __init__(self, loc: tuple[object, ...], message: str) -> None:
@@ -445,5 +445,5 @@ class _LocatedError(ValueError):
         self.message = message
 
 
-def _at(loc: tuple[object, ...], message: str) -> _LocatedError:
-    return _LocatedError(loc, message)
+def _at(loc: tuple[object, ...], message: str) -> LocatedError:
+    return LocatedError(loc, message)

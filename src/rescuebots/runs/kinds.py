@@ -36,6 +36,8 @@ class Kind:
             for a kind that has none of its own.
         parts: The prefix of the kinds its parts are stored under (a reproduction's optimiser runs are
             ``reproduce-ga-cr``, ...), or ``""``.
+        schema: Where the JSON Schema of its spec files is made (``() -> dict``; from its pydantic
+            settings model), or ``""``.
     """
 
     name: str
@@ -46,9 +48,10 @@ class Kind:
     finished: str = ""
     report: str = ""
     parts: str = ""
+    schema: str = ""
 
     def function(self, what: str) -> Callable[..., Any]:
-        """The function its ``what`` (``"load"``, ``"run"``, ``"finished"``, ``"report"``) names, imported."""
+        """The function its ``what`` (``"load"``, ``"run"``, ``"finished"``, ``"report"``, ``"schema"``) names, imported."""
         ref = getattr(self, what)
         if not ref:
             raise LookupError(f"an experiment of kind {self.name!r} has no {what}")
@@ -117,12 +120,14 @@ def find_experiment(store: Store, name: str, prefix: str | None) -> str:
 for _k in (
     Kind("reproduce", "reproduction", "reproductions", "rescuebots.experiment.reproduce.spec:load_preset",
          "rescuebots.experiment.reproduce.runner:run_reproduce", "rescuebots.experiment.reproduce.runner:is_finished",
-         "rescuebots.experiment.reproduce.report:build_report", parts="reproduce-"),
+         "rescuebots.experiment.reproduce.report:build_report", parts="reproduce-",
+         schema="rescuebots.experiment.reproduce.spec:reproduce_schema"),
     Kind("compare", "comparison", "comparisons", "rescuebots.experiment.compare.spec:load_compare_preset",
          "rescuebots.experiment.compare.runner:run_compare", "rescuebots.experiment.compare.runner:is_finished",
-         "rescuebots.experiment.compare.report:build_compare_report"),
+         "rescuebots.experiment.compare.report:build_compare_report", schema="rescuebots.experiment.compare.spec:compare_schema"),
     Kind("study", "study", "studies", "rescuebots.experiment.study.spec:load_study", "rescuebots.experiment.study.runner:run_study",
-         "rescuebots.experiment.study.runner:is_finished", "rescuebots.experiment.study.report:build_study_report"),
+         "rescuebots.experiment.study.runner:is_finished", "rescuebots.experiment.study.report:build_study_report",
+         schema="rescuebots.experiment.study.spec:study_schema"),
     Kind("optimize", "optimisation", "optimisations", "", "rescuebots.optim.loop:optimize"),
 ):
     register(_k)

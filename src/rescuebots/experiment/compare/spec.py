@@ -4,11 +4,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any, Literal, Optional
+
+from pydantic import Field
 
 from rescuebots.engine.pack import suite_hash
 from rescuebots.errors import RescueError
-from rescuebots.model.scenario import MAX_LENGTH
+from rescuebots.experiment.presets import Spec, check_settings, checked, number, one_regime, preset_schema, read_preset, text, whole
+from rescuebots.model.scenario import MAX_LENGTH, LocatedError
 from rescuebots.scenarios.library import Suite, load_suite
 from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
 
@@ -38,7 +41,40 @@ PRESETS: dict[str, dict[str, Any]] = {
 }
 
 
-_INTS = {"trials": (1, 1_000_000), "chunk_trials": (1, 100_000), "seed": (0, 2**63 - 1)}
+def _losses(v: Any) -> list[float]:
+    if not isinstance(v, list) or not v or not all(number(x) and 0 <= x <= 1 for x in v):
+        raise ValueError("must be a list of loss probabilities from 0 to 1, e.g. [0, 0.01, 0.1]")
+    return _once([float(x) for x in v], "losses")
+
+
+def _ranges(v: Any) -> list[float | None]:
+    if not isinstance(v, list) or not v or not all(x is None or (number(x) and 0 < x <= MAX_LENGTH) for x in v):
+        raise ValueError(f"must be a list of ranges: numbers above 0 and at most {MAX_LENGTH:,g}, or null for global messaging")
+    return _once([None if x is None else float(x) for x in v], "ranges")
+
+
+def _arms(v: Any) -> list[str]:
+    if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in ARMS for x in v):
+        raise ValueError(f"must be a list of arms from {', '.join(ARMS)}")
+    if REFERENCE not in v:
+        raise ValueError(f"must include {REFERENCE}, the arm the others are measured against")
+    return _once(v, "arms")
+
+
+class CompareSpec(Spec):
+    """A comparison's settings (every key of a preset; a file gives ``base`` and those it changes)."""
+
+    suite: text("must be a name or a path") = Field(description="the suite: a shipped name (paper50) or a folder of scenario files")
+    trials: whole(1, 1_000_000, "trials of each arm in each condition, on common random numbers")
+    chunk_trials: whole(1, 100_000, "trials per stored chunk (what a killed run may lose)")
+    seed: whole(0, 2**63 - 1, "the seed of the trials")
+    losses: checked(list[Annotated[float, Field(ge=0, le=1)]], _losses, min_length=1,
+                    description="message loss levels: the probability a recipient misses a message")
+    ranges: checked(list[Optional[Annotated[float, Field(gt=0, le=MAX_LENGTH)]]], _ranges, min_length=1,
+                    description="communication ranges in world units; null: global messaging")
+    arms: checked(list[Literal[tuple(ARMS)]], _arms, min_length=1, description=f"the arms compared; must include {REFERENCE}")
+    ga_weights: text("must be a name or a path") = Field(description="the weights of immune-ga: paper-ga, or a weights file")
+    regime: checked(Literal[tuple(regime_names())], one_regime("a comparison"), description="the regime the comparison runs in")
 
 
 @dataclass(frozen=True)
@@ -70,41 +106,11 @@ def load_compare_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
         RescueError: naming the file and the field, for an unknown name, key or regime, a bad
             value, or a loss, range or arm listed twice (or two that the report writes alike).
     """
-    from rescuebots.experiment.presets import read_preset
     from rescuebots.model.weights import load_weights
 
     out, data = read_preset(spec, PRESETS, "compare-quick")
-    for k, v in data.items():
-        if not isinstance(k, str) or k not in PRESETS["compare-quick"]:
-            raise RescueError(f"unknown key; use base or one of {', '.join(PRESETS['compare-quick'])}", source=spec, field=str(k))
-        if k in _INTS:
-            lo, hi = _INTS[k]
-            if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
-                raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
-        elif k == "losses":
-            if not isinstance(v, list) or not v or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and 0 <= x <= 1 for x in v):
-                raise RescueError("must be a list of loss probabilities from 0 to 1, e.g. [0, 0.01, 0.1]", source=spec, field=k)
-            v = [float(x) for x in v]
-        elif k == "ranges":
-            if not isinstance(v, list) or not v or not all(x is None or (isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                                         and 0 < x <= MAX_LENGTH) for x in v):
-                raise RescueError(f"must be a list of ranges: numbers above 0 and at most {MAX_LENGTH:,g}, or null for global messaging",
-                                  source=spec, field=k)
-            v = [None if x is None else float(x) for x in v]
-        elif k == "arms":
-            if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in ARMS for x in v):
-                raise RescueError(f"must be a list of arms from {', '.join(ARMS)}", source=spec, field=k)
-            if REFERENCE not in v:
-                raise RescueError(f"must include {REFERENCE}, the arm the others are measured against", source=spec, field=k)
-        elif k == "regime":
-            if not isinstance(v, str):
-                raise RescueError(f"must name one regime ({', '.join(regime_names())}): a comparison runs in one", source=spec, field=k)
-            v = get_regime(v, source=spec, field=k).name
-        elif not isinstance(v, str) or not 0 < len(v) <= 4096:
-            raise RescueError("must be a name or a path", source=spec, field=k)
-        if k in ("losses", "ranges", "arms"):
-            _once(v, k, spec)  # a level twice would run, then stop on the store's unique key
-        out[k] = v
+    name = out.pop("preset")
+    out = check_settings(CompareSpec, out | data, spec, keys_hint="base or ") | {"preset": name}
     if regime is not None:
         out["regime"] = get_regime(regime).name
     try:
@@ -119,16 +125,23 @@ def load_compare_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
     return out
 
 
-def _once(levels: list[Any], key: str, spec: str) -> None:
-    """Refuse a level listed twice, or two that read the same in the report (a condition is stored by its label)."""
+def compare_schema() -> dict[str, Any]:
+    """The JSON Schema of a comparison's preset files."""
+    return preset_schema(CompareSpec, "rescuebots comparison", list(PRESETS), "compare-quick")
+
+
+def _once(levels: list[Any], key: str) -> list[Any]:
+    """``levels``, refused when one is listed twice or two read the same in the report (a
+    condition is stored by its label: the run would stop on the store's unique key)."""
     seen: dict[str, Any] = {}
     for i, x in enumerate(levels):
         text = x if key == "arms" else "global" if x is None else f"{x:g}"
         if text in seen:
             same = "is listed twice" if seen[text] == x else f"repeats {seen[text]!r}: both are {text} in the report"
-            raise RescueError(f"{'null' if x is None else repr(x)} {same}; list each {dict(losses='loss', ranges='range', arms='arm')[key]} once",
-                              source=spec, field=f"{key}[{i}]")
+            raise LocatedError((key, i), f"{'null' if x is None else repr(x)} {same}; list each "
+                                         f"{dict(losses='loss', ranges='range', arms='arm')[key]} once")
         seen[text] = x
+    return levels
 
 
 def compare_settings(preset: str | dict[str, Any]) -> tuple[dict[str, Any], Suite]:

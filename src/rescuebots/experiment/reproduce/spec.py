@@ -3,12 +3,15 @@ quick versions), what each evaluation scores and their plan, and reading a prese
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal, Union
+
+from pydantic import Field, model_validator
 
 from rescuebots.engine.pack import suite_hash
-from rescuebots.experiment.presets import read_preset
+from rescuebots.errors import RescueError
+from rescuebots.experiment.presets import Spec, as_check, check_settings, checked, one_of, preset_schema, read_preset, text, whole
 from rescuebots.scenarios.library import HELD_OUT, Suite, load_suite
-from rescuebots.scenarios.regimes import get_regime, read_regimes
+from rescuebots.scenarios.regimes import get_regime, read_regimes, regime_names
 
 PRESETS: dict[str, dict[str, Any]] = {
     "paper": {"suite": "paper50", "test_suites": list(HELD_OUT), "regime": ["paper", "extended"], "ga_runs": 15, "population": 20,
@@ -63,6 +66,61 @@ DECISION_ARMS: dict[str, str] = {"intuitive-only-in-process": "in-process", "int
                                  "intuitive-only-aiding": "aiding"}
 
 
+def _test_suites(v: Any) -> list[str]:
+    if not isinstance(v, list) or not all(isinstance(x, str) and 0 < len(x) <= 4096 for x in v):
+        raise ValueError("must be a list of suite names or paths (empty: none)")
+    return v
+
+
+def _objectives() -> tuple[str, ...]:
+    from rescuebots.optim.objectives import OBJECTIVES
+
+    return tuple(OBJECTIVES)
+
+
+def _bounded(key: str, description: str) -> Any:
+    return whole(*BOUNDS[key], description)
+
+
+class ReproduceSpec(Spec):
+    """A reproduction's settings. The robust edition's (from ``test_suites`` on in
+    :data:`ROBUST_DEFAULTS`) may be left out: the paper's experiment is then what runs."""
+
+    suite: text("must be a suite name or path") = Field(description="the training suite: a shipped name (paper50) or a folder")
+    test_suites: checked(list[str], _test_suites, description="held-out suites scored with every arm (names or folders; none: [])") = ROBUST_DEFAULTS["test_suites"]
+    regime: checked(Union[list[Literal[tuple(regime_names())]], Literal[tuple(regime_names())]], as_check(read_regimes),
+                    description="the regimes the experiment runs in, each whole (a name or a list)") = ROBUST_DEFAULTS["regime"]
+    ga_runs: _bounded("ga_runs", "independent GA runs per arm")
+    population: _bounded("population", "the GA's population")
+    max_generations: _bounded("max_generations", "generations of each GA run at most")
+    ga_trials: _bounded("ga_trials", "trials per evaluation of a weight set in the GA (0: the trials study chooses)")
+    final_trials: _bounded("final_trials", "trials of each final evaluation on the training suite")
+    chunk_trials: _bounded("chunk_trials", "trials per stored chunk (what a killed run may lose)")
+    seed: _bounded("seed", "the experiment's seed")
+    objective: checked(str, one_of(_objectives, got=True), description="what a weight set is scored by: mean or q90 of the suite score") = ROBUST_DEFAULTS["objective"]
+    reevaluate: _bounded("reevaluate", "1: the robust GA draws new trials each generation") = ROBUST_DEFAULTS["reevaluate"]
+    validation_trials: _bounded("validation_trials", "trials of the validation batch that picks each run's winner (0: none)") = ROBUST_DEFAULTS["validation_trials"]
+    converge: _bounded("converge", "1: a GA run stops when it stalls (the paper's); 0: the whole budget") = ROBUST_DEFAULTS["converge"]
+    optimizer_runs: _bounded("optimizer_runs", "runs of each other optimiser at the GA's budget (0: none)") = ROBUST_DEFAULTS["optimizer_runs"]
+    test_trials: _bounded("test_trials", "trials of each final evaluation on a held-out suite (0: final_trials)") = ROBUST_DEFAULTS["test_trials"]
+    decisions: _bounded("decisions", "1: each conflict decision alone, with the intuitive weights") = ROBUST_DEFAULTS["decisions"]
+
+    @model_validator(mode="before")
+    @classmethod
+    def _shorthand(cls, data: Any) -> Any:
+        """``test_suite: NAME``, the earlier single held-out suite, is ``test_suites: [NAME]``."""
+        if isinstance(data, dict) and "test_suite" in data:
+            data = dict(data)
+            v = data.pop("test_suite")
+            data["test_suites"] = [v] if isinstance(v, str) and v else [] if v == "" else v
+        return data
+
+
+def reproduce_schema() -> dict[str, Any]:
+    """The JSON Schema of a reproduction's preset files."""
+    return preset_schema(ReproduceSpec, "rescuebots reproduction", list(PRESETS), "quick")
+
+
 def option(settings: dict[str, Any], key: str) -> Any:
     """A robust-edition setting of ``settings``, or its default (the paper's)."""
     return settings.get(key, ROBUST_DEFAULTS[key])
@@ -84,33 +142,13 @@ def load_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
             to the training suite, or a population the optimisers would refuse, naming the file and
             the field.
     """
-    from rescuebots.errors import RescueError
-    from rescuebots.optim.objectives import OBJECTIVES
     from rescuebots.scenarios.library import held_out_hashes, load_suite
 
     out, data = read_preset(spec, PRESETS, "quick")
-    keys = list(dict.fromkeys([k for k in out if k != "preset"] + list(ROBUST_DEFAULTS)))
-    for k, v in data.items():
-        if k == "test_suite":  # the earlier single held-out suite
-            k, v = "test_suites", [v] if isinstance(v, str) and v else [] if v == "" else v
-        if not isinstance(k, str) or k not in keys:
-            raise RescueError(f"unknown key; use base or one of {', '.join(keys)}", source=spec, field=str(k))
-        if k == "suite":
-            if not isinstance(v, str) or not 0 < len(v) <= 4096:
-                raise RescueError("must be a suite name or path", source=spec, field=k)
-        elif k == "test_suites":
-            if not isinstance(v, list) or not all(isinstance(x, str) and 0 < len(x) <= 4096 for x in v):
-                raise RescueError("must be a list of suite names or paths (empty: none)", source=spec, field=k)
-        elif k == "regime":
-            v = read_regimes(v, source=spec, field=k)
-        elif k == "objective":
-            if v not in OBJECTIVES:
-                raise RescueError(f"must be one of {', '.join(OBJECTIVES)} (got {v!r})", source=spec, field=k)
-        else:
-            lo, hi = BOUNDS[k]
-            if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
-                raise RescueError(f"must be a whole number from {lo} to {hi:,} (got {v!r})", source=spec, field=k)
-        out[k] = v
+    preset = out.pop("preset")
+    # a setting the preset and the file leave out stays out (the paper's; see option()), so that
+    # the experiment's identity, its settings' key, names only what was given
+    out = check_settings(ReproduceSpec, out | data, spec, keys_hint="base or ", exclude_unset=True) | {"preset": preset}
     if regime is not None:
         out["regime"] = [get_regime(regime).name]
     # what the optimisers themselves would refuse, minutes into the run

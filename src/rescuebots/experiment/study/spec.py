@@ -6,9 +6,12 @@ from __future__ import annotations
 
 import copy
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal, Optional, Union
+
+from pydantic import Field, model_serializer, model_validator
 
 from rescuebots.errors import RescueError
+from rescuebots.experiment.presets import JSON_SCHEMA, Spec, as_check, check_settings, checked, number, one_of, one_regime, text, whole
 from rescuebots.experiment.study.design import (
     base_suite,
     cell_scenarios,
@@ -16,6 +19,7 @@ from rescuebots.experiment.study.design import (
     level_key,
     study_weights,
 )
+from rescuebots.model.scenario import LocatedError
 from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
 
 #: The scenario sections whose fields a study may vary.
@@ -36,16 +40,6 @@ ANALYSES: tuple[str, ...] = ("none", "team-size", "composition", "failures")
 #: What a study can measure: each mission's time (its score: steps, or the penalty), completion,
 #: messages broadcast, parts delivered, ended in a deadlock (everyone waiting), waits given up.
 MEASURES: tuple[str, ...] = ("time", "completed", "messages", "delivered", "deadlocked", "waits_abandoned")
-
-
-_TOP = ("name", "description", "question", "base", "factors", "trials", "chunk_trials", "seed", "measures", "analysis",
-        "cost_per_robot", "series", "regime")
-
-
-_BASE = ("suite", "generate", "weights", "allocator", "conflicts", "team", "scenario")
-
-
-_TEAM = ("size", "composition", "lead", "detection")
 
 
 #: A rebuilt team's settings when the study does not give them: the four types in equal shares,
@@ -98,51 +92,19 @@ def load_study(spec: str, regime: str | None = None) -> dict[str, Any]:
     data = parse_text(read_text(path), str(path))
     if not isinstance(data, dict):
         raise _err("a study file is a mapping with name, base, factors and trials", source)
-    for k in data:
-        if k not in _TOP:
-            raise _err(f"unknown key; use one of {', '.join(_TOP)}", source, str(k))
-    for k in ("base", "factors"):
-        if k not in data:
-            raise _err("is missing", source, k)
-    name = data.get("name", path.stem)
-    if not isinstance(name, str) or not 0 < len(name) <= 100:
-        raise _err("must be a short name", source, "name")
-    for k in ("description", "question"):
-        if not isinstance(data.get(k, ""), (str, type(None))):
-            raise _err("must be text", source, k)
-    st: dict[str, Any] = {
-        "name": name, "description": data.get("description") or "", "question": data.get("question") or "",
-        "trials": _int(data.get("trials", 10), 1, 100_000, source, "trials"),
-        "seed": _int(data.get("seed", 2027), 0, 2**63 - 1, source, "seed"),
-        "analysis": data.get("analysis", "none"),
-        "cost_per_robot": data.get("cost_per_robot", 10.0),
-    }
-    st["chunk_trials"] = _int(data.get("chunk_trials", st["trials"]), 1, 100_000, source, "chunk_trials")
-    r = data.get("regime", LEGACY)
-    if not isinstance(r, str):
-        raise _err(f"must name one regime ({', '.join(regime_names())}): a study runs in one", source, "regime")
-    st["regime"] = get_regime(r, source=source, field="regime").name
+    st = check_settings(StudySpec, data | {"name": data.get("name", path.stem)}, source)
     if regime is not None:
         st["regime"] = get_regime(regime).name
-    if st["analysis"] not in ANALYSES:
-        raise _err(f"must be one of {', '.join(ANALYSES)}", source, "analysis")
-    c = st["cost_per_robot"]
-    if isinstance(c, bool) or not isinstance(c, (int, float)) or not 0 <= c <= 1e6:
-        raise _err("must be a number of steps from 0 to 1,000,000: what one more robot must save to be worth adding", source, "cost_per_robot")
-    st["cost_per_robot"] = float(c)
-    measures = data.get("measures", ["time", "completed", "messages"])
-    if not isinstance(measures, list) or not measures or not all(isinstance(m, str) and m in MEASURES for m in measures):
-        raise _err(f"must be a list of measures from {', '.join(MEASURES)}", source, "measures")
-    st["measures"] = list(dict.fromkeys(["time", "completed", "messages", *measures]))
-    st["base"] = _check_base(data["base"], source)
+    if st["chunk_trials"] is None:
+        st["chunk_trials"] = st["trials"]
+    st["measures"] = list(dict.fromkeys(["time", "completed", "messages", *st["measures"]]))
     if "generate" in st["base"]:
         _check_prefix(st, source, "name" in data)
-    st["factors"] = _check_factors(data["factors"], st["base"], source)
+    st["factors"] = _check_factors(st["factors"], st["base"], source)
     st["order"] = list(st["factors"])  # the store sorts mapping keys: the factors' order is kept as a list
     if st["base"]["team"] is None and any(f.startswith("team.") for f in st["factors"]):
         st["base"]["team"] = copy.deepcopy(DEFAULT_TEAM)  # a team factor rebuilds the teams
-    st["series"] = data.get("series")
-    if st["series"] is not None and (not isinstance(st["series"], str) or st["series"] not in st["factors"]):
+    if st["series"] is not None and st["series"] not in st["factors"]:
         raise _err("must be one of the factors: the one drawn as a line of its own in every other factor's figure", source, "series")
     if st["analysis"] == "team-size" and "team.size" not in st["factors"]:
         raise _err("the team-size analysis needs the factor team.size", source, "analysis")
@@ -180,95 +142,201 @@ _GENERATE_RANGES: dict[str, tuple[type, float, float]] = {
 }
 
 
-def _check_generate(g: dict[str, Any], source: str) -> None:
-    """Every generator setting of ``base.generate`` is of its type and within its bounds."""
+Num = Union[int, float]  # a number as the file writes it (the settings keep 100 as 100)
+
+
+def _pair(key: str) -> Any:
+    """A generator range ``[least, most]`` (the world: ``[width, height]``) within its bounds."""
+    kind, lo, hi = _GENERATE_RANGES[key]
+    types = (int,) if kind is int else (int, float)
+    what = "whole numbers" if kind is int else "numbers"
+    pair = "[width, height]" if key == "world" else "[least, most]"
+
+    def check(v: Any) -> list[Any]:
+        if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, types) and not isinstance(x, bool) and lo <= x <= hi for x in v)
+                and (key == "world" or v[0] <= v[1])):
+            raise ValueError(f"must be {pair}, two {what} from {lo:g} to {hi:g}" + ("" if key == "world" else ", the least first")
+                             + f" (got {v!r})")
+        return v
+
+    item = Annotated[int if kind is int else Num, Field(ge=lo, le=hi)]
+    return checked(Optional[list[item]], check, min_length=2, max_length=2, description=f"{pair} the generator draws from")
+
+
+def _share(v: Any) -> Any:
+    if not number(v) or not 0 <= v <= 1:
+        raise ValueError(f"must be a share from 0 to 1 (got {v!r})")
+    return v
+
+
+def _shapes(v: Any) -> list[str]:
     from rescuebots.scenarios.generator import SHAPES
 
-    for k, v in g.items():
-        at = f"base.generate.{k}"
-        if k in _GENERATE_RANGES:
-            kind, lo, hi = _GENERATE_RANGES[k]
-            types = (int,) if kind is int else (int, float)
-            what = "whole numbers" if kind is int else "numbers"
-            pair = "[width, height]" if k == "world" else "[least, most]"
-            if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, types) and not isinstance(x, bool) and lo <= x <= hi for x in v)
-                    and (k == "world" or v[0] <= v[1])):
-                raise _err(f"must be {pair}, two {what} from {lo:g} to {hi:g}" + ("" if k == "world" else ", the least first")
-                           + f" (got {v!r})", source, at)
-        elif k in ("heavy_share", "hard_share", "concave_share"):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= 1:
-                raise _err(f"must be a share from 0 to 1 (got {v!r})", source, at)
-        elif k == "shapes":
-            if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in SHAPES for x in v):
-                raise _err(f"must be a non-empty list of task-graph shapes from {', '.join(SHAPES)} (got {v!r})", source, at)
+    if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in SHAPES for x in v):
+        raise ValueError(f"must be a non-empty list of task-graph shapes from {', '.join(SHAPES)} (got {v!r})")
+    return v
 
 
-def _check_base(b: Any, source: str) -> dict[str, Any]:
-    from rescuebots.engine.api import ALLOCATORS
-    from rescuebots.scenarios.generator import GeneratorConfig
+def _boolean(v: Any) -> bool:
+    if not isinstance(v, bool):
+        raise ValueError("must be true or false")
+    return v
 
-    if not isinstance(b, dict):
-        raise _err("must be a mapping: suite or generate, weights, allocator, conflicts, team, scenario", source, "base")
-    for k in b:
-        if k not in _BASE:
-            raise _err(f"unknown key; use one of {', '.join(_BASE)}", source, f"base.{k}")
-    out: dict[str, Any] = {"weights": b.get("weights", "intuitive"), "allocator": b.get("allocator", "immune"),
-                           "conflicts": b.get("conflicts", True), "scenario": b.get("scenario", {}), "team": None}
-    if ("suite" in b) == ("generate" in b):
-        raise _err("give either suite (a shipped suite or a folder) or generate (generator settings)", source, "base")
-    if "suite" in b:
-        if not isinstance(b["suite"], str):
-            raise _err("must be a suite name or a folder", source, "base.suite")
-        out["suite"] = b["suite"]
-    else:
-        g = b["generate"]
-        fields = set(GeneratorConfig.__dataclass_fields__)
-        if not isinstance(g, dict) or "seed" not in g or "count" not in g:
-            raise _err("must be a mapping with seed, count and any generator setting", source, "base.generate")
-        for k in g:
-            if k not in fields | {"seed", "count"}:
-                raise _err(f"unknown generator setting; use seed, count or one of {', '.join(sorted(fields))}", source, f"base.generate.{k}")
-        _int(g["seed"], 0, 2**63 - 1, source, "base.generate.seed")
-        _int(g["count"], 1, 1000, source, "base.generate.count")
-        _check_generate(g, source)
+
+def _text(v: Any) -> str:
+    if not isinstance(v, (str, type(None))):
+        raise ValueError("must be text")
+    return v or ""
+
+
+class Generate(Spec):
+    """A generated suite: its seed and count, and any generator setting (the generator's default
+    otherwise); the settings keep only what the file gives."""
+
+    seed: whole(0, 2**63 - 1, "the generator's seed")
+    count: whole(1, 1000, "scenarios generated")
+    team: _pair("team") = None
+    parts: _pair("parts") = None
+    obstacles: _pair("obstacles") = None
+    dynamic: _pair("dynamic") = None
+    heavy_share: checked(Optional[Annotated[Num, Field(ge=0, le=1)]], _share, description="share of heavy parts") = None
+    hard_share: checked(Optional[Annotated[Num, Field(ge=0, le=1)]], _share, description="share of hard-to-find parts") = None
+    concave_share: checked(Optional[Annotated[Num, Field(ge=0, le=1)]], _share, description="share of concave obstacles") = None
+    world: _pair("world") = None
+    detection: _pair("detection") = None
+    shapes: checked(Optional[list[str]], _shapes, min_length=1, description="task-graph shapes drawn from") = None
+
+    @model_validator(mode="after")
+    def _meets(self) -> "Generate":
+        from rescuebots.scenarios.generator import GeneratorConfig
+
         try:
-            GeneratorConfig.from_dict({k: v for k, v in g.items() if k not in ("seed", "count")})
+            GeneratorConfig.from_dict({k: v for k, v in self.model_dump(exclude_unset=True).items() if k not in ("seed", "count")})
         except (TypeError, ValueError) as e:
-            raise _err(f"bad generator settings ({e})", source, "base.generate") from None
-        out["generate"] = dict(g)
-    if out["allocator"] not in ALLOCATORS:
-        raise _err(f"must be one of {', '.join(ALLOCATORS)}", source, "base.allocator")
-    if not isinstance(out["conflicts"], bool):
-        raise _err("must be true or false", source, "base.conflicts")
-    try:
-        study_weights(out["weights"])
-    except RescueError as e:
-        raise _err(e.detail, source, "base.weights") from None
-    if not isinstance(out["scenario"], dict) or any(k not in SECTIONS for k in out["scenario"]):
-        raise _err(f"must be a mapping of scenario sections ({', '.join(SECTIONS)}) to their settings", source, "base.scenario")
-    _check_sections(out["scenario"], source)
-    if "team" in b:
-        t = b["team"]
-        if not isinstance(t, dict):
-            raise _err("must be a mapping: size, composition, lead, detection", source, "base.team")
-        for k in t:
-            if k not in _TEAM:
-                raise _err(f"unknown key; use one of {', '.join(_TEAM)}", source, f"base.team.{k}")
-        team = {"size": _int(t.get("size", DEFAULT_TEAM["size"]), 1, 1000, source, "base.team.size"),
-                "composition": _composition(t.get("composition", DEFAULT_TEAM["composition"]), source, "base.team.composition"),
-                "lead": t.get("lead", DEFAULT_TEAM["lead"]), "detection": t.get("detection", DEFAULT_TEAM["detection"])}
-        if not isinstance(team["lead"], bool):
-            raise _err("must be true or false", source, "base.team.lead")
-        d = team["detection"]
-        if (not isinstance(d, list) or len(d) != 2 or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in d)
-                or not 0 < d[0] <= d[1] <= 1000):
-            raise _err("must be [low, high], detection ranges from 0 to 1000 units", source, "base.team.detection")
-        team["detection"] = [float(x) for x in d]
-        out["team"] = team
-    return out
+            raise LocatedError(("base", "generate"), f"bad generator settings ({e})") from None
+        return self
 
 
-def _check_sections(sections: dict[str, Any], source: str) -> None:
+def _detection(v: Any) -> list[float]:
+    if not isinstance(v, list) or len(v) != 2 or not all(number(x) for x in v) or not 0 < v[0] <= v[1] <= 1000:
+        raise ValueError("must be [low, high], detection ranges from 0 to 1000 units")
+    return [float(x) for x in v]
+
+
+class Team(Spec):
+    """A rebuilt team: its size, the shares of the robot types, a lead all-rounder, detection ranges."""
+
+    size: whole(1, 1000, "robots") = DEFAULT_TEAM["size"]
+    composition: checked(dict[str, Annotated[float, Field(ge=0, le=1)]], as_check(lambda v: _composition(v, "", "")),
+                         description="robot type -> share of the team (the shares sum to 1)") = DEFAULT_TEAM["composition"]
+    lead: checked(bool, _boolean, description="the first robot an all-rounder") = DEFAULT_TEAM["lead"]
+    detection: checked(list[Annotated[float, Field(gt=0, le=1000)]], _detection, min_length=2, max_length=2,
+                       description="[low, high] detection ranges, world units") = DEFAULT_TEAM["detection"]
+
+
+def _allocators() -> tuple[str, ...]:
+    from rescuebots.engine.api import ALLOCATORS
+
+    return tuple(ALLOCATORS)
+
+
+def _suite(v: Any) -> str:
+    if not isinstance(v, str):
+        raise ValueError("must be a suite name or a folder")
+    return v
+
+
+def _weights(v: Any) -> Any:
+    study_weights(v)  # refused unless it names a weight set
+    return v
+
+
+def _sections(v: Any) -> dict[str, Any]:
+    if not isinstance(v, dict) or any(k not in SECTIONS for k in v):
+        raise ValueError(f"must be a mapping of scenario sections ({', '.join(SECTIONS)}) to their settings")
+    _check_sections(v)
+    return v
+
+
+class Base(Spec):
+    """What every cell starts from: a suite or a generated one, the weights, the policy, conflict
+    resolution, a rebuilt team (none: the scenarios' own) and scenario settings."""
+
+    suite: checked(Optional[str], _suite, description="a shipped suite or a folder") = None
+    generate: Optional[Generate] = None
+    weights: checked(str, as_check(_weights), description="a named weight set or file, or NAME:TERM=VALUE,...") = "intuitive"
+    allocator: checked(str, one_of(_allocators), description="the allocation policy") = "immune"
+    conflicts: checked(bool, _boolean, description="conflict resolution") = True
+    team: Optional[Team] = None
+    scenario: checked(dict[Literal[SECTIONS], dict[str, Any]], _sections, description="scenario settings by section") = {}
+
+    @model_validator(mode="after")
+    def _one_source(self) -> "Base":
+        if (self.suite is None) == (self.generate is None):
+            raise LocatedError(("base",), "give either suite (a shipped suite or a folder) or generate (generator settings)")
+        return self
+
+    @model_serializer(mode="wrap")
+    def _plain(self, handler: Any) -> dict[str, Any]:
+        out = handler(self)
+        out.pop("suite" if self.suite is None else "generate")
+        if self.generate is not None:  # as the file gives it
+            out["generate"] = self.generate.model_dump(exclude_unset=True)
+        return out
+
+
+def _factors(v: Any) -> dict[str, list[Any]]:
+    if not isinstance(v, dict) or not v:
+        raise ValueError("must be a mapping of factors to their lists of levels, e.g. {communication.loss: [0, 0.1, 0.3]}")
+    return v
+
+
+def _measures(v: Any) -> list[str]:
+    if not isinstance(v, list) or not v or not all(isinstance(m, str) and m in MEASURES for m in v):
+        raise ValueError(f"must be a list of measures from {', '.join(MEASURES)}")
+    return v
+
+
+def _cost(v: Any) -> float:
+    if not number(v) or not 0 <= v <= 1e6:
+        raise ValueError("must be a number of steps from 0 to 1,000,000: what one more robot must save to be worth adding")
+    return float(v)
+
+
+def _series(v: Any) -> Any:
+    if v is not None and not isinstance(v, str):
+        raise ValueError("must be one of the factors: the one drawn as a line of its own in every other factor's figure")
+    return v
+
+
+class StudySpec(Spec):
+    """A study file: a base, factors and their levels, trials, measures and an analysis (see
+    :mod:`rescuebots.experiment.study`)."""
+
+    name: text("must be a short name", 100, "the study's name (default: the file's); names generated scenarios")
+    description: checked(str, _text, description="what the study is") = ""
+    question: checked(str, _text, description="the question it answers") = ""
+    base: Base
+    factors: checked(dict[str, list[Any]], _factors, description="factor -> its levels: allocator, weights, conflicts, team.size, "
+                     "team.composition, or a field of a scenario section such as communication.range")
+    trials: whole(1, 100_000, "trials of each cell, on common random numbers") = 10
+    chunk_trials: whole(1, 100_000, "trials per stored chunk (default: trials)") = None
+    seed: whole(0, 2**63 - 1, "the seed of the trials") = 2027
+    measures: checked(list[Literal[MEASURES]], _measures, min_length=1, description="what is measured") = ["time", "completed", "messages"]
+    analysis: checked(Literal[ANALYSES], one_of(ANALYSES), description="an extra analysis of the report") = "none"
+    cost_per_robot: checked(float, _cost, ge=0, le=1e6, description="steps one more robot must save to be worth adding") = 10.0
+    series: checked(Optional[str], _series, description="the factor drawn as a line of its own in the others' figures") = None
+    regime: checked(Literal[tuple(regime_names())], one_regime("a study"), description="the regime the study runs in") = LEGACY
+
+
+def study_schema() -> dict[str, Any]:
+    """The JSON Schema of a study file."""
+    schema = StudySpec.model_json_schema()
+    schema["required"] = ["base", "factors"]  # the name defaults to the file's
+    return {"$schema": JSON_SCHEMA, "title": "rescuebots study"} | {k: v for k, v in schema.items() if k != "title"}
+
+
+def _check_sections(sections: dict[str, Any]) -> None:
     """Each section of ``base.scenario`` is a mapping its own bounds allow (so that a level is never blamed for it)."""
     from pydantic import ValidationError
 
@@ -276,13 +344,14 @@ def _check_sections(sections: dict[str, Any], source: str) -> None:
 
     classes = {"communication": model.Communication, "limits": model.Limits, "protocol": model.Protocol, "faults": model.Faults}
     for name, values in sections.items():
+        at = ("base", "scenario", name)
         if not isinstance(values, dict):
-            raise _err(f"must be a mapping of {name} settings, e.g. {{loss: 0.1}} for communication", source, f"base.scenario.{name}")
+            raise LocatedError(at, f"must be a mapping of {name} settings, e.g. {{loss: 0.1}} for communication")
         try:
             classes[name].model_validate(values)
         except ValidationError as e:  # its first error, on one line
             err = e.errors()[0]
-            raise _err(f"is not allowed ({err['msg']})", source, ".".join(["base.scenario", name, *map(str, err["loc"])])) from None
+            raise LocatedError((*at, *err["loc"]), f"is not allowed ({err['msg']})") from None
 
 
 def _composition(v: Any, source: str, field: str) -> dict[str, float]:
