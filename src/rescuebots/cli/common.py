@@ -35,7 +35,7 @@ def progress_columns(what: str = "{task.description:<22}") -> tuple[object, ...]
 #: What a cold first run compiles (:func:`rescuebots.engine.api.warm_up`: a mission and a batch),
 #: measured: the compiled functions, and the minutes it took on the project's 2-core machine, quiet
 #: (``benchmarks/bench_compile.py``; the first-run test checks the count).
-COMPILE_FUNCTIONS, COMPILE_MINUTES = 164, (4.0, 5.0)
+COMPILE_FUNCTIONS, COMPILE_MINUTES = 173, (2.5, 4.5)
 
 
 def _minutes(s: float) -> str:

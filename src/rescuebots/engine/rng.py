@@ -39,7 +39,7 @@ _S11 = np.uint64(11)
 _INV53 = 1.0 / 9007199254740992.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def mix(z: np.uint64) -> np.uint64:
     """SplitMix64's finaliser: a bijective scramble of a uint64."""
     z = (z ^ (z >> _S30)) * _M1
@@ -78,21 +78,21 @@ def stream(root: np.uint64, purpose: int, index: int) -> np.uint64:
     return mix(root ^ mix(np.uint64(purpose) * _GOLDEN + np.uint64(index) * _M1 + np.uint64(1)))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def link_key(root: np.uint64, step: int) -> np.uint64:
     """The part of :func:`link_draw` shared by every link of one step (computed once a step)."""
     z = mix(root ^ (np.uint64(STREAM_LOSS) * _GOLDEN))
     return mix(z ^ (np.uint64(step) * _M2 + np.uint64(1)))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def link_draw_at(key: np.uint64, sender: int, recipient: int) -> float:
     """:func:`link_draw` for the step whose :func:`link_key` is ``key``."""
     z = mix(key ^ (np.uint64(sender) * np.uint64(0x100000001B3) + np.uint64(recipient) + np.uint64(1)))
     return float(z >> _S11) * _INV53
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def link_draw(root: np.uint64, step: int, sender: int, recipient: int) -> float:
     """Uniform on [0, 1) for the link from ``sender`` to ``recipient`` at ``step``: the message is
     lost when this is below the loss rate. A pure function of its arguments (counter-based)."""

@@ -49,7 +49,7 @@ def circle_hits_obstacles(x: float, y: float, r: float, obs: np.ndarray) -> bool
     return False
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def point_segment_distance(px: float, py: float, x0: float, y0: float, x1: float, y1: float) -> float:
     """Distance from point ``(px, py)`` to the segment ``(x0, y0)-(x1, y1)``."""
     vx = x1 - x0

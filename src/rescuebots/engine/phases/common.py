@@ -207,7 +207,7 @@ def hyp(a: float, b: float) -> float:
     return math.sqrt(a * a + b * b)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def angle(hx: float, hy: float, dx: float, dy: float) -> float:
     """Angle in [0, pi] between the unit heading (hx, hy) and the direction (dx, dy)."""
     L = math.sqrt(dx * dx + dy * dy)
@@ -217,7 +217,7 @@ def angle(hx: float, hy: float, dx: float, dy: float) -> float:
     return math.acos(min(1.0, max(-1.0, c)))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def wrap(a: float) -> float:
     """An angle wrapped into [-pi, pi] (radians)."""
     while a > math.pi:

@@ -185,7 +185,7 @@ def _swept(k: int, x0: float, y0: float, x1: float, y1: float, rad: float, obs: 
     return capsule_meets_box(x0, y0, x1, y1, rad, ob[1], ob[2], ob[3], ob[4])
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def capsule_meets_box(x0: float, y0: float, x1: float, y1: float, rad: float, ax: float, ay: float, bx: float, by: float) -> bool:
     """Whether the segment (x0, y0)-(x1, y1) comes closer than ``rad`` to the box [ax, bx] x [ay, by]:
     whether it meets the box grown by ``rad`` with rounded corners. The segment is clipped to the
@@ -281,7 +281,7 @@ def blocked_move(x0: float, y0: float, x1: float, y1: float, rad: float, brad: f
     return hit
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _meets(qx: float, qy: float, rs: float, x0: float, y0: float, x1: float, y1: float, reach: float) -> bool:
     """Whether a move (x0, y0)-(x1, y1) (``reach``: its length plus the mover's radius) brings the
     mover within ``rs`` (the two radii) of a body at (qx, qy) at any point. A mover already closer
@@ -373,7 +373,7 @@ def bodies_hit(x0: float, y0: float, x1: float, y1: float, rad: float, me: int, 
     return False
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def turn_toward(hx: float, hy: float, ux: float, uy: float, cturn: float, sturn: float):
     """The unit heading (hx, hy) turned toward the unit direction (ux, uy) by at most the turn rate
     whose cosine and sine are ``cturn``, ``sturn`` (MODEL.md 3: the turn-rate limit, in every state)."""
