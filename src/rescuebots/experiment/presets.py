@@ -104,6 +104,19 @@ def one_of(choices: Sequence[str] | Callable[[], Sequence[str]], got: bool = Fal
     return check
 
 
+def names_from(choices: Sequence[str] | Callable[[], Sequence[str]], what: str, got: bool = False) -> Callable[[Any], list[str]]:
+    """The check of a non-empty list of names among ``choices`` (or those a function gives when
+    asked); ``what`` names the list in the refusal (``must be a list of arms from ...``)."""
+
+    def check(v: Any) -> list[str]:
+        names = choices() if callable(choices) else choices
+        if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in names for x in v):
+            raise ValueError(f"must be a {what} from {', '.join(names)}" + (f" (got {v!r})" if got else ""))
+        return v
+
+    return check
+
+
 def keys_at(model: type[BaseModel], loc: Sequence[Any]) -> list[str]:
     """The keys a mapping at ``loc`` inside ``model``'s data may hold (its model's fields)."""
     for part in loc:

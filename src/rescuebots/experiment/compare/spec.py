@@ -10,7 +10,7 @@ from pydantic import Field
 
 from rescuebots.engine.pack import suite_hash
 from rescuebots.errors import RescueError
-from rescuebots.experiment.presets import Spec, check_settings, checked, number, one_regime, preset_schema, read_preset, text, whole
+from rescuebots.experiment.presets import Spec, check_settings, checked, names_from, number, one_regime, preset_schema, read_preset, text, whole
 from rescuebots.model.scenario import MAX_LENGTH, LocatedError
 from rescuebots.scenarios.library import Suite, load_suite
 from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
@@ -53,9 +53,11 @@ def _ranges(v: Any) -> list[float | None]:
     return _once([None if x is None else float(x) for x in v], "ranges")
 
 
+_arm_names = names_from(ARMS, "list of arms")
+
+
 def _arms(v: Any) -> list[str]:
-    if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in ARMS for x in v):
-        raise ValueError(f"must be a list of arms from {', '.join(ARMS)}")
+    _arm_names(v)
     if REFERENCE not in v:
         raise ValueError(f"must include {REFERENCE}, the arm the others are measured against")
     return _once(v, "arms")

@@ -11,7 +11,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import Field, model_serializer, model_validator
 
 from rescuebots.errors import RescueError
-from rescuebots.experiment.presets import JSON_SCHEMA, Spec, as_check, check_settings, checked, number, one_of, one_regime, text, whole
+from rescuebots.experiment.presets import JSON_SCHEMA, Spec, as_check, check_settings, checked, names_from, number, one_of, one_regime, text, whole
 from rescuebots.experiment.study.design import (
     base_suite,
     cell_scenarios,
@@ -169,12 +169,10 @@ def _share(v: Any) -> Any:
     return v
 
 
-def _shapes(v: Any) -> list[str]:
+def _shapes() -> tuple[str, ...]:
     from rescuebots.scenarios.generator import SHAPES
 
-    if not isinstance(v, list) or not v or not all(isinstance(x, str) and x in SHAPES for x in v):
-        raise ValueError(f"must be a non-empty list of task-graph shapes from {', '.join(SHAPES)} (got {v!r})")
-    return v
+    return tuple(SHAPES)
 
 
 def _boolean(v: Any) -> bool:
@@ -204,7 +202,7 @@ class Generate(Spec):
     concave_share: checked(Optional[Annotated[Num, Field(ge=0, le=1)]], _share, description="share of concave obstacles") = None
     world: _pair("world") = None
     detection: _pair("detection") = None
-    shapes: checked(Optional[list[str]], _shapes, min_length=1, description="task-graph shapes drawn from") = None
+    shapes: checked(Optional[list[str]], names_from(_shapes, "non-empty list of task-graph shapes", got=True), min_length=1, description="task-graph shapes drawn from") = None
 
     @model_validator(mode="after")
     def _meets(self) -> "Generate":
@@ -291,12 +289,6 @@ def _factors(v: Any) -> dict[str, list[Any]]:
     return v
 
 
-def _measures(v: Any) -> list[str]:
-    if not isinstance(v, list) or not v or not all(isinstance(m, str) and m in MEASURES for m in v):
-        raise ValueError(f"must be a list of measures from {', '.join(MEASURES)}")
-    return v
-
-
 def _cost(v: Any) -> float:
     if not number(v) or not 0 <= v <= 1e6:
         raise ValueError("must be a number of steps from 0 to 1,000,000: what one more robot must save to be worth adding")
@@ -322,7 +314,7 @@ class StudySpec(Spec):
     trials: whole(1, 100_000, "trials of each cell, on common random numbers") = 10
     chunk_trials: whole(1, 100_000, "trials per stored chunk (default: trials)") = None
     seed: whole(0, 2**63 - 1, "the seed of the trials") = 2027
-    measures: checked(list[Literal[MEASURES]], _measures, min_length=1, description="what is measured") = ["time", "completed", "messages"]
+    measures: checked(list[Literal[MEASURES]], names_from(MEASURES, "list of measures"), min_length=1, description="what is measured") = ["time", "completed", "messages"]
     analysis: checked(Literal[ANALYSES], one_of(ANALYSES), description="an extra analysis of the report") = "none"
     cost_per_robot: checked(float, _cost, ge=0, le=1e6, description="steps one more robot must save to be worth adding") = 10.0
     series: checked(Optional[str], _series, description="the factor drawn as a line of its own in the others' figures") = None
