@@ -38,6 +38,7 @@ nav:
       - The paper's experiment: paper-report/report.md
       - The robust edition: robust-report/report.md
       - Allocation policies compared: compare-report/report.md
+      - Policies against the exact relaxation: compare-small/report.md
       - Team size: studies/team-size/report.md
       - Composition: studies/composition/report.md
       - Communication range: studies/comm-range/report.md

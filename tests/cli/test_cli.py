@@ -90,7 +90,7 @@ def test_scenario_commands(tmp_path, capsys):
         (["run", "cart", "--weights", "nope"], "unknown weight set"),
         (["evaluate", "--suite", "nope"], "nope: unknown suite"),
         (["evaluate", "--suite", "smoke", "--trials", "0"], "--trials"),
-        (["evaluate", "--suite", "smoke", "--allocator", "market"], "--allocator: unknown allocation policy 'market'; choose one of immune, greedy, auction, oracle, cbba"),
+        (["evaluate", "--suite", "smoke", "--allocator", "market"], "--allocator: unknown allocation policy 'market'; choose one of immune, greedy, auction, oracle, cbba, greedy-claim"),
         (["run", "cart", "--allocator", "hungarian"], "--allocator: unknown allocation policy"),
         (["scenarios", "generate", "--count", "-1", "--out", "x"], "--count"),
         (["no-such-command"], "No such command"),

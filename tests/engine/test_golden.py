@@ -5,9 +5,9 @@ of the traced result of every shipped scenario of the model's suites (paper50, s
 the three named weight sets, conflicts on and off, two seeds; and of batch evaluations of each
 shipped suite, the held-out test50 included (:func:`~rescuebots.engine.check.evaluation_digest`),
 which go through the parallel batch call; and batches of paper50 and smoke under every other
-allocation policy (greedy, auction, oracle, CBBA). test50 is frozen by its batches alone: its scenarios
-come from the same generator, so tracing them too would double this test's time and freeze nothing
-the others do not.
+allocation policy (greedy, auction, oracle, CBBA). The held-out suites and the small family are
+frozen by their batches alone: their scenarios come from the same generator, so tracing them too
+would double this test's time and freeze nothing the others do not.
 A restructuring of the engine must keep every digest. A commit that means to change the model
 renews them, with its reason, by
 
@@ -35,6 +35,8 @@ WEIGHTS = tuple(NAMED)  # intuitive, paper-ga, paper-ga-nocr
 BATCH_TRIALS = 3
 #: Suites on which every allocation policy other than the immune protocol is frozen too (two trials, intuitive weights).
 POLICY_SUITES = ("paper50", "smoke")
+#: Suites frozen by their batches alone (no traced missions).
+BATCH_ONLY = (*HELD_OUT, "small")
 
 
 def compute() -> dict[str, dict[str, str]]:
@@ -49,7 +51,7 @@ def compute() -> dict[str, dict[str, str]]:
         for seed in SEEDS:
             for conflicts in (True, False):
                 sw = "cr" if conflicts else "nocr"
-                for s in () if suite_name in HELD_OUT else suite.scenarios:
+                for s in () if suite_name in BATCH_ONLY else suite.scenarios:
                     for wname, w in zip(WEIGHTS, W):
                         r = run_mission(s, w, conflicts=conflicts, seed=seed, trial=seed % 7, trace=True)
                         missions[f"{s.name}|{wname}|{sw}|{seed}"] = result_digest(r)

@@ -51,7 +51,7 @@ def test_the_engine_tests_mirror_the_engine():
 
     here = Path(__file__).parent
     modules = {p.module.rsplit(".", 1)[1] for p in policies() if p.listed}
-    assert modules == {"immune", "greedy", "auction", "oracle", "cbba"}
+    assert modules == {"immune", "greedy", "auction", "oracle", "cbba", "greedy_claim"}
     missing = sorted(m for m in modules if not (here / "allocators" / f"test_{m}.py").exists())
     assert not missing, f"no test file for the policies: {missing}"
     phases = {p.stem for p in (SRC / "engine" / "phases").glob("*.py")}

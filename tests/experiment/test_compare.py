@@ -39,7 +39,7 @@ def test_every_table_and_figure_is_written_and_the_oracle_is_marked_an_upper_bou
     text = path.read_text()
     for t in ("results", "comparisons", "speed", "arms"):
         assert len(rows(d / "report" / "tables" / f"{t}.csv")) >= 2
-    for f in ("score_vs_loss", "messages_vs_score"):
+    for f in ("score_vs_loss", "messages_vs_score", "differences"):
         assert (d / "report" / "figures" / f"{f}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"figures/{f}.png" in text
     for heading in ("Who wins where", "Results", f"Against {REFERENCE}, paired", "Speed"):
@@ -49,6 +49,46 @@ def test_every_table_and_figure_is_written_and_the_oracle_is_marked_an_upper_bou
     oracle = [r for r in results[1:] if r[1].startswith("oracle")]
     assert oracle and all(r[1] == "oracle (full information)" for r in oracle)
     assert len(results) - 1 == len(ARMS) * 4  # every arm under every condition
+
+
+def test_every_mission_is_measured_against_its_best_bound(tiny):
+    """tables/bound-missions.csv: per condition, arm and scenario the bound (the exact relaxation on
+    these small scenarios) and the median steps, never below it."""
+    from rescuebots.scenarios.relaxation import best_bounds
+
+    st, d, path, _ = tiny
+    table = rows(d / "report" / "tables" / "bound-missions.csv")
+    col = {h: i for i, h in enumerate(table[0])}
+    smoke = load_suite("smoke").scenarios
+    bound, exact = best_bounds(smoke)
+    assert exact.all()
+    by_name = dict(zip([s.name for s in smoke], bound))
+    assert len(table) - 1 == 4 * len(ARMS) * len(smoke)  # conditions x arms x scenarios
+    for r in table[1:]:
+        assert int(r[col["bound"]]) == by_name[r[col["scenario"]]] and r[col["bound from"]] == "relaxation"
+        if r[col["median steps (completed)"]]:
+            assert float(r[col["median steps (completed)"]]) >= int(r[col["bound"]])
+    assert "solved exactly by MILP" in path.read_text()
+
+
+def test_every_trials_missions_are_shipped_as_a_table(tiny):
+    import csv
+    import gzip
+
+    st, d, path, key = tiny
+    data = load_compare_data(st, key)
+    raw = (d / "report" / "tables" / "missions.csv.gz").read_bytes()
+    with gzip.open(d / "report" / "tables" / "missions.csv.gz", "rt") as f:
+        table = list(csv.DictReader(f))
+    assert len(table) == 4 * len(ARMS) * TINY["trials"] * len(data.names)
+    for r in table[:: 7]:
+        m = data.missions[(r["arm"], r["condition"])]
+        i, t = data.names.index(r["scenario"]), int(r["trial"])
+        assert [int(r[k]) for k in ("score", "steps", "completed", "messages")] == [
+            int(m[k][t, i]) for k in ("scores", "steps", "done", "messages")]
+    assert "tables/missions.csv.gz" in path.read_text()
+    build_compare_report(st, d / "again", key)  # the same store gives the same bytes
+    assert (d / "again" / "tables" / "missions.csv.gz").read_bytes() == raw
 
 
 def test_each_arm_is_compared_with_the_reference_paired_and_holm_corrected(tiny):

@@ -30,8 +30,11 @@ def test_shipped_paper50_is_exactly_what_the_generator_makes_from_its_recorded_s
         assert dump_scenario(a) == (DATA / "paper50" / f"{a.name}.yaml").read_text()
 
 
-def test_shipped_smoke_and_cart_match_their_builders():
+def test_shipped_smoke_small_and_cart_match_their_builders():
     assert list(load_suite("smoke").scenarios) == build_suite("smoke")
+    small = load_suite("small").scenarios
+    assert list(small) == build_suite("small") and manifest("small")["seed"] == SUITES["small"][0]
+    assert len(small) == 20 and {len(s.robots) for s in small} <= {2, 3, 4} and {len(s.parts) for s in small} <= {1, 2, 3, 4}
     assert load_named_scenario("cart") == make_cart()
 
 

@@ -12,7 +12,7 @@ from rescuebots.cli.common import regime_option
 
 def compare(
     preset: str = typer.Option("compare-quick", "--preset",
-                               help="compare-paper (paper50, 200 trials, four loss levels, two ranges), compare-quick (seconds), "
+                               help="compare-paper (paper50, 200 trials, four loss levels, two ranges), compare-small (the same on the small suite, against the exact relaxation), compare-quick (seconds), "
                                     "or a .yaml file of settings."),
     out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced); anything else is refused."),
     store: Optional[Path] = typer.Option(None, "--store", help="The experiment store (default: OUT.db beside the report folder)."),

@@ -17,7 +17,8 @@ from rescuebots.fileio import check_output_file
 
 WEIGHTS_HELP = "A named weight set (intuitive, paper-ga, paper-ga-nocr) or a .yaml/.json weight file."
 ALLOCATOR_HELP = ("The allocation policy: immune (the paper's protocol); greedy (each free robot takes the known part it "
-                  "reaches soonest); auction (MURDOCH-style single-item auction, announce-bid-award); cbba (consensus-based bundle "
+                  "reaches soonest); greedy-claim (greedy, and a robot that moves a part alone claims it in one message, so the "
+                  "others leave it alone); auction (MURDOCH-style single-item auction, announce-bid-award); cbba (consensus-based bundle "
                   "algorithm, bundles of protocol.bundle_length); oracle (full information: "
                   "centralised, knows every part and the map, matches free robots to parts by travel time; neither optimal nor "
                   "a bound: see 'rescuebots scenarios bound'). All but immune ignore the weights and "

@@ -147,21 +147,44 @@ def show(
 def bound(
     spec: str = typer.Argument(..., help="A scenario (file, 'cart' or a shipped scenario's name) or a suite (a shipped suite's name or a folder)."),
     as_json: bool = typer.Option(False, "--json", help="Print the bounds as JSON."),
+    exact: bool = typer.Option(False, "--exact", help="Also solve the relaxation in which a robot pushes one part at a time, "
+                               "exactly, by MILP (small teams: the 'small' suite; see rescuebots.scenarios.relaxation)."),
 ) -> None:
     """A lower bound on the steps of any mission on a scenario, whatever the policy (see rescuebots.scenarios.bound)."""
     from rescuebots.scenarios.bound import mission_bound
     from rescuebots.scenarios.library import load_named_scenario, load_suite, shipped_suites
+    from rescuebots.scenarios.relaxation import TooLarge, relaxed_bound
 
     is_suite = spec in shipped_suites() and spec != "cart" or Path(spec).is_dir()
     scenarios = load_suite(spec).scenarios if is_suite else [load_named_scenario(spec)]
     bounds = [mission_bound(s) for s in scenarios]
+    relaxed: list = [None] * len(scenarios)
+    if exact:
+        for i, s in enumerate(scenarios):
+            try:
+                relaxed[i] = relaxed_bound(s)
+            except TooLarge as e:
+                if not is_suite:
+                    raise
+                relaxed[i] = str(e)
     if as_json:
-        print_json([b.to_dict() for b in bounds] if is_suite else bounds[0].to_dict())
+        rows = []
+        for b, x in zip(bounds, relaxed):
+            row = b.to_dict()
+            if exact:
+                row["relaxation"] = x.to_dict() if not isinstance(x, str) else {"too_large": x}
+            rows.append(row)
+        print_json(rows if is_suite else rows[0])
         return
-    for b in bounds:
+    for b, x in zip(bounds, relaxed):
         steps = "none (a part no coalition moves)" if math.isinf(b.steps) else f"{b.steps:,.0f} steps"
         note = "" if b.feasible else f"; beyond the step limit {b.step_limit:,}: no mission completes"
         console.print(f"{b.scenario}: no mission ends before {steps} (set by part {b.binding}){note}", markup=False)
+        if isinstance(x, str):
+            console.print(f"  the exact relaxation: not solved ({x.split(': ', 1)[1]})", markup=False)
+        elif x is not None:
+            console.print(f"  the exact relaxation (a robot pushes one part at a time): no mission ends before {x.steps:,} steps "
+                          f"(MILP optimum, {x.variables:,} binaries, {x.seconds:.2f} s)", markup=False)
         if not is_suite:
             for pid, v in b.parts.items():
                 console.print(f"  {pid:<14} first move at step {b.first_move[pid]:,.0f} at the earliest, delivered at step {v:,.0f} at the earliest",
@@ -171,6 +194,12 @@ def bound(
         console.print(f"{spec}: {len(bounds)} scenarios; bound {min(finite):,.0f} to {max(finite):,.0f} steps, "
                       f"summed over the suite {sum(finite):,.0f} (a lower bound on S for a trial that completes every mission)",
                       markup=False)
+        solved = [x for x in relaxed if x is not None and not isinstance(x, str)]
+        if exact:
+            tighter = sum(1 for b, x in zip(bounds, relaxed) if x is not None and not isinstance(x, str) and x.steps > b.steps)
+            console.print(f"{spec}: the exact relaxation solved on {len(solved)} of {len(bounds)} scenarios, above the first bound "
+                          f"on {tighter} of them; summed over those, {sum(x.steps for x in solved):,} against "
+                          f"{sum(x.first_bound for x in solved):,}", markup=False)
 
 
 @app.command("schema")

@@ -10,6 +10,9 @@ that records the generator's seed and configuration:
   7219, 8387, 9463: chosen once, never tuned) and the same generator settings, so that a finding
   on held-out missions rests on more than one draw of fifty scenarios;
 * ``smoke``: four small scenarios, fast, for tests and demos;
+* ``small``: twenty scenarios of two to four robots and one to four parts (seed 11), the family on
+  which the relaxation of :mod:`rescuebots.scenarios.relaxation` is solved exactly: a bound each
+  policy's steps can be measured against where the first bound is loose;
 * ``cart``: the paper's cart example alone (also a suite of one).
 """
 
@@ -36,6 +39,7 @@ SUITES: dict[str, tuple[int, int, GeneratorConfig]] = {
     "test50d": (8387, 50, GeneratorConfig()),
     "test50e": (9463, 50, GeneratorConfig()),
     "smoke": (7, 4, GeneratorConfig(team=(3, 4), parts=(3, 4), obstacles=(0, 3), dynamic=(0, 1), shapes=("chain", "tree", "star", "none"))),
+    "small": (11, 20, GeneratorConfig(team=(2, 4), parts=(1, 4), obstacles=(0, 3), dynamic=(0, 1), shapes=("chain", "tree", "star", "none"))),
 }
 
 

@@ -43,3 +43,36 @@ def messages_against_score(stem: Path, rows: Sequence[dict[str, Any]], arms: Seq
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, stem)
+
+
+def differences(stem: Path, rows: Sequence[dict[str, Any]], arms: Sequence[str], conditions: Sequence[str], reference: str) -> Path:
+    """Each arm's mean paired difference in S against the reference (arm minus reference, with its
+    two-level 95% interval), one marker per condition, a row per arm; filled where the paired,
+    Holm-corrected call is a difference.
+
+    Args:
+        rows: One per (arm, condition): ``arm``, ``condition``, ``mean_diff``, ``low``, ``high``, ``called`` (bool).
+        arms: The arms compared with the reference, top to bottom.
+        conditions: The conditions' labels, in order (a colour and marker each).
+    """
+    fig, ax = plt.subplots(figsize=(7.5, 0.55 * len(arms) * max(1, len(conditions)) / 3 + 1.8))
+    markers = "osD^vP*Xh<>p"
+    k = len(conditions)
+    for i, arm in enumerate(arms):
+        for c, label in enumerate(conditions):
+            r = next((x for x in rows if x["arm"] == arm and x["condition"] == label), None)
+            if r is None:
+                continue
+            y = i + (c - (k - 1) / 2) * 0.8 / max(k, 1)
+            ax.errorbar([r["mean_diff"]], [y], xerr=[[r["mean_diff"] - r["low"]], [r["high"] - r["mean_diff"]]],
+                        marker=markers[c % len(markers)], ms=5, capsize=2, color=f"C{c}", lw=1,
+                        mfc=f"C{c}" if r["called"] else "white", label=label if i == 0 else None)
+    ax.axvline(0.0, color="0.3", lw=0.8)
+    ax.set_yticks(range(len(arms)))
+    ax.set_yticklabels([f"{a} (full information)" if a.startswith("oracle") else a for a in arms], fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel(f"mean paired difference in S, arm minus {reference} (below 0: the arm is better)")
+    ax.set_title("Against the reference, paired by mission (filled: a difference after Holm)", fontsize=10)
+    ax.grid(alpha=0.3, axis="x")
+    ax.legend(fontsize=7, loc="best")
+    return _save(fig, stem)

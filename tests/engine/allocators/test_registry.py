@@ -45,6 +45,7 @@ SHIPPED_HOOKS = {
     "oracle": {"settle"},
     "cbba": {"hear_entry", "settle"},
     "none": set(),
+    "greedy-claim": {"hear_call", "hear_claim", "settle", "sensed_cost", "took"},
 }
 
 
@@ -80,7 +81,7 @@ INTUITIVE = load_weights("intuitive")
 def test_every_shipped_hook_is_compiled_and_takes_the_hooks_arguments():
     """A hook is found by its name: a function of that name with other arguments would be called
     wrongly, and one missing would silently do nothing, so both are checked."""
-    for p in registry.policies()[:6]:
+    for p in registry.policies()[:7]:
         mod = p.hooks()
         have = {name for name in HOOKS if hasattr(mod, name)}
         assert have == SHIPPED_HOOKS[p.name], p.name
@@ -92,8 +93,8 @@ def test_every_shipped_hook_is_compiled_and_takes_the_hooks_arguments():
 
 def test_the_shipped_policies_keep_their_numbers_and_names():
     """The numbers are in every stored result (``c.allocator``) and the names in every study file."""
-    assert [p.name for p in registry.policies()[:6]] == ["immune", "greedy", "auction", "oracle", "cbba", "none"]
-    assert registry.names()[:5] == ("immune", "greedy", "auction", "oracle", "cbba")
+    assert [p.name for p in registry.policies()[:7]] == ["immune", "greedy", "auction", "oracle", "cbba", "none", "greedy-claim"]
+    assert registry.names()[:6] == ("immune", "greedy", "auction", "oracle", "cbba", "greedy-claim")
     assert "none" not in registry.names()
 
 
@@ -141,7 +142,7 @@ def test_a_registered_policys_key_follows_its_source(example):
     assert registry.policies()[0].key == "immune"
     assert registry.by_key(p.key) is p
     # the group's key names the policies: with one more, another key (another compiled engine)
-    assert registry.members(registry.group_key())[-1] == (6, p)
+    assert registry.members(registry.group_key())[-1] == (len(registry.policies()) - 1, p) == (7, p)
 
 
 def test_the_shipped_group_has_one_key_in_every_process():
@@ -162,8 +163,8 @@ def test_an_unknown_policy_is_a_clear_error():
 
 
 def test_the_policies_are_named_and_an_unknown_name_is_refused():
-    assert ALLOCATORS == ("immune", "greedy", "auction", "oracle", "cbba")
-    with pytest.raises(ValueError, match="unknown allocator 'market': choose one of immune, greedy, auction, oracle, cbba"):
+    assert ALLOCATORS == ("immune", "greedy", "auction", "oracle", "cbba", "greedy-claim")
+    with pytest.raises(ValueError, match="unknown allocator 'market': choose one of immune, greedy, auction, oracle, cbba, greedy-claim"):
         run_mission(scenario_from_data(base_data(), "lone"), INTUITIVE, allocator="market")
 
 

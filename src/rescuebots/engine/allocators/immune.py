@@ -160,7 +160,7 @@ def hear_bid(r: int, m: int, j: int, sender: int, cur: int, mb) -> None:
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def hear_claim(r: int, j: int, t: int, mb) -> None:
+def hear_claim(r: int, m: int, j: int, sender: int, cur: int, t: int, mb) -> None:
     """Robot ``r`` hears that part ``j`` is taken: it leaves it alone for a while."""
     c, rb = mb.c, mb.rb
     rb.taken_until[r, j] = t + c.recall

@@ -34,12 +34,13 @@ from types import ModuleType
 HOOKS = {
     "hear_call": "(r, m, j, sender, cur, nb, t, mb) -> None: robot r hears call m from sender for part j",
     "hear_bid": "(r, m, j, sender, cur, mb) -> None: robot r hears bid m for part j from sender",
-    "hear_claim": "(r, j, t, mb) -> None: robot r hears that another won part j",
+    "hear_claim": "(r, m, j, sender, cur, t, mb) -> None: robot r hears claim m from sender: it took part j",
     "hear_award": "(r, m, j, cur, t, mb) -> None: robot r hears that part j was awarded (message m)",
     "hear_entry": "(r, m, cur, t, mb) -> None: robot r hears another's entry for a task (message m)",
     "settle": "(nb, t, mb) -> None: once a step, after the messages, pending decisions are settled",
     "sensed_cost": "(r, j, dist, theta, mb) -> float: what searching robot r minimises over the parts it senses "
                    "(j at dist, angle theta); without it the robot does not pick one itself",
+    "took": "(r, j, nb, t, mb) -> None: searching robot r has just gone for part j, which it sensed (replies into buffer nb)",
     "compete": "(r, best, best_c, nb, t, mb) -> None: busy robot r sensed part best, cheaper by best_c than its own",
 }
 
@@ -111,6 +112,8 @@ _SHIPPED = (
            state=("cbba", "known")),
     Policy("none", "rescuebots.engine.allocators.driven", "no policy of its own: robots search until an order from "
            "outside sends them (the learning environment's)", listed=False, state=("known", "orders")),
+    Policy("greedy-claim", "rescuebots.engine.allocators.greedy_claim", "greedy, and a robot that moves a part alone "
+           "claims it in one message; others leave a claimed part alone"),
 )
 _POLICIES: list[Policy] = [replace(p, key=p.name) for p in _SHIPPED]
 

@@ -8,7 +8,8 @@ mission's policy (:data:`rescuebots.engine.allocators.registry.HOOKS`) that says
 - :func:`hear_bid`, :func:`hear_claim`, :func:`hear_award` and :func:`hear_entry`: a robot hears
   another's bid, claim, award or consensus entry (how bids are compared);
 - :func:`settle`: once a step, after the messages, pending decisions are settled (who wins);
-- :func:`sensed_cost`: what a searching robot that senses parts minimises when it picks one;
+- :func:`sensed_cost`: what a searching robot that senses parts minimises when it picks one,
+  and :func:`took`: what it does once it has picked one (a claim, say);
 - :func:`compete`: a busy robot senses a part that costs it less than its own (when a busy robot
   may leave its task).
 
@@ -37,6 +38,10 @@ Policies (MODEL.md 15; :func:`rescuebots.engine.allocators.registry.policies`):
 - ``greedy`` (:mod:`~rescuebots.engine.allocators.greedy`): each free robot takes the known part
   it can reach soonest; heavy parts gather helpers first-come; a busy robot never leaves its task
   (the conflict switch does not apply, and no aid is called for);
+- ``greedy-claim`` (:mod:`~rescuebots.engine.allocators.greedy_claim`): greedy, and a robot that
+  goes for a part it moves alone claims it in one message; a robot that hears a claim leaves the
+  part alone for ``recall_interval`` steps and, on its way to it, yields (of two claims in one step
+  the lower id keeps the part);
 - ``auction`` (:mod:`~rescuebots.engine.allocators.auction`): a MURDOCH-style single-item auction,
   announce, bid and award over the lossy channel, the caller the auctioneer, with coalitions of
   the cheapest bids for parts that need several robots;
@@ -211,10 +216,21 @@ def hear_bid(h):
 
 @_seam("hear_claim", _nothing)
 def hear_claim(h):
-    """``hear_claim(pol, r, j, t, mb)``: robot ``r`` hears that another won part ``j``."""
+    """``hear_claim(pol, r, m, j, sender, cur, t, mb)``: robot ``r`` hears claim ``m`` (of buffer ``cur``)
+    from ``sender``: it took part ``j``."""
 
-    def f(pol, r, j, t, mb):
-        h(r, j, t, mb)
+    def f(pol, r, m, j, sender, cur, t, mb):
+        h(r, m, j, sender, cur, t, mb)
+    return f
+
+
+@_seam("took", _nothing)
+def took(h):
+    """``took(pol, r, j, nb, t, mb)``: searching robot ``r`` has just gone for part ``j``, which it
+    sensed (:func:`found_by_search`); what it says goes into buffer ``nb``."""
+
+    def f(pol, r, j, nb, t, mb):
+        h(r, j, nb, t, mb)
     return f
 
 

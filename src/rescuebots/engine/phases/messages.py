@@ -64,7 +64,7 @@ def deliver(pol, cur: int, nb: int, t: int, c, rb, bd, pt, nav, cm, mb, log) -> 
                 elif kind == MSG_BID:
                     hear_bid(pol, r, m, j, sender, cur, mb)
                 elif kind == MSG_CLAIM:
-                    hear_claim(pol, r, j, t, mb)
+                    hear_claim(pol, r, m, j, sender, cur, t, mb)
                 elif kind == MSG_AWARD:
                     hear_award(pol, r, m, j, cur, t, mb)
                 elif kind == MSG_MAP:

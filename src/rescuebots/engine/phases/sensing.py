@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit
 
-from rescuebots.engine.phases.allocation import compete, found_by_search, saw, sensed_cost
+from rescuebots.engine.phases.allocation import compete, found_by_search, saw, sensed_cost, took
 from rescuebots.engine.phases.common import (
     CALL_FOUND,
     CONF_INBOUND,
@@ -229,6 +229,7 @@ def sense_parts(pol, r: int, t: int, nb: int, c, rb, bd, pt, dyn, cm, mb, log):
             best = j
     if best >= 0 and st == SEARCH:
         found_by_search(r, best, best_c, t, rb, pt, log)
+        took(pol, r, best, nb, t, mb)
     elif best >= 0:
         compete(pol, r, best, best_c, nb, t, mb)
 

@@ -38,7 +38,7 @@ from rescuebots.experiment.findings import (
     write_table,
 )
 from rescuebots.formatting import percent
-from rescuebots.scenarios.bound import suite_bounds
+from rescuebots.scenarios.relaxation import SMALL, best_bounds
 from rescuebots.runs.kinds import find_experiment
 from rescuebots.store import Store
 
@@ -57,6 +57,7 @@ class CompareData:
     wall: dict[tuple[str, str], float] = field(default_factory=dict)
     robots: np.ndarray = field(default_factory=lambda: np.zeros(0))  # robots per scenario
     bounds: np.ndarray = field(default_factory=lambda: np.zeros(0))  # each scenario's lower bound on a mission's steps
+    exact: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))  # whether it is the exact relaxation's
     names: list[str] = field(default_factory=list)  # the suite's scenarios, in order
     wall_s: float = 0.0
     sessions: int = 0
@@ -75,7 +76,7 @@ def load_compare_data(store: Store, key: str | None = None) -> CompareData:
     suite = store.suite(settings["suite_hash"])
     data.robots = np.array([len(sc.robots) for sc in suite], dtype=np.int64)
     data.names = [sc.name for sc in suite]
-    data.bounds = suite_bounds(suite)
+    data.bounds, data.exact = best_bounds(suite)
     chunks: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for c in store.chunks(key):
         chunks.setdefault((c["arm"], c["condition"]), []).append(c)
@@ -151,7 +152,7 @@ def results(data: CompareData, family: list[Finding]) -> list[dict[str, Any]]:
 
 def bound_gaps(data: CompareData) -> list[dict[str, Any]]:
     """Per condition and arm, the completed missions' steps against their scenario's lower bound
-    (:mod:`rescuebots.scenarios.bound`): median and mean of steps / bound, the closest any came, and
+    (:func:`rescuebots.scenarios.relaxation.best_bounds`): median and mean of steps / bound, the closest any came, and
     how many took fewer steps than the bound (none can; a count above zero is a bug, and the report
     says so)."""
     rows = []
@@ -166,6 +167,45 @@ def bound_gaps(data: CompareData) -> list[dict[str, Any]]:
                          "mean": float(ratio.mean()) if ratio.size else float("nan"),
                          "closest": float(ratio.min()) if ratio.size else float("nan"), "below": below})
     return rows
+
+
+def mission_gaps(data: CompareData) -> list[list[Any]]:
+    """Per condition, arm and scenario: the bound (and which), the share of trials completed, and the
+    median steps and median steps / bound over the completed trials (empty where none completed)."""
+    rows = []
+    for cond in conditions(data.settings):
+        for arm in data.settings["arms"]:
+            m = data.missions[(arm, cond.label)]
+            done = m["done"].astype(bool)
+            for i, name in enumerate(data.names):
+                st = m["steps"][:, i][done[:, i]]
+                rows.append([cond.label, arm, name, int(data.bounds[i]), "relaxation" if data.exact[i] else "first",
+                             round(float(done[:, i].mean()), 4), float(np.median(st)) if st.size else "",
+                             round(float(np.median(st) / data.bounds[i]), 3) if st.size else ""])
+    return rows
+
+
+def write_missions(data: CompareData, path: Path) -> None:
+    """Every trial's every mission, as a gzipped CSV (the same bytes for the same store: no time in
+    the gzip header): condition, arm, trial, scenario, score, steps, completed, failure cause
+    (an index of :data:`rescuebots.engine.api.FAILURE_CAUSES`; -1 when completed), messages and bytes."""
+    import csv
+    import gzip
+    import io
+
+    s = data.settings
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["condition", "arm", "trial", "scenario", "score", "steps", "completed", "failure", "messages", "bytes"])
+    for cond in conditions(s):
+        for arm in s["arms"]:
+            m = data.missions[(arm, cond.label)]
+            for t in range(m["scores"].shape[0]):
+                for i, name in enumerate(data.names):
+                    w.writerow([cond.label, arm, t, name, int(m["scores"][t, i]), int(m["steps"][t, i]), int(m["done"][t, i]),
+                                int(m["failures"][t, i]), int(m["messages"][t, i]), int(m["bytes"][t, i])])
+    with open(path, "wb") as f, gzip.GzipFile(fileobj=f, mode="wb", mtime=0, filename="") as g:
+        g.write(buf.getvalue().encode())
 
 
 def speeds(data: CompareData) -> dict[str, float]:
@@ -252,6 +292,15 @@ def _write(data: CompareData, tmp: Path) -> None:
                            [[g["condition"], _name(g["arm"]), f"{g['completed']:,} of {g['missions']:,}", round(g["median"], 2),
                              round(g["mean"], 2), round(g["closest"], 2), g["below"]] for g in gaps])
     n_below = sum(g["below"] for g in gaps)
+    write_missions(data, tmp / "tables" / "missions.csv.gz")
+    write_table(tmp / "tables" / "bound-missions", ["condition", "arm", "scenario", "bound", "bound from", "completed",
+                                                    "median steps (completed)", "median steps / bound"], mission_gaps(data))
+    n_exact = int(data.exact.sum())
+    exact_text = ("" if n_exact == 0 else
+                  f" On {'the one scenario' if n_exact == 1 else f'the {n_exact} scenarios'} of at most {SMALL[0]} robots and {SMALL[1]} parts "
+                  f"({', '.join(n for n, e in zip(data.names, data.exact) if e)}), the bound is the tighter optimum of a relaxation "
+                  "that keeps one rule more, that a robot pushes one part at a time, solved exactly by MILP "
+                  "(`rescuebots scenarios bound --exact`; `rescuebots/scenarios/relaxation.py` proves it a bound).")
     sp = speeds(data)
     md_speed = write_table(tmp / "tables" / "speed", ["policy", "robot-steps per second"], [[_name(a), round(v)] for a, v in sp.items()])
     arms_md = write_table(tmp / "tables" / "arms", ["arm", "policy", "weights", "what it is"],
@@ -260,6 +309,11 @@ def _write(data: CompareData, tmp: Path) -> None:
     fig = tmp / "figures"
     fig.mkdir()
     f1 = compare_figures.score_against_loss(fig / "score_vs_loss", rows, s["arms"], s["ranges"], s["losses"])
+    others = [a for a in s["arms"] if a != REFERENCE]
+    f3 = compare_figures.differences(fig / "differences", [
+        {"arm": f.first, "condition": f.tag, "mean_diff": f.result["mean_diff"], "low": f.result["mean_diff_low"],
+         "high": f.result["mean_diff_high"], "called": f.call != "no difference"} for f in family],
+        others, [c.label for c in conditions(s)], REFERENCE)
     f2 = compare_figures.messages_against_score(fig / "messages_vs_score", rows, s["arms"], s["n_scenarios"])
     wall = wall_text(data.wall_s, data.sessions)
     n_other = len(s["arms"]) - 1
@@ -293,7 +347,9 @@ def _write(data: CompareData, tmp: Path) -> None:
             "## Results", "",
             "Per condition and arm: the median S with its 95% distribution-free interval (order statistics over the trials), "
             "the mean S with its two-level 95% interval, the share of missions finished within the step limit, messages and "
-            f"bytes broadcast per mission, and the call of the arm's paired comparison with {REFERENCE} (below).", "",
+            f"bytes broadcast per mission, and the call of the arm's paired comparison with {REFERENCE} (below). Every "
+            "mission of every trial, arm and condition (score, steps, completion, failure cause, messages, bytes) is in "
+            "`tables/missions.csv.gz`.", "",
             md_results, "",
             f"## Against {REFERENCE}, paired", "",
             "Per condition, each arm (first) against the reference (second): medians and means of S; the median of the trials' "
@@ -312,12 +368,14 @@ def _write(data: CompareData, tmp: Path) -> None:
             "ignores debris, search, agreement and that a robot pushes one part at a time, so a policy's distance from it "
             "measures all of those together, not allocation alone. Per condition and arm, over the completed missions: "
             f"steps divided by the bound (median, mean, and the closest any mission came). The suite's bounds sum to "
-            f"{data.bounds.sum():,.0f} steps (from {data.bounds.min():,.0f} to {data.bounds.max():,.0f} a mission). "
+            f"{data.bounds.sum():,.0f} steps (from {data.bounds.min():,.0f} to {data.bounds.max():,.0f} a mission)."
+            + exact_text + " Each mission's bound and each arm's median steps on it, per condition: `tables/bound-missions.csv`. "
             + ("No mission took fewer steps than its bound." if n_below == 0 else
                f"**{n_below} missions took fewer steps than their bound: the bound or the engine is wrong; report it.**"), "",
             md_bound, "",
             "## Speed", "", "Robot-steps simulated per second of wall time over this run, on every core of the machine that ran it.",
             "", md_speed, "",
             "## Figures", "", f"![Median S against message loss](figures/{f1.name})", "",
-            f"![Messages per mission against median S](figures/{f2.name})", ""]
+            f"![Messages per mission against median S](figures/{f2.name})", "",
+            f"![Each arm against {REFERENCE}, paired](figures/{f3.name})", ""]
     (tmp / "report.md").write_text("\n".join(text) + "\n")

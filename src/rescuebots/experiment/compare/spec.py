@@ -21,6 +21,8 @@ ARMS: dict[str, tuple[str, str, str]] = {
     "immune-ga": ("immune", "ga", "the paper's protocol, its best GA weights (the setting ga_weights: by default paper-ga, the paper's "
                                   "own Table 2; a weights file from `rescuebots optimize` for yours), conflict resolution"),
     "greedy": ("greedy", "intuitive", "each free robot takes the known part it reaches soonest"),
+    "greedy-claim": ("greedy-claim", "intuitive", "greedy, and a robot that moves a part alone claims it in one message: the "
+                                                  "others leave it alone (one on its way yields; of two claims, the lower id keeps it)"),
     "auction": ("auction", "intuitive", "MURDOCH-style single-item auction (Gerkey and Mataric 2002): announce, bid, award, "
                                         "one auction per auctioneer at a time, with coalitions"),
     "cbba": ("cbba", "intuitive", "consensus-based bundle algorithm (bundles of protocol.bundle_length), with coalition slots"),
@@ -35,6 +37,8 @@ REFERENCE = "immune-intuitive"
 
 PRESETS: dict[str, dict[str, Any]] = {
     "compare-paper": {"suite": "paper50", "trials": 200, "chunk_trials": 50, "seed": 2013, "losses": [0.0, 0.01, 0.1, 0.3],
+                      "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga", "regime": "extended"},
+    "compare-small": {"suite": "small", "trials": 200, "chunk_trials": 50, "seed": 2013, "losses": [0.0, 0.01, 0.1, 0.3],
                       "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga", "regime": "extended"},
     "compare-quick": {"suite": "smoke", "trials": 8, "chunk_trials": 4, "seed": 2013, "losses": [0.0, 0.3],
                       "ranges": [None, 25.0], "arms": list(ARMS), "ga_weights": "paper-ga", "regime": "extended"},
@@ -97,7 +101,7 @@ def conditions(settings: dict[str, Any]) -> list[Condition]:
 
 
 def load_compare_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
-    """A comparison preset by name (``compare-paper``, ``compare-quick``) or from a YAML/JSON file.
+    """A comparison preset by name (``compare-paper``, ``compare-small``, ``compare-quick``) or from a YAML/JSON file.
 
     A file holds ``base`` (a preset name, default ``compare-quick``) and any keys of :data:`PRESETS`
     to override, e.g. ``{base: compare-paper, trials: 50, losses: [0, 0.1], regime: paper}``.
