@@ -268,6 +268,10 @@ policies): each bidder's seller (R,), and each auctioneer's book (R, NBOOK: at m
     ("book_who", "i8", "RA, NBOOK", 0, "the bidders in its book"),
     ("book_cost", "f8", "RA, NBOOK", 0, "their costs"),
     ("book_cap", "f8", "RA, NBOOK", 0, "their capacities (weight units)"),
+    ("due_part", "i8", "RA", -1, "the part of the last award of an auctioneer waiting at it (-1: none)"),
+    ("due_from", "i8", "RA", 0, "the step of that award"),
+    ("due_at", "i8", "RA", 0, "the step by which that award's winners should have arrived (steps)"),
+    ("due_cap", "f8", "RA", 0, "the capacity at the part the award should bring (weight units)"),
 ])
 
 ORACLE = _group("Oracle", """The oracle's own state (:mod:`rescuebots.engine.allocators.oracle`; empty under the other

@@ -283,9 +283,13 @@ class Auction(structref.StructRefProxy):
         book_who: int64 (RA, NBOOK). The bidders in its book. Starts at ``0``.
         book_cost: float64 (RA, NBOOK). Their costs. Starts at ``0``.
         book_cap: float64 (RA, NBOOK). Their capacities (weight units). Starts at ``0``.
+        due_part: int64 (RA,). The part of the last award of an auctioneer waiting at it (-1: none). Starts at ``-1``.
+        due_from: int64 (RA,). The step of that award. Starts at ``0``.
+        due_at: int64 (RA,). The step by which that award's winners should have arrived (steps). Starts at ``0``.
+        due_cap: float64 (RA,). The capacity at the part the award should bring (weight units). Starts at ``0``.
     """
 
-    FIELDS = ('seller', 'sent', 'book_part', 'book_round', 'book_n', 'book_who', 'book_cost', 'book_cap')
+    FIELDS = ('seller', 'sent', 'book_part', 'book_round', 'book_n', 'book_who', 'book_cost', 'book_cap', 'due_part', 'due_from', 'due_at', 'due_cap')
 
 
 @structref.register
@@ -987,6 +991,10 @@ def alloc_auction(RA, NBOOK):
         np.zeros((RA, NBOOK), dtype=np.int64),
         np.zeros((RA, NBOOK), dtype=np.float64),
         np.zeros((RA, NBOOK), dtype=np.float64),
+        np.full(RA, -1, dtype=np.int64),
+        np.zeros(RA, dtype=np.int64),
+        np.zeros(RA, dtype=np.int64),
+        np.zeros(RA, dtype=np.float64),
     )
 
 
@@ -1410,6 +1418,10 @@ def copy_auction(a: Auction) -> Auction:
         a.book_who.copy(),
         a.book_cost.copy(),
         a.book_cap.copy(),
+        a.due_part.copy(),
+        a.due_from.copy(),
+        a.due_at.copy(),
+        a.due_cap.copy(),
     )
 
 

@@ -1,9 +1,10 @@
-"""A sequential single-item auction (MODEL.md 15), over the same lossy channel as every message.
+"""A MURDOCH-style single-item auction (MODEL.md 15), over the same lossy channel as every message.
 
 The standard market-based allocation of multi-robot task allocation (Gerkey and Mataric, "Sold!:
 auction methods for multirobot coordination", IEEE Trans. Robotics and Automation 18(5), 2002;
-the single-item, announce-bid-award cycle of their MURDOCH): one part is auctioned at a time by
-the robot that calls for it, and a robot holds one bid at a time.
+the single-item, announce-bid-award cycle of their MURDOCH; not the sequential single-item auction
+of Lagoudakis, Koenig et al., whose bids are the marginal cost of inserting a task in a path): one
+part is auctioned at a time by the robot that calls for it, and a robot holds one bid at a time.
 
 - **Announce.** Every call is an auction, and its caller the auctioneer: a robot that found a part
   it cannot move, a robot waiting at a part for helpers (again every ``recall_interval``), a robot
@@ -19,11 +20,18 @@ the robot that calls for it, and a robot holds one bid at a time.
   of them win, and the next call gathers the rest. One award message goes to each winner. An
   auctioneer runs one auction at a time: bids for another of its calls are not kept (that part is
   auctioned again at its next call).
-- **Recovery.** A lost announcement gets no bid, a lost bid no award, a lost award no helper; each
-  is recovered by the next call, ``recall_interval`` steps later. Only an award sends a robot to a
-  called part: unlike the other policies, hearing a call does not make a robot keep the part in
-  mind as free (the auctioneer decides who goes). Robots that hear an award for a
-  part leave it alone for ``recall_interval`` steps, as after an immune claim.
+- **Re-announce on timeout.** An auctioneer waiting at its part (for helpers) holds a contract
+  with the winners it awarded: it expects the capacity they bid by ``TIMEOUT_FACTOR`` times the
+  slowest winner's travel time (its bid) plus ``TIMEOUT_SLACK`` steps after the award. If they
+  have not arrived by then (a lost award, or a winner held up or failed), it announces the part
+  again at once instead of at its next call (MURDOCH's fault-tolerant re-auction; without the
+  contract-renewal messages of Gerkey and Mataric's robots: the auctioneer at the part sees who
+  arrives). A lost announcement gets no bid and a lost bid no award; these, and an auctioneer
+  not at its part (a robot that found a part it cannot move), are recovered by the next call.
+- **Remembering.** A capable robot that hears an announcement keeps the part in mind as free, as
+  under the other policies: a free robot that was not awarded it may search there, and take it if
+  it finds it first. Robots that hear an award for a part leave it alone for ``recall_interval``
+  steps, as after an immune claim.
 
 A busy robot never leaves its task (the conflict switch does not apply, and no aid is called
 for); a searching robot goes for the part it senses that it reaches soonest, as in every policy.
@@ -34,6 +42,8 @@ Its hooks (:data:`rescuebots.engine.allocators.registry.HOOKS`): :func:`hear_cal
 """
 
 from __future__ import annotations
+
+import math
 
 from numba import njit
 
@@ -52,15 +62,21 @@ from rescuebots.engine.phases.common import (
     M_X,
     M_Y,
     SEARCH,
+    WAIT,
     event,
     go_for,
     gone,
     hyp,
     post,
+    remember,
 )
 
 #: Steps between an announcement and its award (as the immune protocol resolves its bids).
 BID_DELAY = 2
+#: An award's winners are expected within this many times the slowest one's travel time (its bid)...
+TIMEOUT_FACTOR = 2.0
+#: ... plus these steps, after the award (the award's delivery and the turns and detours a straight line leaves out).
+TIMEOUT_SLACK = 10
 
 
 @njit(cache=True, error_model="numpy")
@@ -82,6 +98,7 @@ def hear_call(r: int, m: int, j: int, sender: int, cur: int, nb: int, t: int, mb
             au.seller[r] = sender
             bd.x[r] = x
             bd.y[r] = y
+    remember(r, j, cm.msg[cur, m, M_X], cm.msg[cur, m, M_Y], rb)
 
 
 @njit(cache=True, error_model="numpy")
@@ -141,6 +158,16 @@ def settle(nb: int, t: int, mb) -> None:
     """Step 1b: auctions due now are awarded; robots that chose an announcement bid on it; bids
     whose award is overdue lapse."""
     c, rb, bd, au, pt, cm, count, log = mb.c, mb.rb, mb.bd, mb.auction, mb.pt, mb.cm, mb.count, mb.log
+    for a in range(c.R):  # contracts: an auctioneer whose winners are overdue announces again
+        j = au.due_part[a]
+        if j < 0:
+            continue
+        if (rb.state[a] != WAIT or rb.target[a] != j or pt.att_cap[j] >= min(au.due_cap[a], c.pw[j])
+                or pt.last_call[j] > au.due_from[a]):
+            au.due_part[a] = -1  # it left, the part moved, the capacity came, or a newer call went out
+        elif t >= au.due_at[a]:
+            au.due_part[a] = -1
+            pt.last_call[j] = -(1 << 40)  # its call for helpers goes out this step
     for a in range(c.R):
         j = au.book_part[a]
         if j < 0 or t < au.book_round[a] + BID_DELAY:
@@ -151,12 +178,19 @@ def settle(nb: int, t: int, mb) -> None:
             continue
         need = c.pw[j] - pt.att_cap[j]
         got = 0.0
+        slowest = 0.0
         for q in range(au.book_n[a]):
             if got >= need:
                 break
             got += au.book_cap[a, q]
+            slowest = max(slowest, au.book_cost[a, q])
             post(nb, MSG_AWARD, int(au.book_who[a, q]), a, j, au.book_cost[a, q], au.book_cap[a, q], au.book_round[a], c, cm, count, pt)
         au.book_n[a] = 0
+        if got > 0.0 and rb.state[a] == WAIT and rb.target[a] == j:
+            au.due_part[a] = j
+            au.due_from[a] = t
+            au.due_at[a] = t + int(math.ceil(TIMEOUT_FACTOR * slowest)) + TIMEOUT_SLACK
+            au.due_cap[a] = pt.att_cap[j] + got
     for r in range(c.R):
         j = bd.part[r]
         if j < 0:

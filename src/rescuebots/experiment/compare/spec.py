@@ -24,7 +24,8 @@ ARMS: dict[str, tuple[str, str, str]] = {
     "greedy-claim": ("greedy-claim", "intuitive", "greedy, and a robot that moves a part alone claims it in one message: the "
                                                   "others leave it alone (one on its way yields; of two claims, the lower id keeps it)"),
     "auction": ("auction", "intuitive", "MURDOCH-style single-item auction (Gerkey and Mataric 2002): announce, bid, award, "
-                                        "one auction per auctioneer at a time, with coalitions"),
+                                        "re-announce when the awarded helpers are overdue, one auction per auctioneer at "
+                                        "a time, with coalitions"),
     "cbba": ("cbba", "intuitive", "consensus-based bundle algorithm (bundles of protocol.bundle_length), with coalition slots"),
     "oracle": ("oracle", "intuitive", "full information: centralised, knows every part and the whole map from the start, and "
                                       "matches free robots to parts by travel time (myopic); neither optimal nor a bound"),
