@@ -41,7 +41,7 @@ first bound's argument holds inside the relaxation too, so ``relaxed_bound >= mi
 where they differ, the difference is robots that had to push one part after another.
 
 **Size.** One binary per (part, useful coalition, step up to a feasible schedule's makespan): a
-few thousand for the ``small`` suite (two or three robots, one to three parts). A scenario with
+few thousand for the ``small`` suite (two to four robots, one to four parts). A scenario with
 more robots than :data:`MAX_ROBOTS` capable of one part, or a model of more than
 :data:`MAX_VARIABLES` binaries, is refused (:class:`TooLarge`) rather than left to run for hours:
 the relaxation is for small teams, the first bound for every scenario.
