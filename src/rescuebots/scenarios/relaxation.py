@@ -57,7 +57,8 @@ import numpy as np
 
 from rescuebots.errors import RescueError
 from rescuebots.model.scenario import Scenario
-from rescuebots.scenarios.bound import CONTACT, EPS, _steps, mission_bound, part_speed_bound, reach_speeds, suite_bounds
+from rescuebots.scenarios.bound import (CONTACT, EPS, MissionBound, _steps, mission_bound, part_speed_bound, reach_speeds,
+                                        suite_bounds)
 
 #: The most robots capable of one part for which coalitions are enumerated (2**12 subsets).
 MAX_ROBOTS = 12
@@ -119,9 +120,10 @@ class Relaxation:
         return max(float(self.distance[j]) - EPS, 1e-12)
 
 
-def relaxation(scenario: Scenario) -> Relaxation:
-    """The relaxed problem of a scenario (this module's docstring)."""
-    first = mission_bound(scenario)
+def relaxation(scenario: Scenario, first: MissionBound | None = None) -> Relaxation:
+    """The relaxed problem of a scenario (this module's docstring); ``first``, the scenario's
+    :func:`~rescuebots.scenarios.bound.mission_bound`, if the caller has it."""
+    first = mission_bound(scenario) if first is None else first
     reach = reach_speeds(scenario)
     gx, gy = scenario.goal.position
     R, P = len(scenario.robots), len(scenario.parts)
@@ -180,17 +182,17 @@ def coalitions(problem: Relaxation, j: int) -> list[tuple[tuple[int, ...], float
     return sorted(out, key=lambda x: (-x[1], x[2], x[0]))
 
 
-def sequential_makespan(problem: Relaxation) -> int:
+def sequential_makespan(problem: Relaxation, useful: "list[list] | None" = None) -> int:
     """A feasible schedule's makespan (an upper bound on the optimum, the MILP's horizon): the parts
     one after another, in the best order (all orders for up to six parts), each by the coalition
-    that finishes it soonest.
+    that finishes it soonest. ``useful``: each part's :func:`coalitions`, if the caller has them.
 
     Raises:
         RescueError: A part that no coalition can move (no schedule exists).
     """
     options = []
     for j in range(problem.n_parts):
-        cs = coalitions(problem, j)
+        cs = coalitions(problem, j) if useful is None else useful[j]
         if not cs:
             raise RescueError(f"{problem.name}: part {j} cannot be moved by any coalition (no relaxed schedule)")
         options.append([(start, _moves(problem, j, v)) for _, v, start in cs])
@@ -252,10 +254,11 @@ def solve(problem: Relaxation) -> tuple[int, list[list[tuple[int, tuple[int, ...
     from scipy.optimize import LinearConstraint, milp
     from scipy.sparse import coo_matrix
 
-    H = sequential_makespan(problem)
+    useful = [coalitions(problem, j) for j in range(problem.n_parts)]
+    H = sequential_makespan(problem, useful)
     cols: list[tuple[int, tuple[int, ...], float, int]] = []  # (part, members, speed, step)
     for j in range(problem.n_parts):
-        for c, v, start in coalitions(problem, j):
+        for c, v, start in useful[j]:
             cols.extend((j, c, v, t) for t in range(start, H + 1))
     n = len(cols)
     if n > MAX_VARIABLES:
@@ -292,7 +295,7 @@ def solve(problem: Relaxation) -> tuple[int, list[list[tuple[int, tuple[int, ...
     integrality[M] = 0
     lb = np.zeros(n + 1)
     ub = np.ones(n + 1)
-    lb[M], ub[M] = float(mission_bound_steps(problem)), float(H)
+    lb[M], ub[M] = float(mission_bound_steps(problem, useful)), float(H)
     clock = time.perf_counter()
     res = milp(cost, integrality=integrality, bounds=(lb, ub), constraints=LinearConstraint(A, lo, hi),
                options={"time_limit": TIME_LIMIT, "mip_rel_gap": 0.0, "disp": False})
@@ -308,11 +311,12 @@ def solve(problem: Relaxation) -> tuple[int, list[list[tuple[int, tuple[int, ...
     return steps, [sorted(p) for p in pushes], H, n, seconds
 
 
-def mission_bound_steps(problem: Relaxation) -> int:
-    """The first bound's makespan in the relaxation's terms: every part's first move plus its fewest pushes at its fastest coalition, less one."""
+def mission_bound_steps(problem: Relaxation, useful: "list[list] | None" = None) -> int:
+    """The first bound's makespan in the relaxation's terms: every part's first move plus its fewest
+    pushes at its fastest coalition, less one (``useful``: each part's :func:`coalitions`, if the caller has them)."""
     out = 0
     for j in range(problem.n_parts):
-        cs = coalitions(problem, j)
+        cs = coalitions(problem, j) if useful is None else useful[j]
         out = max(out, int(problem.first_move[j]) + _moves(problem, j, cs[0][1]) - 1)
     return out
 
@@ -364,11 +368,12 @@ def relaxed_bound(scenario: Scenario) -> RelaxedBound:
     Raises:
         TooLarge: The scenario is too large for the exact relaxation.
     """
-    problem = relaxation(scenario)
+    first = mission_bound(scenario)
+    problem = relaxation(scenario, first)
     steps, pushes, H, n, seconds = solve(problem)
     rid = [r.id for r in scenario.robots]
     schedule = {p.id: [(t, tuple(rid[r] for r in c)) for t, c in pushes[j]] for j, p in enumerate(scenario.parts)}
-    return RelaxedBound(scenario=scenario.name, steps=steps, first_bound=int(mission_bound(scenario).steps), horizon=H,
+    return RelaxedBound(scenario=scenario.name, steps=steps, first_bound=int(first.steps), horizon=H,
                         variables=n, seconds=seconds, schedule=schedule)
 
 
