@@ -29,6 +29,7 @@ nav:
       - Studies: guide/studies.md
       - Learned allocation: guide/learning.md
       - Optimising the weights: guide/optimise.md
+      - "The weights' landscape": guide/landscape.md
       - Watching a mission: guide/viewer.md
   - The model:
       - Specification: model.md
@@ -47,6 +48,10 @@ nav:
       - Knowledge: studies/knowledge/report.md
       - Ablation: studies/ablation/report.md
       - Ablation, the paper's regime: studies/ablation-paper/report.md
+      - "The weights' landscape": landscape/report.md
+      - "The weights' landscape, the paper's regime": landscape-paper/report.md
+      - Optimisers compared over runs: optimizers/report.md
+      - Optimisers compared over runs, the paper's regime: optimizers-paper/report.md
       - The learning example: learning/README.md
   - Architecture: architecture.md
   - How-tos:

@@ -82,7 +82,7 @@ def test_plain_progress_keeps_to_its_rate_and_estimates_what_remains(capsys):
     assert lines[1].endswith("remaining unknown") and re.search(r"7/10; elapsed 0:00:00, remaining 0:00:00$", lines[2])
 
 
-COMMANDS = [["run"], ["evaluate"], ["bench"], ["check"], ["optimize"], ["reproduce"], ["report"], ["replay"], ["compare"], ["study"],
+COMMANDS = [["run"], ["evaluate"], ["bench"], ["check"], ["optimize"], ["reproduce"], ["report"], ["replay"], ["compare"], ["study"], ["landscape"], ["optimizers"],
             ["studies"], ["scenarios"], ["scenarios", "validate"], ["scenarios", "export"], ["runs"], ["runs", "list"], ["runs", "show"], []]
 
 

@@ -155,24 +155,30 @@ def test_a_users_edit_inside_exported_scenarios_survives_a_report(store, tmp_pat
 
 
 TINY_COMPARE = "base: compare-quick\nsuite: smoke\ntrials: 2\nchunk_trials: 2\nlosses: [0]\nranges: [null]\n"
+TINY_LANDSCAPE = "base: landscape-quick\ndirections: 4\nconfirm: 1\nslice: 2\ntrials: 1\nconfirm_trials: 1\nslice_trials: 1\n"
+TINY_OPTIMIZERS = "base: optimizers-quick\noptimizers: [ga, random]\nruns: 2\nmax_generations: 1\n"
 TINY_STUDY = "name: tiny\nbase:\n  generate: {seed: 5, count: 1, parts: [3, 3]}\n  team: {size: 3}\nfactors:\n  team.size: [2, 3]\ntrials: 1\nchunk_trials: 1\n"
 
 
 def dot_commands(store, d):
     (d / "c.yaml").write_text(TINY_COMPARE)
     (d / "s.yaml").write_text(TINY_STUDY)
+    (d / "l.yaml").write_text(TINY_LANDSCAPE)
+    (d / "o.yaml").write_text(TINY_OPTIMIZERS)
     return {
         "report": ["report", "--store", str(store), "--out", "."],
         "reproduce": ["reproduce", "--preset", str(store.parent / "tiny.yaml"), "--store", str(d / "r.db"), "--out", "."],
         "compare": ["compare", "--preset", str(d / "c.yaml"), "--out", "."],
         "study": ["study", str(d / "s.yaml"), "--store", str(d / "st.db"), "--out", "."],
+        "landscape": ["landscape", "--preset", str(d / "l.yaml"), "--store", str(d / "l.db"), "--out", "."],
+        "optimizers": ["optimizers", "--preset", str(d / "o.yaml"), "--store", str(d / "o.db"), "--out", "."],
         "runs export": ["runs", "export", "--store", str(store), "--out", "."],
         "scenarios export": ["scenarios", "export", "smoke", "--out", "."],
         "scenarios generate": ["scenarios", "generate", "--count", "1", "--seed", "3", "--small", "--out", "."],
     }
 
 
-KIND = {"report": "report", "reproduce": "report", "compare": "report", "study": "report", "runs export": "tables",
+KIND = {"report": "report", "reproduce": "report", "compare": "report", "study": "report", "landscape": "report", "optimizers": "report", "runs export": "tables",
         "scenarios export": "scenarios", "scenarios generate": "scenarios"}
 
 
@@ -185,7 +191,7 @@ def test_out_dot_works_in_an_empty_working_folder_and_in_its_own_earlier_output(
     assert main(argv) == 0, capsys.readouterr().err
     first = digest(work)
     assert json.loads((work / ".rescuebots-output").read_text())["kind"] == KIND[name]
-    assert main([*argv, "--resume"] if name in ("reproduce", "compare", "study") else argv) == 0, capsys.readouterr().err
+    assert main([*argv, "--resume"] if name in ("reproduce", "compare", "study", "landscape", "optimizers") else argv) == 0, capsys.readouterr().err
     assert set(digest(work)) == set(first)
     assert not [p for p in tmp_path.rglob(".rescuebots-part-*")], "a temporary file or folder was left"
     other = next(n for n in sorted(KIND) if KIND[n] != KIND[name])

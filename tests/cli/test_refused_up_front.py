@@ -20,6 +20,8 @@ EXPERIMENTS = {
     "reproduce": ["reproduce", "--preset", "quick"],
     "compare": ["compare", "--preset", "compare-quick"],
     "study": ["study", "comm-range-quick"],
+    "landscape": ["landscape", "--preset", "landscape-quick"],
+    "optimizers": ["optimizers", "--preset", "optimizers-quick"],
 }
 
 

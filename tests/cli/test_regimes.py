@@ -60,6 +60,8 @@ COMMANDS = {
     "optimize": ["optimize", "--suite", "smoke", "--store", "{tmp}/o.db"],
     "compare": ["compare", "--preset", "compare-quick", "--out", "{tmp}/c"],
     "study": ["study", "patience-quick", "--out", "{tmp}/s"],
+    "landscape": ["landscape", "--preset", "landscape-quick", "--out", "{tmp}/l"],
+    "optimizers": ["optimizers", "--preset", "optimizers-quick", "--out", "{tmp}/o"],
 }
 
 
@@ -71,15 +73,15 @@ def test_an_unknown_regime_is_refused_in_one_line_naming_it_before_anything_is_w
     assert listing(tmp_path) == []
 
 
-@pytest.mark.parametrize("kind", ["compare", "study"])
+@pytest.mark.parametrize("kind", ["compare", "study", "landscape", "optimizers"])
 @pytest.mark.parametrize("value,said", [("papr", "unknown regime 'papr'; use one of paper, extended"),
                                         ("[paper, extended]", "must name one regime (paper, extended)"),
                                         ("3", "must name one regime")])
 def test_the_regime_key_of_a_compare_or_study_file_is_checked_naming_the_file_and_field(tmp_path, capsys, kind, value, said):
     f = tmp_path / "f.yaml"
-    if kind == "compare":
-        f.write_text(f"base: compare-quick\nregime: {value}\n")
-        argv = ["compare", "--preset", str(f), "--out", str(tmp_path / "r")]
+    if kind in ("compare", "landscape", "optimizers"):
+        f.write_text(f"base: {kind}-quick\nregime: {value}\n")
+        argv = [kind, "--preset", str(f), "--out", str(tmp_path / "r")]
     else:
         f.write_text(f"name: d\nbase: {{suite: smoke}}\nfactors: {{protocol.wait_patience: [50, null]}}\ntrials: 1\nregime: {value}\n")
         argv = ["study", str(f), "--out", str(tmp_path / "r")]
@@ -90,7 +92,7 @@ def test_the_regime_key_of_a_compare_or_study_file_is_checked_naming_the_file_an
 def test_the_help_lists_every_registered_regime_and_what_it_does(capsys):
     from rescuebots.scenarios.regimes import get_regime, regime_names
 
-    for cmd in ("run", "evaluate", "replay", "check", "bench", "optimize", "compare", "study"):
+    for cmd in ("run", "evaluate", "replay", "check", "bench", "optimize", "compare", "study", "landscape", "optimizers"):
         code, out, _ = run(capsys, cmd, "--help")
         text = " ".join(out.replace("│", " ").split())
         assert code == 0, cmd

@@ -13,13 +13,16 @@ from jsonschema import Draft202012Validator
 from rescuebots.cli.main import main
 from rescuebots.errors import RescueError
 from rescuebots.experiment.compare.spec import PRESETS as COMPARE_PRESETS
+from rescuebots.experiment.landscape.spec import PRESETS as LANDSCAPE_PRESETS
+from rescuebots.experiment.optimizers.spec import PRESETS as OPTIMIZERS_PRESETS
 from rescuebots.experiment.reproduce.spec import PRESETS as REPRODUCE_PRESETS
 from rescuebots.experiment.study.spec import shipped
 from rescuebots.model.io import parse_text
 from rescuebots.runs.kinds import kind, kinds
 
 SCHEMA_KINDS = [k.name for k in kinds() if k.schema]
-PRESETS = {"reproduce": REPRODUCE_PRESETS, "compare": COMPARE_PRESETS}
+PRESETS = {"reproduce": REPRODUCE_PRESETS, "compare": COMPARE_PRESETS, "landscape": LANDSCAPE_PRESETS,
+           "optimizers": OPTIMIZERS_PRESETS}
 
 
 def schema_of(name: str) -> dict:
@@ -31,7 +34,7 @@ def load(name: str, path) -> dict:
 
 
 def test_every_kind_with_a_spec_exports_a_valid_schema_through_the_command_line(capsys):
-    assert set(SCHEMA_KINDS) == {"reproduce", "compare", "study"}
+    assert set(SCHEMA_KINDS) == {"reproduce", "compare", "study", "landscape", "optimizers"}
     for name in [*SCHEMA_KINDS, "scenario"]:
         assert main(["schema", name]) == 0
         schema = json.loads(capsys.readouterr().out)
@@ -41,7 +44,7 @@ def test_every_kind_with_a_spec_exports_a_valid_schema_through_the_command_line(
     assert "unknown file kind 'bogus'" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("name", ["reproduce", "compare"])
+@pytest.mark.parametrize("name", ["reproduce", "compare", "landscape", "optimizers"])
 def test_every_shipped_preset_as_a_file_meets_its_schema_and_loads_to_itself(tmp_path, name):
     validator = Draft202012Validator(schema_of(name))
     for preset, settings in PRESETS[name].items():
@@ -63,10 +66,13 @@ def test_every_shipped_study_meets_the_study_schema():
 @pytest.mark.parametrize("name", SCHEMA_KINDS)
 def test_the_keys_the_schema_lists_are_the_keys_the_loader_takes(name):
     from rescuebots.experiment.compare.spec import CompareSpec
+    from rescuebots.experiment.landscape.spec import LandscapeSpec
+    from rescuebots.experiment.optimizers.spec import OptimizersSpec
     from rescuebots.experiment.reproduce.spec import ReproduceSpec
     from rescuebots.experiment.study.spec import StudySpec
 
-    model = {"reproduce": ReproduceSpec, "compare": CompareSpec, "study": StudySpec}[name]
+    model = {"reproduce": ReproduceSpec, "compare": CompareSpec, "study": StudySpec, "landscape": LandscapeSpec,
+             "optimizers": OptimizersSpec}[name]
     listed = set(schema_of(name)["properties"])
     assert listed == set(model.model_fields) | ({"base"} if name in PRESETS else set())
     assert schema_of(name)["additionalProperties"] is False
@@ -90,7 +96,11 @@ def spec_file(tmp_path, name: str, key: str, value) -> object:
         text = "\n".join(line for line in STUDY.splitlines() if not line.startswith(f"{key}:"))
         f.write_text(text + f"\n{key}: {json.dumps(value)}\n")
     else:  # a reproduction without held-out suites: each load resolves one suite, not three
-        f.write_text(json.dumps({key: value} | ({"test_suites": []} if name == "reproduce" else {})))
+        # a landscape confirms at most the directions it maps, and slices on at most the map's trials: the other of
+        # each pair is set to allow any value of this one
+        other = ({"directions": {"confirm": 1}, "confirm": {"directions": 65_536}, "trials": {"slice_trials": 1},
+                  "slice_trials": {"trials": 10_000}}.get(key, {}) if name == "landscape" else {})
+        f.write_text(json.dumps({key: value} | ({"test_suites": []} if name == "reproduce" else other)))
     return f
 
 
@@ -99,7 +109,7 @@ def test_every_integer_bound_of_the_schema_is_the_loaders(tmp_path, name):
     schema = schema_of(name)
     validator = Draft202012Validator(schema)
     cases = bounded(schema)
-    assert len(cases) >= {"reproduce": 26, "compare": 6, "study": 6}[name]  # every whole-number setting has both bounds
+    assert len(cases) >= {"reproduce": 26, "compare": 6, "study": 6, "landscape": 20, "optimizers": 16}[name]  # every whole-number setting has both bounds
     for key, which, value in cases:
         beyond = value - 1 if which == "minimum" else value + 1
         with pytest.raises(RescueError) as e:

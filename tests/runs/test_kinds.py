@@ -12,8 +12,8 @@ from rescuebots.runs import kinds as K
 
 def test_every_kind_names_functions_that_exist_with_the_arguments_it_documents():
     names = [k.name for k in K.kinds()]
-    assert names == ["reproduce", "compare", "study", "optimize"]
-    assert [k.name for k in K.kinds(reported=True)] == ["reproduce", "compare", "study"]
+    assert names == ["reproduce", "compare", "study", "landscape", "optimizers", "optimize"]
+    assert [k.name for k in K.kinds(reported=True)] == ["reproduce", "compare", "study", "landscape", "optimizers"]
     for k in K.kinds():
         run = inspect.signature(k.function("run"))
         assert {"resume", "dask"} <= set(run.parameters) or k.name == "optimize", k.name
@@ -41,6 +41,7 @@ def test_a_parts_kind_is_its_wholes_and_an_unknown_kind_is_a_clear_error():
 
 def test_a_kind_is_counted_in_words_and_registered_once(monkeypatch):
     assert K.kind("optimize").count(1) == "an optimisation" and K.kind("study").count(3) == "3 studies"
+    assert K.kind("optimizers-nsga2") is K.kind("optimizers") and K.kind("optimizers").count(1) == "a comparison of optimisers"
     monkeypatch.setattr(K, "_KINDS", dict(K._KINDS))
     new = K.register(K.Kind("tournament", "tournament", "tournaments", "", "rescuebots.optim.loop:optimize"))
     assert K.kind("tournament") is new and K.kinds()[-1] is new

@@ -46,6 +46,19 @@ def _studies() -> str:
     return ", ".join(names)
 
 
+def _reported() -> str:
+    from rescuebots.runs.kinds import kinds
+
+    names = [f"{'an' if k.one[0] in 'aeiou' else 'a'} {k.one}" for k in kinds(reported=True)]
+    return ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
+
+
+def _schemas() -> str:
+    from rescuebots.runs.kinds import kinds
+
+    return ", ".join(k.name for k in kinds() if k.schema)
+
+
 def _regimes() -> str:
     from rescuebots.scenarios.regimes import get_regime, regime_names
 
@@ -53,8 +66,10 @@ def _regimes() -> str:
 
 
 #: Lists in the help drawn from the registries when the help is shown (the engine's allocation
-#: policies, a comparison's arms, the shipped studies, the regimes), so they are never out of date.
-HELP_LISTS = {"{policies}": _policies, "{arms}": _arms, "{studies}": _studies, "{regimes}": _regimes}
+#: policies, a comparison's arms, the shipped studies, the regimes, the kinds of experiment with a
+#: report and with a settings schema), so they are never out of date.
+HELP_LISTS = {"{policies}": _policies, "{arms}": _arms, "{studies}": _studies, "{regimes}": _regimes, "{reported}": _reported,
+              "{schemas}": _schemas}
 
 
 def fill_help(text: str | None) -> str | None:
@@ -152,6 +167,8 @@ def _register() -> None:
     _registered = True
     from rescuebots.cli import compare as compare_cli
     from rescuebots.cli import engine as engine_cli
+    from rescuebots.cli import landscape as landscape_cli
+    from rescuebots.cli import optimizers as optimizers_cli
     from rescuebots.cli import optimize as optimize_cli
     from rescuebots.cli import replay as replay_cli
     from rescuebots.cli import reproduce as reproduce_cli
@@ -163,6 +180,8 @@ def _register() -> None:
     replay_cli.register(app)
     compare_cli.register(app)
     study_cli.register(app)
+    landscape_cli.register(app)
+    optimizers_cli.register(app)
     _help_classes(app)
 
 

@@ -38,13 +38,13 @@ def reproduce(
 
 
 def report(
-    store: Path = typer.Option(..., "--store", help="The experiment store of a reproduction, a comparison or a study (opened read-only)."),
+    store: Path = typer.Option(..., "--store", help="The experiment store of {reported} (opened read-only)."),
     out: Path = typer.Option(..., "--out", help="Folder for the report: new, empty, or an earlier report (replaced)."),
     experiment: Optional[str] = typer.Option(None, "--experiment", help="The experiment's id (or its start), when the store holds several; "
                                                                          "see 'rescuebots runs list --store STORE'."),
 ) -> None:
-    """Rebuild the report from a store alone, without simulating again: of a reproduction, a
-    comparison or a study (the kind the store holds, or the one --experiment names)."""
+    """Rebuild the report from a store alone, without simulating again: of {reported} (the kind
+    the store holds, or the one --experiment names)."""
     from rescuebots.fileio import check_output_folder
     from rescuebots.runs.kinds import kind, kinds
     from rescuebots.store import Store
@@ -94,11 +94,11 @@ def _not_one_report(store: Path, listed: list[dict], chosen: list[dict], experim
 
 
 def schema(
-    what: str = typer.Argument(..., help="scenario, or a kind of experiment: reproduce, compare, study."),
+    what: str = typer.Argument(..., help="scenario, or a kind of experiment: {schemas}."),
     out: Optional[Path] = typer.Option(None, "--out", help="Write to this file instead of standard output."),
 ) -> None:
-    """Print the JSON Schema of a file the program reads (a scenario, a reproduction's or a
-    comparison's preset file, a study file), for editors and for checking files before a run."""
+    """Print the JSON Schema of a file the program reads (a scenario, or the settings file of a
+    kind of experiment: {schemas}), for editors and for checking files before a run."""
     from rescuebots.cli.common import fail
     from rescuebots.cli.scenarios import emit_schema
     from rescuebots.model.io import scenario_schema

@@ -79,11 +79,13 @@ class Finding:
     text: str
     result: dict[str, Any]
     p_adjusted: float = float("nan")
+    directed: bool = False  # the call asks the signed-rank test to lean the interval's way (else "mixed"; stats.call)
 
     @property
     def call(self) -> str:
-        """What the data say: ``first better``, ``second better`` or ``no difference`` (Holm-corrected)."""
-        c = stats.call(self.result, self.p_adjusted, alpha=ALPHA)
+        """What the data say: ``first better``, ``second better`` or ``no difference`` (Holm-corrected;
+        with ``directed``, also ``mixed``: :func:`rescuebots.experiment.stats.call`)."""
+        c = stats.call(self.result, self.p_adjusted, alpha=ALPHA, directed=self.directed)
         return {"a better": "first better", "b better": "second better"}.get(c, c)
 
 

@@ -196,3 +196,54 @@ def read_preset(spec: str, presets: dict[str, dict[str, Any]], default_base: str
     if not isinstance(base, str) or base not in presets:
         raise RescueError(f"must be one of {', '.join(presets)}", source=spec, field="base")
     return dict(presets[base]) | {"preset": p.stem}, data
+
+
+def suite_names(v: Any) -> list[str]:
+    """The check of a non-empty list of suites (shipped names or folders), e.g. held-out suites."""
+    if not isinstance(v, list) or not v or not all(isinstance(x, str) and x for x in v):
+        raise ValueError("must be a list of suites (shipped names or folders), e.g. [test50, test50b]")
+    return v
+
+
+def pooled_suites(settings: dict[str, Any]) -> tuple[list[Any], list[Any]]:
+    """An experiment's training scenarios (``suite``) and held-out ones (``test_suites``, pooled in
+    the order listed), as their files give them; ``settings`` gains their hashes (``suite_hash``,
+    ``test_hash``) and sizes (``n_scenarios``, ``n_test_scenarios``)."""
+    from rescuebots.engine.pack import suite_hash
+    from rescuebots.scenarios.library import load_suite
+
+    train = list(load_suite(settings["suite"]).scenarios)
+    test = [s for name in settings["test_suites"] for s in load_suite(name).scenarios]
+    settings["suite_hash"], settings["test_hash"] = suite_hash(train), suite_hash(test)
+    settings["n_scenarios"], settings["n_test_scenarios"] = len(train), len(test)
+    return train, test
+
+
+def check_suites(spec: str, suite: str, test_suites: Sequence[str]) -> None:
+    """Check an experiment's training suite and held-out suites before anything runs: each loads,
+    none is named twice or is the training suite, and the training suite is not one of the shipped
+    held-out suites (:data:`rescuebots.scenarios.library.HELD_OUT`: nothing chooses on them).
+
+    Raises:
+        RescueError: naming ``spec`` and the field (``suite`` or ``test_suites``).
+    """
+    from rescuebots.engine.pack import suite_hash
+    from rescuebots.errors import RescueError
+    from rescuebots.scenarios.library import held_out_hashes, load_suite
+
+    hashes: list[str] = []
+    for k, name in [("suite", suite)] + [("test_suites", t) for t in test_suites]:
+        try:
+            h = suite_hash(load_suite(name).scenarios)
+        except RescueError as e:
+            raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != name else e.detail, source=spec, field=k) from None
+        if h in hashes:
+            raise RescueError(f"{name} is " + ("the training suite itself; a held-out suite must be another (e.g. test50)" if
+                                               hashes.index(h) == 0 else "named twice among the held-out suites; list each once"),
+                              source=spec, field=k)
+        hashes.append(h)
+    held = held_out_hashes()
+    if hashes[0] in held:  # refused here, not by the first optimiser after minutes of simulation
+        name = held[hashes[0]]
+        raise RescueError(f"{suite} is " + ("a held-out suite" if suite == name else f"the held-out suite {name}")
+                          + ", kept for testing: no optimiser trains on it; train on paper50 or your own suite", source=spec, field="suite")

@@ -476,9 +476,10 @@ def completion(done_a: np.ndarray, done_b: np.ndarray, n_boot: int = 2000, level
             "rate_diff_high": hi}
 
 
-def _log_ratio(steps_a: np.ndarray, steps_b: np.ndarray, done_a: np.ndarray,
-               done_b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``log(steps_a / steps_b)`` (0 elsewhere) and the 0/1 mask of missions both sides completed."""
+def log_ratio(steps_a: np.ndarray, steps_b: np.ndarray, done_a: np.ndarray,
+              done_b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``log(steps_a / steps_b)`` on the missions both sides completed (0 elsewhere) and the 0/1
+    mask of those missions, both float64 of the inputs' shape ``(trials, scenarios)``."""
     sa, sb = _grid(steps_a, "steps_a"), _grid(steps_b, "steps_b")
     mask = _grid(done_a, "done_a", bool) & _grid(done_b, "done_b", bool) & (sa > 0) & (sb > 0)
     lr = np.zeros_like(sa)
@@ -507,9 +508,183 @@ def time_ratio(steps_a: np.ndarray, steps_b: np.ndarray, done_a: np.ndarray, don
         ``ratio`` (below 1: ``a`` is faster), ``low``, ``high`` (nan when no mission is completed by
         both), ``missions`` (how many both completed).
     """
-    lr, mask = _log_ratio(steps_a, steps_b, done_a, done_b)
+    lr, mask = log_ratio(steps_a, steps_b, done_a, done_b)
     est, lo, hi = two_level_mean(lr, mask, n_boot=n_boot, level=level, seed=seed)
     return {"ratio": math.exp(est), "low": math.exp(lo), "high": math.exp(hi), "missions": int(mask.sum())}
+
+
+def time_ratio_estimate(steps_a: np.ndarray, steps_b: np.ndarray, done_a: np.ndarray, done_b: np.ndarray) -> tuple[float, int]:
+    """:func:`time_ratio`'s estimate alone (no interval: no resampling), for many comparisons at once.
+
+    Returns:
+        ``(ratio, missions)``: the geometric mean of ``steps_a / steps_b`` over the missions both
+        sides complete (nan without one), and how many those are.
+    """
+    lr, mask = log_ratio(steps_a, steps_b, done_a, done_b)
+    n = int(mask.sum())
+    return (math.exp(float(lr.sum()) / n) if n else math.nan), n
+
+
+def variance_components(S: np.ndarray) -> dict[str, float]:
+    """The variance of weight sets' true scores and of the noise in a score, from a crossed design.
+
+    ``S`` holds each set's suite score in each trial, the trials common to every set (common random
+    numbers), so a trial's luck shifts every set alike. A two-way analysis of variance without
+    replication separates it: with ``n`` sets and ``T`` trials, ``MS_sets = T var(row means)`` and
+    ``MS_resid`` the mean square of ``S - row mean - column mean + grand mean``; the sets' true
+    scores vary by ``between = (MS_sets - MS_resid) / T`` and what a set's score in one trial adds
+    beyond the trial's common luck is ``resid = MS_resid``. ``between`` is **not clipped at 0**: a
+    negative estimate says the sets differ less than the trials can show, and is reported so.
+
+    Args:
+        S: Suite scores, shape ``(sets, trials)``, at least two of each.
+
+    Returns:
+        ``between``, ``resid`` (variances, steps squared), ``trial`` (the variance of the trials'
+        common luck, ``(MS_trials - MS_resid) / n``, unclipped too), and ``reliability_T`` per
+        ``T`` of 1, 2, 4, 8, 16, 32: ``between / (between + resid / T)``, the share of the
+        differences between two sets' T-trial scores on common trials that is theirs (nan when
+        ``between + resid / T`` is 0; negative when ``between`` is).
+    """
+    S = _grid(S, "S")
+    n, T = S.shape
+    if n < 2 or T < 2:
+        raise ValueError(f"needs at least two sets and two trials, got {S.shape}")
+    rows, cols, grand = S.mean(axis=1), S.mean(axis=0), float(S.mean())
+    ms_sets = T * float(rows.var(ddof=1))
+    ms_trials = n * float(cols.var(ddof=1))
+    resid = S - rows[:, None] - cols[None, :] + grand
+    ms_resid = float((resid**2).sum()) / ((n - 1) * (T - 1))
+    between = (ms_sets - ms_resid) / T
+    out = {"between": between, "resid": ms_resid, "trial": (ms_trials - ms_resid) / n}
+    for t in (1, 2, 4, 8, 16, 32):
+        den = between + ms_resid / t
+        out[f"reliability_{t}"] = between / den if den != 0 else math.nan
+    return out
+
+
+def tost(x: np.ndarray, margin: float, alpha: float = 0.05) -> dict[str, float]:
+    """The two one-sided t-tests of equivalence (Schuirmann 1987) of the mean of ``x`` to 0 within
+    ``(-margin, margin)``, over independent units (an optimiser's runs, say).
+
+    Args:
+        x: The units' values, shape ``(n,)``, n at least 2.
+        margin: The equivalence margin (> 0), in the units of ``x``.
+        alpha: The level: equivalence holds when ``p < alpha``, which is when the ``1 - 2 alpha``
+            t interval of the mean lies within the margin.
+
+    Returns:
+        ``mean``, ``low`` and ``high`` (the ``1 - 2 alpha`` t interval of the mean), ``p`` (the
+        larger of the two one-sided p values; nan with fewer than two units), ``equivalent``
+        (1.0 or 0.0).
+    """
+    from scipy.stats import t as student, ttest_1samp
+
+    x = np.asarray(x, dtype=np.float64).ravel()
+    if x.size < 2:
+        return {"mean": float(x.mean()) if x.size else math.nan, "low": math.nan, "high": math.nan, "p": math.nan, "equivalent": 0.0}
+    mean, se = float(x.mean()), float(x.std(ddof=1) / math.sqrt(x.size))
+    if se == 0.0:  # every unit alike: equivalent exactly when that value lies within the margin
+        inside = -margin < mean < margin
+        return {"mean": mean, "low": mean, "high": mean, "p": 0.0 if inside else 1.0, "equivalent": float(inside)}
+    p_low = float(ttest_1samp(x, -margin, alternative="greater").pvalue)
+    p_high = float(ttest_1samp(x, margin, alternative="less").pvalue)
+    q = float(student.ppf(1 - alpha, x.size - 1))
+    p = max(p_low, p_high)
+    return {"mean": mean, "low": mean - q * se, "high": mean + q * se, "p": p, "equivalent": float(p < alpha)}
+
+
+def between_groups(groups: Sequence[np.ndarray]) -> dict[str, Any]:
+    """Independent groups of units compared: the Kruskal-Wallis test of all of them, and the
+    two-sided Mann-Whitney U test of every pair, Holm-corrected over the pairs.
+
+    Args:
+        groups: Each group's values, shape ``(n_g,)`` (an optimiser's runs, say), at least two groups.
+
+    Returns:
+        ``kruskal_p`` (1.0 when every value is alike) and ``pairs``: a list of ``(i, j, p, p_holm,
+        rank_biserial)`` for groups ``i < j``, ``rank_biserial`` the rank-biserial correlation
+        ``2 U / (n_i n_j) - 1`` (positive: group ``i`` tends higher).
+    """
+    from scipy.stats import kruskal, mannwhitneyu
+
+    gs = [np.asarray(g, dtype=np.float64).ravel() for g in groups]
+    if len(gs) < 2:
+        raise ValueError("needs at least two groups")
+    allv = np.concatenate(gs)
+    kp = 1.0 if np.all(allv == allv[0]) else float(kruskal(*gs).pvalue)
+    raw = []
+    for i in range(len(gs)):
+        for j in range(i + 1, len(gs)):
+            res = mannwhitneyu(gs[i], gs[j], alternative="two-sided")
+            raw.append((i, j, float(res.pvalue), 2 * float(res.statistic) / (gs[i].size * gs[j].size) - 1))
+    adj = holm([r[2] for r in raw])
+    return {"kruskal_p": kp, "pairs": [(i, j, p, float(a), rb) for (i, j, p, rb), a in zip(raw, adj)]}
+
+
+def crossed_bootstrap(d: np.ndarray, n_boot: int = 2000, level: float = 0.95, seed: int = 0,
+                      weight: np.ndarray | None = None) -> tuple[float, float, float]:
+    """The mean over independent units (an optimiser's runs) of each unit's paired mean, with a
+    percentile interval that resamples the units AND the missions they share.
+
+    Every unit is compared with one evaluation of a reference on the same trials, so the
+    reference's luck is common to all: resampling the units alone (a test over runs) leaves it
+    out. Each replicate draws the units with replacement, and, common to them all, the scenarios
+    with replacement and the trials within each drawn scenario (as :func:`two_level_bootstrap`).
+
+    Args:
+        d: Per unit, the paired values of each mission, shape ``(units, trials, scenarios)``; with
+            ``weight=None`` the statistic of a unit is its mean suite difference (the sum over
+            scenarios of the mean over trials), else the ratio ``sum(weight * d) / sum(weight)``
+            over its missions (a masked mean: the log time ratio over missions both complete).
+        n_boot: Replicates.
+        level: Coverage of the interval.
+        seed: Seed of the resampling.
+        weight: Non-negative mission weights of ``d``'s shape, or None.
+
+    Returns:
+        ``(estimate, low, high)``: the mean over units of their statistics, and its interval (nan
+        with fewer than two units or scenarios).
+    """
+    d = np.asarray(d, dtype=np.float64)
+    n, T, K = d.shape
+    w = None if weight is None else np.asarray(weight, dtype=np.float64)
+
+    def stat(dd: np.ndarray, ww: np.ndarray | None) -> np.ndarray:  # per unit, over its (resampled) missions
+        if ww is None:
+            return dd.mean(axis=1).sum(axis=1) if dd.ndim == 3 else dd.mean(axis=-2).sum(axis=-1)
+        num, den = (dd * ww).sum(axis=(-2, -1)), ww.sum(axis=(-2, -1))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(den > 0, num / den, np.nan)
+
+    est = float(np.nanmean(stat(d, w)))
+    if n < 2 or K < 2:
+        return est, math.nan, math.nan
+    rng = _rng(seed)
+    reps = np.empty(n_boot)
+    for b in range(n_boot):
+        units = rng.integers(0, n, n)
+        scen = rng.integers(0, K, K)
+        trials = rng.integers(0, T, (T, K))  # trial t of drawn scenario k
+        idx_t, idx_s = trials, np.broadcast_to(scen[None, :], (T, K))
+        dd = d[units][:, idx_t, idx_s]
+        ww = None if w is None else w[units][:, idx_t, idx_s]
+        reps[b] = np.nanmean(stat(dd, ww))
+    return (est, *_percentile(reps, level))
+
+
+def benjamini_hochberg(pvalues: Sequence[float] | np.ndarray) -> np.ndarray:
+    """Benjamini-Hochberg adjusted p values (``multipletests(method="fdr_bh")``): the false
+    discovery rate's, for describing how many of a large family of tests are discoveries (the
+    calls of a report use :func:`holm`). nan entries pass through and do not count."""
+    from statsmodels.stats.multitest import multipletests
+
+    p = np.asarray(pvalues, dtype=np.float64).ravel()
+    out = np.full(p.shape, math.nan)
+    ok = ~np.isnan(p)
+    if ok.any():
+        out[ok] = multipletests(p[ok], method="fdr_bh")[1]
+    return out
 
 
 def holm(pvalues: Sequence[float] | np.ndarray) -> np.ndarray:
@@ -678,7 +853,7 @@ def paired_finding(a: Mapping[str, Any], b: Mapping[str, Any], *, names: Sequenc
     level = 1.0 - alpha
     d = sa - sb
     cdiff = da.astype(np.float64) - db
-    lr, both = _log_ratio(ta, tb, da, db)
+    lr, both = log_ratio(ta, tb, da, db)
     S_a, S_b, S_d = sa.sum(axis=1), sb.sum(axis=1), d.sum(axis=1)
     out: dict[str, Any] = {"n_trials": T, "n_scenarios": K, "names": None if names is None else [str(n) for n in names],
                            "seed": seed, "n_boot": n_boot, "level": level, "alpha": alpha}
@@ -722,28 +897,37 @@ def paired_finding(a: Mapping[str, Any], b: Mapping[str, Any], *, names: Sequenc
     return out
 
 
-def call(finding: Mapping[str, Any], p_adjusted: float, alpha: float = 0.05) -> str:
+def call(finding: Mapping[str, Any], p_adjusted: float, alpha: float = 0.05, *, directed: bool = False) -> str:
     """The finding's call: "a better", "b better" or "no difference" (lower is better).
 
     The rule (module docstring): the two-level interval of the mean suite difference ``a - b``
     excludes 0 AND the Holm-adjusted scenario-level p is below ``alpha``; the interval's side
     gives the direction. Nothing else (median, completion, time, trial-level test) enters.
 
+    With ``directed``, the signed-rank test must also lean the interval's way: a mean lowered by
+    a few scenarios (a deadlock avoided, say) while most scenarios are worse (rank-biserial of the
+    other sign) is ``"mixed"``, not a better side. The reports written before this option pass
+    without it.
+
     Args:
-        finding: A dict of :func:`paired_finding` (uses ``mean_diff_low`` and ``mean_diff_high``).
+        finding: A dict of :func:`paired_finding` (uses ``mean_diff_low`` and ``mean_diff_high``;
+            with ``directed``, ``scenario_rank_biserial``).
         p_adjusted: Its ``scenario_p`` after :func:`holm` over the report's family.
         alpha: The threshold of ``p_adjusted``.
+        directed: Ask the signed-rank test's direction to agree with the interval's.
 
     Returns:
-        ``"a better"``, ``"b better"`` or ``"no difference"`` (also when the interval or p is nan).
+        ``"a better"``, ``"b better"``, ``"no difference"`` (also when the interval or p is nan) or,
+        with ``directed``, ``"mixed"``.
     """
     lo, hi = float(finding["mean_diff_low"]), float(finding["mean_diff_high"])
     if not (float(p_adjusted) < alpha):  # nan p: no call
         return "no difference"
+    lean = float(finding["scenario_rank_biserial"]) if directed else 0.0
     if hi < 0:
-        return "a better"
+        return "mixed" if lean > 0 else "a better"
     if lo > 0:
-        return "b better"
+        return "mixed" if lean < 0 else "b better"
     return "no difference"
 
 

@@ -13,6 +13,12 @@ all seven weights by one positive factor ranks every choice the same, and within
 (the largest term is a few thousand: a late priority in a mission of many parts) stays a finite,
 exact float64, and a finite float32 in the learning environment's observations. Beyond it a
 weight such as 1e308 overflows the cost to infinity, and a robot never bids.
+
+**The stated normalisation.** A weight set is therefore a direction: a point of the unit sphere in
+seven dimensions (six degrees of freedom), and :func:`direction` gives it (the set divided by its
+length). The landscape (``rescuebots landscape``) samples and reports directions; the optimisers
+keep the paper's search space, the cube [-1, 1]^7, in which many points share a direction, and
+the cosine between two sets (:func:`cosine`) says how alike they are whatever their lengths.
 """
 
 from __future__ import annotations
@@ -51,6 +57,33 @@ def as_mapping(vector: Any) -> dict[str, float]:
     if v.shape != (7,):
         raise ValueError(f"a weight set has 7 values, got {v.shape[0]}")
     return {t: float(x) for t, x in zip(TERMS, v)}
+
+
+def direction(w: Any) -> np.ndarray:
+    """Weight sets divided by their length: their directions, the unit vectors that make the same
+    decisions.
+
+    Args:
+        w: One weight set (7,) or several (n, 7).
+
+    Returns:
+        float64 of the same shape, each row of length 1.
+
+    Raises:
+        ValueError: for a set of length 0 (all seven weights 0: no direction).
+    """
+    v = np.asarray(w, dtype=np.float64)
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    if (n == 0).any():
+        raise ValueError("a weight set of all zeros has no direction")
+    return v / n
+
+
+def cosine(a: Any, b: Any) -> np.ndarray | float:
+    """The cosine of the angle between weight sets ``a`` and ``b`` ((7,) or (n, 7) each): 1 for
+    sets of one direction, -1 for opposite ones."""
+    out = np.sum(direction(a) * direction(b), axis=-1)
+    return float(out) if np.ndim(out) == 0 else out
 
 
 def weights_from_data(data: Any, source: str) -> np.ndarray:

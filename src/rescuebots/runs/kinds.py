@@ -116,7 +116,7 @@ def find_experiment(store: Store, name: str, prefix: str | None) -> str:
                       field="--experiment")
 
 
-#: The kinds shipped: the paper's reproduction, the comparison of policies, studies, and a weight optimisation.
+#: The kinds shipped: the paper's reproduction, the comparison of policies, studies, the weights' landscape, optimisers compared over runs, and a weight optimisation.
 for _k in (
     Kind("reproduce", "reproduction", "reproductions", "rescuebots.experiment.reproduce.spec:load_preset",
          "rescuebots.experiment.reproduce.runner:run_reproduce", "rescuebots.experiment.reproduce.runner:is_finished",
@@ -128,6 +128,13 @@ for _k in (
     Kind("study", "study", "studies", "rescuebots.experiment.study.spec:load_study", "rescuebots.experiment.study.runner:run_study",
          "rescuebots.experiment.study.runner:is_finished", "rescuebots.experiment.study.report:build_study_report",
          schema="rescuebots.experiment.study.spec:study_schema"),
+    Kind("landscape", "landscape", "landscapes", "rescuebots.experiment.landscape.spec:load_landscape_preset",
+         "rescuebots.experiment.landscape.runner:run_landscape", "rescuebots.experiment.landscape.runner:is_finished",
+         "rescuebots.experiment.landscape.report:build_landscape_report", schema="rescuebots.experiment.landscape.spec:landscape_schema"),
+    Kind("optimizers", "comparison of optimisers", "comparisons of optimisers", "rescuebots.experiment.optimizers.spec:load_optimizers_preset",
+         "rescuebots.experiment.optimizers.runner:run_optimizers", "rescuebots.experiment.optimizers.runner:is_finished",
+         "rescuebots.experiment.optimizers.report:build_optimizers_report", parts="optimizers-",
+         schema="rescuebots.experiment.optimizers.spec:optimizers_schema"),
     Kind("optimize", "optimisation", "optimisations", "", "rescuebots.optim.loop:optimize"),
 ):
     register(_k)

@@ -9,7 +9,7 @@ from pydantic import Field, model_validator
 
 from rescuebots.engine.pack import suite_hash
 from rescuebots.errors import RescueError
-from rescuebots.experiment.presets import Spec, as_check, check_settings, checked, one_of, preset_schema, read_preset, text, whole
+from rescuebots.experiment.presets import Spec, as_check, check_settings, check_suites, checked, one_of, preset_schema, read_preset, text, whole
 from rescuebots.scenarios.library import HELD_OUT, Suite, load_suite
 from rescuebots.scenarios.regimes import get_regime, read_regimes, regime_names
 
@@ -142,8 +142,6 @@ def load_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
             to the training suite, or a population the optimisers would refuse, naming the file and
             the field.
     """
-    from rescuebots.scenarios.library import held_out_hashes, load_suite
-
     out, data = read_preset(spec, PRESETS, "quick")
     preset = out.pop("preset")
     # a setting the preset and the file leave out stays out (the paper's; see option()), so that
@@ -157,22 +155,7 @@ def load_preset(spec: str, regime: str | None = None) -> dict[str, Any]:
     if option(out, "optimizer_runs") and out["population"] < 4:
         raise RescueError(f"must be at least 4 for NSGA-II in the optimiser comparison (optimizer_runs; got {out['population']})",
                           source=spec, field="population")
-    hashes: list[str] = []
-    for k, name in [("suite", out["suite"])] + [("test_suites", t) for t in option(out, "test_suites")]:
-        try:
-            h = suite_hash(load_suite(name).scenarios)
-        except RescueError as e:
-            raise RescueError(f"{e.detail} ({e.source})" if e.source and e.source != name else e.detail, source=spec, field=k) from None
-        if h in hashes:
-            raise RescueError(f"{name} is " + ("the training suite itself; a held-out suite must be another (e.g. test50)" if
-                                               hashes.index(h) == 0 else "named twice among the held-out suites; list each once"),
-                              source=spec, field=k)
-        hashes.append(h)
-    held = held_out_hashes()
-    if hashes[0] in held:  # refused here, not by the first optimiser after minutes of simulation
-        name = held[hashes[0]]
-        raise RescueError(f"{out['suite']} is " + ("a held-out suite" if out["suite"] == name else f"the held-out suite {name}")
-                          + ", kept for testing: no optimiser trains on it; train on paper50 or your own suite", source=spec, field="suite")
+    check_suites(spec, out["suite"], option(out, "test_suites"))
     return out
 
 

@@ -1,0 +1,344 @@
+"""The report of a comparison of optimisers over runs, built from the store alone (``rescuebots optimizers``).
+
+Writes ``report.md`` (figures embedded), ``tables/`` (Markdown and CSV) and ``figures/`` (PNG and
+SVG), all at once (:func:`rescuebots.fileio.write_folder`).
+
+**The unit is the run.** Each run's winner is scored on the same fresh trials as the intuitive
+weights, on the training suite and on the pooled held-out suites; a run's outcome on a sample is
+its winner's mean paired difference in S against the intuitive weights, as a share of the
+intuitive weights' mean S there. Per optimiser, over its runs: the signed-rank test of the
+outcomes against 0 (Holm-corrected over the optimisers), and the two one-sided tests of
+equivalence within the margin (:func:`rescuebots.experiment.stats.tost`); between optimisers,
+Kruskal-Wallis and Mann-Whitney tests over runs (:func:`rescuebots.experiment.stats.between_groups`).
+Beside them, each run's winner against the intuitive weights with the scenario as the unit (the
+reports' paired call, Holm-corrected over every run).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from rescuebots.experiment import stats
+from rescuebots.experiment.findings import ALPHA, interval_text, regime_sentence, unfinished, wall_text, write_table
+from rescuebots.experiment.optimizers.runner import MISSION_ARRAYS, REFERENCE, SUITES, final_part, labels, optimizer_key
+from rescuebots.experiment.optimizers.spec import SMOKE_PRESETS, optimizer_settings
+from rescuebots.formatting import percent
+from rescuebots.runs.kinds import find_experiment
+from rescuebots.store import Store
+
+#: What the report calls each sample of scenarios.
+SAMPLES = {"test": "held-out scenarios", "train": "training suite"}
+
+_AGAINST = {"a better": "better", "b better": "worse", "no difference": "no difference", "mixed": "mixed"}
+
+
+@dataclass
+class OptimizersData:
+    """What the report shows, read from the store: every final evaluation (label -> suite -> arrays
+    (trials, scenarios)), each optimiser's runs, the scenarios' names and the wall time."""
+
+    key: str
+    settings: dict[str, Any]
+    finals: dict[str, dict[str, dict[str, np.ndarray]]] = field(default_factory=dict)
+    runs: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
+    names: dict[str, list[str]] = field(default_factory=dict)
+    penalty: dict[str, float] = field(default_factory=dict)  # the scenarios' mean penalty, per sample
+    wall_s: float = 0.0
+    sessions: int = 0
+    versions: dict[str, str] = field(default_factory=dict)
+
+
+def load_optimizers_data(store: Store, key: str | None = None) -> OptimizersData:
+    """Read the comparison ``key`` (an id or its prefix; the only one when None) from ``store``.
+
+    Raises:
+        RescueError: when the store holds no such finished comparison, or several and no key.
+    """
+    key = find_experiment(store, "optimizers", key)
+    s = store.experiments("optimizers")[key]
+    data = OptimizersData(key=key, settings=s)
+    for suite, h in (("train", s["suite_hash"]), ("test", s["test_hash"])):
+        scenarios = store.suite(h)
+        data.names[suite] = [x.name for x in scenarios]
+        data.penalty[suite] = float(np.mean([x.limits.penalty for x in scenarios]))
+    chunks = {c["part"]: c for c in store.chunks(key)}
+    for label in labels(s):
+        for suite in SUITES:
+            c = chunks.get(final_part(label, suite))
+            if c is None:
+                raise unfinished(store, key, "optimizers", f"the final evaluation of {label} on the {SAMPLES[suite]}")
+            data.finals.setdefault(label, {})[suite] = {k: np.asarray(c[k], dtype=np.int64) for k in MISSION_ARRAYS}
+            data.versions = c["versions"]
+    for opt in s["optimizers"]:
+        data.runs[opt] = sorted(store.runs(optimizer_key(s, key, opt)), key=lambda r: r["idx"])
+    data.wall_s, data.sessions = store.wall_time(key)  # its sessions cover the optimisers' runs too
+    return data
+
+
+def run_outcomes(data: OptimizersData, suite: str) -> list[dict[str, Any]]:
+    """Each run's winner against the intuitive weights on ``suite``, paired: ``label``,
+    ``optimizer``, ``run``, ``mean_S``, ``mean_diff`` with ``low`` and ``high`` (two-level), ``share``
+    (``mean_diff`` over the intuitive weights' mean S), ``p`` (signed rank across scenarios),
+    ``completed`` and ``completion_diff`` (less the intuitive weights'), ``time_ratio``; then
+    ``p_holm`` and ``call`` over every run."""
+    ref = data.finals[REFERENCE][suite]
+    ref_S = float(ref["scores"].sum(axis=1).mean())
+    out = []
+    for label in labels(data.settings)[1:]:
+        e = data.finals[label][suite]
+        d = e["scores"] - ref["scores"]
+        b = stats.two_level_bootstrap(d, seed=data.settings["seed"])
+        sr = stats.signed_rank(stats.scenario_effects(d))
+        ratio, _ = stats.time_ratio_estimate(e["steps"], ref["steps"], e["done"].astype(bool), ref["done"].astype(bool))
+        opt, run = label.split("/")
+        out.append({"label": label, "optimizer": opt, "run": int(run), "mean_S": float(e["scores"].sum(axis=1).mean()),
+                    "mean_diff": b["mean"], "low": b["mean_low"], "high": b["mean_high"], "share": b["mean"] / ref_S,
+                    "p": sr["p"], "lean": sr["rank_biserial"], "completed": float(e["done"].mean()),
+                    "completion_diff": float(e["done"].mean() - ref["done"].mean()), "time_ratio": ratio})
+    for r, p in zip(out, stats.holm([r["p"] for r in out])):
+        r["p_holm"] = float(p)
+        r["call"] = _AGAINST[stats.call({"mean_diff_low": r["low"], "mean_diff_high": r["high"], "scenario_rank_biserial": r["lean"]}, p,
+                                        ALPHA, directed=True)]
+    return out
+
+
+def optimizer_rows(data: OptimizersData, outcomes: list[dict[str, Any]], suite: str) -> list[dict[str, Any]]:
+    """Per optimiser on ``suite``: its runs' outcomes (shares) ``median``, ``least`` and ``most``;
+    the **crossed** intervals (:func:`rescuebots.experiment.stats.crossed_bootstrap`: runs and the
+    missions they share with the reference, resampled together) of the mean outcome, ``S`` (steps,
+    ``share``, and the ``call``: better, worse or no difference, at the level Bonferroni-corrected
+    over the optimisers) and of the geometric-mean ``time`` ratio on missions both complete (with
+    its ``time_call``: faster, slower or no difference); the equivalence of the mean outcome within
+    the margin (``equivalent``: the crossed interval at twice the level's alpha inside it, and
+    ``smallest_margin``, the margin it would hold at); the signed-rank test over runs alone (``p``,
+    ``p_holm`` over the optimisers; it leaves out the reference's luck); the median
+    ``completion_diff``; and the runs called ``better`` and ``worse`` with the scenario as the unit."""
+    s = data.settings
+    ref = data.finals[REFERENCE][suite]
+    ref_S = float(ref["scores"].sum(axis=1).mean())
+    n_opt = len(s["optimizers"])
+    level, eq_level = 1 - ALPHA / n_opt, 1 - 2 * ALPHA / n_opt
+    rows = []
+    for k, opt in enumerate(s["optimizers"]):
+        mine = [o for o in outcomes if o["optimizer"] == opt]
+        x = np.array([o["share"] for o in mine])
+        fin = [data.finals[o["label"]][suite] for o in mine]
+        D = np.stack([f["scores"] - ref["scores"] for f in fin])
+        lr, both = zip(*(stats.log_ratio(f["steps"], ref["steps"], f["done"].astype(bool), ref["done"].astype(bool)) for f in fin))
+        seed = s["seed"] + 7 * k + (0 if suite == "train" else 3)
+        est, lo, hi = stats.crossed_bootstrap(D, level=level, seed=seed)
+        _, elo, ehi = stats.crossed_bootstrap(D, level=eq_level, seed=seed)
+        t_est, t_lo, t_hi = stats.crossed_bootstrap(np.stack(lr), level=level, seed=seed + 1, weight=np.stack(both))
+        called = "better" if hi < 0 else "worse" if lo > 0 else "no difference"
+        calls = [o["call"] for o in mine]
+        rows.append({
+            "optimizer": opt, "runs": int(x.size), "median": float(np.median(x)), "least": float(x.min()), "most": float(x.max()),
+            "S": (est, lo, hi), "share": (est / ref_S, lo / ref_S, hi / ref_S), "call": called,
+            "equivalent": called == "no difference" and -s["margin"] * ref_S < elo and ehi < s["margin"] * ref_S,
+            "smallest_margin": max(abs(elo), abs(ehi)) / ref_S,
+            "time": tuple(float(np.exp(v)) for v in (t_est, t_lo, t_hi)),
+            "time_call": "faster" if t_hi < 0 else "slower" if t_lo > 0 else "no difference",
+            "p": stats.signed_rank(x)["p"],
+            "completion_diff": float(np.median([o["completion_diff"] for o in mine])),
+            "better": calls.count("better"), "worse": calls.count("worse"), "mixed": calls.count("mixed"), "shares": x,
+            "time_ratios": np.array([o["time_ratio"] for o in mine]),
+        })
+    for r, p in zip(rows, stats.holm([r["p"] for r in rows])):
+        r["p_holm"] = float(p)
+    return rows
+
+
+def build_optimizers_report(store: Store, out: Path, key: str | None = None) -> Path:
+    """Write the whole report of comparison ``key`` in ``store`` into ``out``; returns report.md.
+
+    Args:
+        store: The store (opened for reading is enough).
+        out: The report folder: missing, empty, or an earlier report (replaced); anything else is
+            refused, untouched.
+        key: The experiment's id or a prefix of it; None when the store holds only one.
+    """
+    from rescuebots.fileio import write_folder
+
+    data = load_optimizers_data(store, key)
+    write_folder(out, lambda tmp: _write(data, tmp), kind="report")
+    return out / "report.md"
+
+
+def _pct(v: float) -> str:
+    return "nan" if not np.isfinite(v) else f"{100 * v:+.2f}%"
+
+
+def _reference_text(ref: dict[str, np.ndarray], penalty: float, sample: str) -> str:
+    """How many missions the reference failed in its final evaluation on a sample, and what one
+    failure more (its scenario's penalty over the trials) is worth there as a share of its mean S."""
+    failed = int((ref["done"] == 0).sum())
+    worth = penalty / ref["scores"].shape[0] / float(ref["scores"].sum(axis=1).mean())
+    return (f"on the {sample} the intuitive weights failed {failed} of their {ref['done'].size:,} missions, and one failure "
+            f"more or less would move every outcome by about {100 * worth:.1f}% of their mean S")
+
+
+def _names(xs: list[str]) -> str:
+    return ", ".join(xs[:-1]) + " and " + xs[-1] if len(xs) > 1 else xs[0]
+
+
+def _verdict(rows: list[dict[str, Any]], margin: float, sample: str) -> str:
+    """The sample's answer in one sentence: who beats the intuitive weights, who does worse, who is
+    shown equivalent to them (crossed intervals, Bonferroni-corrected over the optimisers)."""
+    beats = [r["optimizer"] for r in rows if r["call"] == "better"]
+    loses = [r["optimizer"] for r in rows if r["call"] == "worse"]
+    head = (f"**{_names(beats)} beat{'s' if len(beats) == 1 else ''} the intuitive weights**" if beats else
+            "**no optimiser is shown to beat the intuitive weights**")
+    text = f"On the {sample}, {head} in mean S"
+    if loses:
+        text += f"; {_names(loses)} {'does' if len(loses) == 1 else 'do'} worse"
+    open_ = [r for r in rows if r["call"] == "no difference"]
+    if open_:
+        shown = [r["optimizer"] for r in open_ if r["equivalent"]]
+        text += (f"; {'of the others, ' if beats or loses else ''}{_names(shown) if shown else 'none'} "
+                 f"{'is' if len(shown) <= 1 else 'are'} shown equivalent to them within ±{100 * margin:g}% of their mean S")
+    faster = [r["optimizer"] for r in rows if r["time_call"] == "faster"]
+    slower = [r["optimizer"] for r in rows if r["time_call"] == "slower"]
+    text += ". On the missions both complete, " + (f"{_names(faster)} {'is' if len(faster) == 1 else 'are'} faster" if faster else
+                                                    "none is faster")
+    if slower:
+        text += f" and {_names(slower)} {'is' if len(slower) == 1 else 'are'} slower"
+    return text + "."
+
+
+def _write(data: OptimizersData, tmp: Path) -> None:
+    from rescuebots.model.cost import TERMS
+    from rescuebots.viz import optimizers_figures
+
+    s = data.settings
+    outcomes = {suite: run_outcomes(data, suite) for suite in SAMPLES}
+    rows = {suite: optimizer_rows(data, outcomes[suite], suite) for suite in SAMPLES}
+    between = {suite: stats.between_groups([r["shares"] for r in rows[suite]]) if len(rows[suite]) > 1 else None for suite in SAMPLES}
+    (tmp / "tables").mkdir(parents=True)
+    fig = tmp / "figures"
+    fig.mkdir()
+    validated = {(opt, r["idx"]): r["best_score"] for opt, rs in data.runs.items() for r in rs}
+    weights = {(opt, r["idx"]): r["best_weights"] for opt, rs in data.runs.items() for r in rs}
+    header = ["optimiser", "run", *TERMS, "validated score (training)"]
+    for suite in SAMPLES:
+        header += [f"{suite}: mean S", f"{suite}: mean S minus intuitive's", f"{suite}: 95% CI (two-level)",
+                   f"{suite}: as a share of intuitive's", f"{suite}: Holm p (across scenarios)", f"{suite}: completed",
+                   f"{suite}: time ratio on missions both complete", f"{suite}: call"]
+    body = []
+    for i, o in enumerate(outcomes["test"]):
+        key = (o["optimizer"], o["run"])
+        line: list[Any] = [o["optimizer"], o["run"], *(round(float(v), 4) for v in weights[key]), round(float(validated[key]), 1)]
+        for suite in SAMPLES:
+            r = outcomes[suite][i]
+            line += [round(r["mean_S"], 1), round(r["mean_diff"], 1), interval_text(r["low"], r["high"]), _pct(r["share"]),
+                     f"{r['p_holm']:.3g}", percent(r["completed"]), f"{r['time_ratio']:.4f}", r["call"]]
+        body.append(line)
+    write_table(tmp / "tables" / "runs", header, body)
+    md_opt = {}
+    level = 1 - ALPHA / len(s["optimizers"])
+    for suite in SAMPLES:
+        md_opt[suite] = write_table(tmp / "tables" / f"optimizers-{suite}", [
+            "optimiser", "runs", f"mean outcome [{100 * level:g}% crossed interval]", "call", "equivalent within the margin",
+            "equivalent from a margin of", f"time ratio on missions both complete [{100 * level:g}% crossed interval]", "time call",
+            "median outcome over runs", "least", "most", "signed-rank p over runs alone (Holm)", "completion minus intuitive's (median)",
+            "runs better / worse / mixed (scenario-level)"],
+            [[r["optimizer"], r["runs"], f"{_pct(r['share'][0])} [{_pct(r['share'][1])}, {_pct(r['share'][2])}]", r["call"],
+              "yes" if r["equivalent"] else "no", "(a difference)" if r["call"] != "no difference" else f"±{100 * r['smallest_margin']:.2f}%",
+              f"{r['time'][0]:.4f} [{r['time'][1]:.4f}, {r['time'][2]:.4f}]", r["time_call"], _pct(r["median"]), _pct(r["least"]),
+              _pct(r["most"]), f"{r['p_holm']:.3g}", _pct(r["completion_diff"]), f"{r['better']} / {r['worse']} / {r['mixed']}"]
+             for r in rows[suite]])
+    md_pairs = ""
+    if between["test"] is not None:
+        opts = s["optimizers"]
+        md_pairs = write_table(tmp / "tables" / "pairs", ["sample", "first", "second", "Mann-Whitney p", "Holm p (over the pairs)",
+                                                          "rank-biserial (positive: first worse)"],
+                               [[SAMPLES[suite], opts[i], opts[j], f"{p:.3g}", f"{a:.3g}", f"{rb:+.2f}"]
+                                for suite in SAMPLES for i, j, p, a, rb in between[suite]["pairs"]])
+    panels = []
+    for suite in SAMPLES:
+        panels.append((f"{SAMPLES[suite]}: mean S", {r["optimizer"]: 100 * r["shares"] for r in rows[suite]},
+                       "winner's mean S minus intuitive's (% of intuitive's)", 100 * s["margin"]))
+    for suite in SAMPLES:
+        panels.append((f"{SAMPLES[suite]}: time on missions both complete",
+                       {opt: 100 * (np.array([o["time_ratio"] for o in outcomes[suite] if o["optimizer"] == opt]) - 1)
+                        for opt in s["optimizers"]}, "winner's steps over intuitive's, less 1 (%)", None))
+    f1 = optimizers_figures.run_outcomes(fig / "runs", panels)
+    ref = {suite: data.finals[REFERENCE][suite] for suite in SAMPLES}
+    gs_nsga = ["mean S" if o == "time" else o for o in optimizer_settings(s, "nsga2")["objectives"]]
+    budget = s["population"] * s["max_generations"]
+    wall = wall_text(data.wall_s, data.sessions)
+    level = 1 - ALPHA / len(s["optimizers"])
+    text = [f"# Optimisers compared over runs ({s['preset']} preset)", "", regime_sentence(s), ""]
+    if s["preset"] in SMOKE_PRESETS:
+        text += [f"> **A smoke test, not a result.** The {s['preset']} preset runs {s['runs']} runs of a few generations on "
+                 f"{s['n_scenarios']} small scenarios (`{s['suite']}`), to show that every stage runs in seconds. Its tests and "
+                 "shares mean nothing; run the optimizers preset for results.", ""]
+    text += [
+        f"Experiment `{data.key}`. Training suite `{s['suite']}` ({s['n_scenarios']} scenarios, hash {s['suite_hash']}); held-out "
+        f"scenarios: {', '.join(f'`{t}`' for t in s['test_suites'])} pooled ({s['n_test_scenarios']} scenarios, hash "
+        f"{s['test_hash']}), which no optimiser ever scored on. Seed {s['seed']}; conflict resolution on; {wall} (the "
+        f"optimisers' runs and the final evaluations); versions {', '.join(f'{k} {v}' for k, v in data.versions.items())}.", "",
+        f"**The budget, equal for every optimiser**: {s['runs']} independent runs each; in each run {s['max_generations']} "
+        f"generations of {s['population']} weight sets ({budget:,} weight sets scored), each scored on {s['trials']} trial"
+        f"{'s' if s['trials'] != 1 else ''} of the training suite (the same trials for the whole generation, fresh ones for the "
+        f"next), parents scored again each generation, no early stop; each generation's champion scored on one validation batch "
+        f"of {s['validation_trials']} trials (the same for every generation, run and optimiser), and the run's winner the "
+        f"champion with the best validated score. NSGA-II minimises {' and '.join(gs_nsga)} together; its champions, like "
+        "everyone's, are chosen by mean S.", "",
+        f"**The final evaluation**: every run's winner and the intuitive weights on the same fresh trials (a seed no run used): "
+        f"{s['final_trials']} of the training suite and {s['test_trials']} of each held-out scenario. A run's **outcome** on a "
+        "sample is its winner's mean paired difference in S from the intuitive weights, as a share of their mean S there "
+        f"({ref['train']['scores'].sum(axis=1).mean():,.0f} on the training suite, {ref['test']['scores'].sum(axis=1).mean():,.0f} "
+        "on the held-out scenarios): below 0, the winner is better.", "",
+        "**The unit is the run, and the reference is shared.** An optimiser is a random procedure, so a claim about it must "
+        "hold over its runs, not for one lucky winner; and every run is compared with one evaluation of the intuitive weights, "
+        "whose luck moves every outcome alike: "
+        + "; ".join(_reference_text(ref[suite], data.penalty[suite], SAMPLES[suite]) for suite in SAMPLES) + ". So each "
+        "optimiser's mean outcome gets a **crossed interval**: every bootstrap replicate draws its runs with replacement and, "
+        "common to them and to the reference, the scenarios and the trials within them; the interval is at "
+        f"{100 * level:g}% (Bonferroni over the {len(s['optimizers'])} optimisers). An optimiser is *better* (or *worse*) than "
+        "the intuitive weights when it lies wholly below (above) zero, and *shown equivalent* to them when it has no difference "
+        f"and its crossed interval at {100 * (1 - 2 * ALPHA / len(s['optimizers'])):g}% lies within ±{100 * s['margin']:g}% of "
+        "their mean S (two one-sided tests); the margin at which each would be equivalent is given too. The same crossed "
+        "interval of the geometric-mean time ratio on the missions both complete (no penalty in it: the steadier endpoint) says "
+        "*faster* or *slower*. Beside them: the signed-rank test over runs alone (it leaves out the reference's luck), each run's "
+        "winner against the intuitive weights with the scenario as the unit (the paired call of every report, Holm-corrected "
+        "over every run; *mixed* when the mean is lower but most scenarios are worse, or the reverse), and Kruskal-Wallis and "
+        "Mann-Whitney tests between the optimisers over runs (no difference there is no evidence of sameness: ten runs "
+        "each tell apart only large differences).", "",
+        "## What the runs show", "",
+    ]
+    for suite in SAMPLES:
+        text.append(f"- {_verdict(rows[suite], s['margin'], SAMPLES[suite])}")
+        for r in rows[suite]:
+            eq = ("" if r["call"] != "no difference" else
+                  f"; {'shown equivalent' if r['equivalent'] else 'not shown equivalent'}, as it would be from a margin of "
+                  f"±{100 * r['smallest_margin']:.1f}%")
+            text.append(f"  - {r['optimizer']}: mean outcome {_pct(r['share'][0])} [{_pct(r['share'][1])}, {_pct(r['share'][2])}] "
+                        f"({r['call']}{eq}); its runs from {_pct(r['least'])} to {_pct(r['most'])} (median {_pct(r['median'])}); "
+                        f"time ratio on missions both complete {r['time'][0]:.3f} [{r['time'][1]:.3f}, {r['time'][2]:.3f}] "
+                        f"({r['time_call']}); with the scenario as the unit {r['better']} of its winners better, {r['worse']} "
+                        f"worse, {r['mixed']} mixed.")
+        b = between[suite]
+        if b is not None:
+            big = max(b["pairs"], key=lambda q: abs(q[4]))
+            low = [f"{s['optimizers'][i]} and {s['optimizers'][j]} (Holm p {a:.3g})" for i, j, _, a, _ in b["pairs"] if a < ALPHA]
+            text.append(f"  - Between optimisers, over runs: Kruskal-Wallis p {b['kruskal_p']:.3g}; "
+                        + (f"pairs that differ: {'; '.join(low)}" if low else "no difference detected (Mann-Whitney, Holm over the pairs)")
+                        + f"; the largest effect, {s['optimizers'][big[0]]} against {s['optimizers'][big[1]]}, a rank-biserial "
+                        f"correlation of {big[4]:+.2f} (Holm p {big[3]:.3g}).")
+    text += ["", f"![Each run's outcome, by optimiser](figures/{f1.name})", ""]
+    for suite in SAMPLES:
+        text += [f"## Per optimiser, on the {SAMPLES[suite]}", "", md_opt[suite], ""]
+    if md_pairs:
+        text += ["## Between optimisers", "", md_pairs, ""]
+    text += ["## Every run", "",
+             "`tables/runs.csv`: each run's winner (its weights, its validated score) and, per sample, its mean S, its paired "
+             "difference from the intuitive weights with the two-level 95% interval and as a share, the Holm-adjusted "
+             "signed-rank p across scenarios, completion, the time ratio on missions both complete and the call (with the "
+             "scenario as the unit; *mixed*: a lower mean but most scenarios worse, or the reverse). Every "
+             "generation of every run is in the store (`rescuebots runs list --store ...`).", ""]
+    (tmp / "report.md").write_text("\n".join(text) + "\n")
