@@ -163,19 +163,20 @@ def confirm_labels(data: LandscapeData) -> list[str]:
     return list(design.REFERENCES) + [f"direction {i}" for i in chosen]
 
 
-def term_table(D: np.ndarray, train: list[dict[str, Any]], test: list[dict[str, Any]], reference: np.ndarray) -> list[list[Any]]:
+def term_table(D: np.ndarray, train: list[dict[str, Any]], test: list[dict[str, Any]], reference: np.ndarray,
+               best: np.ndarray) -> list[list[Any]]:
     """Per term: the Spearman correlation over the map's directions between the term's cosine and
-    the mean paired difference (training, held-out), the cosine's mean over the best tenth of the
-    directions (training) and the reference's cosine."""
+    the mean paired difference (training, held-out), the cosine's mean over the directions ``best``
+    (the indices of the best tenth on the training suite) and the reference's cosine."""
     from scipy.stats import spearmanr
 
     from rescuebots.model.cost import TERMS
+    from rescuebots.model.weights import direction
 
     k = len(design.REFERENCES)
     dtr = np.array([r["mean_diff"] for r in train[k:]])
     dte = np.array([r["mean_diff"] for r in test[k:]])
-    best = design.best_directions(np.array([r["mean_S"] for r in train[k:]]), max(2, len(D) // 10))
-    ref = reference / np.linalg.norm(reference)
+    ref = direction(reference)
     return [[t, round(float(spearmanr(D[:, j], dtr)[0]), 3), round(float(spearmanr(D[:, j], dte)[0]), 3),
              round(float(D[best, j].mean()), 3), round(float(ref[j]), 3)] for j, t in enumerate(TERMS)]
 
@@ -337,13 +338,13 @@ def _write(data: LandscapeData, tmp: Path) -> None:
     angles = np.degrees(np.arccos(np.clip(D @ D.T, -1, 1)))
     np.fill_diagonal(angles, np.inf)
     spacing = {"median": float(np.median(angles.min(axis=1))),
-               "intuitive": float(np.degrees(np.arccos(np.clip((D @ refs[0]).max() / np.linalg.norm(refs[0]), -1, 1))))}
+               "intuitive": float(np.degrees(np.arccos(np.clip((D @ direction(refs[0])).max(), -1, 1))))}
     rank = {suite: int((spread[suite] < 0).sum()) for suite in SAMPLES}
 
     # terms
     md_terms = write_table(tmp / "tables" / "terms", ["term", "Spearman: cosine and difference (training)",
                                                       "Spearman: cosine and difference (held-out)", "mean cosine, best tenth (training)",
-                                                      "intuitive's cosine"], term_table(D, rows["train"], rows["test"], refs[0]))
+                                                      "intuitive's cosine"], term_table(D, rows["train"], rows["test"], refs[0], top))
 
     # the confirmation
     cf_rows = []
