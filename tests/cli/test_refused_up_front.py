@@ -110,7 +110,7 @@ def test_every_held_out_suite_as_a_reproductions_training_suite_is_refused_befor
 
 @pytest.mark.parametrize("text,said", [
     ("base: robust-quick\npopulation: 5\n", "must exceed the GA's five parents"),
-    ("base: robust-quick\nreevaluate: 0\npopulation: 3\n", "at least 4 for NSGA-II"),
+    ("base: robust-quick\nreevaluate: 0\noptimizer_runs: 1\npopulation: 3\n", "at least 4 for NSGA-II"),
 ])
 def test_a_population_the_optimisers_would_refuse_is_refused_on_loading(tmp_path, capsys, text, said):
     f = tmp_path / "p.yaml"

@@ -14,9 +14,20 @@ from rescuebots.cli.main import main
 from rescuebots.engine.api import evaluate_packed
 from rescuebots.engine.pack import pack
 from rescuebots.experiment import stats
-from rescuebots.experiment.optimizers.report import build_optimizers_report, load_optimizers_data, optimizer_rows, run_outcomes
-from rescuebots.experiment.optimizers.runner import REFERENCE, is_finished, labels, optimizer_key, run_optimizers, winners
-from rescuebots.experiment.optimizers.spec import PRESETS, final_seed, optimizer_settings, optimizers_settings
+from rescuebots.experiment.optimizers.report import build_optimizers_report, front_summary, load_optimizers_data, optimizer_rows, run_outcomes
+from rescuebots.experiment.optimizers.runner import (
+    REFERENCE,
+    front_part,
+    is_finished,
+    labels,
+    last_front,
+    optimizer_key,
+    run_optimizers,
+    winners,
+)
+from rescuebots.experiment.optimizers.spec import PRESETS, final_seed, front_seed, optimizer_settings, optimizers_settings
+from rescuebots.optim.nsga2 import NSGA2, dominates
+from rescuebots.runs.runners import LocalRunner
 from rescuebots.model.weights import NAMED, as_vector
 from rescuebots.scenarios.regimes import get_regime
 from rescuebots.store import Store
@@ -55,6 +66,66 @@ def test_every_optimiser_runs_at_one_budget_and_every_winner_is_scored_on_the_sa
     for i, label in enumerate([REFERENCE, "ga/0", "ga/1"]):
         assert np.array_equal(data.finals[label]["test"]["scores"], ev.scores[i]), label
     assert final_seed(s) not in {r["seed"] for opt in s["optimizers"] for r in st.runs(optimizer_key(s, key, opt))}
+
+
+def test_every_nsga2_front_is_scored_again_on_fresh_common_trials(tiny):
+    st, d, _, key = tiny
+    s = st.experiments("optimizers")[key]
+    data = load_optimizers_data(st, key)
+    _, train, _ = optimizers_settings(dict(TINY))
+    runner = LocalRunner(pack(get_regime(s["regime"]).apply_all(train)), True)
+    seeds = {r["seed"] for opt in s["optimizers"] for r in st.runs(optimizer_key(s, key, opt))} | {final_seed(s)}
+    assert front_seed(s) not in seeds
+    for run in st.runs(optimizer_key(s, key, "nsga2")):
+        state = st.last_generation(run["id"])["state"]
+        # the front is the last survivors' first front, as pymoo's NSGA-II left them
+        opt = NSGA2(population=s["population"], reevaluate=True)
+        opt.load(state)
+        W, F = opt.front()
+        got_W, got_F = last_front(state)
+        assert np.array_equal(W, got_W) and np.array_equal(F, got_F)
+        assert not any(dominates(F[i], F[j]) for i in range(len(F)) for j in range(len(F)) if i != j)
+        # each point scored again: the engine's missions on the fronts' own seed, the same trials for every run
+        front = data.fronts[str(run["idx"])]
+        again = runner.missions_and_messages(W, trials=s["front_trials"], seed=front_seed(s), trial_offset=0)
+        assert np.array_equal(front["W"], W)
+        assert np.array_equal(front["scores"], again[0]) and np.array_equal(front["messages"], again[4])
+    ref = runner.missions_and_messages(as_vector(NAMED[REFERENCE])[None, :], trials=s["front_trials"], seed=front_seed(s), trial_offset=0)
+    assert np.array_equal(data.fronts[REFERENCE]["scores"], ref[0])
+    runner.close()
+    # the summary: hypervolumes are pymoo's of the normalised fronts, and a one-point front trades nothing
+    from pymoo.indicators.hv import HV
+
+    fs = front_summary(data)
+    span = np.where(fs["nadir"] > fs["ideal"], fs["nadir"] - fs["ideal"], 1.0)
+    for r in fs["runs"]:
+        assert r["hv"] == pytest.approx(HV(ref_point=np.array([1.1, 1.1]))((r["fresh"] - fs["ideal"]) / span))
+        assert 0 <= r["hv"] <= 1.1**2 and (r["points"] > 1 or not r["trade"])
+    assert fs["hv_loss"][0] == pytest.approx(np.mean([r["hv_train"] - r["hv"] for r in fs["runs"]]))
+    rows = read_csv(d / "report" / "tables" / "fronts.csv")
+    assert len(rows) == 1 + TINY["runs"] and "NSGA-II's fronts, scored again" in (d / "report" / "report.md").read_text()
+    assert (d / "report" / "figures" / "fronts.png").stat().st_size > 0
+
+
+def test_a_comparison_is_unfinished_until_every_front_is_scored(tiny, tmp_path):
+    import sqlite3
+
+    st, d, _, key = tiny
+    copy = tmp_path / "c.db"
+    with sqlite3.connect(copy) as dst:
+        st.db.backup(dst)
+    c = Store(copy)
+    s = c.experiments("optimizers")[key]
+    before = c.chunks(key, front_part("1"))
+    c.db.execute("DELETE FROM chunks WHERE experiment=? AND part=? AND chunk=?", (key, front_part("1"), len(before) - 1))
+    c.db.commit()
+    assert not is_finished(c, key, s)
+    with pytest.raises(Exception, match="front"):
+        load_optimizers_data(c, key)
+    run_optimizers(dict(TINY), c, resume=True)  # puts back only what is missing, identically
+    assert is_finished(c, key, s)
+    assert [x["scores"] for x in c.chunks(key, front_part("1"))] == [x["scores"] for x in before]
+    c.close()
 
 
 def test_the_run_level_tests_are_their_definitions(tiny):
@@ -117,6 +188,7 @@ def test_bad_presets_are_refused_before_anything_is_written(tmp_path, capsys):
                        ("runs: 1\n", "runs: must be a whole number from 2"),
                        ("population: 5\n", "population: must be a whole number from 6"),
                        ("margin: 0\n", "margin: must be a share above 0"),
+                       ("front_trials: -1\n", "front_trials: must be a whole number from 0"),
                        ("suite: test50b\n", "suite: test50b is a held-out suite"),
                        ("test_suites: [smoke]\n", "test_suites: smoke is the training suite itself"),
                        ("objective: q90\n", "objective: unknown key")):

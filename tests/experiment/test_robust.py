@@ -15,14 +15,15 @@ from rescuebots.engine.pack import pack, suite_hash
 from rescuebots.experiment.reproduce.report import build_report, load_report_data
 from rescuebots.experiment.reproduce.spec import PRESETS, evaluation_plan
 from rescuebots.experiment.reproduce.runner import run_reproduce
-from rescuebots.experiment.reproduce.robust import STUDY_LABEL, STUDY_SETS, reliability
+from rescuebots.experiment.reproduce.robust import STUDY_LABEL, STUDY_SETS, STUDY_TRIALS, reliability, study_weights
+from rescuebots.optim.objectives import OBJECTIVES
 from rescuebots.optim.nsga2 import dominates
 from rescuebots.scenarios.library import load_suite
 from rescuebots.store import Store
 from tests.helpers import read_csv
 
-TINY = dict(PRESETS["robust-quick"], ga_runs=2, population=6, max_generations=3, validation_trials=3, final_trials=4, chunk_trials=4,
-            preset="robust-tiny")
+TINY = dict(PRESETS["robust-quick"], regime=["extended"], ga_runs=2, population=6, max_generations=3, validation_trials=3, final_trials=4,
+            chunk_trials=4, optimizer_runs=1, preset="robust-tiny")
 
 
 @pytest.fixture(scope="module")
@@ -68,18 +69,56 @@ def test_no_optimiser_ever_touches_the_test_suite(robust):
 def test_the_trials_study_chooses_the_trials_the_ga_uses(robust):
     st, _, key, _ = robust
     chunks = st.chunks(key, f"extended/{STUDY_LABEL}")
-    assert len(chunks) == STUDY_SETS
+    assert len(chunks) == STUDY_SETS and all(c["trials"] == STUDY_TRIALS and c["design"] == "ga-box" for c in chunks)
+    # the sets are the GA's own distribution: spread over the box, not huddled round the intuitive weights
+    W = np.array([c["weights"] for c in chunks])
+    assert np.array_equal(W, study_weights(TINY["seed"])) and W.min() < -0.5 and W.max() > 0.5 and np.abs(W).max() <= 1
     figures = reliability(np.array([c["scores"] for c in chunks]).sum(axis=2))
     for kind in ("reproduce-ga-cr", "reproduce-ga-nocr", "reproduce-opt-cma", "reproduce-opt-random", "reproduce-opt-nsga2"):
         (exp,) = st.experiments(kind).values()
         assert exp["trials"] == figures["chosen"]
-    # the rule: reliability grows with T, and the chosen T is the first to reach the target (or the largest)
-    rel = figures["reliability"]
-    assert all(rel[a] <= rel[b] for a, b in zip(list(rel), list(rel)[1:]))
-    S = np.vstack([np.full(16, 1000.0) + 10 * i + np.tile([0.0, 1.0], 8) for i in range(24)])  # weights matter, trials barely
-    assert reliability(S)["chosen"] == 1
-    noisy = np.random.default_rng(0).normal(1000, 50, (24, 16))  # trials matter, weights not at all
-    assert reliability(noisy)["chosen"] == 8 and not reliability(noisy)["reached"]
+    assert set(figures["split_half"]) == set(OBJECTIVES) and list(figures["split_half"]["mean"]) == [1, 2, 4, 8]
+
+
+def _sets(between: float, noise: float, n: int = 32, trials: int = 24, seed: int = 0, luck: float = 3_000) -> np.ndarray:
+    """Suite scores (sets, trials) with true set means of sd ``between``, a common luck per trial of
+    sd ``luck`` and each score's own noise of sd ``noise``."""
+    rng = np.random.default_rng(seed)
+    return 30_000 + rng.normal(0, between, (n, 1)) + rng.normal(0, luck, (1, trials)) + rng.normal(0, noise, (n, trials))
+
+
+def test_the_rule_takes_the_first_budget_that_is_reliable_enough():
+    assert reliability(_sets(1_000, 100))["chosen"] == 1  # weights matter, trials barely
+    noisy = reliability(_sets(0, 1_000))  # trials matter, weights not at all
+    assert noisy["chosen"] == 8 and not noisy["reached"]
+    # in between, with reliability b / (b + n / T): 400^2 / (400^2 + 800^2 / T) is 0.2 at 1, 0.5 at 4
+    mid = reliability(_sets(400, 800, n=400, trials=48, seed=3))
+    assert mid["split_half"]["mean"][1] == pytest.approx(0.2, abs=0.08) and mid["split_half"]["mean"][8] == pytest.approx(2 / 3, abs=0.08)
+    assert mid["components"]["reliability_4"] == pytest.approx(0.5, abs=0.08)
+
+
+def test_the_common_luck_of_a_trial_is_not_noise_and_nothing_is_clipped():
+    """The earlier study clipped the sets' variance at zero and counted a trial's common luck as
+    noise: with common random numbers every set shares it, so it cannot reorder them."""
+    S = _sets(300, 50, seed=1)  # the common luck (sd 3,000) dwarfs the sets' differences
+    f = reliability(S)
+    assert f["split_half"]["mean"][1] > 0.9 and f["components"]["reliability_1"] > 0.9
+    assert f["within"] > 30 * f["components"]["between"]  # the spread over trials, luck and all, is no guide
+    # sets that do not differ: the estimate of their variance falls either side of zero, and is kept so
+    assert any(flat["components"]["between"] < 0 for flat in (reliability(_sets(0, 500, seed=k)) for k in range(8)))
+
+
+def test_a_robust_objective_shrugs_off_the_penalty_that_the_mean_carries():
+    """A failed mission adds its penalty to one trial's S: the mean carries it, the median does not,
+    so where failures strike at random the median tells sets apart at fewer trials (without a
+    trial's common luck: the median of different sets comes from different trials, so common
+    random numbers help it less than the mean)."""
+    rng = np.random.default_rng(4)
+    S = _sets(600, 300, seed=4, luck=0)
+    S = S + 50_000 * (rng.random(S.shape) < 0.15)
+    f = reliability(S)
+    assert f["split_half"]["median"][8] > 0.8 > 0.3 > f["split_half"]["mean"][8]
+    assert set(f["split_half"]) == set(OBJECTIVES)
 
 
 def test_the_optimisers_get_the_same_budget_and_validation_batch(robust):
@@ -121,7 +160,8 @@ def test_the_report_shows_the_robust_sections(robust):
 
 def test_bad_robust_settings_are_refused_in_one_line(tmp_path, capsys):
     cases = {"same.yaml": ("base: robust-quick\ntest_suite: smoke\n", "test_suite"),
-             "obj.yaml": ("base: robust-quick\nobjective: median\n", "objective"),
+             "obj.yaml": ("base: robust-quick\nobjective: mode\n", "objective"),
+             "design.yaml": ("base: robust-quick\nstudy_design: wide\n", "study_design"),
              "val.yaml": ("base: robust-quick\nvalidation_trials: -1\n", "validation_trials"),
              "unknown.yaml": ("base: robust-quick\ntest_suite: nowhere50\n", "test_suite")}
     for name, (body, field) in cases.items():
@@ -163,3 +203,30 @@ def test_the_robust_edition_on_a_real_local_dask_cluster_gives_the_local_numbers
     assert [r["best_weights"] for r in local.runs()] == [r["best_weights"] for r in remote.runs()]
     local.close()
     remote.close()
+
+
+def test_the_report_states_the_optimisers_over_runs_that_its_store_holds(tmp_path):
+    """A comparison of optimisers on the same suites and regime, in the same store, is what the
+    reproduction's report cites for "does any optimiser beat the intuitive weights": with the run
+    as the unit. Without one, the report says how to add it."""
+    from rescuebots.experiment.optimizers.report import load_optimizers_data, optimizer_rows, run_outcomes
+    from rescuebots.experiment.optimizers.runner import run_optimizers
+    from rescuebots.experiment.optimizers.spec import PRESETS as OPT_PRESETS
+
+    st = Store(tmp_path / "s.db")
+    small = dict(TINY, ga_runs=1, optimizer_runs=0, max_generations=2)
+    key = run_reproduce(dict(small), st)
+    before = build_report(st, tmp_path / "before").read_text()
+    assert "this store holds no comparison of optimisers on these suites" in before
+    other = dict(OPT_PRESETS["optimizers-quick"], optimizers=["ga", "random"], runs=2, test_suites=["test50"], preset="tiny")
+    wrong = run_optimizers(dict(other, test_suites=["small"]), st)  # other held-out suites: not this reproduction's
+    assert build_report(st, tmp_path / "still").read_text().count("holds no comparison") == 1
+    okey = run_optimizers(dict(other), st)
+    assert okey != wrong
+    text = build_report(st, tmp_path / "after", key).read_text()
+    assert "holds no comparison" not in text and f"comparison `{okey}`" in text and "## Optimisers compared over runs" in text
+    od = load_optimizers_data(st, okey)
+    rows = optimizer_rows(od, run_outcomes(od, "test"), "test")
+    table = read_csv(tmp_path / "after" / "tables" / "over_runs_extended_test.csv")
+    assert [r[0] for r in table[1:]] == ["ga", "random"] and [r[3] for r in table[1:]] == [r["call"] for r in rows]
+    st.close()

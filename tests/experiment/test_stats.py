@@ -373,3 +373,32 @@ def test_the_holm_leave_one_out_names_only_scenarios_that_would_change_the_call(
     stats.holm_leave_one_out([hinge], [hinge["scenario_p"]])
     assert stats.call(hinge, hinge["scenario_p"]) == "a better"
     assert set(hinge["leave_one_out"]["flip_names"]) == {f"s{k}" for k in range(6)}
+
+
+def test_fisher_interval_covers_the_true_correlation_as_often_as_it_says():
+    assert stats.fisher_interval(0.0, 103) == pytest.approx((-np.tanh(1.959964 / 10), np.tanh(1.959964 / 10)), abs=1e-6)
+    assert all(np.isnan(stats.fisher_interval(0.5, 3))) and all(np.isnan(stats.fisher_interval(float("nan"), 30)))
+    rng = np.random.default_rng(8)
+    rho, n, hits = 0.6, 16, 0
+    cov = [[1, rho], [rho, 1]]
+    for _ in range(2000):
+        x = rng.multivariate_normal([0, 0], cov, n)
+        lo, hi = stats.fisher_interval(float(np.corrcoef(x.T)[0, 1]), n)
+        hits += lo < rho < hi
+    assert 0.93 < hits / 2000 < 0.97
+
+
+def test_a_crossed_share_resamples_its_denominator_and_never_falls_below_minus_one():
+    """Runs that all but halve a reference's score, which is noisy itself: the share of the
+    reference, resampled with it, stays above -100%; a share over the fixed reference mean may not."""
+    rng = np.random.default_rng(12)
+    ref = rng.choice([100.0, 100.0, 100.0, 50_100.0], size=(8, 20))  # rare penalties, as failed missions
+    runs = np.stack([np.full((8, 20), 60.0) + rng.normal(0, 5, (8, 20)) for _ in range(6)])
+    D = runs - ref[None]
+    est, lo, hi = stats.crossed_bootstrap(D, seed=3, scale=ref)
+    s_est, s_lo, s_hi = stats.crossed_bootstrap(D, seed=3)
+    ref_S = ref.mean(axis=0).sum()
+    assert est == pytest.approx(s_est / ref_S)
+    assert -1 <= lo <= est <= hi < 0
+    assert s_lo / ref_S < -1  # the fixed denominator gives the impossible share
+    assert (lo < 0) == (s_lo < 0) and (hi < 0) == (s_hi < 0)  # the same replicates: the same sign calls

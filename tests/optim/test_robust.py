@@ -106,13 +106,17 @@ def test_without_validation_the_winner_is_the_best_training_score(tmp_path):
     st.close()
 
 
-def test_the_q90_objective_is_the_90th_percentile_of_the_trials(tmp_path):
+def test_the_q90_and_robust_objectives_are_what_they_say(tmp_path):
     S = np.array([[10, 20, 30, 40, 1000], [50, 50, 50, 50, 50]])
     assert fitness(S, "mean").tolist() == [220.0, 50.0]
     assert fitness(S, "q90").tolist() == pytest.approx([np.quantile(S[0], 0.9), 50.0])
     assert fitness(S, "q90")[0] > fitness(S, "q90")[1]  # the heavy tail is what q90 fears
+    # the robust ones: the median and the trimmed mean (a fifth of the trials off each end) ignore the tail
+    assert fitness(S, "median").tolist() == [30.0, 50.0]
+    assert fitness(S, "trimmed").tolist() == [30.0, 50.0]  # 20, 30, 40 of the five: 1000 and 10 left out
+    assert fitness(np.arange(10.0)[None, :], "trimmed").tolist() == [4.5]  # 2..7 of 0..9
     with pytest.raises(ValueError):
-        fitness(S, "median")
+        fitness(S, "mode")
     p = pack(list(load_suite("smoke").scenarios))
     st = Store(tmp_path / "q.db")
     optimize(dict(BASE, suite="smoke", objective="q90", max_generations=2, trials=5, population=4), st, LocalRunner(p, True))
@@ -130,7 +134,9 @@ def test_non_dominated_sort_and_crowding_match_brute_force():
         doms = [rank[j] for j in range(60) if dominates(F[j], F[i])]
         assert rank[i] == (max(doms) + 1 if doms else 0)
     d = crowding_distance(np.array([[0.0, 4.0], [1.0, 2.0], [2.0, 1.0], [4.0, 0.0]]))
-    assert np.isinf(d[0]) and np.isinf(d[3]) and d[1] == pytest.approx(2 / 4 + 3 / 4) and d[2] == pytest.approx(3 / 4 + 2 / 4)
+    # Deb's sum over the objectives of the neighbours' normalised gap, divided by the objectives
+    # (pymoo's convention; the order, which is all that selection uses, is the same)
+    assert np.isinf(d[0]) and np.isinf(d[3]) and d[1] == pytest.approx((2 / 4 + 3 / 4) / 2) and d[2] == pytest.approx((3 / 4 + 2 / 4) / 2)
 
 
 def _zdt1(W: np.ndarray) -> np.ndarray:
@@ -174,4 +180,40 @@ def test_nsga2_on_the_engine_reports_a_non_dominated_front_of_time_and_messages(
                                                                  (run["id"], run["generations"] - 1))]
     assert set(survivors_last) <= set(last_gen)  # re-evaluated: every survivor was scored in the last generation
     assert np.allclose(again, F)
+    st.close()
+
+
+@pytest.mark.parametrize("reevaluate", [False, True])
+def test_nsga2_checkpointed_as_json_continues_exactly(reevaluate):
+    """pymoo's NSGA-II, stopped after any generation and rebuilt from its JSON state, asks and
+    keeps what the uninterrupted one does."""
+    whole = NSGA2(seed=9, population=12, reevaluate=reevaluate)
+    for _ in range(8):
+        whole.tell(_zdt1(whole.ask()))
+    part = NSGA2(seed=9, population=12, reevaluate=reevaluate)
+    for g in range(8):
+        if g in (3, 5):
+            state = json.loads(json.dumps(part.state()))  # what the store keeps: plain JSON, never a pickle
+            part = NSGA2(seed=0, population=12, reevaluate=reevaluate)
+            part.load(state)
+        part.tell(_zdt1(part.ask()))
+    assert np.array_equal(part.parents, whole.parents) and np.array_equal(part.parent_F, whole.parent_F)
+    assert np.array_equal(part.ask(), whole.ask())
+
+
+def test_a_run_of_the_earlier_nsga2_is_refused_on_resume_in_one_line(tmp_path):
+    from rescuebots.errors import RescueError
+    from rescuebots.runs.kinds import open_experiment
+
+    st = Store(tmp_path / "old.db")
+    settings = dict(BASE, optimizer="nsga2", population=6, max_generations=3, trials=1)
+    runner = lambda W, **k: np.zeros((W.shape[0], 1))  # noqa: E731 - never called: the run is refused first
+    k = open_experiment(st, settings, False, "optimize")
+    run = st.run(k, 0, run_seed(settings["seed"], 0))
+    old_state = {"generation": 1, "pending": None, "best_w": [0.0] * 7, "best_s": 1.0, "parents": [[0.0] * 7] * 6,
+                 "parent_F": [[1.0, 1.0]] * 6, "rng": np.random.default_rng(0).bit_generator.state}  # the in-house one's shape
+    st.commit_generation(run["id"], 0, np.zeros((6, 7)), np.ones(6), np.ones((6, 1)), old_state, [1.0], 0.1)
+    with pytest.raises(RescueError, match="in-house") as e:
+        optimize(settings, st, runner, resume=True)
+    assert len(str(e.value).splitlines()) == 1
     st.close()

@@ -17,14 +17,14 @@ def optimize(
     suite: str = typer.Option(..., "--suite", help="A shipped suite (paper50, smoke, cart; not the held-out test50), a folder or a scenario file."),
     no_conflicts: bool = typer.Option(False, "--no-conflicts", help="Optimise for robots without conflict resolution."),
     regime: str = regime_option(),
-    optimizer: str = typer.Option("ga", "--optimizer", help="ga (the paper's), cma (CMA-ES), random, or nsga2 (time and messages together)."),
+    optimizer: str = typer.Option("ga", "--optimizer", help="ga (the paper's), cma (CMA-ES), random, or nsga2 (pymoo's NSGA-II: time and messages together)."),
     runs: int = typer.Option(1, "--runs", min=1, max=1000, help="Independent runs (the paper: fifteen)."),
     population: int = typer.Option(20, "--population", min=2, max=10000, help="Weight sets per generation."),
     max_generations: int = typer.Option(30, "--max-generations", min=1, max=100000, help="Cap on generations per run."),
     trials: int = typer.Option(1, "--trials", min=1, max=10000, help="Trials of the suite per weight set per generation."),
     elitism: int = typer.Option(1, "--elitism", min=0, max=5, help="GA: best parents copied into the next generation."),
     mutation: str = typer.Option("uniform", "--mutation", help="GA: uniform (redraw in [-1, 1]) or gaussian (+N(0, 0.2))."),
-    objective: str = typer.Option("mean", "--objective", help="What to minimise over a generation's trials: mean S, or q90 (its 90th percentile)."),
+    objective: str = typer.Option("mean", "--objective", help="What to minimise over a generation's trials: mean S, q90 (its 90th percentile), median, or trimmed (the mean without the lowest and highest fifth)."),
     reevaluate: bool = typer.Option(False, "--reevaluate", help="GA, NSGA-II: score the parents again each generation (no old lucky scores)."),
     validation_trials: int = typer.Option(0, "--validation-trials", min=0, max=100000,
                                           help="Score each generation's champion on this many fresh validation trials; the run's winner is the best validated."),
@@ -37,7 +37,7 @@ def optimize(
 ) -> None:
     """Tune the seven weights (the paper's GA by default), checkpointing every generation.
 
-    The robust options (--reevaluate, --validation-trials, --objective q90, --fixed-budget) are
+    The robust options (--reevaluate, --validation-trials, --objective q90|median|trimmed, --fixed-budget) are
     off by default: without them this is the paper's GA, scored on one trial per weight set. The
     regime is part of the experiment's settings: two regimes are two experiments, and one is
     never resumed in another."""

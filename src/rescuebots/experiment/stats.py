@@ -54,11 +54,25 @@ def bootstrap_median(x: np.ndarray, n_boot: int = 2000, level: float = 0.95, see
     Returns:
         ``(median, low, high)``.
     """
+    return _bootstrap_units(x, np.median, n_boot, level, seed)
+
+
+def bootstrap_mean(x: np.ndarray, n_boot: int = 2000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
+    """The mean of ``x`` over independent units (an optimiser's runs, say) and a percentile
+    bootstrap interval over them (seeded).
+
+    Returns:
+        ``(mean, low, high)``.
+    """
+    return _bootstrap_units(x, np.mean, n_boot, level, seed)
+
+
+def _bootstrap_units(x: np.ndarray, stat: Any, n_boot: int, level: float, seed: int) -> tuple[float, float, float]:
     x = np.asarray(x, dtype=np.float64)
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
-    meds = np.median(x[rng.integers(0, x.size, size=(n_boot, x.size))], axis=1)
+    reps = stat(x[rng.integers(0, x.size, size=(n_boot, x.size))], axis=1)
     a = (1.0 - level) / 2.0
-    return float(np.median(x)), float(np.quantile(meds, a)), float(np.quantile(meds, 1.0 - a))
+    return float(stat(x)), float(np.quantile(reps, a)), float(np.quantile(reps, 1.0 - a))
 
 
 def median_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float, float]:
@@ -525,6 +539,18 @@ def time_ratio_estimate(steps_a: np.ndarray, steps_b: np.ndarray, done_a: np.nda
     return (math.exp(float(lr.sum()) / n) if n else math.nan), n
 
 
+def fisher_interval(r: float, n: int, level: float = 0.95) -> tuple[float, float]:
+    """The interval of a Pearson correlation ``r`` over ``n`` independent pairs by Fisher's z
+    (``atanh(r) +- z / sqrt(n - 3)``, back through ``tanh``); nan when ``n <= 3`` or ``r`` is nan."""
+    from scipy.stats import norm
+
+    if n <= 3 or not math.isfinite(r):
+        return math.nan, math.nan
+    z = math.atanh(min(max(r, -0.999999), 0.999999))
+    h = float(norm.ppf(0.5 + level / 2)) / math.sqrt(n - 3)
+    return math.tanh(z - h), math.tanh(z + h)
+
+
 def variance_components(S: np.ndarray) -> dict[str, float]:
     """The variance of weight sets' true scores and of the noise in a score, from a crossed design.
 
@@ -623,7 +649,7 @@ def between_groups(groups: Sequence[np.ndarray]) -> dict[str, Any]:
 
 
 def crossed_bootstrap(d: np.ndarray, n_boot: int = 2000, level: float = 0.95, seed: int = 0,
-                      weight: np.ndarray | None = None) -> tuple[float, float, float]:
+                      weight: np.ndarray | None = None, scale: np.ndarray | None = None) -> tuple[float, float, float]:
     """The mean over independent units (an optimiser's runs) of each unit's paired mean, with a
     percentile interval that resamples the units AND the missions they share.
 
@@ -641,10 +667,15 @@ def crossed_bootstrap(d: np.ndarray, n_boot: int = 2000, level: float = 0.95, se
         level: Coverage of the interval.
         seed: Seed of the resampling.
         weight: Non-negative mission weights of ``d``'s shape, or None.
+        scale: The shared reference's own missions, shape ``(trials, scenarios)``, or None: the
+            statistic is then divided by the reference's mean suite score, resampled with the same
+            scenarios and trials in every replicate (a share of the reference that its luck moves
+            too; with ``d`` a difference from the reference, never below -1).
 
     Returns:
-        ``(estimate, low, high)``: the mean over units of their statistics, and its interval (nan
-        with fewer than two units or scenarios).
+        ``(estimate, low, high)``: the mean over units of their statistics (over the reference's
+        mean suite score with ``scale``), and its interval (nan with fewer than two units or
+        scenarios).
     """
     d = np.asarray(d, dtype=np.float64)
     n, T, K = d.shape
@@ -657,7 +688,10 @@ def crossed_bootstrap(d: np.ndarray, n_boot: int = 2000, level: float = 0.95, se
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(den > 0, num / den, np.nan)
 
+    ref = None if scale is None else np.asarray(scale, dtype=np.float64)
     est = float(np.nanmean(stat(d, w)))
+    if ref is not None:
+        est /= float(ref.mean(axis=0).sum())
     if n < 2 or K < 2:
         return est, math.nan, math.nan
     rng = _rng(seed)
@@ -670,6 +704,8 @@ def crossed_bootstrap(d: np.ndarray, n_boot: int = 2000, level: float = 0.95, se
         dd = d[units][:, idx_t, idx_s]
         ww = None if w is None else w[units][:, idx_t, idx_s]
         reps[b] = np.nanmean(stat(dd, ww))
+        if ref is not None:
+            reps[b] /= float(ref[idx_t, idx_s].mean(axis=0).sum())
     return (est, *_percentile(reps, level))
 
 

@@ -146,7 +146,10 @@ def optimize(
         term = Termination(rel_tol=settings["rel_tol"], window=settings["window"], max_generations=settings["max_generations"])
         last = store.last_generation(run["id"])
         if last is not None:
-            opt.load(last["state"])
+            try:
+                opt.load(last["state"])
+            except ValueError as e:
+                raise RescueError(str(e), source=str(store.path), field="--resume") from None
             term.history = list(last["bests"])
         while not term.done:
             g = opt.generation

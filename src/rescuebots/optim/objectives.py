@@ -4,7 +4,14 @@ Single objective (``objective`` in the settings), from the suite scores ``S`` (n
 
 * ``"mean"``: the mean S over the trials (the paper's, with one trial);
 * ``"q90"``: the 90th percentile of S over the trials (linear interpolation), for users who fear
-  the bad missions more than they value the average one.
+  the bad missions more than they value the average one;
+* ``"median"``: the median S over the trials, which a trial with a failed mission (its penalty
+  tens of thousands of steps) moves no more than any other bad trial;
+* ``"trimmed"``: the mean S after the lowest and highest fifth of the trials are left out
+  (``scipy.stats.trim_mean`` with 0.2; with fewer than five trials nothing is left out).
+
+The median and the trimmed mean are robust to the penalty's heavy tail; the trials study
+(:mod:`rescuebots.experiment.reproduce.robust`) measures how reliable each is at each budget.
 
 Several objectives (``objectives``, for NSGA-II), each from the missions of shape
 (n, trials, scenarios):
@@ -20,7 +27,9 @@ from typing import Sequence
 
 import numpy as np
 
-OBJECTIVES = ("mean", "q90")
+OBJECTIVES = ("mean", "q90", "median", "trimmed")
+#: The share of the trials the trimmed mean leaves out at each end.
+TRIM = 0.2
 MULTI_OBJECTIVES = ("time", "failures", "messages")
 
 
@@ -31,6 +40,12 @@ def fitness(S: np.ndarray, objective: str = "mean") -> np.ndarray:
         return S.mean(axis=1)
     if objective == "q90":
         return np.quantile(S, 0.9, axis=1)
+    if objective == "median":
+        return np.median(S, axis=1)
+    if objective == "trimmed":
+        from scipy.stats import trim_mean
+
+        return np.asarray(trim_mean(S, TRIM, axis=1), dtype=np.float64)
     raise ValueError(f"objective is one of {', '.join(OBJECTIVES)}")
 
 

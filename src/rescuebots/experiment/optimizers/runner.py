@@ -2,7 +2,9 @@
 (each optimiser's an experiment of its own, kind ``optimizers-NAME``, generation by generation),
 then each run's winner and the intuitive weights on fresh trials of the training suite and of the
 pooled held-out suites (a chunk each: part ``final/LABEL/SUITE``, LABEL ``intuitive`` or
-``OPTIMIZER/RUN``)."""
+``OPTIMIZER/RUN``), then, with NSGA-II, each of its runs' last front and the intuitive weights on
+the fronts' fresh trials of the training suite (part ``front/RUN`` or ``front/intuitive``; the
+missions of every point of the front, with their messages)."""
 
 from __future__ import annotations
 
@@ -12,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from rescuebots.engine.pack import pack
-from rescuebots.experiment.optimizers.spec import final_seed, optimizer_settings, optimizers_settings
+from rescuebots.experiment.optimizers.spec import final_seed, front_seed, optimizer_settings, optimizers_settings
 from rescuebots.runs.kinds import Progress, settings_key
 from rescuebots.scenarios.regimes import get_regime
 from rescuebots.store import Store
@@ -23,12 +25,40 @@ SUITES = ("train", "test")
 #: What a final evaluation keeps of each mission.
 MISSION_ARRAYS = ("scores", "steps", "done", "failures")
 
+#: What a front's evaluation keeps of each mission (its second objective: messages).
+FRONT_ARRAYS = MISSION_ARRAYS + ("messages",)
+
 REFERENCE = "intuitive"
 
 
 def final_part(label: str, suite: str) -> str:
     """The store part of a final evaluation."""
     return f"final/{label}/{suite}"
+
+
+def front_part(label: str) -> str:
+    """The store part of a front's (or the reference's) evaluation on the fronts' trials."""
+    return f"front/{label}"
+
+
+def front_labels(settings: dict[str, Any]) -> list[str]:
+    """The fronts scored again: the reference, then each NSGA-II run (none without NSGA-II or
+    without ``front_trials``)."""
+    if "nsga2" not in settings["optimizers"] or not settings.get("front_trials", 0):
+        return []
+    return [REFERENCE] + [str(k) for k in range(settings["runs"])]
+
+
+def last_front(state: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """The first front of an NSGA-II run's last survivors, read from the stored state alone: their
+    weights (k, 7) and the objective values they were chosen on (k, m), by the first objective."""
+    from rescuebots.optim.nsga2 import non_dominated_sort
+
+    W = np.array(state["parents"], dtype=np.float64).reshape(-1, 7)
+    F = np.array(state["parent_F"], dtype=np.float64).reshape(W.shape[0], -1)
+    first = np.flatnonzero(non_dominated_sort(F) == 0)
+    first = first[np.argsort(F[first, 0], kind="stable")]
+    return W[first], F[first]
 
 
 def labels(settings: dict[str, Any]) -> list[str]:
@@ -43,8 +73,13 @@ def optimizer_key(settings: dict[str, Any], key: str, optimizer: str) -> str:
 
 def is_finished(store: Store, key: str, settings: dict[str, Any]) -> bool:
     """Whether every final evaluation of the comparison ``key`` is stored."""
-    got = {c["part"] for c in store.chunks(key, arrays=False)}
-    return all(final_part(label, s) in got for label in labels(settings) for s in SUITES)
+    from collections import Counter
+
+    chunks = store.chunks(key, arrays=False)
+    count = Counter(c["part"] for c in chunks)
+    points = {c["part"]: c["points"] for c in chunks if c["part"].startswith("front/")}  # a front's size, in each of its chunks
+    return (all(count[final_part(label, s)] for label in labels(settings) for s in SUITES)
+            and all(count[front_part(label)] == points.get(front_part(label), -1) for label in front_labels(settings)))
 
 
 def winners(store: Store, key: str, settings: dict[str, Any], optimizer: str) -> list[list[float]]:
@@ -116,6 +151,26 @@ def run_optimizers(preset: str | dict[str, Any], store: Store, *, resume: bool =
                                          "conflicts": True},
                                     seed=seed, trial_offset=0, missions={k: v[a] for k, v in zip(MISSION_ARRAYS, out)}, wall_s=wall)
                 progress.advance(f"final ({suite})", len(todo))
+        fronts = front_labels(settings)
+        if fronts:
+            progress.step("fronts", len(fronts))
+            runs = sorted(store.runs(optimizer_key(settings, key, "nsga2")), key=lambda r: r["idx"])
+            for label in fronts:
+                W = (as_vector(NAMED[REFERENCE])[None, :] if label == REFERENCE
+                     else last_front(store.last_generation(runs[int(label)]["id"])["state"])[0])
+                have = len(store.chunks(key, front_part(label), arrays=False))
+                if have < len(W):
+                    t0 = time.perf_counter()
+                    out = runner("train").missions_and_messages(W[have:], trials=settings["front_trials"], seed=front_seed(settings),
+                                                                trial_offset=0)
+                    wall = (time.perf_counter() - t0) / (len(W) - have)
+                    for a, i in enumerate(range(have, len(W))):
+                        store.add_chunk(key, front_part(label), i,
+                                        run={"label": label, "point": i, "points": len(W), "weights": [float(v) for v in W[i]],
+                                             "conflicts": True},
+                                        seed=front_seed(settings), trial_offset=0, missions={k: v[a] for k, v in zip(FRONT_ARRAYS, out)},
+                                        wall_s=wall)
+                progress.advance("fronts", 1)
     finally:
         for r in runners.values():
             r.close()

@@ -4,7 +4,9 @@ Every optimiser runs ``runs`` independent runs at one budget (the same populatio
 trials per weight set and validation batch), each in its own stored experiment; each run's
 winner (the champion with the best score on the validation batch) is then scored on fresh trials
 of the training suite and of the pooled held-out suites, beside the intuitive weights on the same
-trials. The unit of the comparison is the run.
+trials. The unit of the comparison is the run. With NSGA-II among them, each of its runs' last
+front is scored again on ``front_trials`` fresh trials common to every run (and the intuitive
+weights), so that the fronts are compared on the same missions and shown with their noise.
 """
 
 from __future__ import annotations
@@ -34,10 +36,10 @@ from rescuebots.scenarios.regimes import LEGACY, get_regime, regime_names
 PRESETS: dict[str, dict[str, Any]] = {
     "optimizers": {"suite": "paper50", "test_suites": list(HELD_OUT), "optimizers": list(OPTIMIZERS), "runs": 10, "population": 16,
                    "max_generations": 10, "trials": 2, "validation_trials": 10, "final_trials": 20, "test_trials": 4,
-                   "margin": 0.02, "seed": 2063, "regime": "extended"},
+                   "front_trials": 20, "margin": 0.02, "seed": 2063, "regime": "extended"},
     "optimizers-quick": {"suite": "smoke", "test_suites": ["small"], "optimizers": list(OPTIMIZERS), "runs": 3, "population": 8,
                          "max_generations": 2, "trials": 1, "validation_trials": 2, "final_trials": 2, "test_trials": 1,
-                         "margin": 0.02, "seed": 2063, "regime": "extended"},
+                         "front_trials": 2, "margin": 0.02, "seed": 2063, "regime": "extended"},
 }
 
 
@@ -46,6 +48,10 @@ SMOKE_PRESETS = ("optimizers-quick",)
 
 #: NSGA-II's objectives here (its first, mean S, picks its champions like every other optimiser's).
 NSGA2_OBJECTIVES = ["time", "messages"]
+
+#: The NSGA-II behind ``nsga2`` (recorded in its runs' settings, so that runs of the earlier,
+#: in-house one are never taken for its).
+NSGA2_IMPLEMENTATION = "pymoo"
 
 
 def _margin(v: Any) -> float:
@@ -75,6 +81,8 @@ class OptimizersSpec(Spec):
     validation_trials: whole(1, 100_000, "trials of the validation batch that picks each run's winner among its champions")
     final_trials: whole(1, 1_000_000, "fresh trials of each run's winner (and the intuitive weights) on the training suite")
     test_trials: whole(1, 1_000_000, "trials of each run's winner (and the intuitive weights) on each held-out scenario")
+    front_trials: whole(0, 1_000_000, "fresh common trials of the training suite on which every NSGA-II run's last front is "
+                        "scored again, with the intuitive weights (0: none)")
     margin: checked(float, _margin, gt=0, lt=1, description="the equivalence margin: a share of the intuitive weights' mean S")
     seed: whole(0, 2**63 - 1, "the seed of the runs and of the final trials")
     regime: checked(Literal[tuple(regime_names())], one_regime("a comparison of optimisers"),
@@ -131,6 +139,7 @@ def optimizer_settings(settings: dict[str, Any], optimizer: str) -> dict[str, An
     }
     if optimizer == "nsga2":
         out["objectives"] = list(NSGA2_OBJECTIVES)
+        out["implementation"] = NSGA2_IMPLEMENTATION
     return out
 
 
@@ -139,4 +148,12 @@ def final_seed(settings: dict[str, Any]) -> int:
     from rescuebots.optim.loop import run_seed
 
     return run_seed(settings["seed"], 2_000_003)
+
+
+def front_seed(settings: dict[str, Any]) -> int:
+    """The engine seed of the fronts' fresh trials (distinct from every run's, the validation
+    batch's and the final evaluations')."""
+    from rescuebots.optim.loop import run_seed
+
+    return run_seed(settings["seed"], 2_000_005)
 

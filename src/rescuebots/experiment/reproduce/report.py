@@ -102,6 +102,7 @@ class ReportData:
     ga: dict[tuple[str, str], list[dict[str, Any]]] = field(default_factory=dict)  # (regime, label) -> runs
     opt: dict[tuple[str, str], list[dict[str, Any]]] = field(default_factory=dict)  # (regime, arm) -> runs
     study: dict[str, dict[str, Any]] = field(default_factory=dict)  # regime -> the trials study's figures
+    over_runs: dict[str, dict[str, Any]] = field(default_factory=dict)  # regime -> a comparison of optimisers in the store on these suites
     evals: dict[str, dict[str, Any]] = field(default_factory=dict)  # REGIME/TAG/ARM -> weights, S, scores, steps, done, failures
     wall_s: float = 0.0
     sessions: int = 0
@@ -210,7 +211,7 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
                 data.patience[regime] = sorted({sc.protocol.wait_patience or 0 for sc in get_regime(regime).apply_all(suite)})
     for regime in data.regimes:
         if settings["ga_trials"] == 0:
-            data.study[regime] = study_figures(store, key, STUDY_LABEL if legacy else f"{regime}/trials-study")
+            data.study[regime] = study_figures(store, key, STUDY_LABEL if legacy else f"{regime}/trials-study", option(settings, "objective"))
         for label in ("ga-cr", "ga-nocr"):
             data.ga[regime, label] = _runs(store, key, f"reproduce-{label}", regime, settings["ga_runs"], f"{regime}: {label}")
             data.versions = data.ga[regime, label][0]["versions"]
@@ -227,7 +228,95 @@ def load_report_data(store: Store, key: str | None = None) -> ReportData:
         data.evals[label] = {"weights": chunks[0]["weights"], "conflicts": chunks[0]["conflicts"], "seed": chunks[0]["seed"],
                              "S": arrays["scores"].sum(axis=1)} | arrays
     data.wall_s, data.sessions = store.wall_time(key)
+    data.over_runs = optimizers_over_runs(store, settings, data.regimes)
     return data
+
+
+def optimizers_over_runs(store: Store, settings: dict[str, Any], regimes: list[str]) -> dict[str, dict[str, Any]]:
+    """The finished comparisons of optimisers over runs (``rescuebots optimizers``) that ``store``
+    holds on the reproduction's training suite and held-out suites, one per regime of ``regimes``
+    (the first by key when there are several): regime -> ``key``, ``settings`` and per sample
+    (``train``, ``test``) the rows of :func:`rescuebots.experiment.optimizers.report.optimizer_rows`."""
+    from rescuebots.experiment.optimizers.report import SAMPLES, load_optimizers_data, optimizer_rows, run_outcomes
+    from rescuebots.experiment.optimizers.runner import is_finished
+    from rescuebots.experiment.reproduce.spec import option
+
+    out: dict[str, dict[str, Any]] = {}
+    tests = list(option(settings, "test_suites"))
+    if not tests:
+        return out
+    for okey, os_ in sorted(store.experiments("optimizers").items()):
+        regime = os_.get("regime")
+        if (regime in regimes and regime not in out and os_.get("suite_hash") == settings["suite_hash"]
+                and list(os_.get("test_suites", [])) == tests and is_finished(store, okey, os_)):
+            od = load_optimizers_data(store, okey)
+            rows = {suite: optimizer_rows(od, run_outcomes(od, suite), suite) for suite in SAMPLES}
+            out[regime] = {"key": okey, "settings": os_, "rows": rows}
+    return out
+
+
+#: The optimisers' objectives as the report names them.
+OBJECTIVE_NAMES = {"mean": "mean S", "q90": "90th percentile of S", "median": "median S", "trimmed": "trimmed mean S (a fifth off each end)"}
+
+
+def study_text(data: ReportData, regime: str, st: dict[str, Any]) -> str:
+    """The paragraph of the trials study of ``regime``: its design, its noise, its choice."""
+    from rescuebots.experiment.reproduce.robust import RELIABILITY
+
+    used = data.ga[regime, "ga-cr"][0]["experiment_settings"]["trials"]
+    vc, vcb = st["components"], st["components_better"]
+    if st["design"] == "ga-box":
+        design = (f"{st['sets']} weight sets drawn uniformly in [-1, 1]^7, the distribution the GA starts from and searches, were "
+                  f"scored on {st['trials']} trials each, with conflict resolution and common random numbers. The trials make three "
+                  f"batches of {st['batch']}: the first picks the better half of the sets by mean S (the competitors the GA must tell "
+                  "apart once it selects), the other two measure.")
+    else:
+        design = (f"{st['sets']} weight sets near the intuitive ones (each weight plus N(0, 0.3)) were scored on {st['trials']} "
+                  f"trials each (the earlier study's design), in three batches of {st['batch']}.")
+    def sd(v: float) -> str:
+        return f"{np.sqrt(v):,.0f}" if v >= 0 else f"negative ({v:,.0f} steps squared)"
+    text = (f"{len(st['split_half']['mean'])} budgets were measured before the GA ran. {design} A score's **split-half "
+            "reliability** is the correlation across sets between the objective on T trials of one measuring batch and on T "
+            "other trials of the other: how much of the spread of T-trial scores is the sets'. It needs no variance estimate, so "
+            "nothing is clipped, and it applies to the robust objectives too. For the mean S, a two-way analysis of variance "
+            "over sets and the common trials also gives the variance components, unclipped (a trial's common luck, which "
+            f"shifts every set alike, is taken out): over all sets the true mean S varies with a standard deviation of "
+            f"{sd(vc['between'])} against {sd(vc['resid'])} for one trial's own noise; among the better half, {sd(vcb['between'])} "
+            f"against {sd(vcb['resid'])}. In {100 * st['failed_trials']:.1f}% of the study's trials a mission failed and its "
+            f"penalty entered S. ")
+    rel = st["split_half_better"][st["objective"]]
+    name = OBJECTIVE_NAMES[st["objective"]]
+    n = len(st["better"])
+
+    def r_ci(r: float) -> str:
+        lo, hi = stats.fisher_interval(r, n)
+        return f"{r:.2f} [{lo:.2f}, {hi:.2f}]"
+
+    if st["reached"]:
+        text += (f"The GA scores by the {name}; it takes the smallest T whose reliability among the better half reaches "
+                 f"{RELIABILITY}: T = {st['chosen']} ({r_ci(rel[st['chosen']])}; intervals by Fisher's z over the {n} sets).")
+    else:
+        text += (f"The GA scores by the {name}; no budget measured reaches a reliability of {RELIABILITY} among the better half "
+                 f"(at most {max(rel.values()):.2f}), so it takes the largest, T = {st['chosen']} ({r_ci(rel[st['chosen']])}; "
+                 f"intervals by Fisher's z over the {n} sets).")
+    best = max(st["split_half_better"], key=lambda o: st["split_half_better"][o][st["chosen"]])
+    if best != st["objective"]:
+        text += (f" At that budget the {OBJECTIVE_NAMES[best]} is the most reliable objective among the better half "
+                 f"({r_ci(st['split_half_better'][best][st['chosen']])}): a setting `objective: {best}` would tune it instead; "
+                 f"the preset keeps the {name}, which the final evaluations compare.")
+    if not st["reached"]:
+        text += (" Among close competitors the GA may then select on noise; the validation batch and the final evaluations, "
+                 "on many more trials, do the judging.")
+    if best != st["objective"]:
+        text += (f" The {OBJECTIVE_NAMES[best]}'s lead is a lead, not a finding: one block of {st['batch']} trials, the best of "
+                 f"{len(st['split_half_better'])} objectives measured.")
+    text += (" By construction the median and the trimmed mean equal the mean at one or two trials (the median of two is "
+             "their mean; a fifth of fewer than five trials leaves none out), so their rows there repeat the mean's. The better "
+             "half of sets drawn from the whole box spreads wider than the GA's rivals in its last generations, so these "
+             "reliabilities are an upper guide for those.")
+    if used != st["chosen"]:
+        text += f" (The GA runs of this store used T = {used}: the study's rule then was another.)"
+    return text
 
 
 def _pair(data: ReportData, regime: str, tag: str, first: str, second: str) -> dict[str, Any]:
@@ -377,12 +466,31 @@ def tables(data: ReportData, folder: Path, family: list[Finding]) -> dict[str, s
                                                              f"mean paired difference to the intuitive weights on {data.suites['train']} [95% CI]",
                                                              f"on {held}"], gap)
     if data.study:
+        from rescuebots.optim.objectives import OBJECTIVES
+
         rows = []
         for regime, st in data.study.items():
-            rows += [[regime, T, round(st["reliability"][T], 3), round(st["split_half"].get(T, float("nan")), 3),
-                      "yes" if T == st["chosen"] else ""] for T in st["reliability"]]
-        out["study"] = write_table(folder / "trials_study", ["regime", "trials per weight set T", "reliability of a T-trial score",
-                                                             "split-half Spearman (first T trials vs last half)", "chosen"], rows)
+            used = data.ga[regime, "ga-cr"][0]["experiment_settings"]["trials"]
+            for o in OBJECTIVES:
+                for T in st["split_half"][o]:
+                    vc = st["components_better"] if o == "mean" else None
+                    lo, hi = stats.fisher_interval(st["split_half_better"][o][T], len(st["better"]))
+                    rows.append([regime, OBJECTIVE_NAMES[o], T, round(st["split_half"][o][T], 3), round(st["split_half_better"][o][T], 3),
+                                 f"[{lo:.2f}, {hi:.2f}]",
+                                 round(vc[f"reliability_{T}"], 3) if vc else "-",
+                                 "yes" if o == st["objective"] and T == used else ""])
+        out["study"] = write_table(folder / "trials_study", ["regime", "objective", "trials per weight set T",
+                                                             "split-half reliability of a T-trial score, all sets",
+                                                             "the same, the better half",
+                                                             "its 95% interval (Fisher's z over the better half's sets)",
+                                                             "the better half: variance components (mean S only)", "the GA's"], rows)
+    if data.over_runs:
+        from rescuebots.experiment.optimizers.report import optimizer_table
+
+        for regime, o in data.over_runs.items():
+            for suite, rows_ in o["rows"].items():
+                out[f"over_runs/{regime}/{suite}"] = optimizer_table(rows_, folder / f"over_runs_{regime}_{suite}",
+                                                                     len(o["settings"]["optimizers"]))
     if data.opt:
         rows = []
         test_tag = POOLED if len(data.held_out) > 1 else (data.held_out[0] if data.held_out else None)
@@ -541,6 +649,38 @@ def _holds_sentence(data: ReportData, family: list[Finding]) -> list[str]:
     return lines
 
 
+def _over_runs_sentence(data: ReportData) -> list[str]:
+    """Whether any optimiser beats the intuitive weights, with the run as the unit, per regime: from
+    the comparisons of optimisers the store holds on these suites (or how to add one)."""
+    from rescuebots.experiment.optimizers.report import SAMPLES, verdict
+
+    if not data.held_out or not data.validated:
+        return []
+    lines = []
+    for regime in data.regimes:
+        o = data.over_runs.get(regime)
+        if o is None:
+            lines.append(f"- **Optimisers compared over runs, {regime} regime**: this store holds no comparison of optimisers on "
+                         f"these suites; `rescuebots optimizers --preset optimizers --regime {regime} --store STORE --out DIR` "
+                         "adds one, and this report, rebuilt from the store, states its answer here.")
+            continue
+        os_ = o["settings"]
+        test = o["rows"]["test"]
+        names = ", ".join(r["optimizer"] for r in test)
+        count = {k: sum(r[k] for r in test) for k in ("better", "worse", "mixed")}
+        lines.append(f"- **Optimisers compared over runs, {regime} regime** (the comparison `{o['key']}` in this store: {names}, "
+                     f"{os_['runs']} runs each at a budget of its own, {os_['max_generations']} generations of "
+                     f"{os_['population']} weight sets on {os_['trials']} trials, not this reproduction's GA's; every run's winner "
+                     "scored on fresh trials beside the intuitive weights). With the run as the unit, by the mean S (a crossed "
+                     "interval over runs and the shared reference's missions, Bonferroni over the optimisers; not the "
+                     "scenario-level rule of the findings above): "
+                     + " ".join(verdict(o["rows"][suite], os_["margin"], SAMPLES[suite]) for suite in ("test", "train"))
+                     + f" With the scenario as the unit (the rule above, Holm over every run), {count['better']} of the "
+                     f"{sum(r['runs'] for r in test)} winners are better than the intuitive weights on the held-out scenarios, "
+                     f"{count['worse']} worse and {count['mixed']} mixed (a lower mean S with most scenarios worse, or the reverse).")
+    return lines + [""]
+
+
 def _scale_text(data: ReportData) -> list[str]:
     """The scale of S explained from the failure counts, per regime (no tuning toward the paper)."""
     lines = []
@@ -559,11 +699,6 @@ def _scale_text(data: ReportData) -> list[str]:
 
 def _write_report(data: ReportData, tmp: Path) -> None:
     """Every file of the report, into the folder ``tmp``."""
-    from rescuebots.experiment.reproduce.robust import (
-        RELIABILITY,
-        STUDY_SETS,
-        STUDY_TRIALS,
-    )
     from rescuebots.experiment.reproduce.spec import SMOKE_PRESETS, trials_of
 
     family = findings(data)
@@ -578,10 +713,15 @@ def _write_report(data: ReportData, tmp: Path) -> None:
         text += [f"> **A smoke test, not a result.** The {s['preset']} preset runs on {len(data.scenarios['train'])} small scenarios "
                  f"(`{s['suite']}`) with a few short GA runs, to show that every step works in minutes. "
                  "Its verdicts, statistics and weights mean nothing; run the full preset for results.", ""]
-    ga_what = (f"the robust GA (parents re-scored each generation on fresh trials, "
-               f"each generation's champion validated on {s['validation_trials']} trials, "
-               + ("a fixed budget of generations" if not s.get("converge", 1) else "the paper's stopping rule") + ")"
-               if data.validated else f"the paper's GA ({s['ga_trials']} trial per weight set per generation)")
+    if data.validated:
+        per_regime = ", ".join(f"{r} {data.ga[r, 'ga-cr'][0]['experiment_settings']['trials']}" for r in data.regimes)
+        trials_text = (f"each weight set scored on the trials study's T trials per generation: {per_regime}" if s["ga_trials"] == 0
+                       else f"{s['ga_trials']} trials per weight set per generation")
+        ga_what = (f"the robust GA ({trials_text}; parents re-scored each generation on fresh trials, each generation's champion "
+                   f"validated on {s['validation_trials']} trials, "
+                   + ("a fixed budget of generations" if not s.get("converge", 1) else "the paper's stopping rule") + ")")
+    else:
+        ga_what = f"the paper's GA ({s['ga_trials']} trial per weight set per generation)"
     held = ", ".join(f"`{data.suites[t]}`" for t in data.held_out)
     text += [f"Experiment `{data.key}`. Training suite `{s['suite']}` ({len(data.scenarios['train'])} scenarios, hash {s['suite_hash']})"
              + (f"; held-out suites {held} ({', '.join(str(len(data.scenarios[t])) for t in data.held_out)} scenarios), which no "
@@ -595,6 +735,7 @@ def _write_report(data: ReportData, tmp: Path) -> None:
              "(common random numbers), trial by trial.", "",
              "## What holds", ""]
     text += _holds_sentence(data, family)
+    text += _over_runs_sentence(data)
     n_tests = len(family)
     text += ["Each finding is stated as the paper states it, with the side it says is better first, in each regime and on each "
              "suite. **The unit of inference is the scenario**: a suite is a sample of scenarios, and a finding should hold on "
@@ -642,15 +783,21 @@ def _write_report(data: ReportData, tmp: Path) -> None:
                  "advantage on the training suite that the held-out suites do not show is overfitting.", "", md["gap"], ""]
     if data.study:
         for regime, st in data.study.items():
-            text += [f"## How many trials per weight set ({regime} regime: the trials study)", "",
-                     f"{len(st['reliability'])} choices were measured before the GA ran: {STUDY_SETS} weight sets near the intuitive "
-                     f"ones (each weight plus N(0, 0.3)) were scored on {STUDY_TRIALS} trials each, with conflict resolution and "
-                     f"common random numbers. One trial's noise has a standard deviation of {np.sqrt(st['within']):,.0f}; in "
-                     f"{100 * st['failed_trials']:.1f}% of the trials a mission failed and its penalty entered S. "
-                     + (f"The GA uses the smallest T that reaches a reliability of {RELIABILITY}: T = {st['chosen']}."
-                        if st["reached"] else f"None of the choices reaches a reliability of {RELIABILITY}; the GA uses the "
-                        f"largest the budget allows, T = {st['chosen']}."), ""]
+            text += [f"## How many trials per weight set ({regime} regime: the trials study)", "", study_text(data, regime, st), ""]
         text += [md["study"], ""]
+    if data.over_runs:
+        from rescuebots.experiment.optimizers.report import SAMPLES
+
+        text += ["## Optimisers compared over runs", "",
+                 "From the comparisons of optimisers this store holds on the same training and held-out suites (`rescuebots "
+                 "optimizers`; each has a report of its own, `rescuebots report --store STORE --experiment KEY`). Per optimiser "
+                 "and sample: the mean over runs of the winner's paired difference in S from the intuitive weights, as a share of "
+                 "theirs, with its crossed interval (Bonferroni over the optimisers), the call, and the equivalence within the "
+                 "comparison's margin (two one-sided tests).", ""]
+        for regime, o in data.over_runs.items():
+            for suite in ("test", "train"):
+                text += [f"**{regime} regime, {SAMPLES[suite]}** (comparison `{o['key']}`, margin ±{100 * o['settings']['margin']:g}%):",
+                         "", md[f"over_runs/{regime}/{suite}"], ""]
     if data.opt:
         text += ["## Other optimisers at the same budget", "",
                  f"With conflict resolution, each optimiser ran {s['optimizer_runs']} time(s) with the GA's population, trials and "

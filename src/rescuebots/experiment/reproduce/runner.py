@@ -85,7 +85,8 @@ def run_reproduce(preset: str | dict[str, Any], store: Store, *, resume: bool = 
             trials = settings["ga_trials"]
             if trials == 0:
                 progress.step(f"{regime}: trials study", 1)
-                trials = trials_study(store, key, runner(regime, True), settings["seed"], label=f"{regime}/trials-study")["chosen"]
+                trials = trials_study(store, key, runner(regime, True), settings["seed"], label=f"{regime}/trials-study",
+                                      design=option(settings, "study_design"), objective=option(settings, "objective"))["chosen"]
                 progress.advance(f"{regime}: trials study", 1)
             for label, conflicts in GA_KINDS.items():
                 results = optimise(ga_settings(settings, conflicts, trials, regime) | {"parent": key}, f"{regime}: {label}",

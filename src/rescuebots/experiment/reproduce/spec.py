@@ -19,18 +19,18 @@ PRESETS: dict[str, dict[str, Any]] = {
               "seed": 2013},
     "quick": {"suite": "smoke", "test_suites": ["test50", "test50b"], "regime": ["paper", "extended"], "ga_runs": 3, "population": 10,
               "max_generations": 6, "ga_trials": 1, "final_trials": 40, "test_trials": 4, "decisions": 1, "chunk_trials": 20, "seed": 2013},
-    "robust": {"suite": "paper50", "test_suites": list(HELD_OUT), "regime": ["extended"], "ga_runs": 5, "population": 20,
-               "max_generations": 20, "ga_trials": 0, "reevaluate": 1, "validation_trials": 20, "objective": "mean", "converge": 0,
-               "optimizer_runs": 2, "final_trials": 500, "test_trials": 200, "chunk_trials": 100, "seed": 2013},
-    "robust-quick": {"suite": "smoke", "test_suites": ["test50"], "regime": ["extended"], "ga_runs": 2, "population": 8,
-                     "max_generations": 4, "ga_trials": 0, "reevaluate": 1, "validation_trials": 4, "objective": "mean", "converge": 0,
-                     "optimizer_runs": 1, "final_trials": 6, "test_trials": 3, "chunk_trials": 6, "seed": 2013},
+    "robust": {"suite": "paper50", "test_suites": list(HELD_OUT), "regime": ["paper", "extended"], "ga_runs": 5, "population": 20,
+               "max_generations": 20, "ga_trials": 0, "study_design": "ga-box", "reevaluate": 1, "validation_trials": 20,
+               "objective": "mean", "converge": 0, "final_trials": 500, "test_trials": 200, "chunk_trials": 100, "seed": 2013},
+    "robust-quick": {"suite": "smoke", "test_suites": ["test50"], "regime": ["paper", "extended"], "ga_runs": 2, "population": 8,
+                     "max_generations": 4, "ga_trials": 0, "study_design": "ga-box", "reevaluate": 1, "validation_trials": 4,
+                     "objective": "mean", "converge": 0, "final_trials": 6, "test_trials": 3, "chunk_trials": 6, "seed": 2013},
 }
 
 
 #: The robust edition's settings and their defaults (the paper's experiment): a preset without
 #: them is the paper's.
-ROBUST_DEFAULTS: dict[str, Any] = {"test_suites": [], "objective": "mean", "reevaluate": 0, "validation_trials": 0, "converge": 1,
+ROBUST_DEFAULTS: dict[str, Any] = {"test_suites": [], "objective": "mean", "study_design": "near-intuitive", "reevaluate": 0, "validation_trials": 0, "converge": 1,
                                    "optimizer_runs": 0, "regime": ["extended"], "test_trials": 0, "decisions": 0}
 
 
@@ -97,7 +97,10 @@ class ReproduceSpec(Spec):
     final_trials: _bounded("final_trials", "trials of each final evaluation on the training suite")
     chunk_trials: _bounded("chunk_trials", "trials per stored chunk (what a killed run may lose)")
     seed: _bounded("seed", "the experiment's seed")
-    objective: checked(str, one_of(_objectives, got=True), description="what a weight set is scored by: mean or q90 of the suite score") = ROBUST_DEFAULTS["objective"]
+    objective: checked(str, one_of(_objectives, got=True),
+                       description="what a weight set is scored by: the mean, q90, median or trimmed mean of the suite score") = ROBUST_DEFAULTS["objective"]
+    study_design: Literal["ga-box", "near-intuitive"] = Field(ROBUST_DEFAULTS["study_design"],
+        description="the trials study's weight sets (ga_trials: 0): ga-box, the GA's own [-1, 1]^7; near-intuitive, the earlier study's")
     reevaluate: _bounded("reevaluate", "1: the robust GA draws new trials each generation") = ROBUST_DEFAULTS["reevaluate"]
     validation_trials: _bounded("validation_trials", "trials of the validation batch that picks each run's winner (0: none)") = ROBUST_DEFAULTS["validation_trials"]
     converge: _bounded("converge", "1: a GA run stops when it stalls (the paper's); 0: the whole budget") = ROBUST_DEFAULTS["converge"]
