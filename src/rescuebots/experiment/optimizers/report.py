@@ -380,7 +380,7 @@ def _fronts_section(data: OptimizersData, tmp: Path) -> list[str]:
             f"to all (a seed no run used), each with its two-level 95% interval. The intuitive weights on these trials (another "
             f"draw than the final evaluation's): mean S {_ci(ref['S'])}, {_ci(ref['messages'], 2)} messages per mission.", "",
             f"- **A trade-off beyond the noise**: of the {len(testable)} fronts with two or more points ({n - len(testable)} of the "
-            f"{n} are a single point), {trades} {'shows' if trades == 1 else 'show'} one on the fresh trials: the front's slow end "
+            f"{n} {'is' if n - len(testable) == 1 else 'are'} a single point), {trades} {'shows' if trades == 1 else 'show'} one on the fresh trials: the front's slow end "
             "(as chosen) both slower and sparer in messages than its fast end, each paired difference's interval excluding zero "
             "(each front tested alone, uncorrected; with intervals this wide the test has little power, so a front without "
             "one is not shown to be flat either).",
