@@ -59,6 +59,23 @@ def crowding_distance(F: np.ndarray) -> np.ndarray:
     return np.asarray(calc_crowding_distance(F), dtype=np.float64)
 
 
+def first_front(W: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The first front of weight sets ``W`` (n, 7) with objective values ``F`` (n, m): their rows,
+    copied, in the order of the first objective."""
+    if W.shape[0] == 0:
+        return W.copy(), F.copy()
+    first = np.flatnonzero(non_dominated_sort(F) == 0)
+    first = first[np.argsort(F[first, 0], kind="stable")]
+    return W[first].copy(), F[first].copy()
+
+
+def survivors(state: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """The survivors' weights (n, 7) and objective values (n, m) in a stored :meth:`NSGA2.state`
+    (the in-house NSGA-II's states have the same two fields)."""
+    W = np.array(state["parents"], dtype=np.float64).reshape(-1, 7)
+    return W, np.array(state["parent_F"], dtype=np.float64).reshape(W.shape[0], -1)
+
+
 def dominates(a: np.ndarray, b: np.ndarray) -> bool:
     """Whether objective vector ``a`` dominates ``b`` (no worse in all, better in one)."""
     return bool(np.all(a <= b) and np.any(a < b))
@@ -142,11 +159,7 @@ class NSGA2(Tracked):
 
     def front(self) -> tuple[np.ndarray, np.ndarray]:
         """The survivors' first front: weights (k, 7) and objective values (k, m), by first objective."""
-        if self.parents.shape[0] == 0:
-            return np.zeros((0, 7)), np.zeros((0, self.n_objectives))
-        first = np.flatnonzero(non_dominated_sort(self.parent_F) == 0)
-        first = first[np.argsort(self.parent_F[first, 0], kind="stable")]
-        return self.parents[first].copy(), self.parent_F[first].copy()
+        return first_front(self.parents, self.parent_F)
 
     def state(self) -> dict[str, Any]:
         """The full state, JSON-serialisable (crowding distances of boundary points as null)."""

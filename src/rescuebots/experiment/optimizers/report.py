@@ -190,7 +190,8 @@ def front_summary(data: OptimizersData) -> dict[str, Any]:
         ``dominated`` (by another point of its front, on the fresh means), ``dominated_beyond_noise``
         (no worse in either mean, better beyond the noise in one: a paired interval below zero) and
         ``beats_reference`` (it so dominates the intuitive weights); ``runs``: per run,
-        ``points``, ``span_train`` and ``span`` (the S between the front's ends), ``ends_S`` and
+        ``points``, ``of`` (its points, as in ``points``), ``span_train`` (the S between the front's
+        ends, as chosen), ``ends_S`` and
         ``ends_messages`` (the paired difference, slow end minus fast end, with its two-level
         interval), ``trade`` (whether the slow end is slower and sends fewer messages, both beyond
         the noise: False is a front within noise), ``hv_train`` and ``hv`` (hypervolumes); the
@@ -236,7 +237,7 @@ def front_summary(data: OptimizersData) -> dict[str, Any]:
             p["dominated_beyond_noise"] = any(dominates_beyond_noise(f, j, f, i) for j in range(len(pts)) if j != i)
             p["beats_reference"] = dominates_beyond_noise(f, i, ref, 0)
         row: dict[str, Any] = {"run": k, "points": len(pts), "span_train": float(f["train_F"][-1, 0] - f["train_F"][0, 0]),
-                               "span": float(fresh[-1, 0] - fresh[0, 0]), "fresh": fresh, "train": f["train_F"][:, :2]}
+                               "fresh": fresh, "train": f["train_F"][:, :2], "of": pts}
         if len(pts) > 1:
             b = stats.two_level_bootstrap(f["scores"][-1] - f["scores"][0], seed=seed)
             row["ends_S"] = (b["mean"], b["mean_low"], b["mean_high"])
@@ -357,13 +358,10 @@ def _fronts_section(data: OptimizersData, tmp: Path) -> list[str]:
                      [[r["run"], r["points"], f"{r['span_train']:,.0f}",
                        _ci(r["ends_S"]) if r["points"] > 1 else "-", _ci(r["ends_messages"], 2) if r["points"] > 1 else "-",
                        yes[r["trade"]] if r["points"] > 1 else "-",
-                       sum(p["dominated"] for p in fs["points"] if p["run"] == r["run"]),
-                       sum(p["dominated_beyond_noise"] for p in fs["points"] if p["run"] == r["run"]),
+                       sum(p["dominated"] for p in r["of"]), sum(p["dominated_beyond_noise"] for p in r["of"]),
                        f"{r['hv_train']:.3f}", f"{r['hv']:.3f}"] for r in fs["runs"]])
-    f = optimizers_figures.fronts(tmp / "figures" / "fronts", [(r["train"], r["fresh"],
-                                                                np.array([p["S"] for p in fs["points"] if p["run"] == r["run"]]),
-                                                                np.array([p["messages"] for p in fs["points"] if p["run"] == r["run"]]))
-                                                               for r in fs["runs"]],
+    f = optimizers_figures.fronts(tmp / "figures" / "fronts", [(r["train"], r["fresh"], np.array([p["S"] for p in r["of"]]),
+                                                                np.array([p["messages"] for p in r["of"]])) for r in fs["runs"]],
                                   (fs["reference"]["S"], fs["reference"]["messages"]),
                                   np.array([[r["hv_train"], r["hv"]] for r in fs["runs"]]))
     n = len(fs["runs"])

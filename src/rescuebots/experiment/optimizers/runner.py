@@ -52,13 +52,9 @@ def front_labels(settings: dict[str, Any]) -> list[str]:
 def last_front(state: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     """The first front of an NSGA-II run's last survivors, read from the stored state alone: their
     weights (k, 7) and the objective values they were chosen on (k, m), by the first objective."""
-    from rescuebots.optim.nsga2 import non_dominated_sort
+    from rescuebots.optim.nsga2 import first_front, survivors
 
-    W = np.array(state["parents"], dtype=np.float64).reshape(-1, 7)
-    F = np.array(state["parent_F"], dtype=np.float64).reshape(W.shape[0], -1)
-    first = np.flatnonzero(non_dominated_sort(F) == 0)
-    first = first[np.argsort(F[first, 0], kind="stable")]
-    return W[first], F[first]
+    return first_front(*survivors(state))
 
 
 def labels(settings: dict[str, Any]) -> list[str]:

@@ -538,11 +538,9 @@ def _missions(run: dict[str, Any], n_scenarios: int) -> int:
 
 def _front(run: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """An NSGA-II run's survivors (weights, objectives) and the mask of their first front."""
-    from rescuebots.optim.nsga2 import non_dominated_sort
+    from rescuebots.optim.nsga2 import non_dominated_sort, survivors
 
-    st = run["last_state"]
-    W = np.array(st["parents"], dtype=np.float64).reshape(-1, 7)
-    F = np.array(st["parent_F"], dtype=np.float64).reshape(W.shape[0], -1)
+    W, F = survivors(run["last_state"])
     return W, F, non_dominated_sort(F) == 0
 
 
